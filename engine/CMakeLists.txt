@@ -1,0 +1,22 @@
+add_library(kbc_engine
+  src/rules/diagnostics.cpp
+  src/rules/expression_compiler.cpp
+  src/rules/expression_eval.cpp
+  src/rules/rule_base.cpp
+  src/rules/rule_loader.cpp
+  src/rules/working_memory.cpp
+  src/rules/agenda.cpp
+  src/rules/trace.cpp
+  src/rules/engine.cpp
+  src/control/controller.cpp
+  src/yaml/yaml_reader.cpp)
+add_library(kbc::engine ALIAS kbc_engine)
+target_include_directories(kbc_engine
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(kbc_engine PRIVATE yaml-cpp::yaml-cpp kbc_warnings)
+
+# The strict YAML reader, shared with the scenario loader under tools/ (never a public header).
+add_library(kbc_yaml_internal INTERFACE)
+target_include_directories(kbc_yaml_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(kbc_yaml_internal INTERFACE yaml-cpp::yaml-cpp)

@@ -1,0 +1,86 @@
+// The knowledge-based controller: once per sampling interval it writes the sample's facts into the
+// rule engine's working memory, runs the rule groups, and reads back the augment c of each axis,
+// giving the reference Xr(k) = Xd(k) + c (Section II.B, Fig. 2). It is the engine's client: the
+// rule base says, under `controller:`, which templates and slots carry its inputs and outputs.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "kbc/control/predictor.hpp"
+#include "kbc/rules/engine.hpp"
+
+namespace kbc {
+
+struct SampleInput {
+  long k = 0;
+  const double* outputs = nullptr;  // X(k), per axis
+  const double* desired = nullptr;  // Xd(k)
+  const double* target = nullptr;   // Xd(k+d)
+};
+
+enum class StepStatus {
+  ok,           // every axis searched
+  passthrough,  // some axis passed Xd through (predictor not trusted yet, or a fault)
+  firing_cap,   // the engine hit its firing cap; the best augment so far was used
+  fault,        // the engine failed (capacity); every axis passed Xd through
+};
+const char* to_string(StepStatus status);
+
+struct AxisReport {
+  double reference = 0.0;
+  double augment = 0.0;
+  double predicted_error = 0.0;  // e at the chosen augment, when the rule base binds `error`
+  int iterations = 0;
+  bool passed_through = true;
+};
+
+struct ControllerOptions {
+  EngineOptions engine;
+};
+
+class Controller {
+ public:
+  // Builds a controller for `axes` axes; nullptr with diagnostics when the rule base's `controller:`
+  // bindings do not fit its templates, or a parameter value is out of range.
+  static std::unique_ptr<Controller> create(std::shared_ptr<const RuleBase> rules,
+                                            std::shared_ptr<const Predictor> predictor, int axes,
+                                            const std::vector<ParameterValue>& parameters,
+                                            const ControllerOptions& options, Diagnostics& diagnostics);
+
+  // One sampling interval: writes Xr(k) for every axis into `references`. Never allocates or throws.
+  StepStatus step(const SampleInput& input, double* references) noexcept;
+
+  int axes() const { return axes_; }
+  const AxisReport& report(int axis) const { return reports_[axis]; }
+  const Engine& engine() const { return engine_; }
+  Engine& engine() { return engine_; }
+  const PredictorState& predictor_state() const { return *predictor_state_; }
+  PredictorState& predictor_state() { return *predictor_state_; }
+  int last_firings() const { return last_run_.firings; }
+  RunStatus last_run_status() const { return last_run_.status; }
+
+ private:
+  struct Slots {
+    int sample_template = -1, sample_axis = -1, sample_k = -1, sample_desired = -1, sample_target = -1;
+    int answer_template = -1, answer_axis = -1, answer_augment = -1, answer_iterations = -1, answer_error = -1,
+        answer_best = -1;
+  };
+  Controller(std::shared_ptr<const RuleBase> rules, std::shared_ptr<const Predictor> predictor, int axes,
+             const ControllerOptions& options, const Slots& slots);
+  double predict(const double* args, int count) noexcept;
+
+  Engine engine_;
+  std::shared_ptr<const Predictor> predictor_;
+  std::unique_ptr<PredictorState> predictor_state_;
+  int axes_;
+  Slots slots_;
+  std::vector<FactId> sample_facts_, answer_facts_;
+  std::vector<double> desired_, applied_;
+  std::vector<char> ready_;
+  std::vector<AxisReport> reports_;
+  RunResult last_run_;
+  bool first_sample_ = true;
+};
+
+}  // namespace kbc

@@ -1,0 +1,32 @@
+// Output predictors: X̂(k+d | k) of each axis for a candidate reference Xr(k). A Predictor is a
+// description; its PredictorState holds what it learns. Per sample the controller calls observe()
+// with the measured output, then begin_sample(), then predict() once per candidate the search tries.
+#pragma once
+
+#include <memory>
+#include <string>
+
+namespace kbc {
+
+class PredictorState {
+ public:
+  virtual ~PredictorState() = default;
+};
+
+class Predictor {
+ public:
+  virtual ~Predictor() = default;
+  virtual std::string name() const = 0;
+  virtual int horizon() const = 0;  // d
+  virtual std::unique_ptr<PredictorState> make_state() const = 0;
+  // X(k) just measured; `applied` is the reference applied at k-1 (at k = 0, X(0): at rest, u = 0).
+  virtual void observe(PredictorState& state, const double* outputs, const double* applied) const = 0;
+  // Prepares sample k: `nominal` is Xr = Xd(k) per axis, the reference the first prediction assumes.
+  virtual void begin_sample(PredictorState& state, const double* nominal) const = 0;
+  // Whether this axis's predictions can be trusted yet; untrusted axes are passed through.
+  virtual bool ready(const PredictorState& state, int axis) const = 0;
+  // X̂(k+d | k) with this axis's reference at `reference` and the other axes at their nominal values.
+  virtual double predict(PredictorState& state, int axis, double reference) const noexcept = 0;
+};
+
+}  // namespace kbc

@@ -1,0 +1,32 @@
+// The lower-level subsystem seen from above: a servo and its plant, untouched, mapping the reference
+// input Xr to the output X (Section II.B). A Subsystem is an immutable description; everything that
+// changes lives in its SubsystemState, so a run can be cloned and replayed.
+#pragma once
+
+#include <memory>
+#include <string>
+
+namespace kbc {
+
+class SubsystemState {
+ public:
+  virtual ~SubsystemState() = default;
+  virtual std::unique_ptr<SubsystemState> clone() const = 0;
+  // Copies `other` (a state of the same subsystem) into this one without allocating.
+  virtual void assign(const SubsystemState& other) = 0;
+};
+
+class Subsystem {
+ public:
+  virtual ~Subsystem() = default;
+  virtual int axes() const = 0;
+  virtual std::string axis_name(int axis) const = 0;
+  // At rest, X(0) as the scenario sets it.
+  virtual std::unique_ptr<SubsystemState> make_state() const = 0;
+  // X(k) for every axis.
+  virtual void output(const SubsystemState& state, double* outputs) const = 0;
+  // Advances one sampling interval with the references held: X(k) -> X(k+1). Never allocates.
+  virtual void step(SubsystemState& state, const double* references) const = 0;
+};
+
+}  // namespace kbc

@@ -1,0 +1,116 @@
+// The production-rule engine: working memory + agenda + forward chaining over a compiled rule base.
+//
+// Semantics (documented in rules/README.md):
+// - A rule's instantiation is a tuple of distinct facts, one per pattern of `match`, for which
+//   every condition holds. Instantiations are kept incrementally: when a fact changes (assert,
+//   a slot write that changes a value, retract) only tuples containing it are re-matched.
+// - Refraction: an instantiation fires once; it is eligible again only after one of its facts
+//   changes (or, for a condition that reads parameters, after it stops and starts holding again).
+// - run() takes the groups in the order the rule base declares; within a group it fires the best
+//   activation (see agenda.hpp) until none is left, then moves on. `halt` ends the run.
+// - At most max_firings_per_run firings per run, whatever the rules say.
+// Nothing in run() allocates, locks, logs or throws.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "kbc/rules/agenda.hpp"
+#include "kbc/rules/rule_base.hpp"
+#include "kbc/rules/trace.hpp"
+#include "kbc/rules/working_memory.hpp"
+
+namespace kbc {
+
+struct EngineOptions {
+  int facts_per_template = 64;
+  int agenda_capacity = 1024;
+  int max_firings_per_run = 1000;
+  int trace_capacity = 1024;  // firings recorded per run when tracing
+};
+
+enum class RunStatus {
+  finished,           // every group ran until no activation was left
+  halted,             // a rule's `halt` ended the run
+  firing_cap,         // max_firings_per_run reached; the run stopped there
+  capacity_exceeded,  // the agenda or a template's fact capacity was full; some work was lost
+};
+const char* to_string(RunStatus status);
+
+struct RunResult {
+  RunStatus status = RunStatus::finished;
+  int firings = 0;
+};
+
+class Engine {
+ public:
+  explicit Engine(std::shared_ptr<const RuleBase> rules, EngineOptions options = {});
+
+  const RuleBase& rules() const { return *rules_; }
+  const std::shared_ptr<const RuleBase>& rule_base() const { return rules_; }
+  const EngineOptions& options() const { return options_; }
+  void set_max_firings_per_run(int cap) { options_.max_firings_per_run = cap; }
+
+  // Binds a function the rule base declares under `functions:`. Returns false (and says why) when
+  // the name is not declared. Every declared function must be bound before run().
+  bool bind_function(std::string_view name, HostFunction function, std::string* error = nullptr);
+  std::vector<std::string> unbound_functions() const;
+
+  // Facts. Host-side changes are matched at the start of the next run().
+  FactId assert_fact(int template_index);  // no_fact when the template's capacity is full
+  void retract(FactId fact);
+  void set_slot(FactId fact, int slot, double value);
+  double slot(FactId fact, int slot) const { return memory_.slots(fact)[slot]; }
+  const WorkingMemory& memory() const { return memory_; }
+
+  // Parameters: start at the rule base's defaults.
+  void set_parameter(int index, double value);
+  double parameter(int index) const { return parameters_[index]; }
+  const std::vector<double>& parameters() const { return parameters_; }
+
+  RunResult run() noexcept;
+
+  void set_tracing(bool on);
+  const Trace& trace() const { return trace_; }  // the firings of the last run
+  const Agenda& agenda() const { return agenda_; }
+  std::uint64_t firing_count(int rule) const { return rule_firings_[rule]; }
+  std::uint64_t rejected_parameter_writes() const { return rejected_parameter_writes_; }
+
+ private:
+  struct PatternRef { int rule; int position; };
+
+  void mark_changed(FactId fact);
+  void settle();
+  void match_fact(FactId fact);
+  void match_rule_for_parameters(int rule);
+  void extend(int rule, int position, int fixed_position, FactId fixed_fact);
+  bool stage_holds(const Rule& r, int position, const double* parameters) const;
+  void add_activation(int rule);
+  void fire(const Activation& activation);
+
+  std::shared_ptr<const RuleBase> rules_;
+  EngineOptions options_;
+  WorkingMemory memory_;
+  Agenda agenda_;
+  Trace trace_;
+  std::vector<double> parameters_;
+  std::vector<double> settled_parameters_;  // values at the last match
+  std::vector<char> parameter_changed_;
+  bool any_parameter_changed_ = false;
+  std::vector<HostFunction> host_;
+  std::vector<std::vector<PatternRef>> patterns_by_template_;
+  std::vector<std::vector<int>> rules_by_parameter_;
+  std::vector<FactId> changed_;
+  std::vector<char> is_changed_;
+  std::vector<std::uint64_t> rule_firings_;
+  std::uint64_t rejected_parameter_writes_ = 0;
+  bool capacity_exceeded_ = false;
+  bool halted_ = false;
+  // Matching scratch: the tuple being built and its slot pointers.
+  std::array<FactId, max_patterns_per_rule> binding_{};
+  std::array<const double*, max_patterns_per_rule> bound_slots_{};
+};
+
+}  // namespace kbc

@@ -1,0 +1,166 @@
+// The per-sample data flow of DESIGN.md: observe, write facts, run the groups, read the augments.
+#include "kbc/control/controller.hpp"
+
+#include <cmath>
+
+namespace kbc {
+
+const char* to_string(StepStatus status) {
+  switch (status) {
+    case StepStatus::ok: return "ok";
+    case StepStatus::passthrough: return "passthrough";
+    case StepStatus::firing_cap: return "firing_cap";
+    case StepStatus::fault: return "fault";
+  }
+  return "unknown";
+}
+
+namespace {
+// Resolves `controller.<key>` to a template (kind "template") or one of its slots.
+class BindingResolver {
+ public:
+  BindingResolver(const RuleBase& rules, Diagnostics& diagnostics) : rules_(rules), diagnostics_(diagnostics) {}
+  int template_of(const char* key) {
+    const Binding* b = rules_.find_binding(key);
+    if (!b) {
+      diagnostics_.error({rules_.source_file, 1, 1}, std::string("the rule base has no 'controller.") + key +
+                                                        "' entry, which the knowledge-based controller needs");
+      return -1;
+    }
+    auto t = rules_.find_template(b->value);
+    if (!t) diagnostics_.error(b->where, std::string("controller.") + key + ": unknown template '" + b->value + "'");
+    return t.value_or(-1);
+  }
+  // A slot of `tpl`: named by the binding `key` if present, else `fallback` (when not optional).
+  int slot(int tpl, const char* key, const char* fallback, bool required) {
+    if (tpl < 0) return -1;
+    const Binding* b = rules_.find_binding(key);
+    const std::string name = b ? b->value : std::string(fallback ? fallback : "");
+    if (name.empty()) return -1;
+    auto s = rules_.templates[tpl].slot(name);
+    if (!s && (required || b)) {
+      diagnostics_.error(b ? b->where : rules_.templates[tpl].where,
+                         "template '" + rules_.templates[tpl].name + "' needs a slot '" + name + "' (controller." + key + ")");
+    }
+    return s.value_or(-1);
+  }
+
+ private:
+  const RuleBase& rules_;
+  Diagnostics& diagnostics_;
+};
+}  // namespace
+
+std::unique_ptr<Controller> Controller::create(std::shared_ptr<const RuleBase> rules,
+                                               std::shared_ptr<const Predictor> predictor, int axes,
+                                               const std::vector<ParameterValue>& parameters,
+                                               const ControllerOptions& options, Diagnostics& diagnostics) {
+  Diagnostics local;
+  Slots s;
+  BindingResolver bind(*rules, local);
+  s.sample_template = bind.template_of("sample");
+  s.sample_axis = bind.slot(s.sample_template, "sample_axis", "axis", true);
+  s.sample_k = bind.slot(s.sample_template, "sample_k", "k", true);
+  s.sample_desired = bind.slot(s.sample_template, "sample_desired", "desired", true);
+  s.sample_target = bind.slot(s.sample_template, "sample_target", "target", true);
+  s.answer_template = bind.template_of("answer");
+  s.answer_axis = bind.slot(s.answer_template, "answer_axis", "axis", true);
+  s.answer_augment = bind.slot(s.answer_template, "augment", "c", true);
+  s.answer_iterations = bind.slot(s.answer_template, "iterations", nullptr, false);
+  s.answer_error = bind.slot(s.answer_template, "error", nullptr, false);
+  s.answer_best = bind.slot(s.answer_template, "best", nullptr, false);
+  const Binding* predict_binding = rules->find_binding("predict");
+  const std::string predict_name = predict_binding ? predict_binding->value : "predict";
+  if (auto f = rules->find_function(predict_name)) {
+    if (rules->functions[*f].arity != 2)
+      local.error(rules->functions[*f].where, "function '" + predict_name + "' must take 2 arguments (axis, augment)");
+  } else if (predict_binding) {
+    local.error(predict_binding->where, "controller.predict: the rule base declares no function '" + predict_name + "'");
+  }
+  if (parameters.size() != rules->parameters.size())
+    local.error({rules->source_file, 0, 0}, "internal: parameter values do not match the rule base");
+  else
+    rules->check_parameters(parameters, local);
+  if (axes < 1 || axes > options.engine.facts_per_template)
+    local.error({rules->source_file, 0, 0}, "the controller supports 1 to " +
+                                                std::to_string(options.engine.facts_per_template) + " axes");
+  diagnostics.append(local);
+  if (local.has_errors()) return nullptr;
+
+  std::unique_ptr<Controller> c(new Controller(std::move(rules), std::move(predictor), axes, options, s));
+  for (std::size_t i = 0; i < parameters.size(); ++i) c->engine_.set_parameter(static_cast<int>(i), parameters[i].value);
+  c->engine_.bind_function(predict_name, [raw = c.get()](const double* args, int count) { return raw->predict(args, count); });
+  for (const auto& missing : c->engine_.unbound_functions())
+    diagnostics.error(c->engine_.rules().functions[*c->engine_.rules().find_function(missing)].where,
+                      "function '" + missing + "' is declared but the controller provides no such host function");
+  if (!c->engine_.unbound_functions().empty()) return nullptr;
+  return c;
+}
+
+Controller::Controller(std::shared_ptr<const RuleBase> rules, std::shared_ptr<const Predictor> predictor, int axes,
+                       const ControllerOptions& options, const Slots& slots)
+    : engine_(std::move(rules), options.engine),
+      predictor_(std::move(predictor)),
+      predictor_state_(predictor_->make_state()),
+      axes_(axes),
+      slots_(slots),
+      desired_(axes, 0.0),
+      applied_(axes, 0.0),
+      ready_(axes, 0),
+      reports_(axes) {
+  for (int axis = 0; axis < axes; ++axis) {
+    const FactId sample = engine_.assert_fact(slots_.sample_template);
+    engine_.set_slot(sample, slots_.sample_axis, axis);
+    sample_facts_.push_back(sample);
+    const FactId answer = engine_.assert_fact(slots_.answer_template);
+    engine_.set_slot(answer, slots_.answer_axis, axis);
+    answer_facts_.push_back(answer);
+  }
+}
+
+double Controller::predict(const double* args, int count) noexcept {
+  if (count != 2) return std::nan("");
+  const double axis_value = args[0];
+  if (!(axis_value >= 0 && axis_value < axes_) || std::floor(axis_value) != axis_value) return std::nan("");
+  const int axis = static_cast<int>(axis_value);
+  return predictor_->predict(*predictor_state_, axis, desired_[axis] + args[1]);
+}
+
+StepStatus Controller::step(const SampleInput& input, double* references) noexcept {
+  for (int axis = 0; axis < axes_; ++axis) desired_[axis] = input.desired[axis];
+  predictor_->observe(*predictor_state_, input.outputs, first_sample_ ? input.outputs : applied_.data());
+  first_sample_ = false;
+  predictor_->begin_sample(*predictor_state_, input.desired);
+  for (int axis = 0; axis < axes_; ++axis) {
+    ready_[axis] = predictor_->ready(*predictor_state_, axis) && std::isfinite(input.desired[axis]) &&
+                   std::isfinite(input.target[axis]);
+    if (!ready_[axis]) continue;  // its facts stay untouched: the rules see no new sample on this axis
+    const FactId sample = sample_facts_[axis];
+    engine_.set_slot(sample, slots_.sample_desired, input.desired[axis]);
+    engine_.set_slot(sample, slots_.sample_target, input.target[axis]);
+    engine_.set_slot(sample, slots_.sample_k, static_cast<double>(input.k));
+  }
+  last_run_ = engine_.run();
+  StepStatus status = StepStatus::ok;
+  if (last_run_.status == RunStatus::capacity_exceeded) status = StepStatus::fault;
+  else if (last_run_.status == RunStatus::firing_cap) status = StepStatus::firing_cap;
+  for (int axis = 0; axis < axes_; ++axis) {
+    AxisReport& report = reports_[axis];
+    const FactId answer = answer_facts_[axis];
+    const int augment_slot = status == StepStatus::firing_cap && slots_.answer_best >= 0 ? slots_.answer_best
+                                                                                         : slots_.answer_augment;
+    const double augment = engine_.slot(answer, augment_slot);
+    report.iterations = slots_.answer_iterations >= 0 && ready_[axis]
+                            ? static_cast<int>(engine_.slot(answer, slots_.answer_iterations)) : 0;
+    report.predicted_error = slots_.answer_error >= 0 ? engine_.slot(answer, slots_.answer_error) : 0.0;
+    report.passed_through = !ready_[axis] || status == StepStatus::fault || !std::isfinite(augment);
+    report.augment = report.passed_through ? 0.0 : augment;
+    report.reference = input.desired[axis] + report.augment;
+    if (report.passed_through && status == StepStatus::ok) status = StepStatus::passthrough;
+    references[axis] = report.reference;
+    applied_[axis] = report.reference;
+  }
+  return status;
+}
+
+}  // namespace kbc

@@ -1,0 +1,271 @@
+// Incremental matching, forward chaining and firing (see engine.hpp for the semantics).
+#include "kbc/rules/engine.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+namespace kbc {
+
+const char* to_string(RunStatus status) {
+  switch (status) {
+    case RunStatus::finished: return "finished";
+    case RunStatus::halted: return "halted";
+    case RunStatus::firing_cap: return "firing_cap";
+    case RunStatus::capacity_exceeded: return "capacity_exceeded";
+  }
+  return "unknown";
+}
+
+Engine::Engine(std::shared_ptr<const RuleBase> rules, EngineOptions options)
+    : rules_(std::move(rules)),
+      options_(options),
+      memory_(*rules_, options.facts_per_template),
+      agenda_(options.agenda_capacity) {
+  const RuleBase& base = *rules_;
+  for (const auto& p : base.parameters) parameters_.push_back(p.value);
+  settled_parameters_ = parameters_;
+  parameter_changed_.assign(parameters_.size(), 0);
+  host_.resize(base.functions.size());
+  patterns_by_template_.resize(base.templates.size());
+  rules_by_parameter_.resize(base.parameters.size());
+  for (std::size_t r = 0; r < base.rules.size(); ++r) {
+    for (std::size_t p = 0; p < base.rules[r].patterns.size(); ++p)
+      patterns_by_template_[base.rules[r].patterns[p].template_index].push_back({static_cast<int>(r), static_cast<int>(p)});
+    for (int param : base.rules[r].parameters_read) rules_by_parameter_[param].push_back(static_cast<int>(r));
+  }
+  changed_.reserve(memory_.capacity());
+  is_changed_.assign(memory_.capacity(), 0);
+  rule_firings_.assign(base.rules.size(), 0);
+}
+
+bool Engine::bind_function(std::string_view name, HostFunction function, std::string* error) {
+  auto index = rules_->find_function(name);
+  if (!index) {
+    if (error) *error = "the rule base declares no function '" + std::string(name) + "'";
+    return false;
+  }
+  host_[*index] = std::move(function);
+  return true;
+}
+
+std::vector<std::string> Engine::unbound_functions() const {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < host_.size(); ++i)
+    if (!host_[i]) out.push_back(rules_->functions[i].name);
+  return out;
+}
+
+FactId Engine::assert_fact(int template_index) {
+  const FactId fact = memory_.assert_fact(template_index);
+  if (fact == no_fact) {
+    capacity_exceeded_ = true;
+    return no_fact;
+  }
+  mark_changed(fact);
+  return fact;
+}
+
+void Engine::retract(FactId fact) {
+  if (!memory_.alive(fact)) return;
+  agenda_.remove_with_fact(fact);
+  memory_.retract(fact);
+  is_changed_[fact] = 0;  // a stale entry in changed_ is skipped by settle()
+}
+
+namespace {
+bool same_value(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0 || a == b; }
+}  // namespace
+
+void Engine::set_slot(FactId fact, int slot, double value) {
+  double& current = memory_.slots(fact)[slot];
+  if (same_value(current, value)) return;
+  current = value;
+  mark_changed(fact);
+}
+
+void Engine::set_parameter(int index, double value) {
+  if (same_value(parameters_[index], value)) return;
+  parameters_[index] = value;
+  parameter_changed_[index] = 1;
+  any_parameter_changed_ = true;
+}
+
+void Engine::mark_changed(FactId fact) {
+  if (is_changed_[fact]) return;
+  is_changed_[fact] = 1;
+  changed_.push_back(fact);
+}
+
+void Engine::set_tracing(bool on) {
+  if (on) trace_.enable(options_.trace_capacity); else trace_.disable();
+}
+
+bool Engine::stage_holds(const Rule& r, int position, const double* parameters) const {
+  EvalContext context;
+  context.facts = bound_slots_.data();
+  context.parameters = parameters;
+  for (int c : r.stage_conditions[position]) {
+    const double v = evaluate(r.conditions[c].test, context);
+    if (!(v != 0.0) || v != v) return false;
+  }
+  return true;
+}
+
+void Engine::add_activation(int rule) {
+  const Rule& r = rules_->rules[rule];
+  Activation a;
+  a.rule = rule;
+  a.salience = r.salience;
+  a.group = r.group;
+  a.fact_count = static_cast<int>(r.patterns.size());
+  for (int i = 0; i < a.fact_count; ++i) {
+    a.facts[i] = binding_[i];
+    a.recency[i] = memory_.stamp(binding_[i]);
+  }
+  std::sort(a.recency.begin(), a.recency.begin() + a.fact_count, std::greater<>());
+  if (!agenda_.add(a)) capacity_exceeded_ = true;
+}
+
+// Binds patterns from `position` on; `fixed_position` (or -1) is already bound to `fixed_fact`.
+void Engine::extend(int rule, int position, int fixed_position, FactId fixed_fact) {
+  const Rule& r = rules_->rules[rule];
+  if (position == static_cast<int>(r.patterns.size())) {
+    add_activation(rule);
+    return;
+  }
+  auto bind = [&](FactId fact) {
+    for (int q = 0; q < position; ++q)
+      if (binding_[q] == fact) return;  // facts in a tuple are distinct
+    if (fixed_position > position && fact == fixed_fact) return;
+    binding_[position] = fact;
+    bound_slots_[position] = memory_.slots(fact);
+    if (stage_holds(r, position, parameters_.data())) extend(rule, position + 1, fixed_position, fixed_fact);
+  };
+  if (position == fixed_position) {
+    bind(fixed_fact);
+    return;
+  }
+  for (FactId fact : memory_.facts_of(r.patterns[position].template_index)) bind(fact);
+}
+
+void Engine::match_fact(FactId fact) {
+  agenda_.remove_with_fact(fact);
+  for (const PatternRef& ref : patterns_by_template_[memory_.template_of(fact)]) extend(ref.rule, 0, ref.position, fact);
+}
+
+// A parameter a rule's conditions read has changed: add instantiations that hold now but did not
+// before, drop those that held before but do not now; those that hold throughout keep their state.
+void Engine::match_rule_for_parameters(int rule) {
+  const Rule& r = rules_->rules[rule];
+  const int n = static_cast<int>(r.patterns.size());
+  std::array<std::size_t, max_patterns_per_rule> index{};
+  int position = 0;
+  while (position >= 0) {
+    const auto& facts = memory_.facts_of(r.patterns[position].template_index);
+    if (index[position] >= facts.size()) {
+      index[position] = 0;
+      --position;
+      if (position >= 0) ++index[position];
+      continue;
+    }
+    const FactId fact = facts[index[position]];
+    bool usable = !is_changed_[fact];  // tuples with changed facts were just matched afresh
+    for (int q = 0; q < position && usable; ++q) usable = binding_[q] != fact;
+    if (!usable) { ++index[position]; continue; }
+    binding_[position] = fact;
+    bound_slots_[position] = memory_.slots(fact);
+    if (position + 1 < n) { ++position; continue; }
+    bool held = true, holds = true;
+    for (int p = 0; p < n; ++p) {
+      held = held && stage_holds(r, p, settled_parameters_.data());
+      holds = holds && stage_holds(r, p, parameters_.data());
+    }
+    if (holds && !held && !agenda_.contains(rule, binding_.data(), n)) add_activation(rule);
+    if (held && !holds) agenda_.remove(rule, binding_.data(), n);
+    ++index[position];
+  }
+}
+
+void Engine::settle() {
+  for (FactId fact : changed_)
+    if (is_changed_[fact]) memory_.touch(fact);
+  for (FactId fact : changed_)
+    if (is_changed_[fact]) match_fact(fact);
+  if (any_parameter_changed_) {
+    for (std::size_t p = 0; p < parameters_.size(); ++p) {
+      if (!parameter_changed_[p]) continue;
+      for (int rule : rules_by_parameter_[p]) match_rule_for_parameters(rule);
+      parameter_changed_[p] = 0;
+    }
+    settled_parameters_ = parameters_;  // same size: no allocation
+    any_parameter_changed_ = false;
+  }
+  for (FactId fact : changed_) is_changed_[fact] = 0;
+  changed_.clear();
+}
+
+void Engine::fire(const Activation& activation) {
+  const Rule& r = rules_->rules[activation.rule];
+  ++rule_firings_[activation.rule];
+  Firing* record = trace_.enabled() ? trace_.begin_firing(memory_, activation.rule, activation.facts.data(),
+                                                          activation.fact_count)
+                                    : nullptr;
+  std::array<const double*, max_patterns_per_rule> slots{};
+  for (int i = 0; i < activation.fact_count; ++i) slots[i] = memory_.slots(activation.facts[i]);
+  EvalContext context;
+  context.facts = slots.data();
+  context.parameters = parameters_.data();
+  context.host = host_.data();
+  for (const Action& action : r.actions) {
+    switch (action.kind) {
+      case ActionKind::set_slot:
+        set_slot(activation.facts[action.pattern], action.slot, evaluate(action.value, context));
+        break;
+      case ActionKind::set_parameter: {
+        const double value = evaluate(action.value, context);
+        if (rules_->parameters[action.parameter].admits(value)) set_parameter(action.parameter, value);
+        else ++rejected_parameter_writes_;
+        break;
+      }
+      case ActionKind::assert_fact: {
+        const FactId fact = assert_fact(action.template_index);
+        if (fact == no_fact) break;
+        for (const auto& [slot, value] : action.slot_values) memory_.slots(fact)[slot] = evaluate(value, context);
+        break;
+      }
+      case ActionKind::retract: retract(activation.facts[action.pattern]); break;
+      case ActionKind::call: (void)evaluate(action.value, context); break;
+      case ActionKind::halt: halted_ = true; break;
+    }
+  }
+  if (record) trace_.end_firing(memory_, *record);
+}
+
+RunResult Engine::run() noexcept {
+  RunResult result;
+  halted_ = false;
+  capacity_exceeded_ = false;
+  if (trace_.enabled()) trace_.clear();
+  settle();
+  const int groups = static_cast<int>(rules_->groups.size());
+  for (int group = 0; group < groups && !halted_; ++group) {
+    for (;;) {
+      if (result.firings >= options_.max_firings_per_run) {
+        result.status = RunStatus::firing_cap;
+        return result;
+      }
+      const int next = agenda_.next(group);
+      if (next < 0) break;
+      const Activation activation = agenda_.take(next);
+      fire(activation);
+      ++result.firings;
+      settle();
+      if (halted_) break;
+    }
+  }
+  if (capacity_exceeded_) result.status = RunStatus::capacity_exceeded;
+  else if (halted_) result.status = RunStatus::halted;
+  return result;
+}
+
+}  // namespace kbc

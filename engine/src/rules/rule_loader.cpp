@@ -1,0 +1,506 @@
+// Loads a rule file: strict YAML reading, then compilation of every expression against the
+// declared templates, parameters and functions. All problems are reported; nothing half-loaded.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <set>
+
+#include "kbc/rules/rule_base.hpp"
+#include "yaml/yaml_reader.hpp"
+
+namespace kbc {
+
+namespace {
+
+bool is_identifier(const std::string& s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  return std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isalnum(c) || c == '_'; });
+}
+const char* reserved_words[] = {"and", "or", "not", "true", "false"};
+bool is_reserved(const std::string& s) {
+  return std::find(std::begin(reserved_words), std::end(reserved_words), s) != std::end(reserved_words);
+}
+
+// Resolves names for one rule: its pattern variables, the parameters and the host functions.
+class RuleScope final : public NameResolver {
+ public:
+  RuleScope(const RuleBase& base, const std::vector<Pattern>* patterns, bool actions)
+      : base_(base), patterns_(patterns), actions_(actions) {}
+  std::optional<SlotRef> slot(std::string_view variable, std::string_view slot, std::string& error) const override {
+    if (patterns_) {
+      for (std::size_t p = 0; p < patterns_->size(); ++p) {
+        const Pattern& pattern = (*patterns_)[p];
+        if (pattern.variable != variable) continue;
+        const Template& t = base_.templates[pattern.template_index];
+        if (auto s = t.slot(slot)) return SlotRef{static_cast<int>(p), *s};
+        error = "template '" + t.name + "' has no slot '" + std::string(slot) + "'" + yaml::did_you_mean(slot, t.slots);
+        return std::nullopt;
+      }
+    }
+    std::vector<std::string> vars;
+    if (patterns_) for (const auto& p : *patterns_) vars.push_back(p.variable);
+    error = "unknown variable '" + std::string(variable) + "'" +
+            (vars.empty() ? std::string(" (this expression may use parameters only)")
+                          : yaml::did_you_mean(variable, vars) + " (bind it in 'match')");
+    return std::nullopt;
+  }
+  std::optional<int> parameter(std::string_view name) const override { return base_.find_parameter(name); }
+  std::optional<HostRef> host_function(std::string_view name) const override {
+    if (auto f = base_.find_function(name)) return HostRef{*f, base_.functions[*f].arity};
+    return std::nullopt;
+  }
+  bool host_calls_allowed() const override { return actions_; }
+  std::vector<std::string> names() const override {
+    std::vector<std::string> out;
+    for (const auto& p : base_.parameters) out.push_back(p.name);
+    return out;
+  }
+
+ private:
+  const RuleBase& base_;
+  const std::vector<Pattern>* patterns_;
+  bool actions_;
+};
+
+class Loader {
+ public:
+  Loader(yaml::Reader& reader, RuleBase& out) : in_(reader), out_(out) {}
+
+  void load(const YAML::Node& root) {
+    if (!in_.check_map(root, "rule file", {"rules"},
+                       {"kbc", "name", "description", "templates", "parameters", "functions", "groups", "require",
+                        "controller"}))
+      if (!root.IsMap()) return;
+    if (auto v = yaml::Reader::get(root, "kbc")) {
+      auto version = in_.integer(*v, "kbc (the rule-file format version)");
+      if (version && *version != 1) in_.error(*v, "unsupported rule-file format version " + std::to_string(*version) + "; this kbc reads version 1");
+    }
+    if (auto v = yaml::Reader::get(root, "name")) if (auto s = in_.text(*v, "name")) out_.name = *s;
+    if (auto v = yaml::Reader::get(root, "templates")) templates(*v);
+    if (auto v = yaml::Reader::get(root, "parameters")) parameters(*v);
+    if (auto v = yaml::Reader::get(root, "functions")) functions(*v);
+    groups(yaml::Reader::get(root, "groups"));
+    if (auto v = yaml::Reader::get(root, "require")) requirements(*v);
+    if (auto v = yaml::Reader::get(root, "controller")) bindings(*v);
+    if (auto v = yaml::Reader::get(root, "rules")) rules(*v);
+  }
+
+ private:
+  bool name_ok(const YAML::Node& key, const std::string& what) {
+    const std::string& s = key.Scalar();
+    if (!is_identifier(s)) {
+      in_.error(key, what + " '" + s + "' is not a valid name (letters, digits and '_', not starting with a digit)");
+      return false;
+    }
+    if (is_reserved(s)) {
+      in_.error(key, what + " '" + s + "' is a reserved word");
+      return false;
+    }
+    return true;
+  }
+
+  void templates(const YAML::Node& node) {
+    if (!in_.check_open_map(node, "templates")) return;
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      if (!name_ok(it->first, "template")) continue;
+      Template t;
+      t.name = it->first.Scalar();
+      t.where = in_.where(it->first);
+      const std::string what = "template '" + t.name + "'";
+      if (!in_.check_open_map(it->second, what + " (a map of slot: default value)")) continue;
+      for (auto s = it->second.begin(); s != it->second.end(); ++s) {
+        if (!name_ok(s->first, "slot")) continue;
+        auto value = in_.number(s->second, what + " slot '" + s->first.Scalar() + "' default");
+        t.slots.push_back(s->first.Scalar());
+        t.defaults.push_back(value.value_or(0.0));
+      }
+      if (t.slots.size() > static_cast<std::size_t>(max_slots_per_template))
+        in_.error(it->first, what + " has more than " + std::to_string(max_slots_per_template) + " slots");
+      if (t.slots.empty()) in_.error(it->first, what + " needs at least one slot");
+      if (out_.find_template(t.name)) continue;  // duplicate key already reported
+      out_.templates.push_back(std::move(t));
+    }
+  }
+
+  void parameters(const YAML::Node& node) {
+    if (!in_.check_open_map(node, "parameters")) return;
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      if (!name_ok(it->first, "parameter")) continue;
+      ParameterSpec p;
+      p.name = it->first.Scalar();
+      p.where = in_.where(it->second);
+      const std::string what = "parameter '" + p.name + "'";
+      const YAML::Node& spec = it->second;
+      bool ok = true;
+      if (spec.IsMap()) {
+        if (!in_.check_map(spec, what, {"default"}, {"range", "integer", "doc"})) ok = false;
+        if (auto d = yaml::Reader::get(spec, "default")) {
+          auto v = in_.number(*d, what + " default");
+          ok = ok && v;
+          p.value = v.value_or(0.0);
+          p.where = in_.where(*d);
+        }
+        if (auto r = yaml::Reader::get(spec, "range")) ok = range(*r, what, p) && ok;
+        if (auto i = yaml::Reader::get(spec, "integer")) p.integer = in_.boolean(*i, what + " integer").value_or(false);
+        if (auto d = yaml::Reader::get(spec, "doc")) p.doc = in_.text(*d, what + " doc").value_or("");
+      } else {
+        auto v = in_.number(spec, what);
+        ok = v.has_value();
+        p.value = v.value_or(0.0);
+      }
+      if (ok && !p.admits(p.value))
+        in_.error(yaml::Reader::get(spec, "default").value_or(spec),
+                  what + " default " + format_number(p.value) + " is outside its range " + p.range_text());
+      if (!out_.find_parameter(p.name)) out_.parameters.push_back(std::move(p));
+    }
+  }
+
+  // "(0, 1)", "[1, inf)", "(-inf, 0]"
+  bool range(const YAML::Node& node, const std::string& what, ParameterSpec& p) {
+    auto text = in_.text(node, what + " range");
+    if (!text) return false;
+    std::string s;
+    for (char c : *text) if (!std::isspace(static_cast<unsigned char>(c))) s += c;
+    const auto comma = s.find(',');
+    if (s.size() < 5 || (s.front() != '(' && s.front() != '[') || (s.back() != ')' && s.back() != ']') ||
+        comma == std::string::npos) {
+      in_.error(node, what + " range must read like \"(0, 1)\", \"[1, inf)\" or \"(-inf, 0]\"");
+      return false;
+    }
+    auto bound = [&](const std::string& b, double infinite) -> std::optional<double> {
+      if (b == "inf" || b == "+inf") return infinite > 0 ? std::optional<double>(1e300) : std::nullopt;
+      if (b == "-inf") return infinite < 0 ? std::optional<double>(-1e300) : std::nullopt;
+      return yaml::parse_finite_number(b);
+    };
+    auto low = bound(s.substr(1, comma - 1), -1), high = bound(s.substr(comma + 1, s.size() - comma - 2), 1);
+    if (!low || !high || *low > *high) {
+      in_.error(node, what + " range '" + *text + "' is not a valid interval");
+      return false;
+    }
+    p.low = *low;
+    p.high = *high;
+    p.low_open = s.front() == '(';
+    p.high_open = s.back() == ')';
+    return true;
+  }
+
+  void functions(const YAML::Node& node) {
+    if (!in_.check_open_map(node, "functions")) return;
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      if (!name_ok(it->first, "function")) continue;
+      FunctionSpec f;
+      f.name = it->first.Scalar();
+      f.where = in_.where(it->first);
+      const std::string what = "function '" + f.name + "'";
+      if (!in_.check_map(it->second, what, {"args"}, {"doc"})) continue;
+      auto args = in_.integer(*yaml::Reader::get(it->second, "args"), what + " args");
+      if (args && (*args < 0 || *args > 8)) in_.error(it->second, what + " args must be between 0 and 8");
+      f.arity = static_cast<int>(args.value_or(0));
+      if (auto d = yaml::Reader::get(it->second, "doc")) f.doc = in_.text(*d, what + " doc").value_or("");
+      if (!out_.find_function(f.name)) out_.functions.push_back(std::move(f));
+    }
+  }
+
+  void groups(const std::optional<YAML::Node>& node) {
+    if (!node) { out_.groups = {"main"}; return; }
+    if (!node->IsSequence() || node->size() == 0) {
+      in_.error(*node, "groups must be a non-empty list of group names, in the order they run");
+      out_.groups = {"main"};
+      return;
+    }
+    for (auto it = node->begin(); it != node->end(); ++it) {
+      if (!it->IsScalar() || !name_ok(*it, "group")) continue;
+      if (std::find(out_.groups.begin(), out_.groups.end(), it->Scalar()) != out_.groups.end())
+        in_.error(*it, "group '" + it->Scalar() + "' is listed twice");
+      else
+        out_.groups.push_back(it->Scalar());
+    }
+  }
+
+  std::optional<Expression> expression(const YAML::Node& node, const NameResolver& scope, const std::string& what) {
+    if (!node.IsScalar()) {
+      in_.error(node, what + " must be an expression (text)");
+      return std::nullopt;
+    }
+    CompileError error;
+    auto compiled = compile_expression(node.Scalar(), scope, error);
+    if (!compiled) in_.diagnostics().error(in_.where_in_scalar(node, error.offset), what + ": " + error.message);
+    return compiled;
+  }
+
+  void requirements(const YAML::Node& node) {
+    if (!node.IsSequence()) { in_.error(node, "require must be a list of {check, message}"); return; }
+    RuleScope scope(out_, nullptr, false);
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      if (!in_.check_map(*it, "requirement", {"check"}, {"message"})) continue;
+      auto check = expression(*yaml::Reader::get(*it, "check"), scope, "requirement");
+      std::string message;
+      if (auto m = yaml::Reader::get(*it, "message")) message = in_.text(*m, "requirement message").value_or("");
+      if (check) out_.requirements.push_back({std::move(*check), message, in_.where(*it)});
+    }
+  }
+
+  void bindings(const YAML::Node& node) {
+    if (!in_.check_open_map(node, "controller")) return;
+    for (auto it = node.begin(); it != node.end(); ++it)
+      if (auto v = in_.text(it->second, "controller." + it->first.Scalar()))
+        out_.bindings.push_back({it->first.Scalar(), *v, in_.where(it->second)});
+  }
+
+  void rules(const YAML::Node& node) {
+    if (!node.IsSequence()) { in_.error(node, "rules must be a list of rules"); return; }
+    if (node.size() == 0) in_.error(node, "the rule base has no rules");
+    for (auto it = node.begin(); it != node.end(); ++it) rule(*it);
+  }
+
+  void rule(const YAML::Node& node) {
+    if (!in_.check_map(node, "rule", {"name", "match", "then"}, {"group", "salience", "if", "doc", "counter"}) &&
+        !node.IsMap())
+      return;
+    Rule r;
+    r.where = in_.where(node);
+    if (auto n = yaml::Reader::get(node, "name")) {
+      if (n->IsScalar() && name_ok(*n, "rule name")) {
+        r.name = n->Scalar();
+        if (out_.find_rule(r.name)) in_.error(*n, "rule '" + r.name + "' is defined twice");
+      }
+    }
+    const std::string what = "rule '" + r.name + "'";
+    if (auto g = yaml::Reader::get(node, "group")) {
+      if (auto name = in_.text(*g, what + " group")) {
+        auto found = std::find(out_.groups.begin(), out_.groups.end(), *name);
+        if (found == out_.groups.end())
+          in_.error(*g, what + ": unknown group '" + *name + "'" + yaml::did_you_mean(*name, out_.groups));
+        else
+          r.group = static_cast<int>(found - out_.groups.begin());
+      }
+    }
+    if (auto s = yaml::Reader::get(node, "salience")) {
+      auto v = in_.integer(*s, what + " salience");
+      if (v && std::llabs(*v) > 1000000) in_.error(*s, what + " salience must be between -1000000 and 1000000");
+      r.salience = static_cast<int>(v.value_or(0));
+    }
+    if (auto d = yaml::Reader::get(node, "doc")) r.doc = in_.text(*d, what + " doc").value_or("");
+    if (auto c = yaml::Reader::get(node, "counter")) {
+      r.counter = in_.text(*c, what + " counter").value_or("");
+      if (!is_identifier(r.counter)) in_.error(*c, what + " counter must be a name such as 'timeouts'");
+    }
+    if (auto m = yaml::Reader::get(node, "match")) patterns(*m, what, r);
+    if (auto c = yaml::Reader::get(node, "if")) conditions(*c, what, r);
+    if (auto t = yaml::Reader::get(node, "then")) actions(*t, what, r);
+    std::set<int> params;
+    for (const auto& c : r.conditions) params.insert(c.test.parameters_used.begin(), c.test.parameters_used.end());
+    r.parameters_read.assign(params.begin(), params.end());
+    out_.rules.push_back(std::move(r));
+  }
+
+  void patterns(const YAML::Node& node, const std::string& what, Rule& r) {
+    if (!in_.check_open_map(node, what + " match (variable: template)")) return;
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      if (!name_ok(it->first, "variable")) continue;
+      auto tname = in_.text(it->second, what + " match." + it->first.Scalar());
+      if (!tname) continue;
+      auto t = out_.find_template(*tname);
+      if (!t) {
+        std::vector<std::string> names;
+        for (const auto& tp : out_.templates) names.push_back(tp.name);
+        in_.error(it->second, what + ": unknown template '" + *tname + "'" + yaml::did_you_mean(*tname, names));
+        continue;
+      }
+      r.patterns.push_back({it->first.Scalar(), *t});
+    }
+    if (r.patterns.empty() && node.IsMap()) in_.error(node, what + " must match at least one fact");
+    if (r.patterns.size() > static_cast<std::size_t>(max_patterns_per_rule))
+      in_.error(node, what + " matches more than " + std::to_string(max_patterns_per_rule) + " facts");
+  }
+
+  void conditions(const YAML::Node& node, const std::string& what, Rule& r) {
+    RuleScope scope(out_, &r.patterns, false);
+    auto one = [&](const YAML::Node& c) {
+      if (auto e = expression(c, scope, what + " condition")) r.conditions.push_back({std::move(*e), in_.where(c)});
+    };
+    if (node.IsSequence()) {
+      for (auto it = node.begin(); it != node.end(); ++it) one(*it);
+    } else {
+      one(node);
+    }
+    r.stage_conditions.assign(std::max<std::size_t>(r.patterns.size(), 1), {});
+    for (std::size_t i = 0; i < r.conditions.size(); ++i)
+      r.stage_conditions[std::max(0, r.conditions[i].test.last_pattern())].push_back(static_cast<int>(i));
+  }
+
+  void actions(const YAML::Node& node, const std::string& what, Rule& r) {
+    if (r.stage_conditions.empty()) r.stage_conditions.assign(std::max<std::size_t>(r.patterns.size(), 1), {});
+    if (!node.IsSequence() || node.size() == 0) {
+      in_.error(node, what + " then must be a non-empty list of actions");
+      return;
+    }
+    RuleScope scope(out_, &r.patterns, true);
+    std::vector<bool> retracted(r.patterns.size(), false);
+    auto uses_retracted = [&](const Expression& e, const YAML::Node& at) {
+      for (std::size_t p = 0; p < retracted.size(); ++p)
+        if (retracted[p] && (e.patterns_used & (1u << p)))
+          in_.error(at, what + ": '" + r.patterns[p].variable + "' is used after it was retracted");
+    };
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const YAML::Node& item = *it;
+      if (item.IsScalar() && item.Scalar() == "halt") {
+        Action a;
+        a.kind = ActionKind::halt;
+        a.where = in_.where(item);
+        r.actions.push_back(std::move(a));
+        continue;
+      }
+      if (!item.IsMap() || item.size() != 1) {
+        in_.error(item, what + ": an action is one of {set: ...}, {assert: ...}, {retract: var}, {call: expr} or halt");
+        continue;
+      }
+      const YAML::Node key = item.begin()->first;
+      const YAML::Node body = item.begin()->second;
+      const std::string kind = key.IsScalar() ? key.Scalar() : std::string();
+      if (kind == "set") {
+        if (!in_.check_open_map(body, what + " set")) continue;
+        for (auto s = body.begin(); s != body.end(); ++s) set(s->first, s->second, what, r, scope, uses_retracted);
+      } else if (kind == "assert") {
+        assert_action(body, what, r, scope, uses_retracted);
+      } else if (kind == "retract") {
+        auto var = in_.text(body, what + " retract");
+        if (!var) continue;
+        auto p = std::find_if(r.patterns.begin(), r.patterns.end(), [&](const Pattern& x) { return x.variable == *var; });
+        if (p == r.patterns.end()) { in_.error(body, what + ": retract of unknown variable '" + *var + "'"); continue; }
+        Action a;
+        a.kind = ActionKind::retract;
+        a.pattern = static_cast<int>(p - r.patterns.begin());
+        a.where = in_.where(body);
+        if (retracted[a.pattern]) in_.error(body, what + ": '" + *var + "' is retracted twice");
+        retracted[a.pattern] = true;
+        r.actions.push_back(std::move(a));
+      } else if (kind == "call") {
+        auto e = expression(body, scope, what + " call");
+        if (!e) continue;
+        uses_retracted(*e, body);
+        Action a;
+        a.kind = ActionKind::call;
+        a.value = std::move(*e);
+        a.where = in_.where(body);
+        r.actions.push_back(std::move(a));
+      } else if (kind == "halt") {
+        Action a;
+        a.kind = ActionKind::halt;
+        a.where = in_.where(key);
+        r.actions.push_back(std::move(a));
+      } else {
+        in_.error(key, what + ": unknown action '" + kind + "'" +
+                           yaml::did_you_mean(kind, {"set", "assert", "retract", "call", "halt"}));
+      }
+    }
+  }
+
+  template <class UsesRetracted>
+  void set(const YAML::Node& target, const YAML::Node& value, const std::string& what, Rule& r,
+           const RuleScope& scope, UsesRetracted& uses_retracted) {
+    const std::string& name = target.Scalar();
+    auto e = expression(value, scope, what + " set " + name);
+    Action a;
+    a.where = in_.where(target);
+    const auto dot = name.find('.');
+    if (dot != std::string::npos) {
+      std::string why;
+      auto ref = scope.slot(name.substr(0, dot), name.substr(dot + 1), why);
+      if (!ref) { in_.error(target, what + ": cannot set '" + name + "': " + why); return; }
+      a.kind = ActionKind::set_slot;
+      a.pattern = ref->pattern;
+      a.slot = ref->slot;
+      Expression target_expr;
+      target_expr.patterns_used = 1u << ref->pattern;
+      uses_retracted(target_expr, target);
+    } else if (auto p = out_.find_parameter(name)) {
+      a.kind = ActionKind::set_parameter;
+      a.parameter = *p;
+    } else {
+      in_.error(target, what + ": cannot set '" + name + "': not a slot (var.slot) or a parameter" +
+                            yaml::did_you_mean(name, scope.names()));
+      return;
+    }
+    if (!e) return;
+    uses_retracted(*e, value);
+    a.value = std::move(*e);
+    r.actions.push_back(std::move(a));
+  }
+
+  template <class UsesRetracted>
+  void assert_action(const YAML::Node& body, const std::string& what, Rule& r, const RuleScope& scope,
+                     UsesRetracted& uses_retracted) {
+    if (!body.IsMap() || body.size() != 1) {
+      in_.error(body, what + ": assert takes {template: {slot: value, ...}}");
+      return;
+    }
+    const YAML::Node tkey = body.begin()->first;
+    auto t = out_.find_template(tkey.Scalar());
+    if (!t) { in_.error(tkey, what + ": assert of unknown template '" + tkey.Scalar() + "'"); return; }
+    Action a;
+    a.kind = ActionKind::assert_fact;
+    a.template_index = *t;
+    a.where = in_.where(tkey);
+    const YAML::Node slots = body.begin()->second;
+    if (!slots.IsNull()) {
+      if (!in_.check_open_map(slots, what + " assert " + tkey.Scalar())) return;
+      for (auto s = slots.begin(); s != slots.end(); ++s) {
+        auto slot = out_.templates[*t].slot(s->first.Scalar());
+        if (!slot) {
+          in_.error(s->first, what + ": template '" + tkey.Scalar() + "' has no slot '" + s->first.Scalar() + "'" +
+                                  yaml::did_you_mean(s->first.Scalar(), out_.templates[*t].slots));
+          continue;
+        }
+        auto e = expression(s->second, scope, what + " assert " + tkey.Scalar() + "." + s->first.Scalar());
+        if (!e) continue;
+        uses_retracted(*e, s->second);
+        a.slot_values.emplace_back(*slot, std::move(*e));
+      }
+    }
+    r.actions.push_back(std::move(a));
+  }
+
+  static std::string format_number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+  }
+
+  yaml::Reader& in_;
+  RuleBase& out_;
+};
+
+std::shared_ptr<const RuleBase> finish(yaml::Reader& reader, std::optional<YAML::Node> root, const std::string& name) {
+  Diagnostics& diagnostics = reader.diagnostics();
+  if (!root) return nullptr;
+  auto base = std::make_shared<RuleBase>();
+  base->source_file = name;
+  Loader(reader, *base).load(*root);
+  if (diagnostics.has_errors()) return nullptr;
+  if (!base->check_parameters(base->default_parameters(), diagnostics)) return nullptr;
+  return base;
+}
+
+}  // namespace
+
+std::shared_ptr<const RuleBase> RuleBase::load_file(const std::string& path, Diagnostics& diagnostics) {
+  Diagnostics local;
+  yaml::Reader reader(path, local);
+  auto root = reader.parse_file();
+  auto base = finish(reader, std::move(root), path);
+  diagnostics.append(local);
+  return local.has_errors() ? nullptr : base;
+}
+
+std::shared_ptr<const RuleBase> RuleBase::load_string(const std::string& text, const std::string& name,
+                                                      Diagnostics& diagnostics) {
+  Diagnostics local;
+  yaml::Reader reader(name, local);
+  auto root = reader.parse(text);
+  auto base = finish(reader, std::move(root), name);
+  diagnostics.append(local);
+  return local.has_errors() ? nullptr : base;
+}
+
+}  // namespace kbc

@@ -1,0 +1,71 @@
+// Strict reading of YAML documents into kbc's own structures (internal; never in public headers).
+// yaml-cpp 0.7 accepts duplicate keys, reports missing keys without a location and reads `yes` as
+// true; this reader checks keys and types itself and reports every problem with FILE:LINE:COL.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <initializer_list>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "kbc/rules/diagnostics.hpp"
+
+namespace kbc::yaml {
+
+// Largest input accepted, and deepest nesting: bounds the parser's work and recursion.
+inline constexpr std::size_t max_document_bytes = 4u << 20;
+inline constexpr int max_nesting_depth = 64;
+
+class Reader {
+ public:
+  Reader(std::string file, Diagnostics& diagnostics) : file_(std::move(file)), diagnostics_(diagnostics) {}
+
+  // Parses a whole document; on failure reports the problem and returns nullopt.
+  std::optional<YAML::Node> parse(const std::string& text);
+  // Reads the file first; a missing or unreadable file is reported as missing input.
+  std::optional<YAML::Node> parse_file();
+
+  const std::string& file() const { return file_; }
+  Diagnostics& diagnostics() { return diagnostics_; }
+  SourceLocation where(const YAML::Node& node) const;
+  // Location of character `offset` inside a scalar's text (for errors inside expressions).
+  SourceLocation where_in_scalar(const YAML::Node& scalar, int offset) const;
+  void error(const YAML::Node& node, const std::string& message);
+  void warning(const YAML::Node& node, const std::string& message);
+
+  // Checks that `node` is a map whose keys are unique strings among `required` and `optional`
+  // (unknown keys get a "did you mean" hint); reports missing required keys at the map itself.
+  bool check_map(const YAML::Node& node, std::string_view what, std::initializer_list<std::string_view> required,
+                 std::initializer_list<std::string_view> optional);
+  // Checks that `node` is a map with unique scalar keys; any key accepted.
+  bool check_open_map(const YAML::Node& node, std::string_view what);
+
+  // Looks a key up without yaml-cpp's inserting operator[]; nullopt when absent.
+  static std::optional<YAML::Node> get(const YAML::Node& map, std::string_view key);
+
+  std::optional<double> number(const YAML::Node& node, std::string_view what);
+  std::optional<long long> integer(const YAML::Node& node, std::string_view what);
+  std::optional<std::string> text(const YAML::Node& node, std::string_view what);
+  std::optional<bool> boolean(const YAML::Node& node, std::string_view what);
+  // A sequence of numbers (a single number is accepted as a one-element list when `allow_scalar`).
+  std::optional<std::vector<double>> numbers(const YAML::Node& node, std::string_view what, bool allow_scalar = false);
+
+ private:
+  bool check_depth(const YAML::Node& node, int depth);
+
+  std::string file_;
+  Diagnostics& diagnostics_;
+  std::string source_;
+};
+
+// Parses a YAML scalar's text as a finite double, strictly (no trailing text, no NaN/Inf).
+std::optional<double> parse_finite_number(const std::string& text);
+
+// Edit distance, for "did you mean" suggestions.
+std::size_t edit_distance(std::string_view a, std::string_view b);
+std::string did_you_mean(std::string_view name, const std::vector<std::string>& candidates);
+
+}  // namespace kbc::yaml

@@ -1,0 +1,48 @@
+// Section VI's linear example: an ARX plant of any order under a proportional servo,
+//   y(k) = Σ_i a_i y(k-i) + Σ_j b_j u(k-j) + ξ(k),   u(k) = kp (r(k) - y(k)),
+// with ξ optional seeded Gaussian noise (the ARMAX disturbance with C = 1). Note the sign: the
+// paper's plant has a negative input gain, so its "Kp = 20.9" is kp = -20.9 here (DESIGN.md).
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "kbc/control/subsystem.hpp"
+
+namespace kbc {
+
+struct ArxServoModel {
+  std::vector<double> a;  // a_1 .. a_na
+  std::vector<double> b;  // b_1 .. b_nb (input delay of one sample at least)
+  double kp = 1.0;
+  double noise_std = 0.0;
+  std::uint64_t noise_seed = 1;
+  double initial_output = 0.0;
+};
+
+class ArxServoState final : public SubsystemState {
+ public:
+  std::unique_ptr<SubsystemState> clone() const override { return std::make_unique<ArxServoState>(*this); }
+  void assign(const SubsystemState& other) override;
+
+  std::vector<double> y;  // y(k), y(k-1), ... (newest first)
+  std::vector<double> u;  // u(k-1), u(k-2), ... (newest first)
+  std::mt19937_64 noise;
+};
+
+class ArxServo final : public Subsystem {
+ public:
+  explicit ArxServo(ArxServoModel model);
+  const ArxServoModel& model() const { return model_; }
+  int axes() const override { return 1; }
+  std::string axis_name(int) const override { return "y"; }
+  std::unique_ptr<SubsystemState> make_state() const override;
+  void output(const SubsystemState& state, double* outputs) const override;
+  void step(SubsystemState& state, const double* references) const override;
+
+ private:
+  ArxServoModel model_;
+};
+
+}  // namespace kbc

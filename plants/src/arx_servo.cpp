@@ -1,0 +1,48 @@
+// ARX plant + proportional servo (see arx_servo.hpp).
+#include "kbc/plants/arx_servo.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace kbc {
+
+void ArxServoState::assign(const SubsystemState& other) {
+  const auto& o = static_cast<const ArxServoState&>(other);
+  std::copy(o.y.begin(), o.y.end(), y.begin());  // same subsystem: same sizes, no allocation
+  std::copy(o.u.begin(), o.u.end(), u.begin());
+  noise = o.noise;
+}
+
+ArxServo::ArxServo(ArxServoModel model) : model_(std::move(model)) {}
+
+std::unique_ptr<SubsystemState> ArxServo::make_state() const {
+  auto state = std::make_unique<ArxServoState>();
+  state->y.assign(std::max<std::size_t>(model_.a.size(), 1), model_.initial_output);
+  state->u.assign(std::max<std::size_t>(model_.b.size(), 1), 0.0);
+  state->noise.seed(model_.noise_seed);
+  return state;
+}
+
+void ArxServo::output(const SubsystemState& state, double* outputs) const {
+  outputs[0] = static_cast<const ArxServoState&>(state).y[0];
+}
+
+void ArxServo::step(SubsystemState& state, const double* references) const {
+  auto& s = static_cast<ArxServoState&>(state);
+  const double u_now = model_.kp * (references[0] - s.y[0]);  // u(k)
+  std::rotate(s.u.rbegin(), s.u.rbegin() + 1, s.u.rend());     // shift: u(k) becomes newest
+  s.u[0] = u_now;
+  double next = 0.0;
+  for (std::size_t i = 0; i < model_.a.size(); ++i) next += model_.a[i] * s.y[i];
+  for (std::size_t j = 0; j < model_.b.size(); ++j) next += model_.b[j] * s.u[j];
+  if (model_.noise_std > 0.0) {
+    // Box-Muller on the state's own generator: std::normal_distribution caches a value outside it.
+    std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    const double u1 = 1.0 - uniform(s.noise), u2 = uniform(s.noise);
+    next += model_.noise_std * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+  }
+  std::rotate(s.y.rbegin(), s.y.rbegin() + 1, s.y.rend());
+  s.y[0] = next;
+}
+
+}  // namespace kbc

@@ -1,0 +1,38 @@
+// The oracle predictor: predicts by stepping a copy of the true subsystem state d samples with the
+// candidate reference held. It is the one part of kbc allowed inside the subsystem, and it exists
+// to measure the limit of the search under the same bounds. With output noise it also knows the
+// future disturbance (the copy includes the noise generator).
+#pragma once
+
+#include <vector>
+
+#include "kbc/control/predictor.hpp"
+#include "kbc/control/subsystem.hpp"
+
+namespace kbc {
+
+class OracleState final : public PredictorState {
+ public:
+  const SubsystemState* truth = nullptr;  // set by whoever runs the subsystem: track()
+  std::unique_ptr<SubsystemState> scratch;
+  std::vector<double> nominal, references, outputs;
+  void track(const SubsystemState* true_state) { truth = true_state; }
+};
+
+class OraclePredictor final : public Predictor {
+ public:
+  OraclePredictor(std::shared_ptr<const Subsystem> subsystem, int horizon);
+  std::string name() const override { return "oracle"; }
+  int horizon() const override { return horizon_; }
+  std::unique_ptr<PredictorState> make_state() const override;
+  void observe(PredictorState&, const double*, const double*) const override {}
+  void begin_sample(PredictorState& state, const double* nominal) const override;
+  bool ready(const PredictorState& state, int axis) const override;
+  double predict(PredictorState& state, int axis, double reference) const noexcept override;
+
+ private:
+  std::shared_ptr<const Subsystem> subsystem_;
+  int horizon_;
+};
+
+}  // namespace kbc

@@ -1,0 +1,37 @@
+// Recursive least squares with exponential forgetting, in fixed-capacity Eigen storage (at most
+// max_rls_parameters parameters, sizes chosen at run time, never on the heap):
+//   ε = y − φᵀθ,  L = Pφ / (λ + φᵀPφ),  θ ← θ + Lε,  P ← (P − LφᵀP) / λ.
+// Guarded against windup: P is symmetrised after every update and, when its trace exceeds
+// `covariance_limit`, scaled back to it (a trace bound, Goodwin & Sin).
+#pragma once
+
+#include <Eigen/Core>
+
+namespace kbc {
+
+inline constexpr int max_rls_parameters = 8;
+using RlsVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, max_rls_parameters, 1>;
+using RlsMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, max_rls_parameters, max_rls_parameters>;
+
+struct RlsOptions {
+  double forgetting = 1.0;           // λ in (0, 1]
+  double initial_covariance = 1e4;   // P(0) = p0 I
+  double covariance_limit = 1e8;     // bound on trace(P)
+};
+
+class Rls {
+ public:
+  Rls(int parameters, const RlsOptions& options);
+  // One update with regressor φ and measurement y; returns the a-priori error ε.
+  double update(const RlsVector& regressor, double measurement);
+  const RlsVector& theta() const { return theta_; }
+  const RlsMatrix& covariance() const { return covariance_; }
+  int size() const { return static_cast<int>(theta_.size()); }
+
+ private:
+  RlsOptions options_;
+  RlsVector theta_;
+  RlsMatrix covariance_;
+};
+
+}  // namespace kbc

@@ -1,0 +1,73 @@
+// The self-tuning d-step-ahead predictor of Section V. The closed loop from reference to output is
+// identified online as an ARX model (the ARMAX of eq. (1) with C = 1), one per axis,
+//   X(k) = Σ_{i=1..na} α_i X(k−i) + Σ_{j=0..nb−1} β_j Xr(k−delay−j) + ξ(k),
+// by RLS with forgetting. This is the explicit form (Åström & Wittenmark): the one-step model is
+// iterated d times with the candidate reference held over the horizon; for d = 1, the paper's
+// eq. (4) with C = 1, Wittenmark's implicit predictor and this one coincide.
+// Later iterations of the search (i > 1) use either the exact affine increment of the identified
+// model, X̂(c) = X̂¹ + g·c (default), or the paper's eq. (6) with K_m = 1, X̂ⁱ = X̂¹·Xrⁱ/Xd, which
+// is undefined where Xd = 0: there (|Xd| < 1e-9) the affine increment is used instead.
+// An axis is passed through (Xr = Xd) until its model is trusted: `warmup` samples observed, and
+// the model's one-step error over an exponential window no larger than `trust_ratio` times that of
+// the naive prediction X̂(k+1) = X(k).
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "kbc/control/predictor.hpp"
+#include "kbc/predictors/rls.hpp"
+
+namespace kbc {
+
+enum class IterationRule { affine, eq6 };
+
+struct SelfTuningOptions {
+  int output_order = 2;   // na
+  int input_order = 2;    // nb
+  int delay = 1;          // d0 ≥ 1
+  int horizon = 1;        // d ≥ delay
+  RlsOptions rls;
+  IterationRule iteration = IterationRule::affine;
+  int warmup = 0;         // 0: (na + nb) + max(na, delay + nb), the first sample with na + nb updates
+  double trust_ratio = 1.0;
+  double trust_window = 0.95;  // exponential forgetting of the trust statistics
+};
+
+inline constexpr int max_history = 16;
+
+class SelfTuningState final : public PredictorState {
+ public:
+  struct Axis {
+    Rls rls;
+    std::array<double, max_history> outputs{};     // X(k), X(k−1), ...
+    std::array<double, max_history> references{};  // Xr(k−1), Xr(k−2), ...
+    long observed = 0;
+    double model_error_ms = 0.0, naive_error_ms = 0.0;
+    double nominal = 0.0, first_prediction = 0.0, gain = 0.0;
+    double last_innovation = 0.0;
+  };
+  std::vector<Axis> axes;
+};
+
+class SelfTuningPredictor final : public Predictor {
+ public:
+  SelfTuningPredictor(int axes, SelfTuningOptions options);
+  std::string name() const override { return "self_tuning"; }
+  int horizon() const override { return options_.horizon; }
+  const SelfTuningOptions& options() const { return options_; }
+  std::unique_ptr<PredictorState> make_state() const override;
+  void observe(PredictorState& state, const double* outputs, const double* applied) const override;
+  void begin_sample(PredictorState& state, const double* nominal) const override;
+  bool ready(const PredictorState& state, int axis) const override;
+  double predict(PredictorState& state, int axis, double reference) const noexcept override;
+
+ private:
+  RlsVector regressor(const SelfTuningState::Axis& axis) const;
+  double iterate_model(const SelfTuningState::Axis& axis, double reference) const;
+
+  int axes_;
+  SelfTuningOptions options_;
+};
+
+}  // namespace kbc

@@ -1,0 +1,18 @@
+find_package(Catch2 2.13 CONFIG REQUIRED)
+include(Catch)
+
+# Unit tests: every tests/unit/*.cpp joins one Catch2 binary; each TEST_CASE becomes a CTest test.
+file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+add_executable(kbc_tests test_main.cpp ${unit_sources})
+target_link_libraries(kbc_tests PRIVATE kbc_scenario kbc_yaml_internal Catch2::Catch2 kbc_warnings)
+target_compile_definitions(kbc_tests PRIVATE KBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+catch_discover_tests(kbc_tests TEST_PREFIX "unit: " PROPERTIES TIMEOUT 120)
+
+# Every scenario runs end to end through the CLI.
+file(GLOB scenario_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
+foreach(scenario ${scenario_files})
+  get_filename_component(name ${scenario} NAME_WE)
+  add_test(NAME "scenario: ${name}" COMMAND kbc_cli run ${scenario} --format json)
+  add_test(NAME "validate: ${name}" COMMAND kbc_cli validate ${scenario})
+endforeach()
+add_test(NAME "validate: rules/paper.yaml" COMMAND kbc_cli validate ${PROJECT_SOURCE_DIR}/rules/paper.yaml)

@@ -1,0 +1,82 @@
+// Summary and trace output (see report.hpp).
+#include "report.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+namespace kbc {
+
+namespace {
+std::string fixed(double v, const char* format = "%.6g") {
+  if (std::isnan(v)) return "";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+double improvement(const AxisSeries& s) { return s.ms_kbc > 0 ? s.ms_baseline / s.ms_kbc : INFINITY; }
+}  // namespace
+
+void print_summary_table(std::ostream& out, const RunReport& report) {
+  out << "scenario " << report.scenario << ": " << report.steps << " steps, predictor " << report.predictor << "\n";
+  char line[256];
+  std::snprintf(line, sizeof line, "%-6s %14s %14s %14s\n", "axis", "MS baseline", "MS kbc", "improvement");
+  out << line;
+  for (const auto& s : report.axes) {
+    std::snprintf(line, sizeof line, "%-6s %14s %14s %14s\n", s.name.c_str(), fixed(s.ms_baseline).c_str(),
+                  fixed(s.ms_kbc).c_str(), fixed(improvement(s), "%.4g").c_str());
+    out << line;
+  }
+  out << "iterations per sample: mean " << fixed(report.iterations_mean, "%.3f") << ", max " << report.iterations_max
+      << "; firings per sample: mean " << fixed(report.firings_mean, "%.3f") << ", max " << report.firings_max << "\n";
+  out << "timeouts " << (report.counters.count("timeouts") ? report.counters.at("timeouts") : 0) << ", bound hits "
+      << (report.counters.count("bound_hits") ? report.counters.at("bound_hits") : 0) << ", passed through "
+      << report.passthrough_samples << " axis-samples\n";
+}
+
+std::string summary_json(const RunReport& report) {
+  nlohmann::ordered_json j;
+  j["scenario"] = report.scenario;
+  j["steps"] = report.steps;
+  j["predictor"] = report.predictor;
+  j["axes"] = nlohmann::ordered_json::array();
+  for (const auto& s : report.axes) {
+    nlohmann::ordered_json a;
+    a["name"] = s.name;
+    a["ms_baseline"] = s.ms_baseline;
+    a["ms_kbc"] = s.ms_kbc;
+    const double imp = improvement(s);
+    if (std::isfinite(imp)) a["improvement"] = imp; else a["improvement"] = nullptr;
+    a["max_augment_change"] = s.max_abs_augment_change;
+    j["axes"].push_back(a);
+  }
+  j["iterations_per_step"] = {{"mean", report.iterations_mean}, {"max", report.iterations_max}};
+  j["firings_per_step"] = {{"mean", report.firings_mean}, {"max", report.firings_max}};
+  j["rules_fired"] = nlohmann::ordered_json::object();
+  for (const auto& [name, count] : report.rules_fired) j["rules_fired"][name] = count;
+  auto counter = [&](const char* name) { return report.counters.count(name) ? report.counters.at(name) : 0; };
+  j["timeouts"] = counter("timeouts");
+  j["bound_hits"] = counter("bound_hits");
+  j["counters"] = report.counters;
+  j["passthrough_samples"] = report.passthrough_samples;
+  j["firing_cap_samples"] = report.firing_cap_samples;
+  j["fault_samples"] = report.fault_samples;
+  return j.dump(2);
+}
+
+void write_trace_csv(std::ostream& out, const RunReport& report) {
+  out << "k,axis,desired,reference,output,baseline_output,iterations,augment,predicted_error,passed_through,firings\n";
+  for (long k = 0; k <= report.steps; ++k) {
+    for (const auto& s : report.axes) {
+      const bool last = k == report.steps;
+      out << k << ',' << s.name << ',' << fixed(s.desired[k], "%.17g") << ','
+          << (last ? "" : fixed(s.reference[k], "%.17g")) << ',' << fixed(s.output[k], "%.17g") << ','
+          << fixed(s.baseline_output[k], "%.17g") << ',' << (last ? "" : std::to_string(s.iterations[k])) << ','
+          << (last ? "" : fixed(s.augment[k], "%.17g")) << ',' << (last ? "" : fixed(s.predicted_error[k], "%.17g"))
+          << ',' << (last ? "" : std::to_string(static_cast<int>(s.passed_through[k]))) << ','
+          << (last ? "" : std::to_string(report.firings[k])) << '\n';
+    }
+  }
+}
+
+}  // namespace kbc

@@ -1,0 +1,108 @@
+// The scenario loop (see runner.hpp).
+#include "runner.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "kbc/predictors/oracle.hpp"
+
+namespace kbc {
+
+double mean_square_error(const std::vector<double>& output, const std::vector<double>& desired) {
+  const std::size_t n = std::min(output.size(), desired.size());
+  if (n < 2) return 0.0;
+  double sum = 0.0;
+  for (std::size_t k = 1; k < n; ++k) sum += (output[k] - desired[k]) * (output[k] - desired[k]);
+  return sum / static_cast<double>(n - 1);
+}
+
+std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions&, Diagnostics& diagnostics) {
+  const Subsystem& plant = *scenario.subsystem;
+  const Trajectory& xd = *scenario.trajectory;
+  const int axes = plant.axes();
+  const long steps = scenario.steps;
+  const int horizon = scenario.predictor.horizon;
+
+  auto predictor = make_predictor(scenario);
+  auto controller = Controller::create(scenario.rules, predictor, axes, scenario.parameters, scenario.controller, diagnostics);
+  if (!controller) return std::nullopt;
+
+  RunReport report;
+  report.scenario = scenario.name;
+  report.predictor = predictor->name();
+  report.steps = steps;
+  report.axes.resize(axes);
+  for (int a = 0; a < axes; ++a) {
+    AxisSeries& s = report.axes[a];
+    s.name = plant.axis_name(a);
+    for (auto* v : {&s.desired, &s.reference, &s.output, &s.baseline_output, &s.augment, &s.predicted_error})
+      v->assign(steps + 1, std::nan(""));
+    s.iterations.assign(steps + 1, 0);
+    s.passed_through.assign(steps + 1, 0);
+  }
+  report.firings.assign(steps, 0);
+
+  std::vector<double> y(axes), r(axes), desired(axes), target(axes);
+
+  // Baseline: the servo alone, Xr = Xd.
+  auto baseline = plant.make_state();
+  for (long k = 0; k <= steps; ++k) {
+    plant.output(*baseline, y.data());
+    for (int a = 0; a < axes; ++a) {
+      report.axes[a].baseline_output[k] = y[a];
+      report.axes[a].desired[k] = xd.value(a, k);
+      r[a] = report.axes[a].desired[k];
+    }
+    if (k < steps) plant.step(*baseline, r.data());
+  }
+
+  // Controlled: Xr = Xd + c from the knowledge-based controller.
+  auto state = plant.make_state();
+  if (auto* oracle = dynamic_cast<OracleState*>(&controller->predictor_state())) oracle->track(state.get());
+  const auto& rules = controller->engine().rules();
+  long iteration_sum = 0, firing_sum = 0;
+  for (long k = 0; k <= steps; ++k) {
+    plant.output(*state, y.data());
+    for (int a = 0; a < axes; ++a) report.axes[a].output[k] = y[a];
+    if (k == steps) break;
+    for (int a = 0; a < axes; ++a) {
+      desired[a] = xd.value(a, k);
+      target[a] = xd.value(a, k + horizon);
+    }
+    const StepStatus status = controller->step({k, y.data(), desired.data(), target.data()}, r.data());
+    if (status == StepStatus::firing_cap) ++report.firing_cap_samples;
+    if (status == StepStatus::fault) ++report.fault_samples;
+    report.firings[k] = controller->last_firings();
+    firing_sum += controller->last_firings();
+    report.firings_max = std::max(report.firings_max, controller->last_firings());
+    for (int a = 0; a < axes; ++a) {
+      const AxisReport& ar = controller->report(a);
+      AxisSeries& s = report.axes[a];
+      s.reference[k] = ar.reference;
+      s.augment[k] = ar.augment;
+      s.predicted_error[k] = ar.predicted_error;
+      s.iterations[k] = ar.iterations;
+      s.passed_through[k] = ar.passed_through;
+      if (ar.passed_through) ++report.passthrough_samples;
+      iteration_sum += ar.iterations;
+      report.iterations_max = std::max(report.iterations_max, ar.iterations);
+      if (k > 0) s.max_abs_augment_change = std::max(s.max_abs_augment_change, std::fabs(s.augment[k] - s.augment[k - 1]));
+    }
+    plant.step(*state, r.data());
+  }
+
+  for (auto& s : report.axes) {
+    s.ms_baseline = mean_square_error(s.baseline_output, s.desired);
+    s.ms_kbc = mean_square_error(s.output, s.desired);
+  }
+  report.iterations_mean = steps > 0 ? static_cast<double>(iteration_sum) / (static_cast<double>(steps) * axes) : 0;
+  report.firings_mean = steps > 0 ? static_cast<double>(firing_sum) / static_cast<double>(steps) : 0;
+  for (std::size_t i = 0; i < rules.rules.size(); ++i) {
+    const auto count = controller->engine().firing_count(static_cast<int>(i));
+    report.rules_fired[rules.rules[i].name] = count;
+    if (!rules.rules[i].counter.empty()) report.counters[rules.rules[i].counter] += count;
+  }
+  return report;
+}
+
+}  // namespace kbc

@@ -1,0 +1,50 @@
+// Runs a scenario: the baseline loop (Xr = Xd) and the controlled loop side by side on the same
+// subsystem and trajectory, and collects what the summary and the trace report.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "scenario.hpp"
+
+namespace kbc {
+
+struct AxisSeries {
+  std::string name;
+  std::vector<double> desired, reference, output, baseline_output, augment, predicted_error;
+  std::vector<int> iterations;
+  std::vector<char> passed_through;
+  double ms_baseline = 0, ms_kbc = 0;
+  double max_abs_augment_change = 0;
+};
+
+struct RunReport {
+  std::string scenario;
+  std::string predictor;
+  long steps = 0;
+  std::vector<AxisSeries> axes;
+  double iterations_mean = 0;
+  int iterations_max = 0;
+  double firings_mean = 0;
+  int firings_max = 0;
+  std::map<std::string, std::uint64_t> rules_fired;
+  std::map<std::string, std::uint64_t> counters;  // from rules' `counter:` (timeouts, bound_hits, ...)
+  long passthrough_samples = 0;  // axis-samples passed through (predictor not trusted, or a fault)
+  long firing_cap_samples = 0;
+  long fault_samples = 0;
+  std::vector<int> firings;      // per sample
+};
+
+struct RunOptions {
+  bool keep_series = true;
+};
+
+// Builds the controller and runs; nullopt with diagnostics if the controller cannot be built.
+std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions& options, Diagnostics& diagnostics);
+
+// MS over k = 1..T of (X(k) − Xd(k))², the DESIGN.md definition.
+double mean_square_error(const std::vector<double>& output, const std::vector<double>& desired);
+
+}  // namespace kbc

@@ -1,0 +1,364 @@
+// Scenario loading: strict keys, located errors, relative paths resolved against the scenario file.
+#include "scenario.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "kbc/plants/arx_servo.hpp"
+#include "kbc/predictors/oracle.hpp"
+#include "yaml/yaml_reader.hpp"
+
+namespace kbc {
+
+namespace {
+
+namespace fs = std::filesystem;
+using yaml::Reader;
+
+std::string resolve(const std::string& scenario_file, const std::string& relative) {
+  const fs::path p(relative);
+  if (p.is_absolute()) return relative;
+  return (fs::path(scenario_file).parent_path() / p).lexically_normal().string();
+}
+
+class ScenarioLoader {
+ public:
+  ScenarioLoader(Reader& in, Scenario& out) : in_(in), out_(out) {}
+
+  void load(const YAML::Node& root) {
+    in_.check_map(root, "scenario", {"steps", "plant", "servo", "trajectory", "predictor", "controller"},
+                  {"name", "description", "sample_time"});
+    if (!root.IsMap()) return;
+    out_.name = fs::path(out_.file).stem().string();
+    if (auto v = Reader::get(root, "name")) out_.name = in_.text(*v, "name").value_or(out_.name);
+    if (auto v = Reader::get(root, "description")) out_.description = in_.text(*v, "description").value_or("");
+    if (auto v = Reader::get(root, "steps")) {
+      auto steps = in_.integer(*v, "steps");
+      if (steps && (*steps < 1 || *steps > 100000000)) in_.error(*v, "steps must be between 1 and 100000000");
+      else if (steps) out_.steps = *steps;
+    }
+    if (auto v = Reader::get(root, "sample_time")) {
+      auto dt = in_.number(*v, "sample_time");
+      if (dt && !(*dt > 0)) in_.error(*v, "sample_time must be greater than 0");
+      else if (dt) out_.sample_time = *dt;
+    }
+    const auto plant = Reader::get(root, "plant");
+    const auto servo = Reader::get(root, "servo");
+    if (plant && servo) subsystem(*plant, *servo);
+    if (auto v = Reader::get(root, "predictor")) predictor(*v);
+    if (auto v = Reader::get(root, "trajectory")) trajectory(*v);
+    if (auto v = Reader::get(root, "controller")) controller(*v);
+  }
+
+ private:
+  std::optional<std::string> type_of(const YAML::Node& node, const std::string& what,
+                                     const std::vector<std::string>& known) {
+    auto t = Reader::get(node, "type");
+    if (!node.IsMap() || !t) return std::nullopt;  // check_map reports it
+    auto type = in_.text(*t, what + ".type");
+    if (!type) return std::nullopt;
+    if (std::find(known.begin(), known.end(), *type) == known.end()) {
+      std::string list;
+      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      in_.error(*t, what + ": unknown type '" + *type + "'" + yaml::did_you_mean(*type, known) + " (known: " + list + ")");
+      return std::nullopt;
+    }
+    return type;
+  }
+
+  double number_or(const YAML::Node& map, const char* key, double fallback, const std::string& what) {
+    if (auto v = Reader::get(map, key)) return in_.number(*v, what + "." + key).value_or(fallback);
+    return fallback;
+  }
+
+  void subsystem(const YAML::Node& plant, const YAML::Node& servo) {
+    if (!plant.IsMap()) { in_.error(plant, "plant must be a map with a 'type'"); return; }
+    if (!Reader::get(plant, "type")) { in_.error(plant, "plant: missing required key 'type'"); return; }
+    auto plant_type = type_of(plant, "plant", {"arx"});
+    if (!servo.IsMap()) { in_.error(servo, "servo must be a map with a 'type'"); return; }
+    if (!Reader::get(servo, "type")) { in_.error(servo, "servo: missing required key 'type'"); return; }
+    auto servo_type = type_of(servo, "servo", {"proportional"});
+    if (!plant_type || !servo_type) return;
+    ArxServoModel model;
+    bool ok = in_.check_map(plant, "plant", {"type", "a", "b"}, {"noise", "initial_output"});
+    ok = in_.check_map(servo, "servo", {"type", "kp"}, {}) && ok;
+    if (auto a = Reader::get(plant, "a")) { if (auto v = in_.numbers(*a, "plant.a")) model.a = *v; else ok = false; }
+    if (auto b = Reader::get(plant, "b")) {
+      if (auto v = in_.numbers(*b, "plant.b")) model.b = *v; else ok = false;
+      if (ok && model.b.empty()) { in_.error(*b, "plant.b needs at least one coefficient"); ok = false; }
+    }
+    if (model.a.size() > 8 || model.b.size() > 8) { in_.error(plant, "plant orders above 8 are not supported"); ok = false; }
+    model.initial_output = number_or(plant, "initial_output", 0.0, "plant");
+    if (auto noise = Reader::get(plant, "noise")) {
+      if (in_.check_map(*noise, "plant.noise", {"std"}, {"seed"})) {
+        model.noise_std = number_or(*noise, "std", 0.0, "plant.noise");
+        if (model.noise_std < 0) { in_.error(*noise, "plant.noise.std must be 0 or more"); ok = false; }
+        if (auto seed = Reader::get(*noise, "seed")) {
+          auto s = in_.integer(*seed, "plant.noise.seed");
+          if (s && *s < 0) in_.error(*seed, "plant.noise.seed must be 0 or more");
+          model.noise_seed = static_cast<std::uint64_t>(s.value_or(1));
+        }
+      }
+    }
+    if (auto kp = Reader::get(servo, "kp")) model.kp = in_.number(*kp, "servo.kp").value_or(0.0);
+    if (ok) out_.subsystem = std::make_shared<ArxServo>(model);
+  }
+
+  void predictor(const YAML::Node& node) {
+    if (!in_.check_map(node, "predictor", {"type"},
+                       {"horizon", "output_order", "input_order", "delay", "forgetting", "initial_covariance",
+                        "covariance_limit", "iteration", "warmup", "trust_ratio"}))
+      return;
+    auto type = type_of(node, "predictor", {"self_tuning", "oracle"});
+    if (!type) return;
+    PredictorSpec& p = out_.predictor;
+    p.type = *type;
+    auto int_in = [&](const char* key, int low, int high, int& target) {
+      auto v = Reader::get(node, key);
+      if (!v) return;
+      auto i = in_.integer(*v, std::string("predictor.") + key);
+      if (!i) return;
+      if (*i < low || *i > high)
+        in_.error(*v, std::string("predictor.") + key + " must be between " + std::to_string(low) + " and " + std::to_string(high));
+      else
+        target = static_cast<int>(*i);
+    };
+    int_in("horizon", 1, 8, p.horizon);
+    SelfTuningOptions& st = p.self_tuning;
+    int_in("output_order", 1, 6, st.output_order);
+    int_in("input_order", 1, 6, st.input_order);
+    int_in("delay", 1, 4, st.delay);
+    int_in("warmup", 1, 1000000, st.warmup);
+    st.horizon = p.horizon;
+    if (st.output_order + st.input_order > max_rls_parameters)
+      in_.error(node, "predictor: output_order + input_order must be at most " + std::to_string(max_rls_parameters));
+    if (st.delay > p.horizon)
+      in_.error(node, "predictor: delay " + std::to_string(st.delay) + " exceeds horizon " + std::to_string(p.horizon) +
+                          "; the reference chosen now would not reach the predicted output");
+    auto positive = [&](const char* key, double& target, double high) {
+      auto v = Reader::get(node, key);
+      if (!v) return;
+      auto x = in_.number(*v, std::string("predictor.") + key);
+      if (x && (!(*x > 0) || *x > high)) in_.error(*v, std::string("predictor.") + key + " is out of range");
+      else if (x) target = *x;
+    };
+    positive("forgetting", st.rls.forgetting, 1.0);
+    positive("initial_covariance", st.rls.initial_covariance, 1e12);
+    positive("covariance_limit", st.rls.covariance_limit, 1e15);
+    positive("trust_ratio", st.trust_ratio, 1e6);
+    if (auto it = Reader::get(node, "iteration")) {
+      auto s = in_.text(*it, "predictor.iteration");
+      if (s && *s == "affine") st.iteration = IterationRule::affine;
+      else if (s && *s == "eq6") st.iteration = IterationRule::eq6;
+      else if (s) in_.error(*it, "predictor.iteration must be 'affine' (exact increment) or 'eq6' (the paper's eq. (6))");
+    }
+  }
+
+  void trajectory(const YAML::Node& node) {
+    if (!node.IsMap() || !Reader::get(node, "type")) {
+      in_.error(node, "trajectory must be a map with a 'type' (step, ramp, parabola, sine or csv)");
+      return;
+    }
+    auto type = type_of(node, "trajectory", {"step", "ramp", "parabola", "sine", "csv"});
+    if (!type) return;
+    if (*type == "csv") return csv(node);
+    FormulaSpec s;
+    s.type = *type;
+    bool ok = true;
+    if (s.type == "sine") ok = in_.check_map(node, "trajectory", {"type", "amplitude", "period"}, {"offset", "phase"});
+    if (s.type == "step") ok = in_.check_map(node, "trajectory", {"type", "amplitude"}, {"period", "offset", "start"});
+    if (s.type == "ramp") ok = in_.check_map(node, "trajectory", {"type", "slope"}, {"offset", "start"});
+    if (s.type == "parabola") ok = in_.check_map(node, "trajectory", {"type", "coefficient"}, {"offset", "start"});
+    s.amplitude = number_or(node, "amplitude", 0, "trajectory");
+    s.period = number_or(node, "period", 0, "trajectory");
+    s.offset = number_or(node, "offset", 0, "trajectory");
+    s.slope = number_or(node, "slope", 0, "trajectory");
+    s.coefficient = number_or(node, "coefficient", 0, "trajectory");
+    s.start = number_or(node, "start", 0, "trajectory");
+    s.phase = number_or(node, "phase", 0, "trajectory");
+    if (auto p = Reader::get(node, "period"); p && !(s.period > 0)) { in_.error(*p, "trajectory.period must be greater than 0"); ok = false; }
+    if (ok)
+      out_.trajectory = std::make_shared<FormulaTrajectory>(std::vector<FormulaSpec>(axes(), s), out_.sample_time);
+  }
+
+  int axes() const { return out_.subsystem ? out_.subsystem->axes() : 1; }
+
+  // CSV: a header naming the axes (optional leading k or t column), one row per sample from k = 0.
+  void csv(const YAML::Node& node) {
+    if (!in_.check_map(node, "trajectory", {"type", "path"}, {})) return;
+    auto rel = in_.text(*Reader::get(node, "path"), "trajectory.path");
+    if (!rel) return;
+    const std::string path = resolve(out_.file, *rel);
+    std::ifstream file(path);
+    if (!file) { in_.diagnostics().missing_input({path, 0, 0}, "cannot open trajectory file (from " + out_.file + ")"); return; }
+    std::string line;
+    std::vector<std::string> header;
+    int line_number = 0;
+    auto split = [](const std::string& text) {
+      std::vector<std::string> cells;
+      std::stringstream ss(text);
+      std::string cell;
+      while (std::getline(ss, cell, ',')) {
+        const auto b = cell.find_first_not_of(" \t\r"), e = cell.find_last_not_of(" \t\r");
+        cells.push_back(b == std::string::npos ? std::string() : cell.substr(b, e - b + 1));
+      }
+      if (!text.empty() && text.back() == ',') cells.emplace_back();
+      return cells;
+    };
+    Diagnostics& d = in_.diagnostics();
+    if (!std::getline(file, line)) { d.error({path, 1, 1}, "trajectory file is empty; expected a header row"); return; }
+    ++line_number;
+    header = split(line);
+    const bool leading_index = !header.empty() && (header[0] == "k" || header[0] == "t");
+    const std::size_t first = leading_index ? 1 : 0;
+    const std::size_t wanted = static_cast<std::size_t>(axes());
+    if (header.size() - first != wanted) {
+      d.error({path, 1, 1}, "trajectory header names " + std::to_string(header.size() - first) + " axes; the subsystem has " +
+                                std::to_string(wanted));
+      return;
+    }
+    std::vector<std::vector<double>> columns(wanted);
+    int errors = 0;
+    while (std::getline(file, line) && errors < 20) {
+      ++line_number;
+      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+      auto cells = split(line);
+      if (cells.size() != header.size()) {
+        d.error({path, line_number, 1}, "row has " + std::to_string(cells.size()) + " columns; the header has " +
+                                            std::to_string(header.size()));
+        ++errors;
+        continue;
+      }
+      int column = 1;
+      for (std::size_t c = 0; c < cells.size(); ++c) {
+        auto v = yaml::parse_finite_number(cells[c]);
+        if (!v) {
+          d.error({path, line_number, column}, "'" + cells[c] + "' is not a finite number");
+          ++errors;
+        } else if (c >= first) {
+          columns[c - first].push_back(*v);
+        }
+        column += static_cast<int>(cells[c].size()) + 1;
+      }
+    }
+    if (errors) return;
+    out_.trajectory = std::make_shared<TableTrajectory>(std::move(columns));
+    csv_where_ = in_.where(node);
+    csv_path_ = path;
+  }
+
+  void controller(const YAML::Node& node) {
+    if (!in_.check_map(node, "controller", {"rules"}, {"parameters", "max_firings"})) return;
+    auto rel = in_.text(*Reader::get(node, "rules"), "controller.rules");
+    if (!rel) return;
+    const std::string path = resolve(out_.file, *rel);
+    out_.rules = RuleBase::load_file(path, in_.diagnostics());
+    if (auto cap = Reader::get(node, "max_firings")) {
+      auto v = in_.integer(*cap, "controller.max_firings");
+      if (v && (*v < 1 || *v > 1000000)) in_.error(*cap, "controller.max_firings must be between 1 and 1000000");
+      else if (v) out_.controller.engine.max_firings_per_run = static_cast<int>(*v);
+    }
+    if (!out_.rules) return;
+    out_.parameters = out_.rules->default_parameters();
+    if (auto params = Reader::get(node, "parameters")) {
+      if (!in_.check_open_map(*params, "controller.parameters")) return;
+      std::vector<std::string> names;
+      for (const auto& p : out_.rules->parameters) names.push_back(p.name);
+      for (auto it = params->begin(); it != params->end(); ++it) {
+        const std::string& name = it->first.Scalar();
+        auto index = out_.rules->find_parameter(name);
+        if (!index) {
+          in_.error(it->first, "controller.parameters: the rule base has no parameter '" + name + "'" +
+                                   yaml::did_you_mean(name, names));
+          continue;
+        }
+        if (auto v = in_.number(it->second, "parameter " + name))
+          out_.parameters[*index] = {*v, in_.where(it->second)};
+      }
+    }
+    out_.rules->check_parameters(out_.parameters, in_.diagnostics());
+  }
+
+ public:
+  void check_length() {
+    if (!out_.trajectory || out_.trajectory->length() < 0) return;
+    const long needed = out_.steps + out_.predictor.horizon;  // Xd(k+d) for k = T-1, and Xd(T)
+    if (out_.trajectory->length() < needed)
+      in_.diagnostics().error(csv_where_, "trajectory " + csv_path_ + " has " + std::to_string(out_.trajectory->length()) +
+                                              " rows; the run reads " + std::to_string(needed) +
+                                              " (steps + horizon); add rows or lower steps");
+  }
+
+ private:
+  Reader& in_;
+  Scenario& out_;
+  SourceLocation csv_where_;
+  std::string csv_path_;
+};
+
+// Applies one --set to a copy of the document, creating maps on the way.
+bool apply_override(YAML::Node& root, const Override& o, Diagnostics& diagnostics) {
+  const SourceLocation where{"--set " + o.path, 0, 0};
+  YAML::Node value;
+  try {
+    value = YAML::Load(o.value);
+  } catch (const YAML::Exception& e) {
+    diagnostics.error(where, "value '" + o.value + "' is not valid YAML: " + e.msg);
+    return false;
+  }
+  std::vector<std::string> keys;
+  std::stringstream ss(o.path);
+  std::string key;
+  while (std::getline(ss, key, '.')) keys.push_back(key);
+  YAML::Node node = root;
+  for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
+    if (!node.IsMap()) { diagnostics.error(where, "'" + keys[i - 1] + "' is not a map"); return false; }
+    YAML::Node child = node[keys[i]];
+    if (!child.IsDefined() || child.IsNull()) node[keys[i]] = YAML::Node(YAML::NodeType::Map);
+    node.reset(node[keys[i]]);
+  }
+  if (!node.IsMap()) { diagnostics.error(where, "cannot set '" + keys.back() + "': its parent is not a map"); return false; }
+  node[keys.back()] = value;
+  return true;
+}
+
+}  // namespace
+
+std::optional<Override> parse_override(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) return std::nullopt;
+  Override o{text.substr(0, eq), text.substr(eq + 1)};
+  if (o.path.front() == '.' || o.path.back() == '.' || o.path.find("..") != std::string::npos) return std::nullopt;
+  return o;
+}
+
+std::optional<Scenario> load_scenario(const std::string& path, const std::vector<Override>& overrides,
+                                      Diagnostics& diagnostics) {
+  Diagnostics local;
+  Reader reader(path, local);
+  auto root = reader.parse_file();
+  if (root && !overrides.empty()) {
+    YAML::Node copy = YAML::Clone(*root);
+    for (const auto& o : overrides) apply_override(copy, o, local);
+    root = copy;
+  }
+  Scenario scenario;
+  scenario.file = path;
+  if (root && !local.has_errors()) {
+    ScenarioLoader loader(reader, scenario);
+    loader.load(*root);
+    loader.check_length();
+  }
+  diagnostics.append(local);
+  if (local.has_errors()) return std::nullopt;
+  return scenario;
+}
+
+std::shared_ptr<const Predictor> make_predictor(const Scenario& scenario) {
+  if (scenario.predictor.type == "oracle")
+    return std::make_shared<OraclePredictor>(scenario.subsystem, scenario.predictor.horizon);
+  return std::make_shared<SelfTuningPredictor>(scenario.subsystem->axes(), scenario.predictor.self_tuning);
+}
+
+}  // namespace kbc

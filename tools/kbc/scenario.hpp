@@ -1,0 +1,52 @@
+// A scenario: subsystem + trajectory + predictor + rule base + parameters, loaded from YAML with
+// every problem reported as FILE:LINE:COL (see README.md, "Scenario files").
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kbc/control/controller.hpp"
+#include "kbc/control/subsystem.hpp"
+#include "kbc/predictors/self_tuning.hpp"
+#include "trajectory.hpp"
+
+namespace kbc {
+
+struct PredictorSpec {
+  std::string type = "self_tuning";  // self_tuning | oracle
+  int horizon = 1;
+  SelfTuningOptions self_tuning;
+};
+
+struct Scenario {
+  std::string file;
+  std::string name;
+  std::string description;
+  long steps = 0;
+  double sample_time = 1.0;
+  std::shared_ptr<const Subsystem> subsystem;
+  std::shared_ptr<const Trajectory> trajectory;
+  PredictorSpec predictor;
+  std::shared_ptr<const RuleBase> rules;
+  std::vector<ParameterValue> parameters;
+  ControllerOptions controller;
+};
+
+// KEY.PATH=VALUE assignments applied to the scenario's YAML before it is read.
+struct Override {
+  std::string path;
+  std::string value;
+};
+
+std::optional<Scenario> load_scenario(const std::string& path, const std::vector<Override>& overrides,
+                                      Diagnostics& diagnostics);
+
+// Parses "KEY.PATH=VALUE"; nullopt when malformed.
+std::optional<Override> parse_override(const std::string& text);
+
+// Builds the predictor the scenario names (the oracle needs the subsystem).
+std::shared_ptr<const Predictor> make_predictor(const Scenario& scenario);
+
+}  // namespace kbc
