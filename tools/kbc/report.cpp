@@ -20,11 +20,13 @@ double improvement(const AxisSeries& s) { return s.ms_kbc > 0 ? s.ms_baseline / 
 void print_summary_table(std::ostream& out, const RunReport& report) {
   out << "scenario " << report.scenario << ": " << report.steps << " steps, predictor " << report.predictor << "\n";
   char line[256];
-  std::snprintf(line, sizeof line, "%-6s %14s %14s %14s\n", "axis", "MS baseline", "MS kbc", "improvement");
+  std::snprintf(line, sizeof line, "%-6s %14s %14s %14s %20s\n", "axis", "MS baseline", "MS kbc", "improvement",
+                "MS after warm-up");
   out << line;
   for (const auto& s : report.axes) {
-    std::snprintf(line, sizeof line, "%-6s %14s %14s %14s\n", s.name.c_str(), fixed(s.ms_baseline).c_str(),
-                  fixed(s.ms_kbc).c_str(), fixed(improvement(s), "%.4g").c_str());
+    const std::string after = fixed(s.ms_kbc_after_warmup) + " (" + std::to_string(s.warmup_samples) + ")";
+    std::snprintf(line, sizeof line, "%-6s %14s %14s %14s %20s\n", s.name.c_str(), fixed(s.ms_baseline).c_str(),
+                  fixed(s.ms_kbc).c_str(), fixed(improvement(s), "%.4g").c_str(), after.c_str());
     out << line;
   }
   out << "iterations per sample: mean " << fixed(report.iterations_mean, "%.3f") << ", max " << report.iterations_max
@@ -47,6 +49,8 @@ std::string summary_json(const RunReport& report) {
     a["ms_kbc"] = s.ms_kbc;
     const double imp = improvement(s);
     if (std::isfinite(imp)) a["improvement"] = imp; else a["improvement"] = nullptr;
+    a["warmup_samples"] = s.warmup_samples;
+    a["ms_kbc_after_warmup"] = s.ms_kbc_after_warmup;
     a["max_augment_change"] = s.max_abs_augment_change;
     j["axes"].push_back(a);
   }

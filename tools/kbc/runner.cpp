@@ -8,12 +8,12 @@
 
 namespace kbc {
 
-double mean_square_error(const std::vector<double>& output, const std::vector<double>& desired) {
+double mean_square_error(const std::vector<double>& output, const std::vector<double>& desired, std::size_t first) {
   const std::size_t n = std::min(output.size(), desired.size());
-  if (n < 2) return 0.0;
+  if (n <= first) return 0.0;
   double sum = 0.0;
-  for (std::size_t k = 1; k < n; ++k) sum += (output[k] - desired[k]) * (output[k] - desired[k]);
-  return sum / static_cast<double>(n - 1);
+  for (std::size_t k = first; k < n; ++k) sum += (output[k] - desired[k]) * (output[k] - desired[k]);
+  return sum / static_cast<double>(n - first);
 }
 
 std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions&, Diagnostics& diagnostics) {
@@ -94,6 +94,9 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
   for (auto& s : report.axes) {
     s.ms_baseline = mean_square_error(s.baseline_output, s.desired);
     s.ms_kbc = mean_square_error(s.output, s.desired);
+    while (s.warmup_samples < steps && s.passed_through[s.warmup_samples]) ++s.warmup_samples;
+    // X(k+1) is the first output that a searched reference Xr(k) decided.
+    s.ms_kbc_after_warmup = mean_square_error(s.output, s.desired, static_cast<std::size_t>(s.warmup_samples) + 1);
   }
   report.iterations_mean = steps > 0 ? static_cast<double>(iteration_sum) / (static_cast<double>(steps) * axes) : 0;
   report.firings_mean = steps > 0 ? static_cast<double>(firing_sum) / static_cast<double>(steps) : 0;

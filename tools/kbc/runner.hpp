@@ -17,6 +17,8 @@ struct AxisSeries {
   std::vector<int> iterations;
   std::vector<char> passed_through;
   double ms_baseline = 0, ms_kbc = 0;
+  long warmup_samples = 0;         // samples before the predictor was first trusted on this axis
+  double ms_kbc_after_warmup = 0;  // MS over the samples whose output the searched references decided
   double max_abs_augment_change = 0;
 };
 
@@ -44,7 +46,7 @@ struct RunOptions {
 // Builds the controller and runs; nullopt with diagnostics if the controller cannot be built.
 std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions& options, Diagnostics& diagnostics);
 
-// MS over k = 1..T of (X(k) − Xd(k))², the DESIGN.md definition.
-double mean_square_error(const std::vector<double>& output, const std::vector<double>& desired);
+// MS over k = first..T of (X(k) − Xd(k))²; first = 1 is the DESIGN.md definition.
+double mean_square_error(const std::vector<double>& output, const std::vector<double>& desired, std::size_t first = 1);
 
 }  // namespace kbc

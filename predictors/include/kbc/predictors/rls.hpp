@@ -25,6 +25,7 @@ class Rls {
   // One update with regressor φ and measurement y; returns the a-priori error ε.
   double update(const RlsVector& regressor, double measurement);
   const RlsVector& theta() const { return theta_; }
+  void set_theta(const RlsVector& theta) { theta_ = theta; }  // e.g. a test's hand-made model
   const RlsMatrix& covariance() const { return covariance_; }
   int size() const { return static_cast<int>(theta_.size()); }
 
