@@ -8,6 +8,7 @@ add_library(kbc_engine
   src/rules/agenda.cpp
   src/rules/trace.cpp
   src/rules/engine.cpp
+  src/rules/backward.cpp
   src/control/controller.cpp
   src/yaml/yaml_reader.cpp)
 add_library(kbc::engine ALIAS kbc_engine)

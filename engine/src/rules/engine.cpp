@@ -28,11 +28,20 @@ Engine::Engine(std::shared_ptr<const RuleBase> rules, EngineOptions options)
   host_.resize(base.functions.size());
   patterns_by_template_.resize(base.templates.size());
   rules_by_parameter_.resize(base.parameters.size());
+  rules_by_goal_.resize(base.goals.size());
   for (std::size_t r = 0; r < base.rules.size(); ++r) {
+    if (base.rules[r].is_goal_rule()) {  // tried by prove(), never on the agenda
+      rules_by_goal_[base.rules[r].concludes].push_back(static_cast<int>(r));
+      continue;
+    }
     for (std::size_t p = 0; p < base.rules[r].patterns.size(); ++p)
       patterns_by_template_[base.rules[r].patterns[p].template_index].push_back({static_cast<int>(r), static_cast<int>(p)});
     for (int param : base.rules[r].parameters_read) rules_by_parameter_[param].push_back(static_cast<int>(r));
   }
+  for (auto& goal_rules : rules_by_goal_)
+    std::stable_sort(goal_rules.begin(), goal_rules.end(),
+                     [&](int a, int b) { return base.rules[a].salience > base.rules[b].salience; });
+  proof_stack_.reserve(options_.max_proof_depth + 1);
   changed_.reserve(memory_.capacity());
   is_changed_.assign(memory_.capacity(), 0);
   rule_firings_.assign(base.rules.size(), 0);
@@ -100,9 +109,9 @@ void Engine::set_tracing(bool on) {
   if (on) trace_.enable(options_.trace_capacity); else trace_.disable();
 }
 
-bool Engine::stage_holds(const Rule& r, int position, const double* parameters) const {
+bool Engine::stage_holds(const Rule& r, int position, const double* const* slots, const double* parameters) const {
   EvalContext context;
-  context.facts = bound_slots_.data();
+  context.facts = slots;
   context.parameters = parameters;
   for (int c : r.stage_conditions[position]) {
     const double v = evaluate(r.conditions[c].test, context);
@@ -139,7 +148,7 @@ void Engine::extend(int rule, int position, int fixed_position, FactId fixed_fac
     if (fixed_position > position && fact == fixed_fact) return;
     binding_[position] = fact;
     bound_slots_[position] = memory_.slots(fact);
-    if (stage_holds(r, position, parameters_.data())) extend(rule, position + 1, fixed_position, fixed_fact);
+    if (stage_holds(r, position, bound_slots_.data(), parameters_.data())) extend(rule, position + 1, fixed_position, fixed_fact);
   };
   if (position == fixed_position) {
     bind(fixed_fact);
@@ -177,8 +186,8 @@ void Engine::match_rule_for_parameters(int rule) {
     if (position + 1 < n) { ++position; continue; }
     bool held = true, holds = true;
     for (int p = 0; p < n; ++p) {
-      held = held && stage_holds(r, p, settled_parameters_.data());
-      holds = holds && stage_holds(r, p, parameters_.data());
+      held = held && stage_holds(r, p, bound_slots_.data(), settled_parameters_.data());
+      holds = holds && stage_holds(r, p, bound_slots_.data(), parameters_.data());
     }
     if (holds && !held && !agenda_.contains(rule, binding_.data(), n)) add_activation(rule);
     if (held && !holds) agenda_.remove(rule, binding_.data(), n);
@@ -205,13 +214,19 @@ void Engine::settle() {
 }
 
 void Engine::fire(const Activation& activation) {
-  const Rule& r = rules_->rules[activation.rule];
   ++rule_firings_[activation.rule];
   Firing* record = trace_.enabled() ? trace_.begin_firing(memory_, activation.rule, activation.facts.data(),
                                                           activation.fact_count)
                                     : nullptr;
+  current_firing_ = record ? static_cast<int>(trace_.firings().size()) - 1 : -1;
+  execute(rules_->rules[activation.rule], activation.facts.data());
+  if (record) trace_.end_firing(memory_, *record);
+}
+
+// Runs a rule's actions with its patterns bound to `facts`.
+void Engine::execute(const Rule& r, const FactId* facts) {
   std::array<const double*, max_patterns_per_rule> slots{};
-  for (int i = 0; i < activation.fact_count; ++i) slots[i] = memory_.slots(activation.facts[i]);
+  for (std::size_t i = 0; i < r.patterns.size(); ++i) slots[i] = memory_.slots(facts[i]);
   EvalContext context;
   context.facts = slots.data();
   context.parameters = parameters_.data();
@@ -219,7 +234,7 @@ void Engine::fire(const Activation& activation) {
   for (const Action& action : r.actions) {
     switch (action.kind) {
       case ActionKind::set_slot:
-        set_slot(activation.facts[action.pattern], action.slot, evaluate(action.value, context));
+        set_slot(facts[action.pattern], action.slot, evaluate(action.value, context));
         break;
       case ActionKind::set_parameter: {
         const double value = evaluate(action.value, context);
@@ -233,12 +248,18 @@ void Engine::fire(const Activation& activation) {
         for (const auto& [slot, value] : action.slot_values) memory_.slots(fact)[slot] = evaluate(value, context);
         break;
       }
-      case ActionKind::retract: retract(activation.facts[action.pattern]); break;
+      case ActionKind::retract: retract(facts[action.pattern]); break;
       case ActionKind::call: (void)evaluate(action.value, context); break;
       case ActionKind::halt: halted_ = true; break;
+      case ActionKind::prove: {
+        std::array<FactId, max_patterns_per_rule> arguments{};
+        const int count = static_cast<int>(action.goal.argument_patterns.size());
+        for (int i = 0; i < count; ++i) arguments[i] = facts[action.goal.argument_patterns[i]];
+        (void)prove_goal(action.goal.goal, arguments.data(), count, 0);
+        break;
+      }
     }
   }
-  if (record) trace_.end_firing(memory_, *record);
 }
 
 RunResult Engine::run() noexcept {

@@ -46,6 +46,7 @@ std::optional<int> RuleBase::find_template(std::string_view n) const { return in
 std::optional<int> RuleBase::find_parameter(std::string_view n) const { return index_of(parameters, n); }
 std::optional<int> RuleBase::find_function(std::string_view n) const { return index_of(functions, n); }
 std::optional<int> RuleBase::find_rule(std::string_view n) const { return index_of(rules, n); }
+std::optional<int> RuleBase::find_goal(std::string_view n) const { return index_of(goals, n); }
 
 const Binding* RuleBase::find_binding(std::string_view key) const {
   for (const auto& b : bindings)

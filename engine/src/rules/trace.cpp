@@ -3,9 +3,20 @@
 
 namespace kbc {
 
+const char* to_string(ProofStep::Outcome outcome) {
+  switch (outcome) {
+    case ProofStep::Outcome::proved: return "proved";
+    case ProofStep::Outcome::failed: return "failed";
+    case ProofStep::Outcome::cycle: return "cycle";
+    case ProofStep::Outcome::too_deep: return "too deep";
+  }
+  return "unknown";
+}
+
 void Trace::enable(int firing_capacity) {
   enabled_ = true;
   firings_.reserve(firing_capacity);
+  proofs_.reserve(firing_capacity);
   values_.reserve(static_cast<std::size_t>(firing_capacity) * max_patterns_per_rule * max_slots_per_template * 2);
   clear();
 }
@@ -44,6 +55,18 @@ void Trace::end_firing(const WorkingMemory& memory, Firing& firing) {
     for (int k = 0; k < n; ++k) values_[at + n + k] = s[k];
     at += 2 * static_cast<std::size_t>(n);
   }
+}
+
+}  // namespace kbc
+
+namespace kbc {
+
+void Trace::add_proof(const ProofStep& step) {
+  if (proofs_.size() == proofs_.capacity()) {
+    ++dropped_;
+    return;
+  }
+  proofs_.push_back(step);
 }
 
 }  // namespace kbc

@@ -9,6 +9,10 @@
 // - run() takes the groups in the order the rule base declares; within a group it fires the best
 //   activation (see agenda.hpp) until none is left, then moves on. `halt` ends the run.
 // - At most max_firings_per_run firings per run, whatever the rules say.
+// - Backward chaining: `prove: goal(args)` (or Engine::prove) tries the goal's rules in salience
+//   order, then file order; the first instantiation whose conditions hold and whose required
+//   sub-goals are proved runs its actions and proves the goal. A goal already being proved with the
+//   same arguments fails (a cycle), and so does one deeper than max_proof_depth.
 // Nothing in run() allocates, locks, logs or throws.
 #pragma once
 
@@ -29,6 +33,7 @@ struct EngineOptions {
   int agenda_capacity = 1024;
   int max_firings_per_run = 1000;
   int trace_capacity = 1024;  // firings recorded per run when tracing
+  int max_proof_depth = 16;   // nesting of sub-goals
 };
 
 enum class RunStatus {
@@ -71,6 +76,8 @@ class Engine {
   const std::vector<double>& parameters() const { return parameters_; }
 
   RunResult run() noexcept;
+  // Proves a goal from the host (its facts then matched); false when no rule proves it.
+  bool prove(int goal, const FactId* arguments, int count) noexcept;
 
   void set_tracing(bool on);
   const Trace& trace() const { return trace_; }  // the firings of the last run
@@ -86,9 +93,13 @@ class Engine {
   void match_fact(FactId fact);
   void match_rule_for_parameters(int rule);
   void extend(int rule, int position, int fixed_position, FactId fixed_fact);
-  bool stage_holds(const Rule& r, int position, const double* parameters) const;
+  bool stage_holds(const Rule& r, int position, const double* const* slots, const double* parameters) const;
   void add_activation(int rule);
   void fire(const Activation& activation);
+  void execute(const Rule& rule, const FactId* facts);
+  // Backward chaining (backward.cpp).
+  bool prove_goal(int goal, const FactId* arguments, int count, int depth);
+  bool try_goal_rule(int rule, int position, FactId* binding, const double** slots, int depth);
 
   std::shared_ptr<const RuleBase> rules_;
   EngineOptions options_;
@@ -105,6 +116,10 @@ class Engine {
   std::vector<FactId> changed_;
   std::vector<char> is_changed_;
   std::vector<std::uint64_t> rule_firings_;
+  std::vector<std::vector<int>> rules_by_goal_;  // in the order they are tried
+  struct ProofFrame { int goal; int count; std::array<FactId, max_patterns_per_rule> arguments; };
+  std::vector<ProofFrame> proof_stack_;          // goals being proved, for cycle detection
+  int current_firing_ = -1;
   std::uint64_t rejected_parameter_writes_ = 0;
   bool capacity_exceeded_ = false;
   bool halted_ = false;

@@ -61,7 +61,23 @@ struct Condition {
   SourceLocation where;
 };
 
-enum class ActionKind { set_slot, set_parameter, assert_fact, retract, call, halt };
+// A goal for backward chaining: proved by any of the rules that conclude it. Its arguments are
+// facts (of the listed templates) that the caller passes, e.g. `prove: start_node(n)`.
+struct Goal {
+  std::string name;
+  std::vector<int> argument_templates;
+  std::string doc;
+  SourceLocation where;
+};
+
+// A use of a goal with arguments taken from the calling rule's pattern variables.
+struct GoalCall {
+  int goal = -1;
+  std::vector<int> argument_patterns;
+  SourceLocation where;
+};
+
+enum class ActionKind { set_slot, set_parameter, assert_fact, retract, call, halt, prove };
 
 struct Action {
   ActionKind kind = ActionKind::halt;
@@ -71,6 +87,7 @@ struct Action {
   int template_index = -1;  // assert_fact
   Expression value;         // set_slot, set_parameter, call
   std::vector<std::pair<int, Expression>> slot_values;  // assert_fact: slot index -> value
+  GoalCall goal;                                         // prove
   SourceLocation where;
 };
 
@@ -86,7 +103,13 @@ struct Rule {
   std::vector<Action> actions;
   std::vector<int> parameters_read;  // by its conditions: a change re-evaluates the rule
   std::string counter;               // summary counter this rule's firings add to ("timeouts", ...)
+  // Backward chaining: a rule that concludes a goal is never on the agenda; it is tried when the
+  // goal is to be proved, its first patterns bound to the goal's arguments, and succeeds when its
+  // conditions hold and every goal it `requires` is proved; then its actions run.
+  int concludes = -1;
+  std::vector<GoalCall> requires;
   SourceLocation where;
+  bool is_goal_rule() const { return concludes >= 0; }
 };
 
 // A `controller:` entry of the rule file: how a client (the knowledge-based controller) maps its
@@ -114,6 +137,7 @@ class RuleBase {
   std::vector<ParameterSpec> parameters;
   std::vector<Requirement> requirements;
   std::vector<FunctionSpec> functions;
+  std::vector<Goal> goals;
   std::vector<std::string> groups;
   std::vector<Rule> rules;
   std::vector<Binding> bindings;
@@ -122,6 +146,7 @@ class RuleBase {
   std::optional<int> find_parameter(std::string_view n) const;
   std::optional<int> find_function(std::string_view n) const;
   std::optional<int> find_rule(std::string_view n) const;
+  std::optional<int> find_goal(std::string_view n) const;
   const Binding* find_binding(std::string_view key) const;
 
   std::vector<ParameterValue> default_parameters() const;
