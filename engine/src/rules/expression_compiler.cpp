@@ -33,7 +33,10 @@ class Compiler {
     next();
     if (token_ == Token::end) return fail(0, "empty expression");
     if (!ternary()) return std::nullopt;
-    if (token_ != Token::end) return fail(token_start_, "unexpected '" + token_text() + "' after the expression");
+    if (token_ != Token::end) {
+      unexpected("unexpected '" + token_text() + "' after the expression");
+      return std::nullopt;
+    }
     if (max_depth_ > max_expression_stack) return fail(0, "expression is too deeply nested");
     out_.max_stack = max_depth_;
     out_.source = std::string(text_);
@@ -126,6 +129,15 @@ class Compiler {
     return std::nullopt;
   }
   bool failb(int offset, std::string message) { fail(offset, std::move(message)); return false; }
+  // A token the grammar cannot take here. One that is no token at all ('=', '&', '#') says what is
+  // wrong with it wherever it stands, e.g. `a = 1`; any other gets `message`.
+  bool unexpected(std::string message) {
+    if (token_ != Token::bad) return failb(token_start_, std::move(message));
+    if (token_value_ == "=") return failb(token_start_, "'=' is not an operator; use '==' to compare");
+    if (token_value_ == "&" || token_value_ == "|")
+      return failb(token_start_, "'" + token_value_ + "' is not an operator; use '" + token_value_ + token_value_ + "'");
+    return failb(token_start_, "unexpected character '" + token_value_ + "'");
+  }
 
   // ---- code emission with stack-depth tracking
   int emit(Instruction instruction, int stack_change) {
@@ -148,7 +160,7 @@ class Compiler {
       next();
       const int to_else = emit({OpCode::jump_if_false}, -1);
       if (!ternary()) return false;
-      if (token_ != Token::colon) return failb(token_start_, "expected ':' in 'condition ? a : b', got '" + token_text() + "'");
+      if (token_ != Token::colon) return unexpected("expected ':' in 'condition ? a : b', got '" + token_text() + "'");
       next();
       const int to_end = emit({OpCode::jump}, -1);
       patch(to_else);
@@ -237,7 +249,7 @@ class Compiler {
       case Token::lparen: {
         next();
         if (!ternary()) return false;
-        if (token_ != Token::rparen) return failb(token_start_, "expected ')', got '" + token_text() + "'");
+        if (token_ != Token::rparen) return unexpected("expected ')', got '" + token_text() + "'");
         next();
         return true;
       }
@@ -268,11 +280,7 @@ class Compiler {
         return failb(start, "unknown name '" + name + "'" + yaml::did_you_mean(name, names_.names()));
       }
       case Token::end: return failb(start, "expression ends where a value was expected");
-      case Token::bad:
-        if (token_value_ == "=") return failb(start, "'=' is not an operator; use '==' to compare");
-        if (token_value_ == "&" || token_value_ == "|")
-          return failb(start, "'" + token_value_ + "' is not an operator; use '" + token_value_ + token_value_ + "'");
-        return failb(start, "unexpected character '" + token_value_ + "'");
+      case Token::bad: return unexpected("");
       default: return failb(start, "expected a value, got '" + token_text() + "'");
     }
   }
@@ -285,7 +293,7 @@ class Compiler {
         ++args;
         if (token_ == Token::comma) { next(); continue; }
         if (token_ == Token::rparen) break;
-        return failb(token_start_, "expected ',' or ')' in call of '" + name + "', got '" + token_text() + "'");
+        return unexpected("expected ',' or ')' in call of '" + name + "', got '" + token_text() + "'");
       }
     }
     next();  // ')'
