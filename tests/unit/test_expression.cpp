@@ -258,6 +258,20 @@ TEST_CASE("names resolve to slots and parameters, and the expression lists what 
   CHECK(eval("limit + n.y * gain + limit") == 26);
 }
 
+TEST_CASE("every comparison with NaN is false, != included", "[expression]") {
+  Evaluator eval;
+  eval.slots[0] = std::numeric_limits<double>::quiet_NaN();
+  CHECK(eval("n.x < 1") == 0);
+  CHECK(eval("n.x <= 1") == 0);
+  CHECK(eval("n.x > 1") == 0);
+  CHECK(eval("n.x >= 1") == 0);
+  CHECK(eval("n.x == n.x") == 0);
+  CHECK(eval("n.x != 0") == 0);
+  CHECK(eval("0 != n.x") == 0);
+  CHECK(eval("n.x != n.x") == 0);
+  CHECK(eval("n.y != 1") == 1);  // a number still compares as usual
+}
+
 TEST_CASE("a condition whose value is NaN counts as false", "[expression]") {
   Evaluator eval;
   REQUIRE(std::isnan(eval("sqrt(-1)")));

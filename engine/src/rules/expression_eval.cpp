@@ -50,7 +50,10 @@ double evaluate(const Expression& expression, const EvalContext& context) noexce
       case OpCode::greater: --top; stack[top] = stack[top] > stack[top + 1] ? 1.0 : 0.0; break;
       case OpCode::greater_equal: --top; stack[top] = stack[top] >= stack[top + 1] ? 1.0 : 0.0; break;
       case OpCode::equal: --top; stack[top] = stack[top] == stack[top + 1] ? 1.0 : 0.0; break;
-      case OpCode::not_equal: --top; stack[top] = stack[top] != stack[top + 1] ? 1.0 : 0.0; break;
+      case OpCode::not_equal:  // a comparison with NaN is false (rules/README.md), unlike IEEE's !=
+        --top;
+        stack[top] = stack[top] != stack[top + 1] && !std::isnan(stack[top]) && !std::isnan(stack[top + 1]) ? 1.0 : 0.0;
+        break;
       case OpCode::jump: pc = in.index - 1; break;
       case OpCode::jump_if_false:
         if (!(stack[top--] != 0.0) || std::isnan(stack[top + 1])) pc = in.index - 1;
