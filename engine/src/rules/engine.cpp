@@ -89,6 +89,7 @@ void Engine::set_slot(FactId fact, int slot, double value) {
   double& current = memory_.slots(fact)[slot];
   if (same_value(current, value)) return;
   current = value;
+  memory_.touch(fact);  // recency is the time of the latest change, not of the first in a batch
   mark_changed(fact);
 }
 
@@ -197,8 +198,6 @@ void Engine::match_rule_for_parameters(int rule) {
 
 void Engine::settle() {
   for (FactId fact : changed_)
-    if (is_changed_[fact]) memory_.touch(fact);
-  for (FactId fact : changed_)
     if (is_changed_[fact]) match_fact(fact);
   if (any_parameter_changed_) {
     for (std::size_t p = 0; p < parameters_.size(); ++p) {
@@ -271,12 +270,12 @@ RunResult Engine::run() noexcept {
   const int groups = static_cast<int>(rules_->groups.size());
   for (int group = 0; group < groups && !halted_; ++group) {
     for (;;) {
-      if (result.firings >= options_.max_firings_per_run) {
+      const int next = agenda_.next(group);
+      if (next < 0) break;
+      if (result.firings >= options_.max_firings_per_run) {  // only a firing left undone hits the cap
         result.status = RunStatus::firing_cap;
         return result;
       }
-      const int next = agenda_.next(group);
-      if (next < 0) break;
       const Activation activation = agenda_.take(next);
       fire(activation);
       ++result.firings;
