@@ -4,14 +4,16 @@
 
 #include "paper_fixture.hpp"
 
-TEST_CASE("start_at_root: a new sample resets the node to the root ([a0, b0], c = 0) and predicts there", "[paper]") {
+TEST_CASE("new_sample + start_at_root: a new sample resets the node to the root ([a0, b0], c = 0) and predicts there", "[paper]") {
   PaperSearch s;
   s.y0 = 1.0;
   s.gain = 2.0;
   s.set_parameter("eps", 1e9);  // stop right after the root so only the start is seen
   s.sample_at(5, 4.0);
   REQUIRE(s.fired().size() >= 1);
-  CHECK(s.fired()[0] == "start_at_root");
+  CHECK(s.fired()[0] == "new_sample");
+  REQUIRE(s.engine->trace().proofs().size() == 1);  // start_node proved by the root rule (learn_start = 0)
+  CHECK(s.rules->rules[s.engine->trace().proofs()[0].rule].name == "start_at_root");
   CHECK(s.node_slot("a") == -30);
   CHECK(s.node_slot("b") == 30);
   CHECK(s.node_slot("k") == 5);
@@ -21,11 +23,11 @@ TEST_CASE("start_at_root: a new sample resets the node to the root ([a0, b0], c 
   CHECK(s.predictions == 1);
 }
 
-TEST_CASE("start_at_root fires once per sample: the same sample number does not restart the search", "[paper]") {
+TEST_CASE("new_sample fires once per sample: the same sample number does not restart the search", "[paper]") {
   PaperSearch s;
   s.sample_at(1, 4.0);
   const auto first = s.fired();
-  CHECK(std::count(first.begin(), first.end(), "start_at_root") == 1);
+  CHECK(std::count(first.begin(), first.end(), "new_sample") == 1);
   s.engine->run();
   CHECK(s.fired().empty());
 }
@@ -63,7 +65,7 @@ TEST_CASE("converged: |e| <= eps stops the search and keeps c", "[paper]") {
   s.y0 = 3.0;
   s.gain = 1.0;
   s.sample_at(1, 3.005);  // root error -0.005, within eps = 0.01
-  CHECK(s.fired() == std::vector<std::string>{"start_at_root", "converged"});
+  CHECK(s.fired() == std::vector<std::string>{"new_sample", "converged"});
   CHECK(s.node_slot("done") == 1);
   CHECK(s.node_slot("c") == 0);
 }

@@ -30,10 +30,12 @@ void print_summary_table(std::ostream& out, const RunReport& report) {
     out << line;
   }
   out << "iterations per sample: mean " << fixed(report.iterations_mean, "%.3f") << ", max " << report.iterations_max
-      << "; firings per sample: mean " << fixed(report.firings_mean, "%.3f") << ", max " << report.firings_max << "\n";
+      << "; firings per sample: mean " << fixed(report.firings_mean, "%.3f") << ", max " << report.firings_max
+      << "; predictions per sample: " << fixed(report.predictions_mean, "%.3f") << "\n";
   out << "timeouts " << (report.counters.count("timeouts") ? report.counters.at("timeouts") : 0) << ", bound hits "
       << (report.counters.count("bound_hits") ? report.counters.at("bound_hits") : 0) << ", passed through "
-      << report.passthrough_samples << " axis-samples\n";
+      << report.passthrough_samples << " axis-samples"
+      << (report.operator_requests ? ", operator asked " + std::to_string(report.operator_requests) + " times" : "") << "\n";
 }
 
 std::string summary_json(const RunReport& report) {
@@ -56,6 +58,7 @@ std::string summary_json(const RunReport& report) {
   }
   j["iterations_per_step"] = {{"mean", report.iterations_mean}, {"max", report.iterations_max}};
   j["firings_per_step"] = {{"mean", report.firings_mean}, {"max", report.firings_max}};
+  j["predictions_per_step"] = report.predictions_mean;
   j["rules_fired"] = nlohmann::ordered_json::object();
   for (const auto& [name, count] : report.rules_fired) j["rules_fired"][name] = count;
   auto counter = [&](const char* name) { return report.counters.count(name) ? report.counters.at(name) : 0; };
@@ -65,6 +68,7 @@ std::string summary_json(const RunReport& report) {
   j["passthrough_samples"] = report.passthrough_samples;
   j["firing_cap_samples"] = report.firing_cap_samples;
   j["fault_samples"] = report.fault_samples;
+  j["operator_requests"] = report.operator_requests;
   return j.dump(2);
 }
 

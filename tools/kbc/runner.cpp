@@ -24,10 +24,18 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
   const int horizon = scenario.predictor.horizon;
 
   auto predictor = make_predictor(scenario);
-  auto controller = Controller::create(scenario.rules, predictor, axes, scenario.parameters, scenario.controller, diagnostics);
+  RunReport report;
+  ControllerOptions options = scenario.controller;
+  if (scenario.rules->find_function("ask_operator")) {
+    // The CLI's stand-in operator: counts the request and answers with the configured default.
+    options.functions.emplace_back("ask_operator", [&report, factor = scenario.operator_factor](const double* args, int) {
+      ++report.operator_requests;
+      return args[2] * factor;
+    });
+  }
+  auto controller = Controller::create(scenario.rules, predictor, axes, scenario.parameters, options, diagnostics);
   if (!controller) return std::nullopt;
 
-  RunReport report;
   report.scenario = scenario.name;
   report.predictor = predictor->name();
   report.steps = steps;
@@ -60,7 +68,7 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
   auto state = plant.make_state();
   if (auto* oracle = dynamic_cast<OracleState*>(&controller->predictor_state())) oracle->track(state.get());
   const auto& rules = controller->engine().rules();
-  long iteration_sum = 0, firing_sum = 0;
+  long iteration_sum = 0, firing_sum = 0, prediction_sum = 0;
   for (long k = 0; k <= steps; ++k) {
     plant.output(*state, y.data());
     for (int a = 0; a < axes; ++a) report.axes[a].output[k] = y[a];
@@ -74,6 +82,7 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
     if (status == StepStatus::fault) ++report.fault_samples;
     report.firings[k] = controller->last_firings();
     firing_sum += controller->last_firings();
+    prediction_sum += controller->last_predictions();
     report.firings_max = std::max(report.firings_max, controller->last_firings());
     for (int a = 0; a < axes; ++a) {
       const AxisReport& ar = controller->report(a);
@@ -100,6 +109,7 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
   }
   report.iterations_mean = steps > 0 ? static_cast<double>(iteration_sum) / (static_cast<double>(steps) * axes) : 0;
   report.firings_mean = steps > 0 ? static_cast<double>(firing_sum) / static_cast<double>(steps) : 0;
+  report.predictions_mean = steps > 0 ? static_cast<double>(prediction_sum) / (static_cast<double>(steps) * axes) : 0;
   for (std::size_t i = 0; i < rules.rules.size(); ++i) {
     const auto count = controller->engine().firing_count(static_cast<int>(i));
     report.rules_fired[rules.rules[i].name] = count;

@@ -36,6 +36,8 @@ struct RunReport {
   long passthrough_samples = 0;  // axis-samples passed through (predictor not trusted, or a fault)
   long firing_cap_samples = 0;
   long fault_samples = 0;
+  long operator_requests = 0;    // the rules asked the operator for a new bound
+  double predictions_mean = 0;   // predictor evaluations per sample
   std::vector<int> firings;      // per sample
 };
 

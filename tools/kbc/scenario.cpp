@@ -27,6 +27,7 @@ class ScenarioLoader {
   ScenarioLoader(Reader& in, Scenario& out) : in_(in), out_(out) {}
 
   void load(const YAML::Node& root) {
+    if (looks_like_rule_file(root)) return;
     in_.check_map(root, "scenario", {"steps", "plant", "servo", "trajectory", "predictor", "controller"},
                   {"name", "description", "sample_time"});
     if (!root.IsMap()) return;
@@ -52,6 +53,36 @@ class ScenarioLoader {
   }
 
  private:
+  // `kbc validate` reads a file as a rule base only when a line starts with `rules:`; a rule file
+  // without one would otherwise get a list of every scenario key as missing.
+  bool looks_like_rule_file(const YAML::Node& root) {
+    if (!root.IsMap() || Reader::get(root, "steps") || Reader::get(root, "controller")) return false;
+    for (const char* key : {"rules", "kbc", "templates", "functions", "groups", "require"}) {
+      if (!Reader::get(root, key)) continue;
+      in_.error(root, std::string("this looks like a rule file (it has '") + key +
+                          "'), but it has no top-level 'rules:' line, so it was read as a scenario;"
+                          " a rule file needs its list of rules under 'rules:' at the start of a line");
+      return true;
+    }
+    return false;
+  }
+
+  // A file the scenario refers to must exist and be readable. It is reported at the reference, as
+  // missing input (exit 66): the scenario names it, but the fault may be elsewhere.
+  bool readable(const std::string& path, const YAML::Node& reference, const std::string& what) {
+    std::error_code ec;
+    const fs::file_status status = fs::status(path, ec);
+    std::string why;
+    if (!fs::exists(status)) why = "no such file";
+    else if (fs::is_directory(status)) why = "it is a directory";
+    else if (!std::ifstream(path)) why = "permission denied or unreadable";
+    if (why.empty()) return true;
+    const std::string written = reference.IsScalar() ? reference.Scalar() : path;
+    in_.diagnostics().missing_input(in_.where(reference), "cannot open " + what + " '" + written + "'" +
+                                                              (written == path ? "" : " (" + path + ")") + ": " + why);
+    return false;
+  }
+
   std::optional<std::string> type_of(const YAML::Node& node, const std::string& what,
                                      const std::vector<std::string>& known) {
     auto t = Reader::get(node, "type");
@@ -187,60 +218,64 @@ class ScenarioLoader {
   // CSV: a header naming the axes (optional leading k or t column), one row per sample from k = 0.
   void csv(const YAML::Node& node) {
     if (!in_.check_map(node, "trajectory", {"type", "path"}, {})) return;
-    auto rel = in_.text(*Reader::get(node, "path"), "trajectory.path");
+    const YAML::Node path_node = *Reader::get(node, "path");
+    auto rel = in_.text(path_node, "trajectory.path");
     if (!rel) return;
     const std::string path = resolve(out_.file, *rel);
+    if (!readable(path, path_node, "trajectory file")) return;
     std::ifstream file(path);
-    if (!file) { in_.diagnostics().missing_input({path, 0, 0}, "cannot open trajectory file (from " + out_.file + ")"); return; }
     std::string line;
-    std::vector<std::string> header;
     int line_number = 0;
-    auto split = [](const std::string& text) {
-      std::vector<std::string> cells;
-      std::stringstream ss(text);
-      std::string cell;
-      while (std::getline(ss, cell, ',')) {
-        const auto b = cell.find_first_not_of(" \t\r"), e = cell.find_last_not_of(" \t\r");
-        cells.push_back(b == std::string::npos ? std::string() : cell.substr(b, e - b + 1));
-      }
-      if (!text.empty() && text.back() == ',') cells.emplace_back();
-      return cells;
-    };
     Diagnostics& d = in_.diagnostics();
     if (!std::getline(file, line)) { d.error({path, 1, 1}, "trajectory file is empty; expected a header row"); return; }
     ++line_number;
-    header = split(line);
-    const bool leading_index = !header.empty() && (header[0] == "k" || header[0] == "t");
+    const std::vector<Cell> header = split_csv(line);
+    const bool leading_index = !header.empty() && (header[0].text == "k" || header[0].text == "t");
     const std::size_t first = leading_index ? 1 : 0;
     const std::size_t wanted = static_cast<std::size_t>(axes());
+    int errors = 0;
+    for (std::size_t c = first; c < header.size(); ++c)
+      if (header[c].text.empty()) {
+        d.error({path, 1, header[c].column}, "trajectory header: column " + std::to_string(c + 1) + " has no axis name");
+        ++errors;
+      }
     if (header.size() - first != wanted) {
       d.error({path, 1, 1}, "trajectory header names " + std::to_string(header.size() - first) + " axes; the subsystem has " +
                                 std::to_string(wanted));
       return;
     }
     std::vector<std::vector<double>> columns(wanted);
-    int errors = 0;
-    while (std::getline(file, line) && errors < 20) {
+    long sample = 0;
+    constexpr int max_errors = 20;  // a wrong file has many bad rows; the first ones say enough
+    while (std::getline(file, line)) {
       ++line_number;
       if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-      auto cells = split(line);
+      if (errors >= max_errors) {
+        d.error({path, line_number, 1}, "stopped checking the trajectory file after " + std::to_string(max_errors) + " problems");
+        break;
+      }
+      const std::vector<Cell> cells = split_csv(line);
       if (cells.size() != header.size()) {
         d.error({path, line_number, 1}, "row has " + std::to_string(cells.size()) + " columns; the header has " +
                                             std::to_string(header.size()));
         ++errors;
+        ++sample;
         continue;
       }
-      int column = 1;
       for (std::size_t c = 0; c < cells.size(); ++c) {
-        auto v = yaml::parse_finite_number(cells[c]);
+        auto v = yaml::parse_finite_number(cells[c].text);
         if (!v) {
-          d.error({path, line_number, column}, "'" + cells[c] + "' is not a finite number");
+          d.error({path, line_number, cells[c].column}, "'" + cells[c].text + "' is not a finite number");
           ++errors;
         } else if (c >= first) {
           columns[c - first].push_back(*v);
+        } else if (header[0].text == "k" && *v != static_cast<double>(sample)) {
+          d.error({path, line_number, cells[c].column}, "k = " + cells[c].text + " where " + std::to_string(sample) +
+                                                            " was expected: one row per sample, from k = 0");
+          ++errors;
         }
-        column += static_cast<int>(cells[c].size()) + 1;
       }
+      ++sample;
     }
     if (errors) return;
     out_.trajectory = std::make_shared<TableTrajectory>(std::move(columns));
@@ -248,12 +283,40 @@ class ScenarioLoader {
     csv_path_ = path;
   }
 
+  struct Cell {
+    std::string text;  // without surrounding blanks
+    int column;        // 1-based, of the text's first character
+  };
+  static std::vector<Cell> split_csv(const std::string& line) {
+    std::vector<Cell> cells;
+    std::size_t start = 0;
+    for (;;) {
+      const std::size_t comma = line.find(',', start);
+      const std::string raw = line.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+      const auto b = raw.find_first_not_of(" \t\r"), e = raw.find_last_not_of(" \t\r");
+      if (b == std::string::npos) cells.push_back({std::string(), static_cast<int>(start) + 1});
+      else cells.push_back({raw.substr(b, e - b + 1), static_cast<int>(start + b) + 1});
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+    if (line.find_first_not_of(" \t\r") == std::string::npos) cells.clear();
+    return cells;
+  }
+
   void controller(const YAML::Node& node) {
-    if (!in_.check_map(node, "controller", {"rules"}, {"parameters", "max_firings"})) return;
-    auto rel = in_.text(*Reader::get(node, "rules"), "controller.rules");
+    if (!in_.check_map(node, "controller", {"rules"}, {"parameters", "max_firings", "operator"})) return;
+    if (auto op = Reader::get(node, "operator")) {
+      if (in_.check_map(*op, "controller.operator", {"factor"}, {})) {
+        auto f = in_.number(*Reader::get(*op, "factor"), "controller.operator.factor");
+        if (f && !(*f >= 1)) in_.error(*op, "controller.operator.factor must be 1 (keep the bound) or more");
+        else if (f) out_.operator_factor = *f;
+      }
+    }
+    const YAML::Node rules_node = *Reader::get(node, "rules");
+    auto rel = in_.text(rules_node, "controller.rules");
     if (!rel) return;
     const std::string path = resolve(out_.file, *rel);
-    out_.rules = RuleBase::load_file(path, in_.diagnostics());
+    if (readable(path, rules_node, "rules file")) out_.rules = RuleBase::load_file(path, in_.diagnostics());
     if (auto cap = Reader::get(node, "max_firings")) {
       auto v = in_.integer(*cap, "controller.max_firings");
       if (v && (*v < 1 || *v > 1000000)) in_.error(*cap, "controller.max_firings must be between 1 and 1000000");
@@ -345,7 +408,7 @@ std::optional<Scenario> load_scenario(const std::string& path, const std::vector
   }
   Scenario scenario;
   scenario.file = path;
-  if (root && !local.has_errors()) {
+  if (root) {  // read on after problems such as duplicate keys, to report the others too
     ScenarioLoader loader(reader, scenario);
     loader.load(*root);
     loader.check_length();

@@ -32,6 +32,8 @@ struct Scenario {
   std::shared_ptr<const RuleBase> rules;
   std::vector<ParameterValue> parameters;
   ControllerOptions controller;
+  // The answer the stand-in operator gives when the rules ask for a new bound: the bound times this.
+  double operator_factor = 2.0;
 };
 
 // KEY.PATH=VALUE assignments applied to the scenario's YAML before it is read.

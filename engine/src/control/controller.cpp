@@ -69,6 +69,10 @@ std::unique_ptr<Controller> Controller::create(std::shared_ptr<const RuleBase> r
   s.answer_iterations = bind.slot(s.answer_template, "iterations", nullptr, false);
   s.answer_error = bind.slot(s.answer_template, "error", nullptr, false);
   s.answer_best = bind.slot(s.answer_template, "best", nullptr, false);
+  if (rules->find_binding("learned")) {
+    s.learned_template = bind.template_of("learned");
+    s.learned_axis = bind.slot(s.learned_template, "learned_axis", "axis", true);
+  }
   const Binding* predict_binding = rules->find_binding("predict");
   const std::string predict_name = predict_binding ? predict_binding->value : "predict";
   if (auto f = rules->find_function(predict_name)) {
@@ -90,6 +94,10 @@ std::unique_ptr<Controller> Controller::create(std::shared_ptr<const RuleBase> r
   std::unique_ptr<Controller> c(new Controller(std::move(rules), std::move(predictor), axes, options, s));
   for (std::size_t i = 0; i < parameters.size(); ++i) c->engine_.set_parameter(static_cast<int>(i), parameters[i].value);
   c->engine_.bind_function(predict_name, [raw = c.get()](const double* args, int count) { return raw->predict(args, count); });
+  for (const auto& [name, function] : options.functions) {
+    std::string why;
+    if (!c->engine_.bind_function(name, function, &why)) diagnostics.warning({c->engine_.rules().source_file, 0, 0}, why);
+  }
   for (const auto& missing : c->engine_.unbound_functions())
     diagnostics.error(c->engine_.rules().functions[*c->engine_.rules().find_function(missing)].where,
                       "function '" + missing + "' is declared but the controller provides no such host function");
@@ -115,6 +123,11 @@ Controller::Controller(std::shared_ptr<const RuleBase> rules, std::shared_ptr<co
     const FactId answer = engine_.assert_fact(slots_.answer_template);
     engine_.set_slot(answer, slots_.answer_axis, axis);
     answer_facts_.push_back(answer);
+    if (slots_.learned_template >= 0) {
+      const FactId learned = engine_.assert_fact(slots_.learned_template);
+      engine_.set_slot(learned, slots_.learned_axis, axis);
+      learned_facts_.push_back(learned);
+    }
   }
 }
 
@@ -123,6 +136,7 @@ double Controller::predict(const double* args, int count) noexcept {
   const double axis_value = args[0];
   if (!(axis_value >= 0 && axis_value < axes_) || std::floor(axis_value) != axis_value) return std::nan("");
   const int axis = static_cast<int>(axis_value);
+  ++predictions_;
   return predictor_->predict(*predictor_state_, axis, desired_[axis] + args[1]);
 }
 
@@ -140,7 +154,9 @@ StepStatus Controller::step(const SampleInput& input, double* references) noexce
     engine_.set_slot(sample, slots_.sample_target, input.target[axis]);
     engine_.set_slot(sample, slots_.sample_k, static_cast<double>(input.k));
   }
+  predictions_ = 0;
   last_run_ = engine_.run();
+  last_predictions_ = predictions_;
   StepStatus status = StepStatus::ok;
   if (last_run_.status == RunStatus::capacity_exceeded) status = StepStatus::fault;
   else if (last_run_.status == RunStatus::firing_cap) status = StepStatus::firing_cap;

@@ -2,6 +2,7 @@
 #include "kbc/rules/engine.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 namespace kbc {
@@ -25,7 +26,10 @@ Engine::Engine(std::shared_ptr<const RuleBase> rules, EngineOptions options)
   for (const auto& p : base.parameters) parameters_.push_back(p.value);
   settled_parameters_ = parameters_;
   parameter_changed_.assign(parameters_.size(), 0);
-  host_.resize(base.functions.size());
+  // Until the host binds them, host functions return NaN (conditions on NaN are false): calling
+  // an empty std::function would throw inside run().
+  host_.assign(base.functions.size(), [](const double*, int) { return std::nan(""); });
+  host_bound_.assign(base.functions.size(), 0);
   patterns_by_template_.resize(base.templates.size());
   rules_by_parameter_.resize(base.parameters.size());
   rules_by_goal_.resize(base.goals.size());
@@ -53,14 +57,19 @@ bool Engine::bind_function(std::string_view name, HostFunction function, std::st
     if (error) *error = "the rule base declares no function '" + std::string(name) + "'";
     return false;
   }
+  if (!function) {
+    if (error) *error = "function '" + std::string(name) + "' bound to nothing";
+    return false;
+  }
   host_[*index] = std::move(function);
+  host_bound_[*index] = 1;
   return true;
 }
 
 std::vector<std::string> Engine::unbound_functions() const {
   std::vector<std::string> out;
   for (std::size_t i = 0; i < host_.size(); ++i)
-    if (!host_[i]) out.push_back(rules_->functions[i].name);
+    if (!host_bound_[i]) out.push_back(rules_->functions[i].name);
   return out;
 }
 

@@ -37,6 +37,8 @@ struct AxisReport {
 
 struct ControllerOptions {
   EngineOptions engine;
+  // Host functions the rule base declares besides `predict` (e.g. `ask_operator`), by name.
+  std::vector<std::pair<std::string, HostFunction>> functions;
 };
 
 class Controller {
@@ -58,6 +60,11 @@ class Controller {
   const PredictorState& predictor_state() const { return *predictor_state_; }
   PredictorState& predictor_state() { return *predictor_state_; }
   int last_firings() const { return last_run_.firings; }
+  int last_predictions() const { return last_predictions_; }  // predict() calls in the last step
+  // The per-axis facts of the rule base's `controller.learned` template (what the rules learn), or
+  // an empty list when it declares none.
+  const std::vector<FactId>& learned_facts() const { return learned_facts_; }
+  int learned_template() const { return slots_.learned_template; }
   RunStatus last_run_status() const { return last_run_.status; }
 
  private:
@@ -65,6 +72,7 @@ class Controller {
     int sample_template = -1, sample_axis = -1, sample_k = -1, sample_desired = -1, sample_target = -1;
     int answer_template = -1, answer_axis = -1, answer_augment = -1, answer_iterations = -1, answer_error = -1,
         answer_best = -1;
+    int learned_template = -1, learned_axis = -1;
   };
   Controller(std::shared_ptr<const RuleBase> rules, std::shared_ptr<const Predictor> predictor, int axes,
              const ControllerOptions& options, const Slots& slots);
@@ -75,7 +83,8 @@ class Controller {
   std::unique_ptr<PredictorState> predictor_state_;
   int axes_;
   Slots slots_;
-  std::vector<FactId> sample_facts_, answer_facts_;
+  std::vector<FactId> sample_facts_, answer_facts_, learned_facts_;
+  int predictions_ = 0, last_predictions_ = 0;
   std::vector<double> desired_, applied_;
   std::vector<char> ready_;
   std::vector<AxisReport> reports_;

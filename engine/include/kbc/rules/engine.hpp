@@ -111,6 +111,7 @@ class Engine {
   std::vector<char> parameter_changed_;
   bool any_parameter_changed_ = false;
   std::vector<HostFunction> host_;
+  std::vector<char> host_bound_;
   std::vector<std::vector<PatternRef>> patterns_by_template_;
   std::vector<std::vector<int>> rules_by_parameter_;
   std::vector<FactId> changed_;
