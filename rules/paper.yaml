@@ -28,7 +28,7 @@ parameters:
   N: {default: 60, range: "[1, inf)", integer: true, doc: "iterations before the timeout rule stops the search"}
   # Bound adjustment (Section III.B): what to do when c comes within delta of a0 or b0 while |e| > eps.
   delta: {default: 0.05, range: "(0, inf)", doc: "how close to a bound counts as reaching it"}
-  bound_action: {default: 3, range: "[1, 3]", integer: true, doc: "1 widen the bound, 2 ask the operator, 3 stop with the best c"}
+  bound_action: {default: 3, range: "[0, 3]", integer: true, doc: "0 off, 1 widen the bound, 2 ask the operator, 3 stop with the best c"}
   widen: {default: 2, range: "(1, inf)", doc: "factor by which a bound is widened"}
   a_limit: {default: -1000, doc: "hard limit below which a0 is never widened"}
   b_limit: {default: 1000, doc: "hard limit above which b0 is never widened"}

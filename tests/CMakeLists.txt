@@ -16,3 +16,9 @@ foreach(scenario ${scenario_files})
   add_test(NAME "validate: ${name}" COMMAND kbc_cli validate ${scenario})
 endforeach()
 add_test(NAME "validate: rules/paper.yaml" COMMAND kbc_cli validate ${PROJECT_SOURCE_DIR}/rules/paper.yaml)
+
+# YAML rule tests (kbc test), and proof that they can fail.
+file(GLOB rule_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rules/*.yaml)
+add_test(NAME "rule tests: tests/rules" COMMAND kbc_cli test ${rule_tests})
+add_test(NAME "rule tests: a broken rule fails its test"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rules/check_broken_rule.sh $<TARGET_FILE:kbc_cli> ${PROJECT_SOURCE_DIR})

@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "report.hpp"
+#include "rule_test.hpp"
 #include "runner.hpp"
 #include "scenario.hpp"
 #include "yaml/yaml_reader.hpp"
@@ -93,6 +94,24 @@ int validate_command(const std::vector<std::string>& files) {
   return worst;
 }
 
+int test_command(const std::vector<std::string>& files) {
+  kbc::RuleTestSummary total;
+  int worst = exit_ok;
+  for (const auto& file : files) {
+    kbc::Diagnostics diagnostics;
+    const auto summary = kbc::run_rule_tests(file, std::cout, diagnostics);
+    if (diagnostics.has_errors()) {
+      const int code = exit_for(diagnostics);
+      if (code == exit_missing || worst == exit_ok || worst == 1) worst = code;
+    }
+    total.passed += summary.passed;
+    total.failed += summary.failed;
+  }
+  std::cout << total.passed << " passed, " << total.failed << " failed\n";
+  if (worst != exit_ok) return worst;
+  return total.failed > 0 ? 1 : exit_ok;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -105,6 +124,7 @@ int main(int argc, char** argv) {
       "  kbc run scenarios/paper_linear_sine.yaml --set predictor.type=oracle --format json\n"
       "  kbc run scenarios/paper_linear_step.yaml --out out/step --set controller.parameters.K=0.5\n"
       "  kbc validate rules/paper.yaml scenarios/*.yaml\n"
+      "  kbc test tests/rules/*.yaml\n"
       "Exit codes: 0 ok, 1 check failed, 64 usage, 65 invalid file, 66 missing file, 70 internal error");
   std::string log_level = "warn";
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")
@@ -130,6 +150,12 @@ int main(int argc, char** argv) {
   validate_cmd->footer("Examples:\n  kbc validate rules/paper.yaml\n  kbc validate scenarios/*.yaml");
   validate_cmd->add_option("files", files, "Rule or scenario files")->required();
 
+  std::vector<std::string> test_files;
+  auto* test_cmd = app.add_subcommand("test", "Run YAML rule tests: given facts, expect these firings and slot values");
+  test_cmd->footer("Examples:\n  kbc test tests/rules/*.yaml\n"
+                   "Exit codes: 0 all passed, 1 a test failed, 65 an invalid test file, 66 a missing one");
+  test_cmd->add_option("files", test_files, "Rule test files")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -142,6 +168,7 @@ int main(int argc, char** argv) {
   try {
     if (*run_cmd) return run_command(run);
     if (*validate_cmd) return validate_command(files);
+    if (*test_cmd) return test_command(test_files);
   } catch (const std::exception& e) {
     std::cerr << "kbc: internal error: " << e.what() << "\n";
     return exit_internal;
