@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "explain.hpp"
 #include "report.hpp"
 #include "rule_test.hpp"
 #include "runner.hpp"
@@ -94,6 +95,62 @@ int validate_command(const std::vector<std::string>& files) {
   return worst;
 }
 
+struct ExplainArgs {
+  std::string scenario;
+  std::vector<std::string> sets;
+  long step = 0;
+  std::string axis = "0";
+  std::string why_not;
+};
+
+int explain_command(const ExplainArgs& args) {
+  std::vector<kbc::Override> overrides;
+  for (const auto& s : args.sets) {
+    auto o = kbc::parse_override(s);
+    if (!o) {
+      std::cerr << "kbc explain: --set takes KEY.PATH=VALUE, got '" << s << "'\n";
+      return exit_usage;
+    }
+    overrides.push_back(*o);
+  }
+  kbc::Diagnostics diagnostics;
+  auto scenario = kbc::load_scenario(args.scenario, overrides, diagnostics);
+  if (!scenario) return exit_for(diagnostics);
+  if (args.step < 0 || args.step >= scenario->steps) {
+    std::cerr << "kbc explain: --step must be between 0 and " << scenario->steps - 1 << "\n";
+    return exit_usage;
+  }
+  kbc::ExplainRequest request;
+  request.step = args.step;
+  int axis = -1;
+  for (int a = 0; a < scenario->subsystem->axes(); ++a)
+    if (scenario->subsystem->axis_name(a) == args.axis || std::to_string(a) == args.axis) axis = a;
+  if (axis < 0) {
+    std::cerr << "kbc explain: no axis '" << args.axis << "'\n";
+    return exit_usage;
+  }
+  request.axis = axis;
+  if (!args.why_not.empty()) {
+    if (!scenario->rules->find_rule(args.why_not)) {
+      std::cerr << "kbc explain: the rule base has no rule '" << args.why_not << "'\n";
+      return exit_usage;
+    }
+    request.why_not = args.why_not;
+  }
+  kbc::RunOptions options;
+  options.stop_after = args.step;
+  std::vector<double> y(scenario->subsystem->axes());
+  options.before_step = [&](long k, kbc::Controller& c) { if (k == args.step) c.engine().set_tracing(true); };
+  options.after_step = [&](long k, kbc::Controller& c) {
+    if (k != args.step) return;
+    const auto& xd = *scenario->trajectory;
+    kbc::explain_sample(std::cout, c, request, scenario->subsystem->axis_name(axis), xd.value(axis, k),
+                        xd.value(axis, k + scenario->predictor.horizon), c.last_output(axis));
+  };
+  if (!kbc::run_scenario(*scenario, options, diagnostics)) return exit_for(diagnostics);
+  return exit_ok;
+}
+
 int test_command(const std::vector<std::string>& files) {
   kbc::RuleTestSummary total;
   int worst = exit_ok;
@@ -150,6 +207,17 @@ int main(int argc, char** argv) {
   validate_cmd->footer("Examples:\n  kbc validate rules/paper.yaml\n  kbc validate scenarios/*.yaml");
   validate_cmd->add_option("files", files, "Rule or scenario files")->required();
 
+  ExplainArgs explain;
+  auto* explain_cmd = app.add_subcommand("explain", "Explain one sample: the firings, proofs and values, or why a rule did not fire");
+  explain_cmd->footer("Examples:\n  kbc explain scenarios/paper_linear_sine.yaml --step 150\n"
+                      "  kbc explain scenarios/paper_linear_sine.yaml --step 150 --why-not increase\n"
+                      "  kbc explain scenarios/paper_robot_inaccurate_sine.yaml --step 40 --axis q2");
+  explain_cmd->add_option("scenario", explain.scenario, "Scenario YAML file")->required();
+  explain_cmd->add_option("--step", explain.step, "The sample k to explain")->required();
+  explain_cmd->add_option("--axis", explain.axis, "Axis name or index (default 0)");
+  explain_cmd->add_option("--why-not", explain.why_not, "Explain why this rule did not fire");
+  explain_cmd->add_option("--set", explain.sets, "Override a scenario key: KEY.PATH=VALUE (repeatable)");
+
   std::vector<std::string> test_files;
   auto* test_cmd = app.add_subcommand("test", "Run YAML rule tests: given facts, expect these firings and slot values");
   test_cmd->footer("Examples:\n  kbc test tests/rules/*.yaml\n"
@@ -169,6 +237,7 @@ int main(int argc, char** argv) {
     if (*run_cmd) return run_command(run);
     if (*validate_cmd) return validate_command(files);
     if (*test_cmd) return test_command(test_files);
+    if (*explain_cmd) return explain_command(explain);
   } catch (const std::exception& e) {
     std::cerr << "kbc: internal error: " << e.what() << "\n";
     return exit_internal;

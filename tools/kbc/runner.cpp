@@ -16,7 +16,7 @@ double mean_square_error(const std::vector<double>& output, const std::vector<do
   return sum / static_cast<double>(n - first);
 }
 
-std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions&, Diagnostics& diagnostics) {
+std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions& run_options, Diagnostics& diagnostics) {
   const Subsystem& plant = *scenario.subsystem;
   const Trajectory& xd = *scenario.trajectory;
   const int axes = plant.axes();
@@ -77,7 +77,9 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
       desired[a] = xd.value(a, k);
       target[a] = xd.value(a, k + horizon);
     }
+    if (run_options.before_step) run_options.before_step(k, *controller);
     const StepStatus status = controller->step({k, y.data(), desired.data(), target.data()}, r.data());
+    if (run_options.after_step) run_options.after_step(k, *controller);
     if (status == StepStatus::firing_cap) ++report.firing_cap_samples;
     if (status == StepStatus::fault) ++report.fault_samples;
     report.firings[k] = controller->last_firings();
@@ -98,6 +100,7 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
       if (k > 0) s.max_abs_augment_change = std::max(s.max_abs_augment_change, std::fabs(s.augment[k] - s.augment[k - 1]));
     }
     plant.step(*state, r.data());
+    if (k == run_options.stop_after) break;
   }
 
   for (auto& s : report.axes) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -43,6 +44,9 @@ struct RunReport {
 
 struct RunOptions {
   bool keep_series = true;
+  // Called around the controller's step of every sample (e.g. to trace one sample and explain it).
+  std::function<void(long k, Controller& controller)> before_step, after_step;
+  long stop_after = -1;  // end the controlled run after this sample (-1: run them all)
 };
 
 // Builds the controller and runs; nullopt with diagnostics if the controller cannot be built.

@@ -114,6 +114,7 @@ Controller::Controller(std::shared_ptr<const RuleBase> rules, std::shared_ptr<co
       slots_(slots),
       desired_(axes, 0.0),
       applied_(axes, 0.0),
+      outputs_(axes, 0.0),
       ready_(axes, 0),
       reports_(axes) {
   for (int axis = 0; axis < axes; ++axis) {
@@ -141,7 +142,10 @@ double Controller::predict(const double* args, int count) noexcept {
 }
 
 StepStatus Controller::step(const SampleInput& input, double* references) noexcept {
-  for (int axis = 0; axis < axes_; ++axis) desired_[axis] = input.desired[axis];
+  for (int axis = 0; axis < axes_; ++axis) {
+    desired_[axis] = input.desired[axis];
+    outputs_[axis] = input.outputs[axis];
+  }
   predictor_->observe(*predictor_state_, input.outputs, first_sample_ ? input.outputs : applied_.data());
   first_sample_ = false;
   predictor_->begin_sample(*predictor_state_, input.desired);

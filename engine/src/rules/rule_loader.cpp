@@ -21,12 +21,25 @@ const char* reserved_words[] = {"and", "or", "not", "true", "false"};
 bool is_reserved(const std::string& s) {
   return std::find(std::begin(reserved_words), std::end(reserved_words), s) != std::end(reserved_words);
 }
+int paren_balance(const std::string& s) {
+  return static_cast<int>(std::count(s.begin(), s.end(), '(') - std::count(s.begin(), s.end(), ')'));
+}
+
+// Variables of a rule whose pattern is already reported as broken (its template is unknown or
+// unusable, or `match` itself is bad): uses of them are not reported again.
+struct Unresolved {
+  std::set<std::string> variables;
+  bool all = false;  // `match` is missing or not a map: every variable is unresolved
+  bool covers(std::string_view variable) const { return all || variables.count(std::string(variable)) > 0; }
+};
 
 // Resolves names for one rule: its pattern variables, the parameters and the host functions.
+// A failed look-up with an empty error message means "already reported".
 class RuleScope final : public NameResolver {
  public:
-  RuleScope(const RuleBase& base, const std::vector<Pattern>* patterns, bool actions)
-      : base_(base), patterns_(patterns), actions_(actions) {}
+  RuleScope(const RuleBase& base, const std::vector<Pattern>* patterns, bool actions,
+            const Unresolved* unresolved = nullptr)
+      : base_(base), patterns_(patterns), actions_(actions), unresolved_(unresolved) {}
   std::optional<SlotRef> slot(std::string_view variable, std::string_view slot, std::string& error) const override {
     if (patterns_) {
       for (std::size_t p = 0; p < patterns_->size(); ++p) {
@@ -38,11 +51,15 @@ class RuleScope final : public NameResolver {
         return std::nullopt;
       }
     }
+    if (unresolved_ && unresolved_->covers(variable)) {
+      error.clear();
+      return std::nullopt;
+    }
     std::vector<std::string> vars;
     if (patterns_) for (const auto& p : *patterns_) vars.push_back(p.variable);
     error = "unknown variable '" + std::string(variable) + "'" +
-            (vars.empty() ? std::string(" (this expression may use parameters only)")
-                          : yaml::did_you_mean(variable, vars) + " (bind it in 'match')");
+            (!patterns_ ? std::string(" (this expression may use parameters only)")
+                        : yaml::did_you_mean(variable, vars) + " (bind it in 'match')");
     return std::nullopt;
   }
   std::optional<int> parameter(std::string_view name) const override { return base_.find_parameter(name); }
@@ -61,6 +78,7 @@ class RuleScope final : public NameResolver {
   const RuleBase& base_;
   const std::vector<Pattern>* patterns_;
   bool actions_;
+  const Unresolved* unresolved_;
 };
 
 class Loader {
@@ -105,12 +123,18 @@ class Loader {
   void templates(const YAML::Node& node) {
     if (!in_.check_open_map(node, "templates")) return;
     for (auto it = node.begin(); it != node.end(); ++it) {
-      if (!name_ok(it->first, "template")) continue;
+      if (!name_ok(it->first, "template")) {
+        unusable_templates_.insert(it->first.Scalar());
+        continue;
+      }
       Template t;
       t.name = it->first.Scalar();
       t.where = in_.where(it->first);
       const std::string what = "template '" + t.name + "'";
-      if (!in_.check_open_map(it->second, what + " (a map of slot: default value)")) continue;
+      if (!in_.check_open_map(it->second, what + " (a map of slot: default value)")) {
+        unusable_templates_.insert(t.name);
+        continue;
+      }
       for (auto s = it->second.begin(); s != it->second.end(); ++s) {
         if (!name_ok(s->first, "slot")) continue;
         auto value = in_.number(s->second, what + " slot '" + s->first.Scalar() + "' default");
@@ -133,7 +157,7 @@ class Loader {
       p.name = it->first.Scalar();
       p.where = in_.where(it->second);
       const std::string what = "parameter '" + p.name + "'";
-      const YAML::Node& spec = it->second;
+      const YAML::Node spec = it->second;  // yaml-cpp iterators yield temporaries: copy the handle
       bool ok = true;
       if (spec.IsMap()) {
         if (!in_.check_map(spec, what, {"default"}, {"range", "integer", "doc"})) ok = false;
@@ -146,8 +170,8 @@ class Loader {
         if (auto r = yaml::Reader::get(spec, "range")) ok = range(*r, what, p) && ok;
         if (auto i = yaml::Reader::get(spec, "integer")) p.integer = in_.boolean(*i, what + " integer").value_or(false);
         if (auto d = yaml::Reader::get(spec, "doc")) p.doc = in_.text(*d, what + " doc").value_or("");
-      } else {
-        auto v = in_.number(spec, what);
+      } else {  // `K: 0.6`, the default alone
+        auto v = in_.number(spec, what + " default");
         ok = v.has_value();
         p.value = v.value_or(0.0);
       }
@@ -195,8 +219,11 @@ class Loader {
       f.name = it->first.Scalar();
       f.where = in_.where(it->first);
       const std::string what = "function '" + f.name + "'";
-      if (!in_.check_map(it->second, what, {"args"}, {"doc"})) continue;
-      auto args = in_.integer(*yaml::Reader::get(it->second, "args"), what + " args");
+      // Declared even when its spec has other problems, so that calls to it are checked normally.
+      in_.check_map(it->second, what, {"args"}, {"doc"});
+      const auto args_node = yaml::Reader::get(it->second, "args");
+      if (!args_node) continue;
+      auto args = in_.integer(*args_node, what + " args");
       if (args && (*args < 0 || *args > 8)) in_.error(it->second, what + " args must be between 0 and 8");
       f.arity = static_cast<int>(args.value_or(0));
       if (auto d = yaml::Reader::get(it->second, "doc")) f.doc = in_.text(*d, what + " doc").value_or("");
@@ -226,13 +253,40 @@ class Loader {
       return std::nullopt;
     }
     CompileError error;
-    auto compiled = compile_expression(node.Scalar(), scope, error);
-    if (!compiled) in_.diagnostics().error(in_.where_in_scalar(node, error.offset), what + ": " + error.message);
+    const std::string& text = node.Scalar();
+    auto compiled = compile_expression(text, scope, error);
+    if (compiled || error.message.empty()) return compiled;  // an empty message: already reported
+    // "Ends too early" errors are at the end of the text; point at its last character instead.
+    const auto last = text.find_last_not_of(" \t\r\n");
+    const bool at_end = last == std::string::npos || error.offset > static_cast<int>(last);
+    const int offset = at_end && last != std::string::npos ? static_cast<int>(last) : error.offset;
+    std::string message = what + ": " + error.message;
+    // Commas belong to an expression only between parentheses: one left open means YAML took it.
+    if (at_end && paren_balance(text) > 0 && in_.cut_at_flow_comma(node)) {
+      message += " (inside [...] or {...} a ',' ends an unquoted YAML value, which cut this expression short:"
+                 " quote the expression)";
+      cut_open_ = paren_balance(text);
+    }
+    in_.diagnostics().error(in_.where_in_scalar(node, offset), message);
     return compiled;
   }
 
+  // The rest of an expression cut at a flow comma follows as sibling items or keys ("0", "1)"):
+  // they are skipped, not reported again, until its parentheses balance.
+  bool fragment(const YAML::Node& node) {
+    if (cut_open_ <= 0 || !node.IsScalar()) {
+      cut_open_ = 0;
+      return false;
+    }
+    cut_open_ += paren_balance(node.Scalar());
+    return true;
+  }
+
   void requirements(const YAML::Node& node) {
-    if (!node.IsSequence()) { in_.error(node, "require must be a list of {check, message}"); return; }
+    if (!node.IsSequence()) {
+      in_.error(node, "require must be a list of {check, message}, got " + yaml::describe(node));
+      return;
+    }
     RuleScope scope(out_, nullptr, false);
     for (auto it = node.begin(); it != node.end(); ++it) {
       if (!in_.check_map(*it, "requirement", {"check"}, {"message"})) continue;
@@ -251,24 +305,28 @@ class Loader {
   }
 
   void rules(const YAML::Node& node) {
-    if (!node.IsSequence()) { in_.error(node, "rules must be a list of rules"); return; }
+    if (!node.IsSequence()) { in_.error(node, "rules must be a list of rules, got " + yaml::describe(node)); return; }
     if (node.size() == 0) in_.error(node, "the rule base has no rules");
-    for (auto it = node.begin(); it != node.end(); ++it) rule(*it);
+    int number = 0;
+    for (auto it = node.begin(); it != node.end(); ++it) rule(*it, ++number);
   }
 
-  void rule(const YAML::Node& node) {
-    if (!in_.check_map(node, "rule", {"name", "match", "then"}, {"group", "salience", "if", "doc", "counter", "concludes", "requires"}) &&
+  void rule(const YAML::Node& node, int number) {
+    const std::string nth = "rule #" + std::to_string(number);  // for messages until its name is known
+    if (!in_.check_map(node, nth, {"name", "match", "then"}, {"group", "salience", "if", "doc", "counter", "concludes", "requires"}) &&
         !node.IsMap())
       return;
     Rule r;
     r.where = in_.where(node);
     if (auto n = yaml::Reader::get(node, "name")) {
-      if (n->IsScalar() && name_ok(*n, "rule name")) {
+      if (!n->IsScalar()) {
+        in_.error(*n, nth + " name must be a name, got " + yaml::describe(*n));
+      } else if (name_ok(*n, "rule name")) {
         r.name = n->Scalar();
         if (out_.find_rule(r.name)) in_.error(*n, "rule '" + r.name + "' is defined twice");
       }
     }
-    const std::string what = "rule '" + r.name + "'";
+    const std::string what = r.name.empty() ? nth : "rule '" + r.name + "'";
     if (auto g = yaml::Reader::get(node, "group")) {
       if (auto name = in_.text(*g, what + " group")) {
         auto found = std::find(out_.groups.begin(), out_.groups.end(), *name);
@@ -288,7 +346,9 @@ class Loader {
       r.counter = in_.text(*c, what + " counter").value_or("");
       if (!is_identifier(r.counter)) in_.error(*c, what + " counter must be a name such as 'timeouts'");
     }
-    if (auto m = yaml::Reader::get(node, "match")) patterns(*m, what, r);
+    Unresolved unresolved;
+    if (auto m = yaml::Reader::get(node, "match")) patterns(*m, what, r, unresolved);
+    else unresolved.all = true;
     if (auto c = yaml::Reader::get(node, "concludes")) concludes(*c, what, r);
     if (auto q = yaml::Reader::get(node, "requires")) {
       if (!q->IsSequence()) in_.error(*q, what + " requires must be a list of goals such as \"valid(n)\"");
@@ -296,41 +356,50 @@ class Loader {
         for (auto it = q->begin(); it != q->end(); ++it)
           if (auto call = goal_call(*it, what + " requires", r)) r.requires.push_back(std::move(*call));
     }
-    if (auto c = yaml::Reader::get(node, "if")) conditions(*c, what, r);
-    if (auto t = yaml::Reader::get(node, "then")) actions(*t, what, r);
+    if (auto c = yaml::Reader::get(node, "if")) conditions(*c, what, r, unresolved);
+    if (auto t = yaml::Reader::get(node, "then")) actions(*t, what, r, unresolved);
     std::set<int> params;
     for (const auto& c : r.conditions) params.insert(c.test.parameters_used.begin(), c.test.parameters_used.end());
     r.parameters_read.assign(params.begin(), params.end());
     out_.rules.push_back(std::move(r));
   }
 
-  void patterns(const YAML::Node& node, const std::string& what, Rule& r) {
-    if (!in_.check_open_map(node, what + " match (variable: template)")) return;
+  void patterns(const YAML::Node& node, const std::string& what, Rule& r, Unresolved& unresolved) {
+    if (!in_.check_open_map(node, what + " match (variable: template)")) {
+      unresolved.all = true;
+      return;
+    }
     for (auto it = node.begin(); it != node.end(); ++it) {
+      const std::string variable = it->first.Scalar();
+      unresolved.variables.insert(variable);  // until its template resolves, below
       if (!name_ok(it->first, "variable")) continue;
-      auto tname = in_.text(it->second, what + " match." + it->first.Scalar());
+      auto tname = in_.text(it->second, what + " match." + variable);
       if (!tname) continue;
       auto t = out_.find_template(*tname);
       if (!t) {
+        if (unusable_templates_.count(*tname)) continue;  // its definition is reported
         std::vector<std::string> names;
         for (const auto& tp : out_.templates) names.push_back(tp.name);
         in_.error(it->second, what + ": unknown template '" + *tname + "'" + yaml::did_you_mean(*tname, names));
         continue;
       }
-      r.patterns.push_back({it->first.Scalar(), *t});
+      unresolved.variables.erase(variable);
+      r.patterns.push_back({variable, *t});
     }
-    if (r.patterns.empty() && node.IsMap()) in_.error(node, what + " must match at least one fact");
+    if (node.size() == 0) in_.error(node, what + " must match at least one fact");
     if (r.patterns.size() > static_cast<std::size_t>(max_patterns_per_rule))
       in_.error(node, what + " matches more than " + std::to_string(max_patterns_per_rule) + " facts");
   }
 
-  void conditions(const YAML::Node& node, const std::string& what, Rule& r) {
-    RuleScope scope(out_, &r.patterns, false);
+  void conditions(const YAML::Node& node, const std::string& what, Rule& r, const Unresolved& unresolved) {
+    RuleScope scope(out_, &r.patterns, false, &unresolved);
     auto one = [&](const YAML::Node& c) {
       if (auto e = expression(c, scope, what + " condition")) r.conditions.push_back({std::move(*e), in_.where(c)});
     };
+    cut_open_ = 0;
     if (node.IsSequence()) {
-      for (auto it = node.begin(); it != node.end(); ++it) one(*it);
+      for (auto it = node.begin(); it != node.end(); ++it)
+        if (!fragment(*it)) one(*it);
     } else {
       one(node);
     }
@@ -339,13 +408,14 @@ class Loader {
       r.stage_conditions[std::max(0, r.conditions[i].test.last_pattern())].push_back(static_cast<int>(i));
   }
 
-  void actions(const YAML::Node& node, const std::string& what, Rule& r) {
+  void actions(const YAML::Node& node, const std::string& what, Rule& r, const Unresolved& unresolved) {
     if (r.stage_conditions.empty()) r.stage_conditions.assign(std::max<std::size_t>(r.patterns.size(), 1), {});
     if (!node.IsSequence() || node.size() == 0) {
-      in_.error(node, what + " then must be a non-empty list of actions");
+      in_.error(node, what + " then must be a non-empty list of actions, got " +
+                          (node.IsSequence() ? std::string("an empty list") : yaml::describe(node)));
       return;
     }
-    RuleScope scope(out_, &r.patterns, true);
+    RuleScope scope(out_, &r.patterns, true, &unresolved);
     std::vector<bool> retracted(r.patterns.size(), false);
     auto uses_retracted = [&](const Expression& e, const YAML::Node& at) {
       for (std::size_t p = 0; p < retracted.size(); ++p)
@@ -370,14 +440,19 @@ class Loader {
       const std::string kind = key.IsScalar() ? key.Scalar() : std::string();
       if (kind == "set") {
         if (!in_.check_open_map(body, what + " set")) continue;
-        for (auto s = body.begin(); s != body.end(); ++s) set(s->first, s->second, what, r, scope, uses_retracted);
+        cut_open_ = 0;
+        for (auto s = body.begin(); s != body.end(); ++s)
+          if (!fragment(s->first)) set(s->first, s->second, what, r, scope, uses_retracted);
       } else if (kind == "assert") {
         assert_action(body, what, r, scope, uses_retracted);
       } else if (kind == "retract") {
         auto var = in_.text(body, what + " retract");
         if (!var) continue;
         auto p = std::find_if(r.patterns.begin(), r.patterns.end(), [&](const Pattern& x) { return x.variable == *var; });
-        if (p == r.patterns.end()) { in_.error(body, what + ": retract of unknown variable '" + *var + "'"); continue; }
+        if (p == r.patterns.end()) {
+          if (!unresolved.covers(*var)) in_.error(body, what + ": retract of unknown variable '" + *var + "'");
+          continue;
+        }
         Action a;
         a.kind = ActionKind::retract;
         a.pattern = static_cast<int>(p - r.patterns.begin());
@@ -427,7 +502,10 @@ class Loader {
     if (dot != std::string::npos) {
       std::string why;
       auto ref = scope.slot(name.substr(0, dot), name.substr(dot + 1), why);
-      if (!ref) { in_.error(target, what + ": cannot set '" + name + "': " + why); return; }
+      if (!ref) {
+        if (!why.empty()) in_.error(target, what + ": cannot set '" + name + "': " + why);
+        return;
+      }
       a.kind = ActionKind::set_slot;
       a.pattern = ref->pattern;
       a.slot = ref->slot;
@@ -465,7 +543,9 @@ class Loader {
     const YAML::Node slots = body.begin()->second;
     if (!slots.IsNull()) {
       if (!in_.check_open_map(slots, what + " assert " + tkey.Scalar())) return;
+      cut_open_ = 0;
       for (auto s = slots.begin(); s != slots.end(); ++s) {
+        if (fragment(s->first)) continue;
         auto slot = out_.templates[*t].slot(s->first.Scalar());
         if (!slot) {
           in_.error(s->first, what + ": template '" + tkey.Scalar() + "' has no slot '" + s->first.Scalar() + "'" +
@@ -628,6 +708,8 @@ class Loader {
 
   yaml::Reader& in_;
   RuleBase& out_;
+  std::set<std::string> unusable_templates_;  // defined, but too broken to match (already reported)
+  int cut_open_ = 0;                          // parentheses left open by an expression YAML cut short
 };
 
 std::shared_ptr<const RuleBase> finish(yaml::Reader& reader, std::optional<YAML::Node> root, const std::string& name) {

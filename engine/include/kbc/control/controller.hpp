@@ -61,6 +61,7 @@ class Controller {
   PredictorState& predictor_state() { return *predictor_state_; }
   int last_firings() const { return last_run_.firings; }
   int last_predictions() const { return last_predictions_; }  // predict() calls in the last step
+  double last_output(int axis) const { return outputs_[axis]; }  // X(k) of the last step
   // The per-axis facts of the rule base's `controller.learned` template (what the rules learn), or
   // an empty list when it declares none.
   const std::vector<FactId>& learned_facts() const { return learned_facts_; }
@@ -85,7 +86,7 @@ class Controller {
   Slots slots_;
   std::vector<FactId> sample_facts_, answer_facts_, learned_facts_;
   int predictions_ = 0, last_predictions_ = 0;
-  std::vector<double> desired_, applied_;
+  std::vector<double> desired_, applied_, outputs_;
   std::vector<char> ready_;
   std::vector<AxisReport> reports_;
   RunResult last_run_;
