@@ -6,6 +6,7 @@ add_library(kbc_scenario STATIC kbc/scenario.cpp kbc/trajectory.cpp kbc/runner.c
 target_include_directories(kbc_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/kbc)
 target_link_libraries(kbc_scenario PUBLIC kbc::kbc PRIVATE kbc_yaml_internal nlohmann_json::nlohmann_json kbc_warnings)
 
-add_executable(kbc_cli kbc/main.cpp)
+add_executable(kbc_cli kbc/main.cpp kbc/cli_common.cpp kbc/cmd_run.cpp kbc/cmd_validate.cpp kbc/cmd_test.cpp
+  kbc/cmd_explain.cpp)
 set_target_properties(kbc_cli PROPERTIES OUTPUT_NAME kbc)
 target_link_libraries(kbc_cli PRIVATE kbc_scenario kbc_yaml_internal CLI11::CLI11 spdlog::spdlog kbc_warnings)

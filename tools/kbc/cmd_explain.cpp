@@ -1,0 +1,74 @@
+// kbc explain: one sample's firings, proofs and values, or why a rule did not fire.
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "explain.hpp"
+#include "runner.hpp"
+
+namespace kbc::cli {
+
+namespace {
+
+struct ExplainArgs {
+  std::string scenario, axis = "0", why_not;
+  std::vector<std::string> sets;
+  long step = 0;
+};
+
+int explain(const ExplainArgs& args) {
+  auto overrides = parse_overrides(args.sets, "explain");
+  if (!overrides) return exit_usage;
+  Diagnostics diagnostics;
+  auto scenario = load_scenario(args.scenario, *overrides, diagnostics);
+  if (!scenario) return exit_for(diagnostics);
+  if (args.step < 0 || args.step >= scenario->steps) {
+    std::cerr << "kbc explain: --step must be between 0 and " << scenario->steps - 1 << "\n";
+    return exit_usage;
+  }
+  ExplainRequest request;
+  request.step = args.step;
+  request.axis = -1;
+  for (int a = 0; a < scenario->subsystem->axes(); ++a)
+    if (scenario->subsystem->axis_name(a) == args.axis || std::to_string(a) == args.axis) request.axis = a;
+  if (request.axis < 0) {
+    std::cerr << "kbc explain: no axis '" << args.axis << "'\n";
+    return exit_usage;
+  }
+  if (!args.why_not.empty()) {
+    if (!scenario->rules->find_rule(args.why_not)) {
+      std::cerr << "kbc explain: the rule base has no rule '" << args.why_not << "'\n";
+      return exit_usage;
+    }
+    request.why_not = args.why_not;
+  }
+  RunOptions options;
+  options.stop_after = args.step;
+  options.before_step = [&](long k, Controller& c) { if (k == args.step) c.engine().set_tracing(true); };
+  options.after_step = [&](long k, Controller& c) {
+    if (k != args.step) return;
+    const auto& xd = *scenario->trajectory;
+    explain_sample(std::cout, c, request, scenario->subsystem->axis_name(request.axis), xd.value(request.axis, k),
+                   xd.value(request.axis, k + scenario->predictor.horizon), c.last_output(request.axis));
+  };
+  if (!run_scenario(*scenario, options, diagnostics)) return exit_for(diagnostics);
+  return exit_ok;
+}
+
+}  // namespace
+
+void add_explain_command(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<ExplainArgs>();
+  auto* cmd = app.add_subcommand("explain", "Explain one sample: the firings, proofs and values, or why a rule did not fire");
+  cmd->footer("Examples:\n  kbc explain scenarios/paper_linear_sine.yaml --step 150\n"
+              "  kbc explain scenarios/paper_linear_sine.yaml --step 150 --why-not timeout\n"
+              "  kbc explain scenarios/paper_linear_sine.yaml --step 150 --set controller.parameters.learn_start=1");
+  cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
+  cmd->add_option("--step", args->step, "The sample k to explain")->required();
+  cmd->add_option("--axis", args->axis, "Axis name or index (default 0)");
+  cmd->add_option("--why-not", args->why_not, "Explain why this rule did not fire");
+  cmd->add_option("--set", args->sets, "Override a scenario key: KEY.PATH=VALUE (repeatable)");
+  cmd->callback([args, &exit_code] { exit_code = explain(*args); });
+}
+
+}  // namespace kbc::cli

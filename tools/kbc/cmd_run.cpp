@@ -1,0 +1,67 @@
+// kbc run: the baseline and the controlled loop of a scenario, side by side.
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "report.hpp"
+#include "runner.hpp"
+
+namespace kbc::cli {
+
+namespace {
+
+struct RunArgs {
+  std::string scenario, out_dir, format = "text";
+  std::vector<std::string> sets;
+  long steps = 0;
+};
+
+int run(const RunArgs& args) {
+  auto overrides = parse_overrides(args.sets, "run");
+  if (!overrides) return exit_usage;
+  if (args.steps > 0) overrides->push_back({"steps", std::to_string(args.steps)});
+  Diagnostics diagnostics;
+  auto scenario = load_scenario(args.scenario, *overrides, diagnostics);
+  if (!scenario) return exit_for(diagnostics);
+  std::cerr << diagnostics.format();  // warnings
+  spdlog::info("scenario {}: {} steps, rule base {}", scenario->name, scenario->steps, scenario->rules->source_file);
+  auto report = run_scenario(*scenario, {}, diagnostics);
+  if (!report) return exit_for(diagnostics);
+  if (args.format == "json") std::cout << summary_json(*report) << "\n";
+  else print_summary_table(std::cout, *report);
+  if (!args.out_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(args.out_dir, ec);
+    std::ofstream summary(args.out_dir + "/summary.json"), trace(args.out_dir + "/trace.csv");
+    if (ec || !summary || !trace) {
+      std::cerr << args.out_dir << ": error: cannot write the output directory\n";
+      return exit_cannot_create;
+    }
+    summary << summary_json(*report) << "\n";
+    write_trace_csv(trace, *report);
+    spdlog::info("wrote {}/summary.json and {}/trace.csv", args.out_dir, args.out_dir);
+  }
+  return exit_ok;
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<RunArgs>();
+  auto* cmd = app.add_subcommand("run", "Run a scenario: baseline vs knowledge-based controller");
+  cmd->footer("Examples:\n  kbc run scenarios/paper_linear_sine.yaml\n"
+              "  kbc run scenarios/paper_linear_noise.yaml --out out/noise --format json\n"
+              "  kbc run scenarios/paper_linear_ramp.yaml --set controller.parameters.eps=0.001 --steps 2000");
+  cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
+  cmd->add_option("--out", args->out_dir, "Write summary.json and trace.csv into this directory");
+  cmd->add_option("--set", args->sets, "Override a scenario key: KEY.PATH=VALUE (repeatable)");
+  cmd->add_option("--steps", args->steps, "Number of samples (overrides the scenario's steps)")->check(CLI::PositiveNumber);
+  cmd->add_option("--format", args->format, "text or json")->check(CLI::IsMember({"text", "json"}))->capture_default_str();
+  cmd->callback([args, &exit_code] { exit_code = run(*args); });
+}
+
+}  // namespace kbc::cli

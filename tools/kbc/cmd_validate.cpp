@@ -1,0 +1,45 @@
+// kbc validate: check rule bases and scenarios without running them.
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+
+namespace kbc::cli {
+
+namespace {
+
+// A rule file has a top-level `rules:` list; anything else is read as a scenario.
+bool looks_like_rule_base(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("rules:", 0) == 0) return true;
+  return false;
+}
+
+int validate(const std::vector<std::string>& files) {
+  int worst = exit_ok;
+  for (const auto& file : files) {
+    Diagnostics diagnostics;
+    const bool ok = looks_like_rule_base(file) ? RuleBase::load_file(file, diagnostics) != nullptr
+                                               : load_scenario(file, {}, diagnostics).has_value();
+    const int code = exit_for(diagnostics);
+    if (ok) std::cout << file << ": ok\n";
+    if (code == exit_missing || (code == exit_invalid && worst != exit_missing)) worst = code;
+  }
+  return worst;
+}
+
+}  // namespace
+
+void add_validate_command(CLI::App& app, int& exit_code) {
+  auto files = std::make_shared<std::vector<std::string>>();
+  auto* cmd = app.add_subcommand("validate", "Check rule bases and scenarios without running them");
+  cmd->footer("Examples:\n  kbc validate rules/paper.yaml\n  kbc validate scenarios/*.yaml\n"
+              "Exit codes: 0 all valid, 65 a file is invalid, 66 a file is missing");
+  cmd->add_option("files", *files, "Rule or scenario files")->required();
+  cmd->callback([files, &exit_code] { exit_code = validate(*files); });
+}
+
+}  // namespace kbc::cli

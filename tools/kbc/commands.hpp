@@ -1,0 +1,28 @@
+// The kbc subcommands: each adds itself to the CLI11 app; when chosen, it runs and sets the exit
+// code. Results go to stdout, diagnostics to stderr; exit codes per DESIGN.md.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kbc/rules/diagnostics.hpp"
+#include "scenario.hpp"
+
+namespace kbc::cli {
+
+inline constexpr int exit_ok = 0, exit_failed = 1, exit_usage = 64, exit_invalid = 65, exit_missing = 66,
+                     exit_internal = 70, exit_cannot_create = 73;
+
+// Prints the diagnostics and maps them to 0, 65 (invalid) or 66 (missing input).
+int exit_for(const Diagnostics& diagnostics);
+// KEY.PATH=VALUE options; nullopt (after saying why) when one is malformed.
+std::optional<std::vector<Override>> parse_overrides(const std::vector<std::string>& sets, const char* command);
+
+void add_run_command(CLI::App& app, int& exit_code);
+void add_validate_command(CLI::App& app, int& exit_code);
+void add_test_command(CLI::App& app, int& exit_code);
+void add_explain_command(CLI::App& app, int& exit_code);
+
+}  // namespace kbc::cli
