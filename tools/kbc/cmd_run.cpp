@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "learned.hpp"
 #include "report.hpp"
 #include "runner.hpp"
 
@@ -15,7 +16,7 @@ namespace kbc::cli {
 namespace {
 
 struct RunArgs {
-  std::string scenario, out_dir, format = "text";
+  std::string scenario, out_dir, format = "text", save_learned, load_learned;
   std::vector<std::string> sets;
   long steps = 0;
 };
@@ -29,8 +30,23 @@ int run(const RunArgs& args) {
   if (!scenario) return exit_for(diagnostics);
   std::cerr << diagnostics.format();  // warnings
   spdlog::info("scenario {}: {} steps, rule base {}", scenario->name, scenario->steps, scenario->rules->source_file);
-  auto report = run_scenario(*scenario, {}, diagnostics);
+  RunOptions options;
+  std::optional<LearnedKnowledge> learned;
+  if (!args.load_learned.empty()) {
+    learned = load_learned(args.load_learned, *scenario->rules, scenario->subsystem->axes(), diagnostics);
+    if (!learned) return exit_for(diagnostics);
+    options.before_step = [&](long k, Controller& c) { if (k == 0) apply_learned(*learned, c); };
+  }
+  std::string save_error;
+  bool saved = true;
+  if (!args.save_learned.empty())
+    options.after_run = [&](Controller& c) { saved = save_learned(args.save_learned, c, scenario->parameters, save_error); };
+  auto report = run_scenario(*scenario, options, diagnostics);
   if (!report) return exit_for(diagnostics);
+  if (!saved) {
+    std::cerr << args.save_learned << ": error: " << save_error << "\n";
+    return exit_cannot_create;
+  }
   if (args.format == "json") std::cout << summary_json(*report) << "\n";
   else print_summary_table(std::cout, *report);
   if (!args.out_dir.empty()) {
@@ -54,12 +70,16 @@ void add_run_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<RunArgs>();
   auto* cmd = app.add_subcommand("run", "Run a scenario: baseline vs knowledge-based controller");
   cmd->footer("Examples:\n  kbc run scenarios/paper_linear_sine.yaml\n"
+              "  kbc run scenarios/paper_linear_sine_learned.yaml --save-learned out/sine.learned.yaml\n"
+              "  kbc run scenarios/paper_linear_sine_learned.yaml --load-learned out/sine.learned.yaml\n"
               "  kbc run scenarios/paper_linear_noise.yaml --out out/noise --format json\n"
               "  kbc run scenarios/paper_linear_ramp.yaml --set controller.parameters.eps=0.001 --steps 2000");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
   cmd->add_option("--out", args->out_dir, "Write summary.json and trace.csv into this directory");
   cmd->add_option("--set", args->sets, "Override a scenario key: KEY.PATH=VALUE (repeatable)");
   cmd->add_option("--steps", args->steps, "Number of samples (overrides the scenario's steps)")->check(CLI::PositiveNumber);
+  cmd->add_option("--save-learned", args->save_learned, "Save what the rules learned (facts, changed parameters) to FILE");
+  cmd->add_option("--load-learned", args->load_learned, "Start from knowledge saved by --save-learned");
   cmd->add_option("--format", args->format, "text or json")->check(CLI::IsMember({"text", "json"}))->capture_default_str();
   cmd->callback([args, &exit_code] { exit_code = run(*args); });
 }

@@ -103,6 +103,7 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
     if (k == run_options.stop_after) break;
   }
 
+  if (run_options.after_run) run_options.after_run(*controller);
   for (auto& s : report.axes) {
     s.ms_baseline = mean_square_error(s.baseline_output, s.desired);
     s.ms_kbc = mean_square_error(s.output, s.desired);

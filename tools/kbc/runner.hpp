@@ -46,6 +46,7 @@ struct RunOptions {
   bool keep_series = true;
   // Called around the controller's step of every sample (e.g. to trace one sample and explain it).
   std::function<void(long k, Controller& controller)> before_step, after_step;
+  std::function<void(Controller& controller)> after_run;
   long stop_after = -1;  // end the controlled run after this sample (-1: run them all)
 };
 

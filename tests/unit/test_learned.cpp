@@ -1,0 +1,107 @@
+// Learned knowledge survives a run: saved, loaded into a new run, and rejected when it does not fit.
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <fstream>
+
+#include "learned.hpp"
+#include "runner.hpp"
+
+namespace {
+std::string source(const char* path) { return std::string(KBC_SOURCE_DIR) + "/" + path; }
+
+kbc::Scenario learned_sine() {
+  kbc::Diagnostics d;
+  auto s = kbc::load_scenario(source("scenarios/paper_linear_sine_learned.yaml"), {}, d);
+  INFO(d.format());
+  REQUIRE(s);
+  return *s;
+}
+
+std::string write(const std::string& name, const std::string& text) {
+  const std::string path = std::string("/tmp/kbc_test_") + name;
+  std::ofstream(path) << text;
+  return path;
+}
+}  // namespace
+
+TEST_CASE("what the rules learned in one run is saved and, loaded, starts the next run from it", "[learned]") {
+  const auto scenario = learned_sine();
+  const std::string path = "/tmp/kbc_test_learned.yaml";
+  std::vector<double> saved_values;
+  kbc::RunOptions save;
+  std::string error;
+  save.after_run = [&](kbc::Controller& c) {
+    REQUIRE(kbc::save_learned(path, c, scenario.parameters, error));
+    for (int s = 0; s < 7; ++s) saved_values.push_back(c.engine().slot(c.learned_facts()[0], s));
+  };
+  kbc::Diagnostics d;
+  REQUIRE(kbc::run_scenario(scenario, save, d));
+  REQUIRE(saved_values.at(2) > 100);  // count: it learned from most samples
+
+  auto knowledge = kbc::load_learned(path, *scenario.rules, 1, d);
+  INFO(d.format());
+  REQUIRE(knowledge);
+  REQUIRE(knowledge->facts.size() == 1);
+  for (std::size_t s = 0; s < saved_values.size(); ++s) CHECK(knowledge->facts[0][s] == saved_values[s]);  // exact round trip
+
+  kbc::RunOptions load;
+  double count_at_start = -1;
+  load.before_step = [&](long k, kbc::Controller& c) {
+    if (k != 0) return;
+    kbc::apply_learned(*knowledge, c);
+    count_at_start = c.engine().slot(c.learned_facts()[0], 2);
+  };
+  REQUIRE(kbc::run_scenario(scenario, load, d));
+  CHECK(count_at_start == saved_values[2]);
+}
+
+TEST_CASE("parameters the rules changed are saved with the learned facts", "[learned]") {
+  kbc::Diagnostics d;
+  auto scenario = kbc::load_scenario(source("scenarios/paper_linear_slow_K.yaml"), {}, d);
+  INFO(d.format());
+  REQUIRE(scenario);
+  const std::string path = "/tmp/kbc_test_learned_K.yaml";
+  double final_K = 0;
+  kbc::RunOptions save;
+  std::string error;
+  save.after_run = [&](kbc::Controller& c) {
+    REQUIRE(kbc::save_learned(path, c, scenario->parameters, error));
+    final_K = c.engine().parameter(*c.engine().rules().find_parameter("K"));
+  };
+  REQUIRE(kbc::run_scenario(*scenario, save, d));
+  auto knowledge = kbc::load_learned(path, *scenario->rules, 1, d);
+  REQUIRE(knowledge);
+  REQUIRE(knowledge->parameters.size() >= 1);
+  const int K = *scenario->rules->find_parameter("K");
+  bool found = false;
+  for (const auto& [p, v] : knowledge->parameters)
+    if (p == K) { found = true; CHECK(v == final_K); }
+  CHECK(found);
+}
+
+TEST_CASE("a learned file that does not fit the rule base is rejected with located errors", "[learned]") {
+  const auto scenario = learned_sine();
+  struct Case { const char* name; const char* text; const char* message; };
+  const Case cases[] = {
+      {"other_rules.yaml", "kbc_learned: 1\nrule_base: other\nfacts: []\n", ":2:12: error: learned with rule base 'other'"},
+      {"slots.yaml", "kbc_learned: 1\ntemplate: experience\nslots: [axis, k]\nfacts:\n  - [0, 1]\n",
+       ":3:8: error: slots do not fit template 'experience'"},
+      {"axis.yaml",
+       "kbc_learned: 1\ntemplate: experience\nslots: [axis, k, count, last_c, last_dc, err_hold, err_trend]\nfacts:\n  - [3, 1, 1, 1, 1, 1, 1]\n",
+       ":5:5: error: learned fact for axis 3"},
+      {"parameter.yaml", "kbc_learned: 1\nparameters: {K: 1.5}\nfacts: []\n", ":2:17: error: parameter K = 1.5 is outside its range (0, 1)"},
+      {"unknown.yaml", "kbc_learned: 1\nparameters: {Kay: 0.5}\nfacts: []\n", ":2:14: error: the rule base has no parameter 'Kay'"},
+      {"nan.yaml", "kbc_learned: 1\nparameters: {K: .nan}\nfacts: []\n", "must be a finite number"},
+  };
+  for (const auto& c : cases) {
+    kbc::Diagnostics d;
+    const std::string path = write(c.name, c.text);
+    INFO(c.name);
+    CHECK_FALSE(kbc::load_learned(path, *scenario.rules, 1, d));
+    CHECK_THAT(d.format(), Catch::Contains(c.message));
+    CHECK(d.failure() == kbc::LoadFailure::invalid);
+  }
+  kbc::Diagnostics missing;
+  CHECK_FALSE(kbc::load_learned("/tmp/kbc_test_no_such_file.yaml", *scenario.rules, 1, missing));
+  CHECK(missing.failure() == kbc::LoadFailure::missing);
+}

@@ -1,0 +1,27 @@
+// Learned knowledge that survives a run (`kbc run --save-learned FILE`, `--load-learned FILE`): the
+// per-axis facts of the rule base's `controller.learned` template, and the parameters the rules
+// changed during the run (a modified K, widened bounds), as YAML.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kbc/control/controller.hpp"
+
+namespace kbc {
+
+struct LearnedKnowledge {
+  std::vector<std::vector<double>> facts;            // per axis, the template's slots in order
+  std::vector<std::pair<int, double>> parameters;    // parameter index, value
+};
+
+// Writes what the controller's rules learned; `initial` are the parameter values the run started with.
+bool save_learned(const std::string& path, const Controller& controller, const std::vector<ParameterValue>& initial,
+                  std::string& error);
+// Reads a learned file and checks that it fits this rule base and number of axes.
+std::optional<LearnedKnowledge> load_learned(const std::string& path, const RuleBase& rules, int axes,
+                                             Diagnostics& diagnostics);
+void apply_learned(const LearnedKnowledge& knowledge, Controller& controller);
+
+}  // namespace kbc
