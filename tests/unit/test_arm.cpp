@@ -1,9 +1,6 @@
 // The two-link arm of Section VI: its dynamics against the textbook formulas (notes/control-theory.md §4),
 // the RK4 plant against energy conservation, and the computed-torque servo against the linear error law.
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 #include <random>
 #include <stdexcept>
 #include <vector>
@@ -11,21 +8,8 @@
 #include <catch2/catch.hpp>
 #include <Eigen/Eigenvalues>
 
+#include "alloc_counter.hpp"
 #include "kbc/plants/two_link_arm.hpp"
-
-// Counts global allocations so the test can see that TwoLinkArmServo::step makes none. Weak, so that if
-// another test file replaces operator new too, the link still succeeds (the test then notices its counter
-// is not the one in use and says so instead of passing silently).
-namespace kbc_test_arm {
-std::atomic<long> allocations{0};
-}
-__attribute__((weak)) void* operator new(std::size_t size) {
-  ++kbc_test_arm::allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-__attribute__((weak)) void operator delete(void* p) noexcept { std::free(p); }
-__attribute__((weak)) void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -282,23 +266,17 @@ TEST_CASE("two-link arm: TwoLinkArmServo starts at rest at q0 and a cloned state
 }
 
 TEST_CASE("two-link arm: TwoLinkArmServo::step allocates nothing", "[arm]") {
+  // Fixed-size Eigen values and odeint on std::array keep every temporary on the stack.
   const TwoLinkArmServo arm(ArmModel::paper(), ComputedTorqueServo{}, kSampleTime);
   auto state = arm.make_state();
-  // Is the counting operator new above the one linked in? A direct ::operator new cannot be elided.
-  const long before_probe = kbc_test_arm::allocations.load();
-  static void* volatile probe = nullptr;
-  probe = ::operator new(16);
-  ::operator delete(probe);
-  const bool counting = kbc_test_arm::allocations.load() == before_probe + 1;
-  if (!counting) {
-    WARN("another operator new replacement is linked in; allocation count not checked here");
-    return;
-  }
   const double reference[2] = {0.5, -0.4};
-  const long before = kbc_test_arm::allocations.load();
-  for (int k = 0; k < 100; ++k) arm.step(*state, reference);
-  const long during = kbc_test_arm::allocations.load() - before;
-  CHECK(during == 0);
+  std::size_t allocations = 0;
+  {
+    alloc_counter::Scope scope;
+    for (int k = 0; k < 100; ++k) arm.step(*state, reference);
+    allocations = scope.allocations();
+  }
+  CHECK(allocations == 0);
 }
 
 TEST_CASE("two-link arm: TwoLinkArmServo rejects a non-physical model or timing when it is built", "[arm]") {
