@@ -15,15 +15,19 @@
 
 namespace kbc::yaml {
 
-// Largest input accepted, and deepest nesting: bounds the parser's work and recursion.
+// Largest input accepted, deepest nesting, and most values once aliases are expanded (a few
+// aliases of aliases can otherwise stand for 10^9 values): bound the parser's and loaders' work.
 inline constexpr std::size_t max_document_bytes = 4u << 20;
 inline constexpr int max_nesting_depth = 64;
+inline constexpr long long max_document_values = 4LL << 20;
 
 class Reader {
  public:
   Reader(std::string file, Diagnostics& diagnostics) : file_(std::move(file)), diagnostics_(diagnostics) {}
 
-  // Parses a whole document; on failure reports the problem and returns nullopt.
+  // Parses a whole document; on failure reports the problem and returns nullopt. Problems that
+  // leave the document readable (a duplicate key, a second document) are reported and the
+  // document is returned, so that the loader can report the rest of the file's problems too.
   std::optional<YAML::Node> parse(const std::string& text);
   // Reads the file first; a missing or unreadable file is reported as missing input.
   std::optional<YAML::Node> parse_file();
@@ -31,16 +35,21 @@ class Reader {
   const std::string& file() const { return file_; }
   Diagnostics& diagnostics() { return diagnostics_; }
   SourceLocation where(const YAML::Node& node) const;
-  // Location of character `offset` inside a scalar's text (for errors inside expressions).
+  // Location of character `offset` inside a scalar's value (for errors inside expressions): follows
+  // quotes, escapes, folded lines and block scalars back to the character in the file.
   SourceLocation where_in_scalar(const YAML::Node& scalar, int offset) const;
+  // True when `scalar` is plain and the file has a ',' right after it: inside [...] or {...} that
+  // comma ended the value, so an expression such as `clamp(x, 0, 1)` was cut short.
+  bool cut_at_flow_comma(const YAML::Node& scalar) const;
   void error(const YAML::Node& node, const std::string& message);
   void warning(const YAML::Node& node, const std::string& message);
 
-  // Checks that `node` is a map whose keys are unique strings among `required` and `optional`
-  // (unknown keys get a "did you mean" hint); reports missing required keys at the map itself.
+  // Checks that `node` is a map whose keys are strings among `required` and `optional` (unknown
+  // keys get a "did you mean" hint); reports missing required keys at the map itself. Duplicate
+  // keys are reported once for the whole document by parse().
   bool check_map(const YAML::Node& node, std::string_view what, std::initializer_list<std::string_view> required,
                  std::initializer_list<std::string_view> optional);
-  // Checks that `node` is a map with unique scalar keys; any key accepted.
+  // Checks that `node` is a map with scalar keys; any key accepted.
   bool check_open_map(const YAML::Node& node, std::string_view what);
 
   // Looks a key up without yaml-cpp's inserting operator[]; nullopt when absent.
@@ -54,7 +63,13 @@ class Reader {
   std::optional<std::vector<double>> numbers(const YAML::Node& node, std::string_view what, bool allow_scalar = false);
 
  private:
-  bool check_depth(const YAML::Node& node, int depth);
+  bool check_text(const std::string& text);
+  bool check_structure(const std::string& text);
+  void syntax_error(const YAML::Exception& e, const std::string& text);
+  // Where a scalar's text starts in the file (after any &anchor and !tag), or npos.
+  std::size_t scalar_start(const YAML::Node& scalar) const;
+  std::size_t source_position(const YAML::Node& scalar, int offset, bool& exact) const;
+  SourceLocation location_of(std::size_t position) const;
 
   std::string file_;
   Diagnostics& diagnostics_;
@@ -63,6 +78,9 @@ class Reader {
 
 // Parses a YAML scalar's text as a finite double, strictly (no trailing text, no NaN/Inf).
 std::optional<double> parse_finite_number(const std::string& text);
+
+// "a list", "a map", "nothing", or the scalar's text in quotes: for "must be X, got Y" messages.
+std::string describe(const YAML::Node& node);
 
 // Edit distance, for "did you mean" suggestions.
 std::size_t edit_distance(std::string_view a, std::string_view b);
