@@ -21,6 +21,11 @@ const char* reserved_words[] = {"and", "or", "not", "true", "false"};
 bool is_reserved(const std::string& s) {
   return std::find(std::begin(reserved_words), std::end(reserved_words), s) != std::end(reserved_words);
 }
+// Largest sections accepted: name look-ups are linear, so a generated file with 10^5 templates
+// would take minutes to load; rule bases are written by hand and far smaller.
+constexpr std::size_t max_section_entries = 1000;
+constexpr std::size_t max_rules = 10000;
+
 int paren_balance(const std::string& s) {
   return static_cast<int>(std::count(s.begin(), s.end(), '(') - std::count(s.begin(), s.end(), ')'));
 }
@@ -107,6 +112,13 @@ class Loader {
   }
 
  private:
+  bool too_many(const YAML::Node& node, std::size_t limit, const std::string& what) {
+    if (node.size() <= limit) return false;
+    in_.error(node, what + " has " + std::to_string(node.size()) + " entries; at most " + std::to_string(limit) +
+                        " are supported");
+    return true;
+  }
+
   bool name_ok(const YAML::Node& key, const std::string& what) {
     const std::string& s = key.Scalar();
     if (!is_identifier(s)) {
@@ -121,7 +133,7 @@ class Loader {
   }
 
   void templates(const YAML::Node& node) {
-    if (!in_.check_open_map(node, "templates")) return;
+    if (!in_.check_open_map(node, "templates") || too_many(node, max_section_entries, "templates")) return;
     for (auto it = node.begin(); it != node.end(); ++it) {
       if (!name_ok(it->first, "template")) {
         unusable_templates_.insert(it->first.Scalar());
@@ -150,7 +162,7 @@ class Loader {
   }
 
   void parameters(const YAML::Node& node) {
-    if (!in_.check_open_map(node, "parameters")) return;
+    if (!in_.check_open_map(node, "parameters") || too_many(node, max_section_entries, "parameters")) return;
     for (auto it = node.begin(); it != node.end(); ++it) {
       if (!name_ok(it->first, "parameter")) continue;
       ParameterSpec p;
@@ -212,7 +224,7 @@ class Loader {
   }
 
   void functions(const YAML::Node& node) {
-    if (!in_.check_open_map(node, "functions")) return;
+    if (!in_.check_open_map(node, "functions") || too_many(node, max_section_entries, "functions")) return;
     for (auto it = node.begin(); it != node.end(); ++it) {
       if (!name_ok(it->first, "function")) continue;
       FunctionSpec f;
@@ -238,8 +250,13 @@ class Loader {
       out_.groups = {"main"};
       return;
     }
+    if (too_many(*node, max_section_entries, "groups")) return;
     for (auto it = node->begin(); it != node->end(); ++it) {
-      if (!it->IsScalar() || !name_ok(*it, "group")) continue;
+      if (!it->IsScalar()) {
+        in_.error(*it, "groups: a group is a name, got " + yaml::describe(*it));
+        continue;
+      }
+      if (!name_ok(*it, "group")) continue;
       if (std::find(out_.groups.begin(), out_.groups.end(), it->Scalar()) != out_.groups.end())
         in_.error(*it, "group '" + it->Scalar() + "' is listed twice");
       else
@@ -289,8 +306,10 @@ class Loader {
     }
     RuleScope scope(out_, nullptr, false);
     for (auto it = node.begin(); it != node.end(); ++it) {
-      if (!in_.check_map(*it, "requirement", {"check"}, {"message"})) continue;
-      auto check = expression(*yaml::Reader::get(*it, "check"), scope, "requirement");
+      in_.check_map(*it, "requirement", {"check"}, {"message"});
+      const auto check_node = yaml::Reader::get(*it, "check");
+      if (!check_node) continue;
+      auto check = expression(*check_node, scope, "requirement");
       std::string message;
       if (auto m = yaml::Reader::get(*it, "message")) message = in_.text(*m, "requirement message").value_or("");
       if (check) out_.requirements.push_back({std::move(*check), message, in_.where(*it)});
@@ -306,6 +325,7 @@ class Loader {
 
   void rules(const YAML::Node& node) {
     if (!node.IsSequence()) { in_.error(node, "rules must be a list of rules, got " + yaml::describe(node)); return; }
+    if (too_many(node, max_rules, "rules")) return;
     if (node.size() == 0) in_.error(node, "the rule base has no rules");
     int number = 0;
     for (auto it = node.begin(); it != node.end(); ++it) rule(*it, ++number);
@@ -562,7 +582,7 @@ class Loader {
   }
 
   void goals(const YAML::Node& node) {
-    if (!in_.check_open_map(node, "goals")) return;
+    if (!in_.check_open_map(node, "goals") || too_many(node, max_section_entries, "goals")) return;
     for (auto it = node.begin(); it != node.end(); ++it) {
       if (!name_ok(it->first, "goal")) continue;
       Goal g;
