@@ -75,6 +75,7 @@ class ScenarioLoader {
     std::string why;
     if (!fs::exists(status)) why = "no such file";
     else if (fs::is_directory(status)) why = "it is a directory";
+    else if (!fs::is_regular_file(status)) why = "it is not a regular file";  // a device may never end
     else if (!std::ifstream(path)) why = "permission denied or unreadable";
     if (why.empty()) return true;
     const std::string written = reference.IsScalar() ? reference.Scalar() : path;
@@ -221,6 +222,7 @@ class ScenarioLoader {
     const YAML::Node path_node = *Reader::get(node, "path");
     auto rel = in_.text(path_node, "trajectory.path");
     if (!rel) return;
+    if (rel->empty()) { in_.error(path_node, "trajectory.path is empty; name the CSV file"); return; }
     const std::string path = resolve(out_.file, *rel);
     if (!readable(path, path_node, "trajectory file")) return;
     std::ifstream file(path);
@@ -229,6 +231,7 @@ class ScenarioLoader {
     Diagnostics& d = in_.diagnostics();
     if (!std::getline(file, line)) { d.error({path, 1, 1}, "trajectory file is empty; expected a header row"); return; }
     ++line_number;
+    if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // a UTF-8 byte-order mark, as spreadsheets write
     const std::vector<Cell> header = split_csv(line);
     const bool leading_index = !header.empty() && (header[0].text == "k" || header[0].text == "t");
     const std::size_t first = leading_index ? 1 : 0;
@@ -265,7 +268,7 @@ class ScenarioLoader {
       for (std::size_t c = 0; c < cells.size(); ++c) {
         auto v = yaml::parse_finite_number(cells[c].text);
         if (!v) {
-          d.error({path, line_number, cells[c].column}, "'" + cells[c].text + "' is not a finite number");
+          d.error({path, line_number, cells[c].column}, "'" + printable(cells[c].text) + "' is not a finite number");
           ++errors;
         } else if (c >= first) {
           columns[c - first].push_back(*v);
@@ -273,6 +276,7 @@ class ScenarioLoader {
           d.error({path, line_number, cells[c].column}, "k = " + cells[c].text + " where " + std::to_string(sample) +
                                                             " was expected: one row per sample, from k = 0");
           ++errors;
+          sample = static_cast<long>(*v);  // one report per gap, not one per row after it
         }
       }
       ++sample;
@@ -281,6 +285,14 @@ class ScenarioLoader {
     out_.trajectory = std::make_shared<TableTrajectory>(std::move(columns));
     csv_where_ = in_.where(node);
     csv_path_ = path;
+  }
+
+  // A cell as it can go into a message: binary bytes shown as '?'.
+  static std::string printable(std::string text) {
+    if (text.size() > 40) text = text.substr(0, 37) + "...";
+    for (char& c : text)
+      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F) c = '?';
+    return text;
   }
 
   struct Cell {
@@ -315,6 +327,7 @@ class ScenarioLoader {
     const YAML::Node rules_node = *Reader::get(node, "rules");
     auto rel = in_.text(rules_node, "controller.rules");
     if (!rel) return;
+    if (rel->empty()) { in_.error(rules_node, "controller.rules is empty; name the rule file"); return; }
     const std::string path = resolve(out_.file, *rel);
     if (readable(path, rules_node, "rules file")) out_.rules = RuleBase::load_file(path, in_.diagnostics());
     if (auto cap = Reader::get(node, "max_firings")) {
