@@ -32,6 +32,12 @@ void print_summary_table(std::ostream& out, const RunReport& report) {
   out << "iterations per sample: mean " << fixed(report.iterations_mean, "%.3f") << ", max " << report.iterations_max
       << "; firings per sample: mean " << fixed(report.firings_mean, "%.3f") << ", max " << report.firings_max
       << "; predictions per sample: " << fixed(report.predictions_mean, "%.3f") << "\n";
+  for (const auto& s : report.axes)
+    if (s.error_bound.samples > 0)
+      out << "eq. (10) on " << s.name << ": |e_p| - eps <= |e_t| <= |e_p| + eps held in " << fixed(100 * s.error_bound.held_fraction, "%.2f")
+          << "% of " << s.error_bound.samples << " searched samples (" << fixed(100 * s.error_bound.held_fraction_converged, "%.2f")
+          << "% of the " << s.error_bound.converged << " that ended within eps; worst violation " << fixed(s.error_bound.worst_violation, "%.3g")
+          << "); RMS e_p " << fixed(s.error_bound.rms_prediction_error, "%.4g") << ", RMS e_t " << fixed(s.error_bound.rms_tracking_error, "%.4g") << "\n";
   out << "timeouts " << (report.counters.count("timeouts") ? report.counters.at("timeouts") : 0) << ", bound hits "
       << (report.counters.count("bound_hits") ? report.counters.at("bound_hits") : 0) << ", passed through "
       << report.passthrough_samples << " axis-samples"
@@ -54,6 +60,13 @@ std::string summary_json(const RunReport& report) {
     a["warmup_samples"] = s.warmup_samples;
     a["ms_kbc_after_warmup"] = s.ms_kbc_after_warmup;
     a["max_augment_change"] = s.max_abs_augment_change;
+    a["error_bound_eq10"] = {{"samples", s.error_bound.samples},
+                             {"converged", s.error_bound.converged},
+                             {"held_fraction", s.error_bound.held_fraction},
+                             {"held_fraction_converged", s.error_bound.held_fraction_converged},
+                             {"worst_violation", s.error_bound.worst_violation},
+                             {"rms_prediction_error", s.error_bound.rms_prediction_error},
+                             {"rms_tracking_error", s.error_bound.rms_tracking_error}};
     j["axes"].push_back(a);
   }
   j["iterations_per_step"] = {{"mean", report.iterations_mean}, {"max", report.iterations_max}};

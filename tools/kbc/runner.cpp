@@ -16,6 +16,37 @@ double mean_square_error(const std::vector<double>& output, const std::vector<do
   return sum / static_cast<double>(n - first);
 }
 
+void check_error_bound(RunReport& report, int horizon, double eps) {
+  for (AxisSeries& s : report.axes) {
+    AxisSeries::ErrorBound b;
+    long held = 0, held_converged = 0;
+    double sum_p = 0, sum_t = 0;
+    for (long k = 0; k + horizon <= report.steps; ++k) {
+      if (s.passed_through[k] || std::isnan(s.predicted_output[k])) continue;
+      const long at = k + horizon;
+      const double predicted = s.predicted_output[k];  // X̂ᶠ(k+d | k)
+      const double ep = s.output[at] - predicted, et = s.output[at] - s.desired[at];
+      const double violation = std::max(std::fabs(et) - (std::fabs(ep) + eps), (std::fabs(ep) - eps) - std::fabs(et));
+      const bool converged = std::fabs(predicted - s.desired[at]) <= eps;
+      const bool ok = violation <= 1e-9 * std::max(1.0, std::fabs(s.desired[at]));
+      held += ok;
+      b.converged += converged;
+      held_converged += ok && converged;
+      b.worst_violation = std::max(b.worst_violation, std::max(0.0, violation));
+      sum_p += ep * ep;
+      sum_t += et * et;
+      ++b.samples;
+    }
+    if (b.samples > 0) {
+      b.held_fraction = static_cast<double>(held) / static_cast<double>(b.samples);
+      b.held_fraction_converged = b.converged ? static_cast<double>(held_converged) / static_cast<double>(b.converged) : 0;
+      b.rms_prediction_error = std::sqrt(sum_p / static_cast<double>(b.samples));
+      b.rms_tracking_error = std::sqrt(sum_t / static_cast<double>(b.samples));
+    }
+    s.error_bound = b;
+  }
+}
+
 std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions& run_options, Diagnostics& diagnostics) {
   const Subsystem& plant = *scenario.subsystem;
   const Trajectory& xd = *scenario.trajectory;
@@ -43,7 +74,7 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
   for (int a = 0; a < axes; ++a) {
     AxisSeries& s = report.axes[a];
     s.name = plant.axis_name(a);
-    for (auto* v : {&s.desired, &s.reference, &s.output, &s.baseline_output, &s.augment, &s.predicted_error})
+    for (auto* v : {&s.desired, &s.reference, &s.output, &s.baseline_output, &s.augment, &s.predicted_error, &s.predicted_output})
       v->assign(steps + 1, std::nan(""));
     s.iterations.assign(steps + 1, 0);
     s.passed_through.assign(steps + 1, 0);
@@ -92,6 +123,7 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
       s.reference[k] = ar.reference;
       s.augment[k] = ar.augment;
       s.predicted_error[k] = ar.predicted_error;
+      s.predicted_output[k] = ar.predicted_output;
       s.iterations[k] = ar.iterations;
       s.passed_through[k] = ar.passed_through;
       if (ar.passed_through) ++report.passthrough_samples;
@@ -111,6 +143,7 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
     // X(k+1) is the first output that a searched reference Xr(k) decided.
     s.ms_kbc_after_warmup = mean_square_error(s.output, s.desired, static_cast<std::size_t>(s.warmup_samples) + 1);
   }
+  if (auto eps = scenario.rules->find_parameter("eps")) check_error_bound(report, horizon, scenario.parameters[*eps].value);
   report.iterations_mean = steps > 0 ? static_cast<double>(iteration_sum) / (static_cast<double>(steps) * axes) : 0;
   report.firings_mean = steps > 0 ? static_cast<double>(firing_sum) / static_cast<double>(steps) : 0;
   report.predictions_mean = steps > 0 ? static_cast<double>(prediction_sum) / (static_cast<double>(steps) * axes) : 0;

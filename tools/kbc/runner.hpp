@@ -14,13 +14,24 @@ namespace kbc {
 
 struct AxisSeries {
   std::string name;
-  std::vector<double> desired, reference, output, baseline_output, augment, predicted_error;
+  std::vector<double> desired, reference, output, baseline_output, augment, predicted_error, predicted_output;
   std::vector<int> iterations;
   std::vector<char> passed_through;
   double ms_baseline = 0, ms_kbc = 0;
   long warmup_samples = 0;         // samples before the predictor was first trusted on this axis
   double ms_kbc_after_warmup = 0;  // MS over the samples whose output the searched references decided
   double max_abs_augment_change = 0;
+  // The paper's eq. (10): with e_p = X − X̂ᶠ the iteratively computed prediction error and e_t = X − Xd,
+  // |e_p| − ε ≤ |e_t| ≤ |e_p| + ε. It follows from |X̂ᶠ − Xd| ≤ ε, so it must hold on every search that
+  // ended within ε; searches that stopped otherwise (timeout, bound) may break it.
+  struct ErrorBound {
+    long samples = 0;           // searched samples checked
+    long converged = 0;         // of which |X̂ᶠ − Xd| ≤ ε
+    double held_fraction = 0;   // of all checked samples
+    double held_fraction_converged = 0;
+    double worst_violation = 0; // largest amount by which a sample broke the bound (0: none)
+    double rms_prediction_error = 0, rms_tracking_error = 0;
+  } error_bound;
 };
 
 struct RunReport {
@@ -52,6 +63,9 @@ struct RunOptions {
 
 // Builds the controller and runs; nullopt with diagnostics if the controller cannot be built.
 std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions& options, Diagnostics& diagnostics);
+
+// Fills each axis's error_bound from its series (eps: the tolerance the searches stopped at).
+void check_error_bound(RunReport& report, int horizon, double eps);
 
 // MS over k = first..T of (X(k) − Xd(k))²; first = 1 is the DESIGN.md definition.
 double mean_square_error(const std::vector<double>& output, const std::vector<double>& desired, std::size_t first = 1);

@@ -176,6 +176,9 @@ StepStatus Controller::step(const SampleInput& input, double* references) noexce
     report.passed_through = !ready_[axis] || status == StepStatus::fault || !std::isfinite(augment);
     report.augment = report.passed_through ? 0.0 : augment;
     report.reference = input.desired[axis] + report.augment;
+    // Asked of the predictor itself, not taken from the rules' e: reports check eq. (10) with it.
+    report.predicted_output = report.passed_through ? std::nan("")
+                                                    : predictor_->predict(*predictor_state_, axis, report.reference);
     if (report.passed_through && status == StepStatus::ok) status = StepStatus::passthrough;
     references[axis] = report.reference;
     applied_[axis] = report.reference;

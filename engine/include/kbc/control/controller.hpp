@@ -31,6 +31,7 @@ struct AxisReport {
   double reference = 0.0;
   double augment = 0.0;
   double predicted_error = 0.0;  // e at the chosen augment, when the rule base binds `error`
+  double predicted_output = 0.0; // the predictor's X̂(k+d | k) at the chosen reference (NaN if passed through)
   int iterations = 0;
   bool passed_through = true;
 };
