@@ -4,10 +4,12 @@ cmake_minimum_required(VERSION 3.25)
 project(kbc VERSION 0.1.0 LANGUAGES CXX)
 
 include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
 
 option(KBC_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(KBC_BUILD_CLI "Build the kbc command-line program" ${PROJECT_IS_TOP_LEVEL})
 option(KBC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(KBC_INSTALL "Generate install rules and the kbc CMake package" ${PROJECT_IS_TOP_LEVEL})
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -32,10 +34,16 @@ add_subdirectory(engine)
 add_subdirectory(plants)
 add_subdirectory(predictors)
 
-# The umbrella target a host program links: kbc::kbc.
+# The umbrella target a host program links: kbc::kbc (engine + plants + predictors). An INTERFACE library has
+# no output file, so it cannot clash with the CLI, whose target is kbc_cli (OUTPUT_NAME kbc). In the build tree
+# it also brings the optional MuJoCo arm; installed, that is the separate, optional kbc::mujoco.
 add_library(kbc INTERFACE)
 add_library(kbc::kbc ALIAS kbc)
 target_link_libraries(kbc INTERFACE kbc_engine kbc_plants kbc_predictors)
+if(TARGET kbc_plants_mujoco)
+  target_link_libraries(kbc INTERFACE $<BUILD_INTERFACE:kbc_plants_mujoco>)
+endif()
+set_target_properties(kbc PROPERTIES EXPORT_NAME kbc)
 
 if(KBC_BUILD_CLI)
   add_subdirectory(tools)
@@ -44,4 +52,40 @@ endif()
 if(KBC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# Install: the libraries, their public headers, the CLI, the paper's rule base, and a CMake package so that a
+# host writes find_package(kbc CONFIG REQUIRED) + target_link_libraries(app PRIVATE kbc::kbc).
+# tests/host is such a host, built against a fresh install by the test suite.
+if(KBC_INSTALL)
+  set(KBC_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/kbc)
+  set(KBC_INSTALL_RULESDIR ${CMAKE_INSTALL_DATADIR}/kbc/rules)
+  install(TARGETS kbc_engine kbc_plants kbc_predictors kbc EXPORT kbcTargets
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(DIRECTORY engine/include/ predictors/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  if(TARGET kbc_plants_mujoco)
+    install(DIRECTORY plants/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  else()
+    install(DIRECTORY plants/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN mujoco_arm.hpp EXCLUDE)
+  endif()
+  install(EXPORT kbcTargets NAMESPACE kbc:: DESTINATION ${KBC_INSTALL_CMAKEDIR})
+  if(TARGET kbc_plants_mujoco)  # its own export set: the package finds MuJoCo only for this component
+    install(TARGETS kbc_plants_mujoco EXPORT kbcMujocoTargets
+            LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+            RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+    install(EXPORT kbcMujocoTargets NAMESPACE kbc:: DESTINATION ${KBC_INSTALL_CMAKEDIR})
+    install(DIRECTORY plants/models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/kbc/models)
+  endif()
+  if(TARGET kbc_cli)
+    install(TARGETS kbc_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  endif()
+  install(FILES rules/paper.yaml DESTINATION ${KBC_INSTALL_RULESDIR})
+  # Only an installed package: the generated files sit in package/ and are usable once installed.
+  configure_package_config_file(cmake/kbcConfig.cmake.in ${PROJECT_BINARY_DIR}/package/kbcConfig.cmake
+                                INSTALL_DESTINATION ${KBC_INSTALL_CMAKEDIR} PATH_VARS KBC_INSTALL_RULESDIR)
+  write_basic_package_version_file(${PROJECT_BINARY_DIR}/package/kbcConfigVersion.cmake
+                                   COMPATIBILITY SameMinorVersion)  # 0.x: a minor release may break the API
+  install(FILES ${PROJECT_BINARY_DIR}/package/kbcConfig.cmake ${PROJECT_BINARY_DIR}/package/kbcConfigVersion.cmake
+          DESTINATION ${KBC_INSTALL_CMAKEDIR})
 endif()

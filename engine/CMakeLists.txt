@@ -15,9 +15,13 @@ add_library(kbc::engine ALIAS kbc_engine)
 target_include_directories(kbc_engine
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(kbc_engine PRIVATE yaml-cpp::yaml-cpp kbc_warnings)
+# yaml-cpp is private: no public header includes it. kbc_warnings is a build-only flag set, kept out of the
+# exported link interface (a static kbc_engine would otherwise name it as $<LINK_ONLY:kbc_warnings>).
+target_link_libraries(kbc_engine PRIVATE yaml-cpp::yaml-cpp $<BUILD_INTERFACE:kbc_warnings>)
+set_target_properties(kbc_engine PROPERTIES EXPORT_NAME engine)
 
-# The strict YAML reader, shared with the scenario loader under tools/ (never a public header).
+# The strict YAML reader, shared with the scenario loader under tools/ (never a public header, never
+# installed or exported: only kbc_scenario and the CLI link it).
 add_library(kbc_yaml_internal INTERFACE)
 target_include_directories(kbc_yaml_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(kbc_yaml_internal INTERFACE yaml-cpp::yaml-cpp)

@@ -5,10 +5,16 @@ add_library(kbc::plants ALIAS kbc_plants)
 target_include_directories(kbc_plants PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # Eigen appears in the public headers (fixed-size q, H); odeint only in the sources.
-target_link_libraries(kbc_plants PUBLIC kbc_engine Eigen3::Eigen PRIVATE Boost::headers kbc_warnings)
+# Boost is header-only and private, so it stays out of the exported link interface: a host needs no Boost.
+target_link_libraries(kbc_plants PUBLIC kbc_engine Eigen3::Eigen
+                                 PRIVATE $<BUILD_INTERFACE:Boost::headers> $<BUILD_INTERFACE:kbc_warnings>)
+set_target_properties(kbc_plants PROPERTIES EXPORT_NAME plants)
 
-# MuJoCo as an optional, independent reference plant (Debian libmujoco-dev). Its sources join kbc_plants,
-# so anything that links kbc::plants gets MujocoArm and sees KBC_HAVE_MUJOCO; MuJoCo itself stays private.
+# MuJoCo as an optional, independent reference plant (Debian libmujoco-dev): its own library kbc::mujoco
+# (kbc_plants_mujoco), so that kbc::plants never needs MuJoCo and a host without MuJoCo can use the installed
+# package. In the build tree the umbrella kbc::kbc also links it (see the top-level CMakeLists.txt), so the
+# scenario layer, the CLI and the tests get MujocoArm and see KBC_HAVE_MUJOCO as before; MuJoCo itself stays
+# private. Installed, it is the optional component `mujoco` (find_package(kbc CONFIG COMPONENTS mujoco)).
 # KBC_HAVE_MUJOCO is also set as a CMake variable in the parent scope for the CMake code that wants it.
 option(KBC_WITH_MUJOCO "Build the MuJoCo two-link arm when MuJoCo is installed" ON)
 set(KBC_HAVE_MUJOCO OFF)
@@ -31,9 +37,11 @@ if(KBC_WITH_MUJOCO)
 endif()
 if(KBC_HAVE_MUJOCO)
   message(STATUS "kbc: MuJoCo ${mujoco_VERSION} found: building MujocoArm")
-  target_sources(kbc_plants PRIVATE src/mujoco_arm.cpp)
-  target_link_libraries(kbc_plants PRIVATE mujoco::mujoco)
-  target_compile_definitions(kbc_plants PUBLIC KBC_HAVE_MUJOCO=1)
+  add_library(kbc_plants_mujoco src/mujoco_arm.cpp)
+  add_library(kbc::mujoco ALIAS kbc_plants_mujoco)
+  target_link_libraries(kbc_plants_mujoco PUBLIC kbc_plants PRIVATE mujoco::mujoco $<BUILD_INTERFACE:kbc_warnings>)
+  target_compile_definitions(kbc_plants_mujoco PUBLIC KBC_HAVE_MUJOCO=1)
+  set_target_properties(kbc_plants_mujoco PROPERTIES EXPORT_NAME mujoco)
 else()
   message(STATUS "kbc: MuJoCo not built (KBC_WITH_MUJOCO=${KBC_WITH_MUJOCO}); MujocoArm and its tests are left out")
 endif()
