@@ -22,3 +22,14 @@ file(GLOB rule_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rules/*.yaml)
 add_test(NAME "rule tests: tests/rules" COMMAND kbc_cli test ${rule_tests})
 add_test(NAME "rule tests: a broken rule fails its test"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rules/check_broken_rule.sh $<TARGET_FILE:kbc_cli> ${PROJECT_SOURCE_DIR})
+
+# The installed package, consumed as a host application would: a fresh `cmake --install` into a scratch prefix,
+# then tests/host (its own CMake project) configured with -DCMAKE_PREFIX_PATH=<prefix>, built and run.
+if(KBC_INSTALL)
+  add_test(NAME "host: install and build against the package"
+           COMMAND ${CMAKE_COMMAND} -DKBC_BUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/host
+                   -DHOST_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/host -DGENERATOR=${CMAKE_GENERATOR}
+                   -DBUILD_TYPE=$<CONFIG> "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}" "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
+                   "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}" -P ${CMAKE_CURRENT_SOURCE_DIR}/host/run_host_test.cmake)
+  set_tests_properties("host: install and build against the package" PROPERTIES TIMEOUT 300)
+endif()
