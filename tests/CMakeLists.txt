@@ -33,3 +33,30 @@ if(KBC_INSTALL)
                    "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}" -P ${CMAKE_CURRENT_SOURCE_DIR}/host/run_host_test.cmake)
   set_tests_properties("host: install and build against the package" PROPERTIES TIMEOUT 300)
 endif()
+
+# kbc run --out's figures: rendered with gnuplot when it is on PATH; without it, a warning, the data and the
+# script, and still exit 0.
+set(plot_check [=[
+kbc=$1 scenario=$2 out=$3 want=$4
+rm -rf "$out" "$out.err"
+if [ "$want" = none ]; then PATH=/nonexistent "$kbc" run "$scenario" --out "$out" >/dev/null 2>"$out.err"
+else "$kbc" run "$scenario" --out "$out" >/dev/null 2>"$out.err"; fi || { cat "$out.err"; echo "kbc run failed"; exit 1; }
+test -s "$out/trace.csv" && test -s "$out/plot.gp" || { echo "no trace.csv or plot.gp"; exit 1; }
+if [ "$want" = none ]; then
+  grep -q "gnuplot not found: wrote $out/plot.gp; run \`gnuplot $out/plot.gp\` to render" "$out.err" || { cat "$out.err"; exit 1; }
+  ! test -e "$out/y.png" || { echo "rendered without gnuplot?"; exit 1; }
+else
+  test -s "$out/y.svg" && test -s "$out/y.png" || { cat "$out.err"; echo "no y.svg or y.png"; exit 1; }
+  head -c 8 "$out/y.png" | od -An -c | grep -q "P   N   G" || { echo "y.png is not a PNG"; exit 1; }
+fi
+echo "ok: $(ls "$out")"
+]=])
+add_test(NAME "plots: without gnuplot, kbc run --out warns and writes the script"
+         COMMAND sh -c "${plot_check}" plot_check $<TARGET_FILE:kbc_cli> ${PROJECT_SOURCE_DIR}/scenarios/paper_linear_sine.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/plots-without-gnuplot none)
+find_program(KBC_GNUPLOT gnuplot)
+if(KBC_GNUPLOT)
+  add_test(NAME "plots: kbc run --out renders SVG and PNG with gnuplot"
+           COMMAND sh -c "${plot_check}" plot_check $<TARGET_FILE:kbc_cli> ${PROJECT_SOURCE_DIR}/scenarios/paper_linear_sine.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/plots-with-gnuplot svg+png)
+endif()

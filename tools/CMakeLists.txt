@@ -10,3 +10,7 @@ add_executable(kbc_cli kbc/main.cpp kbc/cli_common.cpp kbc/cmd_run.cpp kbc/cmd_v
   kbc/cmd_explain.cpp)
 set_target_properties(kbc_cli PROPERTIES OUTPUT_NAME kbc)
 target_link_libraries(kbc_cli PRIVATE kbc_scenario kbc_yaml_internal CLI11::CLI11 spdlog::spdlog kbc_warnings)
+
+# kbc run --out's figures (gnuplot) and kbc sweep's parameter grid (threads).
+find_package(Threads REQUIRED)
+target_sources(kbc_scenario PRIVATE kbc/plots.cpp)

@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "learned.hpp"
+#include "plots.hpp"
 #include "report.hpp"
 #include "runner.hpp"
 
@@ -60,6 +61,8 @@ int run(const RunArgs& args) {
     summary << summary_json(*report) << "\n";
     write_trace_csv(trace, *report);
     spdlog::info("wrote {}/summary.json and {}/trace.csv", args.out_dir, args.out_dir);
+    trace.close();  // complete on disk before gnuplot reads it
+    write_plots(args.out_dir, *report, std::cerr);  // DIR/plot.gp and, with gnuplot, the figures; never fails
   }
   return exit_ok;
 }
@@ -75,7 +78,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
               "  kbc run scenarios/paper_linear_noise.yaml --out out/noise --format json\n"
               "  kbc run scenarios/paper_linear_ramp.yaml --set controller.parameters.eps=0.001 --steps 2000");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
-  cmd->add_option("--out", args->out_dir, "Write summary.json and trace.csv into this directory");
+  cmd->add_option("--out", args->out_dir, "Write summary.json, trace.csv and the plots (plot.gp, <axis>.svg/.png) into this directory");
   cmd->add_option("--set", args->sets, "Override a scenario key: KEY.PATH=VALUE (repeatable)");
   cmd->add_option("--steps", args->steps, "Number of samples (overrides the scenario's steps)")->check(CLI::PositiveNumber);
   cmd->add_option("--save-learned", args->save_learned, "Save what the rules learned (facts, changed parameters) to FILE");
