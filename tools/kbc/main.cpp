@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   add_validate_command(app, exit_code);
   add_test_command(app, exit_code);
   add_explain_command(app, exit_code);
+  add_bench_command(app, exit_code);
 
   try {
     app.parse(argc, argv);

@@ -141,7 +141,8 @@ void Engine::add_activation(int rule) {
     a.facts[i] = binding_[i];
     a.recency[i] = memory_.stamp(binding_[i]);
   }
-  std::sort(a.recency.begin(), a.recency.begin() + a.fact_count, std::greater<>());
+  for (int i = 1; i < a.fact_count; ++i)  // newest first; at most max_patterns_per_rule stamps
+    for (int j = i; j > 0 && a.recency[j - 1] < a.recency[j]; --j) std::swap(a.recency[j - 1], a.recency[j]);
   if (!agenda_.add(a)) capacity_exceeded_ = true;
 }
 

@@ -1,0 +1,85 @@
+// kbc bench: the cost of one control step (predictor update + the whole rule-based search + the
+// reference), measured side by side with the hand-written search of bench_hand.hpp on the same
+// subsystem, predictor and samples, in one process. Times are wall-clock and only reported; the
+// counts (allocations, firings, iterations, agreement) are what `--check` and the tests check.
+#pragma once
+
+#include <cstddef>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scenario.hpp"
+
+namespace kbc::bench {
+
+// Heap allocations on this thread while armed: counted by the replacement operator new/malloc of
+// the kbc binary (bench_alloc.cpp). Without that file linked in, count() stays 0 and
+// counting() is false.
+namespace alloc {
+void arm(bool on) noexcept;
+std::size_t count() noexcept;
+bool counting() noexcept;
+}  // namespace alloc
+
+struct Percentiles {
+  double median = 0, p99 = 0, max = 0, mean = 0;
+};
+
+struct LoopFigures {
+  Percentiles us_per_step;
+  std::size_t allocations = 0;  // after warm-up
+  double allocations_per_step = 0;
+  double iterations_per_step = 0, firings_per_step = 0, predictions_per_step = 0;  // means, all axes
+  int iterations_max = 0, firings_max = 0;                                       // per step, all axes
+};
+
+struct BenchOptions {
+  long steps = 0;       // 0: the scenario's
+  long warmup = -1;     // steps before measuring; -1: min(100, steps / 10)
+  int axes = 0;         // > 0: that many independent copies of the scenario's subsystem
+  int irrelevant = 0;   // extra never-matching rules, as a multiple of the rule base's rule count
+  bool hand_written = true;
+  bool runner = true;   // also time the scenario runner end to end (kbc run without output)
+  int load_repeats = 21;
+  std::string dump_path;  // write every sample (plant state, desired, target, reference) for CLIPS
+};
+
+struct BenchReport {
+  std::string scenario, predictor, rule_file;
+  int axes = 1;
+  int rules = 0, irrelevant_rules = 0;
+  long steps = 0, warmup = 0, measured = 0;
+  LoopFigures engine;
+  bool has_hand_written = false;
+  std::string hand_written_absent;  // why there is no hand-written comparison
+  LoopFigures hand_written;
+  double ratio_median = 0, ratio_mean = 0;  // engine / hand-written
+  // Agreement of the two loops on every sample (warm-up included).
+  double max_reference_difference = 0;
+  long reference_mismatches = 0;   // samples with |r_engine - r_hand| > 1e-9 (1 + |r|)
+  long firing_mismatches = 0;      // samples where the firing or iteration counts differ
+  long firing_cap_samples = 0, fault_samples = 0;
+  // Bounds the counts must stay within: per axis and sample, iterations <= N and firings <= 2 N + 3.
+  int iteration_bound = 0, firing_bound = 0;
+  double load_ms = 0;  // median time to load the rule file
+  double runner_samples_per_second = 0, runner_seconds = 0;
+  long runner_steps = 0;
+  bool allocations_counted = false;
+};
+
+// A rule file's text with `factor` times its rule count of rules added that never match: rules on a
+// template nothing asserts, rules in a group of their own whose equality tests the data never meets,
+// and numeric bands on the node's error and the sample's desired value that the data never enters.
+// Empty (with the reason) when the text does not have the layout of rules/paper.yaml.
+std::string with_irrelevant_rules(const std::string& text, int rule_count, int factor, std::string& why_not);
+
+std::optional<BenchReport> run_bench(const Scenario& scenario, const BenchOptions& options, Diagnostics& diagnostics);
+
+std::string bench_json(const BenchReport& report);
+void print_bench_table(std::ostream& out, const BenchReport& report);
+// The problems `--check` reports: allocations after warm-up, counts out of bounds, disagreement.
+std::vector<std::string> check_counts(const BenchReport& report);
+
+}  // namespace kbc::bench
