@@ -40,6 +40,8 @@ parameters:
   learn_after: {default: 5, range: "[2, inf)", integer: true, doc: "samples of experience before it is used"}
   learn_rate: {default: 0.2, range: "(0, 1]", doc: "weight of the newest sample in the learned error statistics"}
   learn_width: {default: 4, range: "(0, inf)", doc: "half-width of a learned node, in RMS errors of the learned guess"}
+  # Against chatter (a closed loop with a zero near -1 makes an exact one-step inverse alternate).
+  max_dc: {default: 0, range: "[0, inf)", doc: "if > 0, c moves at most this much from one sample to the next"}
 
 require:
   - check: a0 < b0
@@ -99,6 +101,24 @@ rules:
           n.best_c: n.c
           n.best_e: n.e
           n.learned: 1
+
+  - name: start_near_last_augment
+    concludes: start_node
+    salience: 20
+    doc: >-
+      with max_dc > 0 the search is confined to [last c - max_dc, last c + max_dc]: it starts at the
+      last c, so the augment changes by at most max_dc per sample (a remedy for chatter)
+    match: {n: node, x: experience}
+    if: [max_dc > 0, x.axis == n.axis, x.count >= 1]
+    then:
+      - set:
+          n.a: max(a0, x.last_c - max_dc)
+          n.b: min(b0, x.last_c + max_dc)
+          n.c: clamp(x.last_c, n.a, n.b)
+          n.e: predict(n.axis, n.c) - n.target
+          n.best_c: n.c
+          n.best_e: n.e
+          n.learned: 0
 
   - name: start_at_root
     concludes: start_node
@@ -209,6 +229,20 @@ rules:
       - abs(n.e) > eps
       - (b0 - n.c < delta && n.e < 0) || (n.c - a0 < delta && n.e > 0)
       - bound_action == 3 || (bound_action == 2 && n.asked == 1) || (bound_action == 1 && (b0 >= b_limit || a0 <= a_limit))
+    then:
+      - set: {n.c: n.best_c, n.e: n.best_e, n.done: 1}
+
+  - name: stop_at_step_limit
+    group: search
+    salience: 24
+    counter: step_limits
+    doc: "with max_dc > 0, c reached the end of its confined interval while |e| > eps: stop with the best c"
+    match: {n: node}
+    if:
+      - n.done == 0
+      - max_dc > 0
+      - abs(n.e) > eps
+      - (n.b - n.c < delta && n.e < 0) || (n.c - n.a < delta && n.e > 0)
     then:
       - set: {n.c: n.best_c, n.e: n.best_e, n.done: 1}
 

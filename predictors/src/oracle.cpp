@@ -14,9 +14,15 @@ std::unique_ptr<PredictorState> OraclePredictor::make_state() const {
   state->scratch = subsystem_->make_state();
   const std::size_t n = static_cast<std::size_t>(subsystem_->axes());
   state->nominal.assign(n, 0.0);
+  state->expected.assign(n, NAN);
   state->references.assign(n, 0.0);
   state->outputs.assign(n, 0.0);
   return state;
+}
+
+void OraclePredictor::expect(PredictorState& state, const double* references) const {
+  auto& s = static_cast<OracleState&>(state);
+  std::copy(references, references + s.expected.size(), s.expected.begin());
 }
 
 void OraclePredictor::begin_sample(PredictorState& state, const double* nominal) const {
@@ -32,7 +38,8 @@ double OraclePredictor::predict(PredictorState& state, int axis, double referenc
   auto& s = static_cast<OracleState&>(state);
   if (!s.truth) return std::nan("");
   s.scratch->assign(*s.truth);
-  std::copy(s.nominal.begin(), s.nominal.end(), s.references.begin());
+  for (std::size_t a = 0; a < s.references.size(); ++a)  // the others as expected, else at Xd
+    s.references[a] = std::isnan(s.expected[a]) ? s.nominal[a] : s.expected[a];
   s.references[axis] = reference;
   for (int i = 0; i < horizon_; ++i) subsystem_->step(*s.scratch, s.references.data());
   subsystem_->output(*s.scratch, s.outputs.data());

@@ -13,33 +13,52 @@ SelfTuningPredictor::SelfTuningPredictor(int axes, SelfTuningOptions options) : 
                       std::max(options_.output_order, options_.delay + options_.input_order);
 }
 
+int SelfTuningPredictor::parameters() const {
+  return options_.output_order + options_.input_order * (options_.coupling ? axes_ : 1) + (options_.offset ? 1 : 0);
+}
+
 std::unique_ptr<PredictorState> SelfTuningPredictor::make_state() const {
   auto state = std::make_unique<SelfTuningState>();
-  for (int i = 0; i < axes_; ++i)
-    state->axes.push_back({Rls(options_.output_order + options_.input_order, options_.rls)});
+  for (int i = 0; i < axes_; ++i) state->axes.push_back({Rls(parameters(), options_.rls)});
+  state->expected.assign(static_cast<std::size_t>(axes_), 0.0);
   return state;
 }
 
-// φ(k) = [X(k−1) .. X(k−na), Xr(k−delay) .. Xr(k−delay−nb+1)], read before the histories shift.
-RlsVector SelfTuningPredictor::regressor(const SelfTuningState::Axis& axis) const {
-  RlsVector phi(options_.output_order + options_.input_order);
+void SelfTuningPredictor::expect(PredictorState& state, const double* references) const {
+  auto& s = static_cast<SelfTuningState&>(state);
+  std::copy(references, references + axes_, s.expected.begin());
+}
+
+// φ(k) = [X(k−1) .. X(k−na), Xr(k−delay) .. Xr(k−delay−nb+1), (with coupling) the same for the other
+// axes' references], read after the reference histories shifted and before the output history does.
+RlsVector SelfTuningPredictor::regressor(const SelfTuningState& state, int axis_index) const {
+  const auto& axis = state.axes[axis_index];
+  RlsVector phi(parameters());
   for (int i = 0; i < options_.output_order; ++i) phi[i] = axis.outputs[i];
-  for (int j = 0; j < options_.input_order; ++j) phi[options_.output_order + j] = axis.references[options_.delay - 1 + j];
+  int at = options_.output_order;
+  for (int j = 0; j < options_.input_order; ++j) phi[at++] = axis.references[options_.delay - 1 + j];
+  if (options_.coupling)
+    for (int other = 0; other < axes_; ++other)
+      if (other != axis_index)
+        for (int j = 0; j < options_.input_order; ++j) phi[at++] = state.axes[other].references[options_.delay - 1 + j];
+  if (options_.offset) phi[at] = 1.0;
   return phi;
 }
 
 void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, const double* applied) const {
   auto& s = static_cast<SelfTuningState&>(state);
-  for (int a = 0; a < axes_; ++a) {
+  for (int a = 0; a < axes_; ++a) {  // the references applied at k−1 join the histories first
     auto& axis = s.axes[a];
-    // The reference applied at k−1 joins the history; the histories then describe time k−1.
     std::copy_backward(axis.references.begin(), axis.references.end() - 1, axis.references.end());
     axis.references[0] = applied[a];
+  }
+  for (int a = 0; a < axes_; ++a) {
+    auto& axis = s.axes[a];
     const double y = outputs[a];
     if (!std::isfinite(y)) continue;  // a bad measurement teaches nothing; the model stays as it was
     const long needed = std::max(options_.output_order, options_.delay + options_.input_order);
     if (axis.observed >= needed) {
-      const double innovation = axis.rls.update(regressor(axis), y);
+      const double innovation = axis.rls.update(regressor(s, a), y);
       const double naive = y - axis.outputs[0];
       const double w = options_.trust_window;
       axis.model_error_ms = w * axis.model_error_ms + (1 - w) * innovation * innovation;
@@ -52,8 +71,10 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
   }
 }
 
-// X̂(k+d | k) by iterating the identified one-step model with Xr held at `reference` from k on.
-double SelfTuningPredictor::iterate_model(const SelfTuningState::Axis& axis, double reference) const {
+// X̂(k+d | k) by iterating the identified one-step model with Xr held at `reference` from k on (and,
+// with coupling, the other axes' references held at what they are expected to take).
+double SelfTuningPredictor::iterate_model(const SelfTuningState& state, int axis_index, double reference) const {
+  const auto& axis = state.axes[axis_index];
   const auto& theta = axis.rls.theta();
   std::array<double, max_history + 8> y{};  // y[h + i] = X(k − i); predictions fill in front
   std::array<double, max_history + 8> r{};  // r[h + i] = Xr(k − i)
@@ -67,6 +88,17 @@ double SelfTuningPredictor::iterate_model(const SelfTuningState::Axis& axis, dou
     for (int i = 0; i < options_.output_order; ++i) value += theta[i] * y[now + 1 + i];
     for (int j = 0; j < options_.input_order; ++j)
       value += theta[options_.output_order + j] * r[now + options_.delay + j];
+    if (options_.coupling) {
+      int at = options_.output_order + options_.input_order;
+      for (int other = 0; other < axes_; ++other) {
+        if (other == axis_index) continue;
+        for (int j = 0; j < options_.input_order; ++j, ++at) {
+          const int back = now + options_.delay + j - h;  // time k − back; ≤ 0 is the future
+          value += theta[at] * (back <= 0 ? state.expected[other] : state.axes[other].references[back - 1]);
+        }
+      }
+    }
+    if (options_.offset) value += theta[parameters() - 1];
     y[now] = value;
   }
   return y[0];
@@ -77,8 +109,8 @@ void SelfTuningPredictor::begin_sample(PredictorState& state, const double* nomi
   for (int a = 0; a < axes_; ++a) {
     auto& axis = s.axes[a];
     axis.nominal = nominal[a];
-    axis.first_prediction = iterate_model(axis, nominal[a]);            // eq. (4): X̂¹ with Xr = Xd
-    axis.gain = iterate_model(axis, nominal[a] + 1.0) - axis.first_prediction;  // exact: the model is linear
+    axis.first_prediction = iterate_model(s, a, nominal[a]);                    // eq. (4): X̂¹ with Xr = Xd
+    axis.gain = iterate_model(s, a, nominal[a] + 1.0) - axis.first_prediction;  // exact: the model is linear
   }
 }
 

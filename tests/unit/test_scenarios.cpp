@@ -60,3 +60,33 @@ TEST_CASE("the search never makes the servo worse while the predictor is untrust
   for (long k = 0; k <= axis.warmup_samples; ++k) CHECK(axis.output[k] == axis.baseline_output[k]);
   for (long k = 0; k < axis.warmup_samples; ++k) CHECK(axis.reference[k] == axis.desired[k]);
 }
+
+TEST_CASE("the two-link arm: every joint of every robot scenario improves on the servo alone", "[scenario][robot]") {
+  for (const char* model : {"accurate", "inaccurate"}) {
+    for (const char* trajectory : {"step", "ramp", "parabola", "sine"}) {
+      const std::string name = std::string("paper_robot_") + model + "_" + trajectory;
+      const auto report = run(name);
+      REQUIRE(report.axes.size() == 2);
+      for (const auto& axis : report.axes) {
+        const double improvement = axis.ms_baseline / axis.ms_kbc;
+        INFO(name << " " << axis.name << ": MS " << axis.ms_baseline << " -> " << axis.ms_kbc << " (x" << improvement << ")");
+        CHECK(improvement > 1.5);
+        const bool smooth = std::string(trajectory) != "step";
+        // The paper's factors: x32 with the accurate model, x9.2 with the inaccurate one. One joint misses
+        // it (inaccurate ramp, q2: its error comes from the coupling with q1 that a per-joint linear model
+        // cannot predict; README, "Robot"); it is held to what it reaches, so a regression shows.
+        const bool known_miss = name == "paper_robot_inaccurate_ramp" && axis.name == "q2";
+        if (smooth && !known_miss) CHECK(improvement >= (std::string(model) == "accurate" ? 32.0 : 9.2));
+        if (known_miss) CHECK(improvement >= 4.5);
+      }
+    }
+  }
+}
+
+TEST_CASE("the oracle of a two-link arm predicts each joint with the other at its expected reference", "[scenario][robot]") {
+  const auto report = run("paper_robot_inaccurate_ramp", {{"predictor.type", "oracle"}});
+  for (const auto& axis : report.axes) {
+    INFO(axis.name << ": MS " << axis.ms_baseline << " -> " << axis.ms_kbc);
+    CHECK(axis.ms_baseline / axis.ms_kbc >= 1000);  // with the other joint held at Xd instead: x15 on q2
+  }
+}

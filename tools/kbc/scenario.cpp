@@ -1,11 +1,11 @@
 // Scenario loading: strict keys, located errors, relative paths resolved against the scenario file.
 #include "scenario.hpp"
+#include "scenario_plants.hpp"
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
-#include "kbc/plants/arx_servo.hpp"
 #include "kbc/predictors/oracle.hpp"
 #include "yaml/yaml_reader.hpp"
 
@@ -107,40 +107,25 @@ class ScenarioLoader {
   void subsystem(const YAML::Node& plant, const YAML::Node& servo) {
     if (!plant.IsMap()) { in_.error(plant, "plant must be a map with a 'type'"); return; }
     if (!Reader::get(plant, "type")) { in_.error(plant, "plant: missing required key 'type'"); return; }
-    auto plant_type = type_of(plant, "plant", {"arx"});
+    auto plant_type = type_of(plant, "plant", {"arx", "two_link_arm", "mujoco"});
     if (!servo.IsMap()) { in_.error(servo, "servo must be a map with a 'type'"); return; }
     if (!Reader::get(servo, "type")) { in_.error(servo, "servo: missing required key 'type'"); return; }
-    auto servo_type = type_of(servo, "servo", {"proportional"});
+    auto servo_type = type_of(servo, "servo", {"proportional", "computed_torque"});
     if (!plant_type || !servo_type) return;
-    ArxServoModel model;
-    bool ok = in_.check_map(plant, "plant", {"type", "a", "b"}, {"noise", "initial_output"});
-    ok = in_.check_map(servo, "servo", {"type", "kp"}, {}) && ok;
-    if (auto a = Reader::get(plant, "a")) { if (auto v = in_.numbers(*a, "plant.a")) model.a = *v; else ok = false; }
-    if (auto b = Reader::get(plant, "b")) {
-      if (auto v = in_.numbers(*b, "plant.b")) model.b = *v; else ok = false;
-      if (ok && model.b.empty()) { in_.error(*b, "plant.b needs at least one coefficient"); ok = false; }
+    const bool arm = *plant_type != "arx";
+    if (arm != (*servo_type == "computed_torque")) {
+      in_.error(*Reader::get(servo, "type"), "servo type '" + *servo_type + "' does not fit plant type '" + *plant_type +
+                                                 "' (arx takes proportional; two_link_arm and mujoco take computed_torque)");
+      return;
     }
-    if (model.a.size() > 8 || model.b.size() > 8) { in_.error(plant, "plant orders above 8 are not supported"); ok = false; }
-    model.initial_output = number_or(plant, "initial_output", 0.0, "plant");
-    if (auto noise = Reader::get(plant, "noise")) {
-      if (in_.check_map(*noise, "plant.noise", {"std"}, {"seed"})) {
-        model.noise_std = number_or(*noise, "std", 0.0, "plant.noise");
-        if (model.noise_std < 0) { in_.error(*noise, "plant.noise.std must be 0 or more"); ok = false; }
-        if (auto seed = Reader::get(*noise, "seed")) {
-          auto s = in_.integer(*seed, "plant.noise.seed");
-          if (s && *s < 0) in_.error(*seed, "plant.noise.seed must be 0 or more");
-          model.noise_seed = static_cast<std::uint64_t>(s.value_or(1));
-        }
-      }
-    }
-    if (auto kp = Reader::get(servo, "kp")) model.kp = in_.number(*kp, "servo.kp").value_or(0.0);
-    if (ok) out_.subsystem = std::make_shared<ArxServo>(model);
+    out_.subsystem = arm ? scenario_plants::arm(in_, plant, servo, out_.sample_time, out_.file)
+                         : scenario_plants::arx(in_, plant, servo);
   }
 
   void predictor(const YAML::Node& node) {
     if (!in_.check_map(node, "predictor", {"type"},
                        {"horizon", "output_order", "input_order", "delay", "forgetting", "initial_covariance",
-                        "covariance_limit", "iteration", "warmup", "trust_ratio"}))
+                        "covariance_limit", "iteration", "warmup", "trust_ratio", "coupling", "offset"}))
       return;
     auto type = type_of(node, "predictor", {"self_tuning", "oracle"});
     if (!type) return;
@@ -179,6 +164,11 @@ class ScenarioLoader {
     positive("initial_covariance", st.rls.initial_covariance, 1e12);
     positive("covariance_limit", st.rls.covariance_limit, 1e15);
     positive("trust_ratio", st.trust_ratio, 1e6);
+    if (auto c = Reader::get(node, "coupling")) st.coupling = in_.boolean(*c, "predictor.coupling").value_or(false);
+    if (auto o = Reader::get(node, "offset")) st.offset = in_.boolean(*o, "predictor.offset").value_or(false);
+    if (st.output_order + st.input_order * (st.coupling ? axes() : 1) + (st.offset ? 1 : 0) > max_rls_parameters)
+      in_.error(node, "predictor: output_order + input_order (x axes with coupling) + offset must be at most " +
+                          std::to_string(max_rls_parameters) + " parameters");
     if (auto it = Reader::get(node, "iteration")) {
       auto s = in_.text(*it, "predictor.iteration");
       if (s && *s == "affine") st.iteration = IterationRule::affine;
@@ -187,31 +177,62 @@ class ScenarioLoader {
     }
   }
 
+  // One trajectory for every axis ({type: ...}), or one per axis by name ({q1: {type: ...}, q2: {...}}).
   void trajectory(const YAML::Node& node) {
-    if (!node.IsMap() || !Reader::get(node, "type")) {
-      in_.error(node, "trajectory must be a map with a 'type' (step, ramp, parabola, sine or csv)");
+    if (node.IsMap() && !Reader::get(node, "type") && out_.subsystem && out_.subsystem->axes() > 1) {
+      if (!in_.check_open_map(node, "trajectory")) return;
+      std::vector<FormulaSpec> specs;
+      bool ok = true;
+      for (int a = 0; a < axes(); ++a) {
+        const std::string name = out_.subsystem->axis_name(a);
+        auto axis = Reader::get(node, name);
+        if (!axis) { in_.error(node, "trajectory: missing the trajectory of axis '" + name + "'"); ok = false; continue; }
+        auto spec = formula(*axis, "trajectory." + name);
+        if (spec) specs.push_back(*spec); else ok = false;
+      }
+      for (auto it = node.begin(); it != node.end(); ++it) {
+        bool known = false;
+        for (int a = 0; a < axes(); ++a) known = known || it->first.Scalar() == out_.subsystem->axis_name(a);
+        if (!known) { in_.error(it->first, "trajectory: the subsystem has no axis '" + it->first.Scalar() + "'"); ok = false; }
+      }
+      if (ok) out_.trajectory = std::make_shared<FormulaTrajectory>(specs, out_.sample_time);
       return;
     }
-    auto type = type_of(node, "trajectory", {"step", "ramp", "parabola", "sine", "csv"});
-    if (!type) return;
-    if (*type == "csv") return csv(node);
+    if (!node.IsMap() || !Reader::get(node, "type")) {
+      in_.error(node, "trajectory must be a map with a 'type' (step, ramp, parabola, sine or csv)" +
+                          std::string(axes() > 1 ? ", or one such map per axis name" : ""));
+      return;
+    }
+    if (Reader::get(node, "type")->Scalar() == "csv") return csv(node);
+    if (auto spec = formula(node, "trajectory"))
+      out_.trajectory = std::make_shared<FormulaTrajectory>(std::vector<FormulaSpec>(axes(), *spec), out_.sample_time);
+  }
+
+  std::optional<FormulaSpec> formula(const YAML::Node& node, const std::string& what) {
+    if (!node.IsMap() || !Reader::get(node, "type")) {
+      in_.error(node, what + " must be a map with a 'type' (step, ramp, parabola or sine)");
+      return std::nullopt;
+    }
+    auto type = type_of(node, what, {"step", "ramp", "parabola", "sine", "csv"});
+    if (!type) return std::nullopt;
     FormulaSpec s;
     s.type = *type;
     bool ok = true;
-    if (s.type == "sine") ok = in_.check_map(node, "trajectory", {"type", "amplitude", "period"}, {"offset", "phase"});
-    if (s.type == "step") ok = in_.check_map(node, "trajectory", {"type", "amplitude"}, {"period", "offset", "start"});
-    if (s.type == "ramp") ok = in_.check_map(node, "trajectory", {"type", "slope"}, {"offset", "start"});
-    if (s.type == "parabola") ok = in_.check_map(node, "trajectory", {"type", "coefficient"}, {"offset", "start"});
-    s.amplitude = number_or(node, "amplitude", 0, "trajectory");
-    s.period = number_or(node, "period", 0, "trajectory");
-    s.offset = number_or(node, "offset", 0, "trajectory");
-    s.slope = number_or(node, "slope", 0, "trajectory");
-    s.coefficient = number_or(node, "coefficient", 0, "trajectory");
-    s.start = number_or(node, "start", 0, "trajectory");
-    s.phase = number_or(node, "phase", 0, "trajectory");
-    if (auto p = Reader::get(node, "period"); p && !(s.period > 0)) { in_.error(*p, "trajectory.period must be greater than 0"); ok = false; }
-    if (ok)
-      out_.trajectory = std::make_shared<FormulaTrajectory>(std::vector<FormulaSpec>(axes(), s), out_.sample_time);
+    if (s.type == "csv") { in_.error(node, what + ": a CSV trajectory covers all axes (one column each)"); return std::nullopt; }
+    if (s.type == "sine") ok = in_.check_map(node, what, {"type", "amplitude", "period"}, {"offset", "phase"});
+    if (s.type == "step") ok = in_.check_map(node, what, {"type", "amplitude"}, {"period", "offset", "start"});
+    if (s.type == "ramp") ok = in_.check_map(node, what, {"type", "slope"}, {"offset", "start"});
+    if (s.type == "parabola") ok = in_.check_map(node, what, {"type", "coefficient"}, {"offset", "start"});
+    s.amplitude = number_or(node, "amplitude", 0, what);
+    s.period = number_or(node, "period", 0, what);
+    s.offset = number_or(node, "offset", 0, what);
+    s.slope = number_or(node, "slope", 0, what);
+    s.coefficient = number_or(node, "coefficient", 0, what);
+    s.start = number_or(node, "start", 0, what);
+    s.phase = number_or(node, "phase", 0, what);
+    if (auto p = Reader::get(node, "period"); p && !(s.period > 0)) { in_.error(*p, what + ".period must be greater than 0"); ok = false; }
+    if (!ok) return std::nullopt;
+    return s;
   }
 
   int axes() const { return out_.subsystem ? out_.subsystem->axes() : 1; }

@@ -115,6 +115,7 @@ Controller::Controller(std::shared_ptr<const RuleBase> rules, std::shared_ptr<co
       desired_(axes, 0.0),
       applied_(axes, 0.0),
       outputs_(axes, 0.0),
+      expected_(axes, 0.0),
       ready_(axes, 0),
       reports_(axes) {
   for (int axis = 0; axis < axes; ++axis) {
@@ -148,6 +149,8 @@ StepStatus Controller::step(const SampleInput& input, double* references) noexce
   }
   predictor_->observe(*predictor_state_, input.outputs, first_sample_ ? input.outputs : applied_.data());
   first_sample_ = false;
+  for (int axis = 0; axis < axes_; ++axis) expected_[axis] = input.desired[axis] + reports_[axis].augment;
+  predictor_->expect(*predictor_state_, expected_.data());
   predictor_->begin_sample(*predictor_state_, input.desired);
   for (int axis = 0; axis < axes_; ++axis) {
     ready_[axis] = predictor_->ready(*predictor_state_, axis) && std::isfinite(input.desired[axis]) &&

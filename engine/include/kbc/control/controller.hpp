@@ -87,7 +87,7 @@ class Controller {
   Slots slots_;
   std::vector<FactId> sample_facts_, answer_facts_, learned_facts_;
   int predictions_ = 0, last_predictions_ = 0;
-  std::vector<double> desired_, applied_, outputs_;
+  std::vector<double> desired_, applied_, outputs_, expected_;
   std::vector<char> ready_;
   std::vector<AxisReport> reports_;
   RunResult last_run_;

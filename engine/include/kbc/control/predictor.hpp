@@ -23,6 +23,9 @@ class Predictor {
   virtual void observe(PredictorState& state, const double* outputs, const double* applied) const = 0;
   // Prepares sample k: `nominal` is Xr = Xd(k) per axis, the reference the first prediction assumes.
   virtual void begin_sample(PredictorState& state, const double* nominal) const = 0;
+  // The references the axes are expected to take this sample (Xd(k) plus each axis's last augment),
+  // called before begin_sample(). A multi-axis predictor uses them for the axes not being searched.
+  virtual void expect(PredictorState& /*state*/, const double* /*references*/) const {}
   // Whether this axis's predictions can be trusted yet; untrusted axes are passed through.
   virtual bool ready(const PredictorState& state, int axis) const = 0;
   // X̂(k+d | k) with this axis's reference at `reference` and the other axes at their nominal values.

@@ -1,5 +1,5 @@
 // The oracle predictor: predicts by stepping a copy of the true subsystem state d samples with the
-// candidate reference held. It is the one part of kbc allowed inside the subsystem, and it exists
+// candidate reference held (the other axes at the references they are expected to take). It is the one part of kbc allowed inside the subsystem, and it exists
 // to measure the limit of the search under the same bounds. With output noise it also knows the
 // future disturbance (the copy includes the noise generator).
 #pragma once
@@ -15,7 +15,7 @@ class OracleState final : public PredictorState {
  public:
   const SubsystemState* truth = nullptr;  // set by whoever runs the subsystem: track()
   std::unique_ptr<SubsystemState> scratch;
-  std::vector<double> nominal, references, outputs;
+  std::vector<double> nominal, expected, references, outputs;
   void track(const SubsystemState* true_state) { truth = true_state; }
 };
 
@@ -26,6 +26,7 @@ class OraclePredictor final : public Predictor {
   int horizon() const override { return horizon_; }
   std::unique_ptr<PredictorState> make_state() const override;
   void observe(PredictorState&, const double*, const double*) const override {}
+  void expect(PredictorState& state, const double* references) const override;
   void begin_sample(PredictorState& state, const double* nominal) const override;
   bool ready(const PredictorState& state, int axis) const override;
   double predict(PredictorState& state, int axis, double reference) const noexcept override;

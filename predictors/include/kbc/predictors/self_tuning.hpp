@@ -32,6 +32,12 @@ struct SelfTuningOptions {
   int warmup = 0;         // 0: (na + nb) + max(na, delay + nb), the first sample with na + nb updates
   double trust_ratio = 1.0;
   double trust_window = 0.95;  // exponential forgetting of the trust statistics
+  // Multi-axis: each axis's model also takes the other axes' references (input_order terms each), so
+  // a coupled subsystem (an arm under an inaccurate computed torque) is predicted better.
+  bool coupling = false;
+  // A constant term in each axis's model: it absorbs a slowly varying disturbance (a wrong gravity
+  // or friction model in the servo), which a forgetting factor below 1 lets it follow.
+  bool offset = false;
 };
 
 inline constexpr int max_history = 16;
@@ -48,6 +54,7 @@ class SelfTuningState final : public PredictorState {
     double last_innovation = 0.0;
   };
   std::vector<Axis> axes;
+  std::vector<double> expected;  // the references the axes are expected to take this sample
 };
 
 class SelfTuningPredictor final : public Predictor {
@@ -58,13 +65,15 @@ class SelfTuningPredictor final : public Predictor {
   const SelfTuningOptions& options() const { return options_; }
   std::unique_ptr<PredictorState> make_state() const override;
   void observe(PredictorState& state, const double* outputs, const double* applied) const override;
+  void expect(PredictorState& state, const double* references) const override;
   void begin_sample(PredictorState& state, const double* nominal) const override;
   bool ready(const PredictorState& state, int axis) const override;
   double predict(PredictorState& state, int axis, double reference) const noexcept override;
 
  private:
-  RlsVector regressor(const SelfTuningState::Axis& axis) const;
-  double iterate_model(const SelfTuningState::Axis& axis, double reference) const;
+  int parameters() const;
+  RlsVector regressor(const SelfTuningState& state, int axis) const;
+  double iterate_model(const SelfTuningState& state, int axis, double reference) const;
 
   int axes_;
   SelfTuningOptions options_;
