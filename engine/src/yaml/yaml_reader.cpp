@@ -8,12 +8,11 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <set>
 #include <sstream>
 
 namespace kbc::yaml {
@@ -248,12 +247,9 @@ bool Reader::check_text(const std::string& text) {
     return false;
   }
   const auto report = [&](std::size_t at, const char* what, const char* advice) {
-    const std::size_t line_start = at == 0 ? std::string::npos : text.rfind('\n', at - 1);
-    const std::size_t column = at - (line_start == std::string::npos ? 0 : line_start + 1);
-    const int line = static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n')) + 1;
     char byte[8];
     std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[at]));
-    diagnostics_.error({file_, line, static_cast<int>(column) + 1}, std::string(what) + " (byte " + byte + "); " + advice);
+    diagnostics_.error(location_of(at), std::string(what) + " (byte " + byte + "); " + advice);
     return false;
   };
   // Control bytes first: in a binary file they say more than the first byte that is not UTF-8.
@@ -261,6 +257,11 @@ bool Reader::check_text(const std::string& text) {
     const unsigned char c = static_cast<unsigned char>(text[i]);
     if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F) return report(i, "file contains binary data", "expected YAML text");
   }
+  // yaml-cpp keeps a lone carriage return inside the text (it would end up inside names and
+  // messages) while editors show a line break: refuse the ambiguity.
+  for (std::size_t i = text.find('\r'); i != std::string::npos; i = text.find('\r', i + 1))
+    if (i + 1 == text.size() || text[i + 1] != '\n')
+      return report(i, "file has a carriage return without a line feed", "use LF or CRLF line endings");
   for (std::size_t i = 0; i < text.size();) {
     const std::size_t n = utf8_length(text, i);
     if (n == 0) return report(i, "file is not valid UTF-8 text", "save it as UTF-8");
@@ -296,18 +297,18 @@ void Reader::syntax_error(const YAML::Exception& e, const std::string& text) {
   }
   SourceLocation at{file_, e.mark.line + 1, e.mark.column + 1};
   std::string message = "YAML syntax error: " + e.msg;
-  const std::size_t line_start = static_cast<std::size_t>(e.mark.pos - e.mark.column);
-  const std::size_t indent_end = text.find_first_not_of(" \t", line_start);
+  const std::size_t pos = std::min(static_cast<std::size_t>(std::max(e.mark.pos, 0)), text.size());
+  const std::size_t newline = pos == 0 ? std::string::npos : text.rfind('\n', pos - 1);
+  const std::size_t line_start = newline == std::string::npos ? 0 : newline + 1;
   const std::size_t tab = text.find('\t', line_start);
-  if (tab != std::string::npos && tab < indent_end) {
-    at.column = static_cast<int>(tab - line_start) + 1;  // the tab is the fault, not where it was noticed
+  if (tab != std::string::npos && tab < text.find_first_not_of(" \t", line_start)) {
+    at = location_of(tab);  // the tab is the fault, not where the parser noticed it
     message += " (YAML does not allow tabs for indentation; use spaces)";
   } else if (e.msg.find("flow") != std::string::npos) {
-    if (auto open = open_flow_bracket(text, static_cast<std::size_t>(e.mark.pos))) {
-      const std::size_t open_line_start = text.rfind('\n', *open) == std::string::npos ? 0 : text.rfind('\n', *open) + 1;
-      const int line = static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(*open), '\n')) + 1;
-      message += " (the '" + std::string(1, text[*open]) + "' at line " + std::to_string(line) + ", column " +
-                 std::to_string(*open - open_line_start + 1) + " is not closed)";
+    if (auto open = open_flow_bracket(text, pos)) {
+      const SourceLocation bracket = location_of(*open);
+      message += " (the '" + std::string(1, text[*open]) + "' at line " + std::to_string(bracket.line) + ", column " +
+                 std::to_string(bracket.column) + " is not closed)";
     }
   }
   diagnostics_.error(at, message);
@@ -415,10 +416,12 @@ std::size_t Reader::source_position(const YAML::Node& scalar, int offset, bool& 
 }
 
 SourceLocation Reader::location_of(std::size_t position) const {
-  const std::size_t line_start = position == 0 ? 0 : source_.rfind('\n', position - 1);
-  const int line = static_cast<int>(std::count(source_.begin(), source_.begin() + static_cast<long>(position), '\n')) + 1;
-  const std::size_t column_start = line_start == std::string::npos || position == 0 ? 0 : line_start + 1;
-  return {file_, line, static_cast<int>(position - column_start) + 1};
+  position = std::min(position, source_.size());
+  const std::size_t newline = position == 0 ? std::string::npos : source_.rfind('\n', position - 1);
+  const std::size_t line_start = newline == std::string::npos ? 0 : newline + 1;
+  const auto end = source_.begin() + static_cast<std::ptrdiff_t>(position);
+  const int line = static_cast<int>(std::count(source_.begin(), end, '\n')) + 1;
+  return {file_, line, static_cast<int>(position - line_start) + 1};
 }
 
 SourceLocation Reader::where_in_scalar(const YAML::Node& scalar, int offset) const {
@@ -532,8 +535,11 @@ std::optional<double> Reader::number(const YAML::Node& node, std::string_view wh
   if (!value) {
     std::string lower = s;
     std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+    const bool digits_only = !s.empty() && s.find_first_not_of("0123456789.+-eE") == std::string::npos;
     if (lower.find("nan") != std::string::npos || lower.find("inf") != std::string::npos)
       error(node, std::string(what) + " must be a finite number, got " + in_quotes(s));
+    else if (digits_only && std::isinf(std::strtod(s.c_str(), nullptr)))
+      error(node, std::string(what) + " must be a finite number, got " + in_quotes(s) + ", which is too large");
     else
       error(node, std::string(what) + " must be a number, got " + in_quotes(s));
   }
