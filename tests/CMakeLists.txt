@@ -60,3 +60,26 @@ if(KBC_GNUPLOT)
            COMMAND sh -c "${plot_check}" plot_check $<TARGET_FILE:kbc_cli> ${PROJECT_SOURCE_DIR}/scenarios/paper_linear_sine.yaml
                    ${CMAKE_CURRENT_BINARY_DIR}/plots-with-gnuplot svg+png)
 endif()
+
+# Fuzz targets; in normal builds they replay their committed corpus (tests/fuzz/README.md).
+add_subdirectory(fuzz)
+
+# kbc sweep: the same table whatever --jobs; a bad grid is caught before anything runs.
+set(sweep_check [=[
+kbc=$1 scenario=$2 out=$3
+rm -rf "$out"
+for jobs in 1 2; do
+  "$kbc" sweep "$scenario" --grid K=0.3:0.9:0.3 --grid eps=0.001,0.01 --steps 120 --jobs $jobs --out "$out/j$jobs" \
+    >"$out.j$jobs.txt" 2>/dev/null || { echo "kbc sweep --jobs $jobs failed"; exit 1; }
+done
+cmp "$out/j1/sweep.csv" "$out/j2/sweep.csv" && cmp "$out/j1/sweep.json" "$out/j2/sweep.json" &&
+  cmp "$out.j1.txt" "$out.j2.txt" || { echo "the tables differ between --jobs 1 and --jobs 2"; exit 1; }
+test "$(wc -l <"$out/j1/sweep.csv")" -eq 7 || { echo "expected 6 points"; exit 1; }
+grep -q "^best by MS: K=" "$out.j1.txt" && grep -q "^best by iterations: K=" "$out.j1.txt" || exit 1
+"$kbc" sweep "$scenario" --grid K=0.3:0.9 >/dev/null 2>&1; test $? -eq 64 || { echo "a malformed --grid must exit 64"; exit 1; }
+"$kbc" sweep "$scenario" --grid K=0.5:1.1:0.3 >/dev/null 2>&1; test $? -eq 65 || { echo "K=1.1 must exit 65"; exit 1; }
+cat "$out.j1.txt"
+]=])
+add_test(NAME "sweep: the same table with 1 and 2 jobs, bad grids refused"
+         COMMAND sh -c "${sweep_check}" sweep_check $<TARGET_FILE:kbc_cli> ${PROJECT_SOURCE_DIR}/scenarios/paper_linear_sine.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/sweep-jobs)

@@ -13,5 +13,7 @@ target_link_libraries(kbc_cli PRIVATE kbc_scenario kbc_yaml_internal CLI11::CLI1
 
 # kbc run --out's figures (gnuplot) and kbc sweep's parameter grid (threads).
 find_package(Threads REQUIRED)
-target_sources(kbc_scenario PRIVATE kbc/plots.cpp)
+target_sources(kbc_scenario PRIVATE kbc/plots.cpp kbc/sweep.cpp)
+target_link_libraries(kbc_scenario PRIVATE Threads::Threads)
+target_sources(kbc_cli PRIVATE kbc/cmd_sweep.cpp)
 target_sources(kbc_cli PRIVATE kbc/cmd_bench.cpp kbc/bench.cpp kbc/bench_hand.cpp kbc/bench_alloc.cpp)

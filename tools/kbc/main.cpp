@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
       "  kbc validate rules/paper.yaml scenarios/*.yaml\n"
       "  kbc test tests/rules/*.yaml\n"
       "  kbc explain scenarios/paper_linear_sine.yaml --step 150 --why-not increase\n"
+      "  kbc sweep scenarios/paper_linear_sine.yaml --grid K=0.3:0.9:0.1 --grid eps=0.001,0.01 --out out/sweep\n"
       "Exit codes: 0 ok, 1 check failed, 64 usage, 65 invalid file, 66 missing file, 70 internal error");
   std::string log_level = "warn";
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
   add_validate_command(app, exit_code);
   add_test_command(app, exit_code);
   add_explain_command(app, exit_code);
+  add_sweep_command(app, exit_code);
   add_bench_command(app, exit_code);
 
   try {

@@ -1,0 +1,178 @@
+// kbc sweep: a scenario over a grid of settings, on all cores.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <set>
+#include <thread>
+
+#include "commands.hpp"
+#include "sweep.hpp"
+
+namespace kbc::cli {
+
+namespace {
+
+struct SweepArgs {
+  std::string scenario, out_dir, format = "text";
+  std::vector<std::string> grids, sets;
+  long steps = 0;
+  unsigned jobs = 0;
+};
+
+// The progress bar on a terminal: one line redrawn; elsewhere one plain line per finished point.
+class Progress {
+ public:
+  Progress(bool terminal, const SweepTable* labels) : terminal_(terminal), labels_(labels),
+                                                      start_(std::chrono::steady_clock::now()) {}
+  void operator()(std::size_t done, std::size_t total, const SweepPoint& point) {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if (terminal_) {
+      constexpr int width = 32;
+      const int filled = static_cast<int>(width * done / total);
+      const double eta = done ? elapsed * static_cast<double>(total - done) / static_cast<double>(done) : 0.0;
+      std::fprintf(stderr, "\r\033[K[%s%s] %zu/%zu %3d%%  %.1f s, %.1f s left", std::string(filled, '#').c_str(),
+                   std::string(width - filled, '.').c_str(), done, total, static_cast<int>(100 * done / total),
+                   elapsed, eta);
+      if (done == total) std::fputc('\n', stderr);
+    } else {
+      const std::string label = point_label(*labels_, point);
+      if (point.ok)
+        std::fprintf(stderr, "kbc sweep: %zu/%zu %s: MS kbc %.6g, %.3f iterations per sample\n", done, total,
+                     label.c_str(), point.ms_kbc, point.iterations_mean);
+      else
+        std::fprintf(stderr, "kbc sweep: %zu/%zu %s: not run\n", done, total, label.c_str());
+    }
+    std::fflush(stderr);
+  }
+
+ private:
+  bool terminal_;
+  const SweepTable* labels_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+int sweep(const SweepArgs& args) {
+  auto overrides = parse_overrides(args.sets, "sweep");
+  if (!overrides) return exit_usage;
+  if (args.steps > 0) overrides->push_back({"steps", std::to_string(args.steps)});
+  std::vector<GridAxis> grid;
+  for (const auto& text : args.grids) {
+    std::string error;
+    auto axis = parse_grid(text, error);
+    if (!axis) {
+      std::cerr << "kbc sweep: " << error << "\n";
+      return exit_usage;
+    }
+    grid.push_back(*axis);
+  }
+
+  // The scenario as given (with --set): checked once, and its rule base says which names are parameters.
+  Diagnostics diagnostics;
+  auto base = load_scenario(args.scenario, *overrides, diagnostics);
+  if (!base) return exit_for(diagnostics);
+  std::cerr << diagnostics.format();  // warnings
+  resolve_grid_paths(grid, *base->rules);
+  std::set<std::string> paths;
+  for (const auto& axis : grid)
+    if (!paths.insert(axis.path).second) {
+      std::cerr << "kbc sweep: --grid " << axis.name << " sets " << axis.path << " twice\n";
+      return exit_usage;
+    }
+  // Each value on its own, before anything runs: a misspelt key or an out-of-range value fails fast. (A
+  // combination that is invalid only together, such as a0 >= b0, is reported by its point in the table.)
+  int invalid = exit_ok;
+  for (const auto& axis : grid)
+    for (const auto& value : axis.values) {
+      std::vector<Override> one = *overrides;
+      one.push_back({axis.path, value});
+      Diagnostics d;
+      if (load_scenario(args.scenario, one, d)) continue;
+      std::cerr << "kbc sweep: --grid " << axis.name << "=" << value << ":\n" << d.format();
+      if (invalid != exit_missing) invalid = d.failure() == LoadFailure::missing ? exit_missing : exit_invalid;
+    }
+  if (invalid != exit_ok) return invalid;
+  const std::size_t total = grid_points(grid);
+  if (total == 0) {
+    std::cerr << "kbc sweep: the grid has more than " << max_sweep_points << " points\n";
+    return exit_usage;
+  }
+
+  SweepOptions options;
+  options.overrides = *overrides;
+  options.jobs = args.jobs > 0 ? args.jobs : std::max(1u, std::thread::hardware_concurrency());
+  options.jobs = static_cast<unsigned>(std::min<std::size_t>(options.jobs, total));
+  SweepTable labels;
+  labels.grid = grid;
+  auto progress = std::make_shared<Progress>(::isatty(STDERR_FILENO) == 1, &labels);
+  options.progress = [progress](std::size_t done, std::size_t n, const SweepPoint& p) { (*progress)(done, n, p); };
+
+  std::fprintf(stderr, "kbc sweep: %zu points of %s on %u thread%s\n", total, base->name.c_str(), options.jobs,
+               options.jobs == 1 ? "" : "s");
+  const auto start = std::chrono::steady_clock::now();
+  const SweepTable table = run_sweep(args.scenario, grid, options);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  int code = exit_ok;
+  for (const auto& p : table.points) {
+    if (p.ok) continue;
+    std::cerr << "kbc sweep: point " << p.index << " (" << point_label(table, p) << ") did not run:\n" << p.diagnostics;
+    if (code == exit_ok || p.failure_code == exit_missing) code = p.failure_code;
+  }
+  if (args.format == "json") std::cout << sweep_json(table) << "\n";
+  else print_sweep_table(std::cout, table);
+  std::fprintf(stderr, "kbc sweep: %zu points on %u thread%s in %.2f s wall time\n", total, options.jobs,
+               options.jobs == 1 ? "" : "s", seconds);
+
+  if (!args.out_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(args.out_dir, ec);
+    std::ofstream csv(args.out_dir + "/sweep.csv"), json(args.out_dir + "/sweep.json");
+    if (ec || !csv || !json) {
+      std::cerr << args.out_dir << ": error: cannot write the output directory\n";
+      return exit_cannot_create;
+    }
+    write_sweep_csv(csv, table);
+    json << sweep_json(table) << "\n";
+    if (!csv || !json) {
+      std::cerr << args.out_dir << ": error: cannot write sweep.csv or sweep.json\n";
+      return exit_cannot_create;
+    }
+  }
+  return code;
+}
+
+}  // namespace
+
+void add_sweep_command(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<SweepArgs>();
+  auto* cmd = app.add_subcommand("sweep", "Run a scenario over a grid of parameters on all cores; report the best");
+  cmd->footer(
+      "Examples:\n"
+      "  kbc sweep scenarios/paper_linear_sine.yaml --grid K=0.3:0.9:0.1 --grid eps=0.001,0.01\n"
+      "  kbc sweep scenarios/paper_linear_sine.yaml --grid K=0.35:0.9:0.05 --grid eps=0.001,0.002,0.005,0.01,0.02 "
+      "--jobs 2 --out out/sweep\n"
+      "  kbc sweep scenarios/paper_linear_noise.yaml --grid predictor.type=self_tuning,oracle --grid N=5,10,60 "
+      "--format json\n"
+      "A NAME that is a parameter of the rule base sets controller.parameters.NAME; any other NAME is a scenario\n"
+      "KEY.PATH. Points run in parallel, the table is in grid order (the first --grid varies slowest) and is the\n"
+      "same whatever --jobs. Best by MS: the smallest sum over the axes of MS kbc; by iterations: the fewest\n"
+      "iterations per sample. Exit codes: 0 ok, 64 usage, 65 a point's scenario is invalid, 66 a file is missing");
+  cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
+  cmd->add_option("--grid", args->grids, "NAME=start:stop:step or NAME=v1,v2,... (repeatable; the cartesian product)")
+      ->required()
+      ->allow_extra_args(false);
+  cmd->add_option("--jobs,-j", args->jobs, "Threads (default: all cores)");
+  cmd->add_option("--set", args->sets, "Override a scenario key for every point: KEY.PATH=VALUE (repeatable)")
+      ->allow_extra_args(false);
+  cmd->add_option("--steps", args->steps, "Number of samples (overrides the scenario's steps)")->check(CLI::PositiveNumber);
+  cmd->add_option("--out", args->out_dir, "Write sweep.csv and sweep.json into this directory");
+  cmd->add_option("--format", args->format, "text or json")->check(CLI::IsMember({"text", "json"}))->capture_default_str();
+  cmd->callback([args, &exit_code] { exit_code = sweep(*args); });
+}
+
+}  // namespace kbc::cli
