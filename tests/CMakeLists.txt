@@ -83,3 +83,17 @@ cat "$out.j1.txt"
 add_test(NAME "sweep: the same table with 1 and 2 jobs, bad grids refused"
          COMMAND sh -c "${sweep_check}" sweep_check $<TARGET_FILE:kbc_cli> ${PROJECT_SOURCE_DIR}/scenarios/paper_linear_sine.yaml
                  ${CMAKE_CURRENT_BINARY_DIR}/sweep-jobs)
+add_test(NAME "cli: kbc --version" COMMAND kbc_cli --version)
+set_tests_properties("cli: kbc --version" PROPERTIES PASS_REGULAR_EXPRESSION "^kbc ${PROJECT_VERSION}\n$")
+set(help_check [=[
+kbc=$1
+for cmd in "" $("$kbc" --help | sed -n '/^Subcommands:/,$p' | awk 'NR > 1 && NF { print $1 }'); do
+  help=$("$kbc" $cmd --help) || { echo "kbc $cmd --help failed"; exit 1; }
+  examples=$(printf '%s\n' "$help" | grep -n '^Examples:' | head -1 | cut -d: -f1)
+  usage=$(printf '%s\n' "$help" | grep -n '^Usage:' | head -1 | cut -d: -f1)
+  [ -n "$examples" ] && [ -n "$usage" ] && [ "$examples" -lt "$usage" ] || { echo "kbc $cmd --help: no examples before the usage"; exit 1; }
+  echo "kbc $cmd --help: examples at line $examples, usage at line $usage"
+done
+]=])
+add_test(NAME "cli: kbc --help and every subcommand's help lead with examples"
+         COMMAND sh -c "${help_check}" help_check $<TARGET_FILE:kbc_cli>)

@@ -16,4 +16,5 @@ find_package(Threads REQUIRED)
 target_sources(kbc_scenario PRIVATE kbc/plots.cpp kbc/sweep.cpp)
 target_link_libraries(kbc_scenario PRIVATE Threads::Threads)
 target_sources(kbc_cli PRIVATE kbc/cmd_sweep.cpp)
+target_compile_definitions(kbc_cli PRIVATE KBC_VERSION="${PROJECT_VERSION}")  # kbc --version
 target_sources(kbc_cli PRIVATE kbc/cmd_bench.cpp kbc/bench.cpp kbc/bench_hand.cpp kbc/bench_alloc.cpp)

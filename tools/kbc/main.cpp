@@ -3,13 +3,37 @@
 
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <memory>
+#include <sstream>
 
 #include "commands.hpp"
+
+#ifndef KBC_VERSION
+#define KBC_VERSION "0.1.0"
+#endif
+
+namespace {
+// CLI11 prints the footer last; kbc's footers hold the examples, so every help leads with them:
+// description, examples (and exit codes), then usage, options and subcommands.
+class ExamplesFirst : public CLI::Formatter {
+ public:
+  std::string make_help(const CLI::App* app, std::string name, CLI::AppFormatMode mode) const override {
+    if (mode == CLI::AppFormatMode::Sub) return make_expanded(app);
+    std::stringstream out;
+    out << make_description(app);
+    const std::string footer = make_footer(app);
+    if (!footer.empty()) out << "\n" << footer << "\n";
+    out << make_usage(app, name) << make_positionals(app) << make_groups(app, mode) << make_subcommands(app, mode);
+    return out.str();
+  }
+};
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace kbc::cli;
   CLI::App app{"kbc: hierarchical knowledge-based control (a rule engine that modifies a servo's reference)"};
-  app.set_version_flag("--version", std::string("kbc 0.1.0"));
+  app.formatter(std::make_shared<ExamplesFirst>());  // before the subcommands, which inherit it
+  app.set_version_flag("--version", std::string("kbc ") + KBC_VERSION);
   app.require_subcommand(1);
   app.footer(
       "Examples:\n"
