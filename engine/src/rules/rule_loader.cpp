@@ -234,9 +234,12 @@ class Loader {
       // Declared even when its spec has other problems, so that calls to it are checked normally.
       in_.check_map(it->second, what, {"args"}, {"doc"});
       const auto args_node = yaml::Reader::get(it->second, "args");
-      if (!args_node) continue;
-      auto args = in_.integer(*args_node, what + " args");
-      if (args && (*args < 0 || *args > 8)) in_.error(it->second, what + " args must be between 0 and 8");
+      auto args = args_node ? in_.integer(*args_node, what + " args") : std::nullopt;
+      if (args && (*args < 0 || *args > 8)) {
+        in_.error(it->second, what + " args must be between 0 and 8");
+        args.reset();
+      }
+      if (!args) unknown_arity_.insert(f.name);  // calls cannot be checked: do not report them
       f.arity = static_cast<int>(args.value_or(0));
       if (auto d = yaml::Reader::get(it->second, "doc")) f.doc = in_.text(*d, what + " doc").value_or("");
       if (!out_.find_function(f.name)) out_.functions.push_back(std::move(f));
@@ -273,6 +276,7 @@ class Loader {
     const std::string& text = node.Scalar();
     auto compiled = compile_expression(text, scope, error);
     if (compiled || error.message.empty()) return compiled;  // an empty message: already reported
+    if (calls_unknown_arity(text, error.offset)) return compiled;
     // "Ends too early" errors are at the end of the text; point at its last character instead.
     const auto last = text.find_last_not_of(" \t\r\n");
     const bool at_end = last == std::string::npos || error.offset > static_cast<int>(last);
@@ -286,6 +290,16 @@ class Loader {
     }
     in_.diagnostics().error(in_.where_in_scalar(node, offset), message);
     return compiled;
+  }
+
+  // True when the error is at a call of a function whose declaration is broken (already reported).
+  bool calls_unknown_arity(const std::string& text, int offset) const {
+    if (offset < 0 || static_cast<std::size_t>(offset) >= text.size()) return false;
+    std::size_t end = static_cast<std::size_t>(offset);
+    while (end < text.size() && (std::isalnum(static_cast<unsigned char>(text[end])) || text[end] == '_')) ++end;
+    const std::size_t paren = text.find_first_not_of(" \t", end);
+    return paren != std::string::npos && text[paren] == '(' &&
+           unknown_arity_.count(text.substr(static_cast<std::size_t>(offset), end - static_cast<std::size_t>(offset))) > 0;
   }
 
   // The rest of an expression cut at a flow comma follows as sibling items or keys ("0", "1)"):
@@ -729,6 +743,7 @@ class Loader {
   yaml::Reader& in_;
   RuleBase& out_;
   std::set<std::string> unusable_templates_;  // defined, but too broken to match (already reported)
+  std::set<std::string> unknown_arity_;       // functions whose `args` is missing or bad (already reported)
   int cut_open_ = 0;                          // parentheses left open by an expression YAML cut short
 };
 
