@@ -410,7 +410,10 @@ bool apply_override(YAML::Node& root, const Override& o, Diagnostics& diagnostic
   while (std::getline(ss, key, '.')) keys.push_back(key);
   YAML::Node node = root;
   for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
-    if (!node.IsMap()) { diagnostics.error(where, "'" + keys[i - 1] + "' is not a map"); return false; }
+    if (!node.IsMap()) {  // at i == 0 the scenario itself, e.g. a list
+      diagnostics.error(where, (i == 0 ? std::string("the scenario") : "'" + keys[i - 1] + "'") + " is not a map");
+      return false;
+    }
     YAML::Node child = node[keys[i]];
     if (!child.IsDefined() || child.IsNull()) node[keys[i]] = YAML::Node(YAML::NodeType::Map);
     node.reset(node[keys[i]]);

@@ -1,6 +1,8 @@
 // The lower-level subsystem seen from above: a servo and its plant, untouched, mapping the reference
 // input Xr to the output X (Section II.B). A Subsystem is an immutable description; everything that
 // changes lives in its SubsystemState, so a run can be cloned and replayed.
+// A host that runs its own plant needs no Subsystem: the controller only sees X, Xd and a predictor.
+// Subsystems serve the scenario runner (the CLI), tests, and the oracle predictor.
 #pragma once
 
 #include <memory>

@@ -1,4 +1,7 @@
 // Diagnostics for everything kbc loads: one `FILE:LINE:COL: error: MESSAGE` per problem, all problems.
+// The loaders (RuleBase::load_file, Controller::create, ...) report through a Diagnostics instead of
+// throwing: they return nullptr (or nullopt) and the caller prints format() and decides by failure()
+// whether the input was missing (exit 66 in the CLI) or invalid (65). Warnings do not make has_errors().
 #pragma once
 
 #include <string>

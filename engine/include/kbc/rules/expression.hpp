@@ -40,7 +40,9 @@ struct Expression {
   int last_pattern() const;          // highest pattern read, -1 if none
 };
 
-// Host functions receive their arguments in a contiguous array.
+// Host functions receive their arguments in a contiguous array (`count` of them, the declared arity).
+// They are called inside Engine::run(), so inside Controller::step(): keep them short and free of
+// allocation, locks and blocking I/O.
 using HostFunction = std::function<double(const double* args, int count)>;
 
 struct EvalContext {

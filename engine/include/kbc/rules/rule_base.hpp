@@ -125,8 +125,13 @@ struct ParameterValue {
   SourceLocation where;  // where the value was set (the rule file's default, or a scenario)
 };
 
+// Immutable once loaded: one rule base can be shared by any number of engines and controllers, in any
+// threads. Every member below is read-only data for the engine.
 class RuleBase {
  public:
+  // Parses and compiles a rule file (rules/README.md) completely. Returns nullptr when there is any problem;
+  // `diagnostics` then holds all of them (FILE:LINE:COL, failure() missing or invalid). Bad input never
+  // throws; only std::bad_alloc can escape. `name` is the file name used in load_string's diagnostics.
   static std::shared_ptr<const RuleBase> load_file(const std::string& path, Diagnostics& diagnostics);
   static std::shared_ptr<const RuleBase> load_string(const std::string& text, const std::string& name,
                                                      Diagnostics& diagnostics);
@@ -149,6 +154,8 @@ class RuleBase {
   std::optional<int> find_goal(std::string_view n) const;
   const Binding* find_binding(std::string_view key) const;
 
+  // One value per entry of `parameters`, in that order, at the file's defaults: the starting point for
+  // Controller::create (set by index from find_parameter("eps"), ...).
   std::vector<ParameterValue> default_parameters() const;
   // Checks ranges and requirements of a full set of values; reports at each value's location.
   bool check_parameters(const std::vector<ParameterValue>& values, Diagnostics& diagnostics) const;

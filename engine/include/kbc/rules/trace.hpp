@@ -1,5 +1,9 @@
 // The firing trace of one run: which rule fired on which facts, with the facts' slot values before
 // and after its actions. Recording is switched on by the host; its buffers are allocated then.
+// A host reads it after Controller::step(), with controller.engine().set_tracing(true) called once
+// before its loop: for each Firing f of engine.trace().firings(), engine.rules().rules[f.rule] is the
+// rule, f.facts[0 .. f.fact_count) the facts its patterns matched, and from values()[f.values] on, per
+// fact, that fact's slots before the actions, then after. Recording never allocates once enabled.
 #pragma once
 
 #include <array>

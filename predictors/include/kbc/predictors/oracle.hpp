@@ -2,6 +2,9 @@
 // candidate reference held (the other axes at the references they are expected to take). It is the one part of kbc allowed inside the subsystem, and it exists
 // to measure the limit of the search under the same bounds. With output noise it also knows the
 // future disturbance (the copy includes the noise generator).
+// Use: after Controller::create, the code that steps the true subsystem state calls
+//   static_cast<OracleState&>(controller.predictor_state()).track(&true_state);
+// (the scenario runner does); the state must outlive the controller's use of it.
 #pragma once
 
 #include <vector>
