@@ -70,26 +70,22 @@ std::unique_ptr<kbc::Controller> make_controller(const std::shared_ptr<const kbc
   kbc::Diagnostics diagnostics;
   auto controller = kbc::Controller::create(rules, predictor, kAxes, parameters, options, diagnostics);
   std::fputs(diagnostics.format().c_str(), stderr);  // errors (then nullptr) or warnings
+  // Record which rules fire, on which facts: the buffers are allocated here, never in step(). The
+  // trace then always holds the firings of the last step.
+  if (controller) controller->engine().set_tracing(true);
   return controller;
-}
-
-double mean_square(const std::vector<double>& error2) {
-  double sum = 0.0;
-  for (double e : error2) sum += e;
-  return error2.empty() ? 0.0 : sum / static_cast<double>(error2.size());
 }
 
 // One run of kSteps samples; `controller` null for the baseline (Xr = Xd). Returns MS per axis over
 // k = 1..T, as DESIGN.md defines it. With a controller, reloads the rule base at k = T/2.
 std::vector<double> run(std::unique_ptr<kbc::Controller>& controller, const std::string& rules_path) {
   std::vector<LagServo> plants = make_plants();
-  std::vector<std::vector<double>> error2(kAxes);
-  double y[kAxes], xd[kAxes], target[kAxes], xr[kAxes];
+  double y[kAxes], xd[kAxes], target[kAxes], xr[kAxes], square_error[kAxes] = {};
   long iterations = 0, searched = 0;
   for (long k = 0; k <= kSteps; ++k) {
     for (int a = 0; a < kAxes; ++a) {
       y[a] = plants[a].y;  // measure X(k)
-      if (k > 0) error2[a].push_back((y[a] - desired(a, k)) * (y[a] - desired(a, k)));
+      if (k > 0) square_error[a] += (y[a] - desired(a, k)) * (y[a] - desired(a, k));
     }
     if (k == kSteps) break;
     for (int a = 0; a < kAxes; ++a) {
@@ -102,6 +98,7 @@ std::vector<double> run(std::unique_ptr<kbc::Controller>& controller, const std:
         // Reload between two samples (e.g. the knowledge engineer edited the file): load and build
         // the new controller first, and switch only if both succeed. A broken file leaves the running
         // controller as it is. The new controller's predictor starts afresh and warms up again.
+        // (Loading allocates: a real-time host does this on another thread and swaps the pointer.)
         kbc::Diagnostics broken_diagnostics;
         auto broken = kbc::RuleBase::load_string("rules: [", "edited.yaml", broken_diagnostics);
         std::printf("reload of a broken edit: %s (%zu diagnostics), the running controller stays\n",
@@ -116,17 +113,13 @@ std::vector<double> run(std::unique_ptr<kbc::Controller>& controller, const std:
           std::fputs(diagnostics.format().c_str(), stderr);
         }
       }
-      // Trace the rule firings of one sample: switched on outside the loop's hot path (it allocates
-      // its buffers here), read after the step, switched off again.
-      const bool traced = k == 100;
-      if (traced) controller->engine().set_tracing(true);
       const kbc::StepStatus status = controller->step({k, y, xd, target}, xr);  // never throws
-      if (traced) {
+      if (k == 100) {  // what the rules did in this sample
         const kbc::Engine& engine = controller->engine();
         std::printf("k = %ld: step %s, %d firings:", k, kbc::to_string(status), controller->last_firings());
-        for (const kbc::Firing& f : engine.trace().firings()) std::printf(" %s", engine.rules().rules[f.rule].name.c_str());
+        for (const kbc::Firing& f : engine.trace().firings())
+          std::printf(" %s", engine.rules().rules[f.rule].name.c_str());
         std::printf("\n");
-        controller->engine().set_tracing(false);
       }
       for (int a = 0; a < kAxes; ++a) {
         const kbc::AxisReport& report = controller->report(a);  // reference, augment c, iterations, e
@@ -142,7 +135,7 @@ std::vector<double> run(std::unique_ptr<kbc::Controller>& controller, const std:
     std::printf("searched %ld axis-samples, %.2f iterations each, operator asked %ld times\n", searched,
                 searched ? static_cast<double>(iterations) / static_cast<double>(searched) : 0.0, operator_requests);
   std::vector<double> ms(kAxes);
-  for (int a = 0; a < kAxes; ++a) ms[a] = mean_square(error2[a]);
+  for (int a = 0; a < kAxes; ++a) ms[a] = square_error[a] / static_cast<double>(kSteps);
   return ms;
 }
 
@@ -159,7 +152,8 @@ int main(int argc, char** argv) {
     std::fputs(diagnostics.format().c_str(), stderr);
     return 2;
   }
-  std::printf("rule base '%s' from %s: %zu rules\n", rules->name.c_str(), rules->source_file.c_str(), rules->rules.size());
+  std::printf("rule base '%s' from %s: %zu rules\n", rules->name.c_str(), rules->source_file.c_str(),
+              rules->rules.size());
 
   std::unique_ptr<kbc::Controller> controller = make_controller(rules, 0.01);
   if (!controller) return 2;

@@ -67,6 +67,24 @@ endforeach()
 list(LENGTH headers header_count)
 message("== ${header_count} public headers, none includes yaml-cpp, spdlog, CLI11 or nlohmann")
 
+# The README's listing is the program that runs here.
+if(EXISTS ${HOST_SOURCE_DIR}/README.md)
+  file(READ ${HOST_SOURCE_DIR}/README.md readme)
+  file(READ ${HOST_SOURCE_DIR}/main.cpp main_cpp)
+  string(FIND "${readme}" "<!-- begin main.cpp -->\n```cpp\n" begin)
+  string(FIND "${readme}" "```\n<!-- end main.cpp -->" end)
+  if(begin EQUAL -1 OR end EQUAL -1)
+    message(FATAL_ERROR "tests/host/README.md has no main.cpp listing")
+  endif()
+  math(EXPR begin "${begin} + 31")
+  math(EXPR length "${end} - ${begin}")
+  string(SUBSTRING "${readme}" ${begin} ${length} listing)
+  if(NOT listing STREQUAL main_cpp)
+    message(FATAL_ERROR "the listing in tests/host/README.md is not tests/host/main.cpp: update it")
+  endif()
+  message("== tests/host/README.md lists main.cpp as it is")
+endif()
+
 # Build the host against the prefix alone, as a host without MuJoCo would (the package must not need it).
 set(host_args -S ${HOST_SOURCE_DIR} -B ${host_build} -G ${GENERATOR} -DCMAKE_PREFIX_PATH=${prefix}
     -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF -DCMAKE_DISABLE_FIND_PACKAGE_mujoco=ON)
