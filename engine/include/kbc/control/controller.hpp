@@ -12,6 +12,8 @@
 
 namespace kbc {
 
+// What the host measured and wants at sample k. Each pointer addresses `axes` values, read during
+// step() only; d is the predictor's horizon().
 struct SampleInput {
   long k = 0;
   const double* outputs = nullptr;  // X(k), per axis
@@ -42,16 +44,29 @@ struct ControllerOptions {
   std::vector<std::pair<std::string, HostFunction>> functions;
 };
 
+// Use (tests/host/main.cpp is a complete host):
+//   auto rules = RuleBase::load_file("paper.yaml", diagnostics);             // nullptr + diagnostics on error
+//   auto parameters = rules->default_parameters();                           // then set by find_parameter()
+//   ControllerOptions options; options.functions.emplace_back("ask_operator", f);
+//   auto c = Controller::create(rules, predictor, axes, parameters, options, diagnostics);
+//   every sample: c->step({k, X, Xd, Xd_ahead}, Xr); then c->report(axis), c->engine().trace().
+// Everything is allocated by create(); step() never allocates, locks, logs or throws. A controller is
+// used by one thread at a time; several controllers may share one rule base and one predictor.
+// To reload a rule base, load it and create a new controller, and switch between two samples only if
+// both succeeded (the new one's predictor state starts afresh).
 class Controller {
  public:
   // Builds a controller for `axes` axes; nullptr with diagnostics when the rule base's `controller:`
-  // bindings do not fit its templates, or a parameter value is out of range.
+  // bindings do not fit its templates, a parameter value is out of range, or a host function the rule
+  // base declares is not in `options.functions`. `parameters` has one value per rule-base parameter.
   static std::unique_ptr<Controller> create(std::shared_ptr<const RuleBase> rules,
                                             std::shared_ptr<const Predictor> predictor, int axes,
                                             const std::vector<ParameterValue>& parameters,
                                             const ControllerOptions& options, Diagnostics& diagnostics);
 
   // One sampling interval: writes Xr(k) for every axis into `references`. Never allocates or throws.
+  // An axis it cannot search (the predictor not ready yet, a fault) gets Xr = Xd: the servo as without
+  // kbc. The status and report(axis).passed_through say so.
   StepStatus step(const SampleInput& input, double* references) noexcept;
 
   int axes() const { return axes_; }

@@ -10,6 +10,10 @@
 // An axis is passed through (Xr = Xd) until its model is trusted: `warmup` samples observed, and
 // the model's one-step error over an exponential window no larger than `trust_ratio` times that of
 // the naive prediction X̂(k+1) = X(k).
+// The constructor does not check its options; a host must keep them in the ranges the scenario loader
+// enforces: 1 ≤ horizon ≤ 8, 1 ≤ output_order, input_order ≤ 6, 1 ≤ delay ≤ min(4, horizon), and at
+// most max_rls_parameters model parameters (na + nb, plus nb per other axis with `coupling`, plus 1 with
+// `offset`). One predictor may serve several controllers: what it learns lives in each SelfTuningState.
 #pragma once
 
 #include <array>
