@@ -25,7 +25,8 @@ add_test(NAME "rule tests: a broken rule fails its test"
 
 # The installed package, consumed as a host application would: a fresh `cmake --install` into a scratch prefix,
 # then tests/host (its own CMake project) configured with -DCMAKE_PREFIX_PATH=<prefix>, built and run.
-if(KBC_INSTALL)
+# (Not in a fuzzing build: its libraries carry libFuzzer instrumentation that a host does not link.)
+if(KBC_INSTALL AND NOT KBC_BUILD_FUZZERS)
   add_test(NAME "host: install and build against the package"
            COMMAND ${CMAKE_COMMAND} -DKBC_BUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/host
                    -DHOST_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/host -DGENERATOR=${CMAKE_GENERATOR}
