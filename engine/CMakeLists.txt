@@ -19,6 +19,7 @@ target_include_directories(kbc_engine
 # exported link interface (a static kbc_engine would otherwise name it as $<LINK_ONLY:kbc_warnings>).
 target_link_libraries(kbc_engine PRIVATE yaml-cpp::yaml-cpp $<BUILD_INTERFACE:kbc_warnings>)
 set_target_properties(kbc_engine PROPERTIES EXPORT_NAME engine)
+target_compile_features(kbc_engine PUBLIC cxx_std_17)  # the public headers need C++17; hosts get it too
 
 # The strict YAML reader, shared with the scenario loader under tools/ (never a public header, never
 # installed or exported: only kbc_scenario and the CLI link it).
