@@ -423,6 +423,24 @@ bool apply_override(YAML::Node& root, const Override& o, Diagnostics& diagnostic
   return true;
 }
 
+// Builds the controller once, as a run will, so that `kbc validate` also refuses a rule base whose
+// `controller:` bindings do not fit its templates (a run would fail on it with exit 65). Declared
+// host functions other than `predict` get stand-ins here: which ones a run provides is the
+// runner's business. Only errors are kept; warnings would repeat at the run.
+void check_controller(const Scenario& scenario, Diagnostics& diagnostics) {
+  if (!scenario.rules || !scenario.subsystem || !scenario.trajectory) return;
+  ControllerOptions options = scenario.controller;
+  const Binding* predict = scenario.rules->find_binding("predict");
+  const std::string predict_name = predict ? predict->value : "predict";
+  for (const auto& f : scenario.rules->functions)
+    if (f.name != predict_name) options.functions.emplace_back(f.name, [](const double*, int) { return 0.0; });
+  Diagnostics local;
+  Controller::create(scenario.rules, make_predictor(scenario), scenario.subsystem->axes(), scenario.parameters, options,
+                     local);
+  for (const auto& d : local.items())
+    if (d.severity == Severity::error) diagnostics.error(d.where, d.message);
+}
+
 }  // namespace
 
 std::optional<Override> parse_override(const std::string& text) {
@@ -449,6 +467,7 @@ std::optional<Scenario> load_scenario(const std::string& path, const std::vector
     ScenarioLoader loader(reader, scenario);
     loader.load(*root);
     loader.check_length();
+    if (!local.has_errors()) check_controller(scenario, local);
   }
   diagnostics.append(local);
   if (local.has_errors()) return std::nullopt;
