@@ -54,10 +54,30 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
   }
   for (int a = 0; a < axes_; ++a) {
     auto& axis = s.axes[a];
-    const double y = outputs[a];
-    if (!std::isfinite(y)) continue;  // a bad measurement teaches nothing; the model stays as it was
+    double y = outputs[a];
     const long needed = std::max(options_.output_order, options_.delay + options_.input_order);
-    if (axis.observed >= needed) {
+    if (std::isfinite(y) && options_.outlier_gate > 0 && axis.observed >= options_.warmup && axis.history >= needed) {
+      const double error = y - regressor(s, a).dot(axis.rls.theta());
+      const double scale = std::max(std::sqrt(axis.model_error_ms), 1e-6 * (1 + std::fabs(y)));
+      if (std::fabs(error) > options_.outlier_gate * scale) {
+        ++axis.outliers;
+        if (++axis.outliers_in_a_row <= options_.outlier_limit) {
+          y = std::nan("");  // learned from as little as a missing measurement
+        } else {
+          axis.rls.reset_covariance();  // a lasting change, not an outlier: relearn quickly
+          axis.outliers_in_a_row = 0;
+        }
+      } else {
+        axis.outliers_in_a_row = 0;
+      }
+    }
+    if (!std::isfinite(y)) {  // a bad measurement teaches nothing, and the history must refill after it
+      std::copy_backward(axis.outputs.begin(), axis.outputs.end() - 1, axis.outputs.end());
+      axis.outputs[0] = axis.first_prediction;  // a placeholder; not used until the history refilled
+      axis.history = 0;
+      continue;
+    }
+    if (axis.observed >= needed && axis.history >= needed) {
       const double innovation = axis.rls.update(regressor(s, a), y);
       const double naive = y - axis.outputs[0];
       const double w = options_.trust_window;
@@ -68,6 +88,7 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
     std::copy_backward(axis.outputs.begin(), axis.outputs.end() - 1, axis.outputs.end());
     axis.outputs[0] = y;
     ++axis.observed;
+    ++axis.history;
   }
 }
 
@@ -117,6 +138,7 @@ void SelfTuningPredictor::begin_sample(PredictorState& state, const double* nomi
 bool SelfTuningPredictor::ready(const PredictorState& state, int axis_index) const {
   const auto& axis = static_cast<const SelfTuningState&>(state).axes[axis_index];
   if (axis.observed < options_.warmup) return false;
+  if (axis.history < std::max(options_.output_order, options_.delay + options_.input_order)) return false;
   if (!std::isfinite(axis.first_prediction) || !std::isfinite(axis.gain) || std::fabs(axis.gain) < 1e-9) return false;
   return axis.model_error_ms <= options_.trust_ratio * axis.naive_error_ms + 1e-12;
 }

@@ -38,6 +38,10 @@ void print_summary_table(std::ostream& out, const RunReport& report) {
           << "% of " << s.error_bound.samples << " searched samples (" << fixed(100 * s.error_bound.held_fraction_converged, "%.2f")
           << "% of the " << s.error_bound.converged << " that ended within eps; worst violation " << fixed(s.error_bound.worst_violation, "%.3g")
           << "); RMS e_p " << fixed(s.error_bound.rms_prediction_error, "%.4g") << ", RMS e_t " << fixed(s.error_bound.rms_tracking_error, "%.4g") << "\n";
+  for (const auto& o : report.fault_outcomes)
+    out << "fault " << o.spec.kind << " on " << report.axes[o.axis].name << " at k = " << o.spec.from << ".." << o.spec.to - 1
+        << ": recovered " << (o.samples_to_recover < 0 ? std::string("never") : std::to_string(o.samples_to_recover) + " samples after it ended")
+        << "; MS over it " << fixed(o.ms_kbc) << " (servo alone " << fixed(o.ms_baseline) << ")\n";
   out << "timeouts " << (report.counters.count("timeouts") ? report.counters.at("timeouts") : 0) << ", bound hits "
       << (report.counters.count("bound_hits") ? report.counters.at("bound_hits") : 0) << ", passed through "
       << report.passthrough_samples << " axis-samples"
@@ -82,11 +86,18 @@ std::string summary_json(const RunReport& report) {
   j["firing_cap_samples"] = report.firing_cap_samples;
   j["fault_samples"] = report.fault_samples;
   j["operator_requests"] = report.operator_requests;
+  j["faults"] = report.fault_counts;
+  j["fault_outcomes"] = nlohmann::ordered_json::array();
+  for (const auto& o : report.fault_outcomes)
+    j["fault_outcomes"].push_back({{"kind", o.spec.kind}, {"axis", report.axes[o.axis].name}, {"from", o.spec.from},
+                                   {"to", o.spec.to}, {"recovered_at", o.recovered_at},
+                                   {"samples_to_recover", o.samples_to_recover}, {"ms_kbc", o.ms_kbc},
+                                   {"ms_baseline", o.ms_baseline}});
   return j.dump(2);
 }
 
 void write_trace_csv(std::ostream& out, const RunReport& report) {
-  out << "k,axis,desired,reference,output,baseline_output,iterations,augment,predicted_error,passed_through,firings\n";
+  out << "k,axis,desired,reference,output,baseline_output,iterations,augment,predicted_error,passed_through,firings,fault\n";
   for (long k = 0; k <= report.steps; ++k) {
     for (const auto& s : report.axes) {
       const bool last = k == report.steps;
@@ -95,7 +106,8 @@ void write_trace_csv(std::ostream& out, const RunReport& report) {
           << fixed(s.baseline_output[k], "%.17g") << ',' << (last ? "" : std::to_string(s.iterations[k])) << ','
           << (last ? "" : fixed(s.augment[k], "%.17g")) << ',' << (last ? "" : fixed(s.predicted_error[k], "%.17g"))
           << ',' << (last ? "" : std::to_string(static_cast<int>(s.passed_through[k]))) << ','
-          << (last ? "" : std::to_string(report.firings[k])) << '\n';
+          << (last ? "" : std::to_string(report.firings[k])) << ','
+          << (last || s.faults.empty() ? "" : to_string(s.faults[k])) << '\n';
     }
   }
 }

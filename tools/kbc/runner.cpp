@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "kbc/predictors/oracle.hpp"
+#include <stdexcept>
 
 namespace kbc {
 
@@ -54,12 +55,19 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
   const long steps = scenario.steps;
   const int horizon = scenario.predictor.horizon;
 
-  auto predictor = make_predictor(scenario);
+  long current_sample = 0;  // read by injected faults
+  std::shared_ptr<const Predictor> predictor = make_predictor(scenario);
+  if (!scenario.faults.empty()) predictor = std::make_shared<FaultyPredictor>(predictor, scenario.faults, &current_sample);
   RunReport report;
   ControllerOptions options = scenario.controller;
   if (scenario.rules->find_function("ask_operator")) {
-    // The CLI's stand-in operator: counts the request and answers with the configured default.
-    options.functions.emplace_back("ask_operator", [&report, factor = scenario.operator_factor](const double* args, int) {
+    // The CLI's stand-in operator: counts the request and answers with the configured default
+    // (or throws, where a host_throw fault is injected).
+    options.functions.emplace_back("ask_operator", [&report, &scenario, &current_sample,
+                                                    factor = scenario.operator_factor](const double* args, int) {
+      for (const auto& f : scenario.faults)
+        if (f.kind == "host_throw" && f.active(current_sample, static_cast<int>(args[0])))
+          throw std::runtime_error("injected: the operator callback failed");
       ++report.operator_requests;
       return args[2] * factor;
     });
@@ -81,7 +89,7 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
   }
   report.firings.assign(steps, 0);
 
-  std::vector<double> y(axes), r(axes), desired(axes), target(axes);
+  std::vector<double> y(axes), r(axes), desired(axes), target(axes), seen(axes);
 
   // Baseline: the servo alone, Xr = Xd.
   auto baseline = plant.make_state();
@@ -109,7 +117,13 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
       target[a] = xd.value(a, k + horizon);
     }
     if (run_options.before_step) run_options.before_step(k, *controller);
-    const StepStatus status = controller->step({k, y.data(), desired.data(), target.data()}, r.data());
+    current_sample = k;
+    seen = y;  // what the controller reads: the true output, unless a measurement fault is injected
+    for (const auto& f : scenario.faults)
+      for (int a = 0; a < axes; ++a)
+        if (f.active(k, a) && f.kind == "measurement_nan") seen[a] = std::nan("");
+        else if (f.active(k, a) && f.kind == "measurement_spike") seen[a] = f.value;
+    const StepStatus status = controller->step({k, seen.data(), desired.data(), target.data()}, r.data());
     if (run_options.after_step) run_options.after_step(k, *controller);
     if (status == StepStatus::firing_cap) ++report.firing_cap_samples;
     if (status == StepStatus::fault) ++report.fault_samples;
@@ -126,6 +140,11 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
       s.predicted_output[k] = ar.predicted_output;
       s.iterations[k] = ar.iterations;
       s.passed_through[k] = ar.passed_through;
+      if (ar.fault != Fault::none) {
+        ++report.fault_counts[to_string(ar.fault)];
+        s.faults.resize(steps + 1, Fault::none);
+        s.faults[k] = ar.fault;
+      }
       if (ar.passed_through) ++report.passthrough_samples;
       iteration_sum += ar.iterations;
       report.iterations_max = std::max(report.iterations_max, ar.iterations);
@@ -136,6 +155,29 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
   }
 
   if (run_options.after_run) run_options.after_run(*controller);
+  for (const auto& f : scenario.faults) {  // how each injected fault went: MS over it, samples to recover
+    for (int a = 0; a < axes; ++a) {
+      if (f.axis >= 0 && f.axis != a) continue;
+      AxisSeries& s = report.axes[a];
+      FaultOutcome o;
+      o.spec = f;
+      o.axis = a;
+      long k = std::min(f.to, steps);
+      while (k < steps && s.passed_through[k]) ++k;  // searched again from here
+      o.recovered_at = k < steps ? k : -1;
+      o.samples_to_recover = k < steps ? k - f.to : -1;
+      const long end = std::min(steps, (o.recovered_at < 0 ? steps : o.recovered_at) + horizon);
+      double sum_kbc = 0, sum_base = 0;
+      for (long t = std::max(1L, f.from); t <= end; ++t) {
+        sum_kbc += (s.output[t] - s.desired[t]) * (s.output[t] - s.desired[t]);
+        sum_base += (s.baseline_output[t] - s.desired[t]) * (s.baseline_output[t] - s.desired[t]);
+      }
+      const double n = static_cast<double>(std::max(1L, end - std::max(1L, f.from) + 1));
+      o.ms_kbc = sum_kbc / n;
+      o.ms_baseline = sum_base / n;
+      report.fault_outcomes.push_back(o);
+    }
+  }
   for (auto& s : report.axes) {
     s.ms_baseline = mean_square_error(s.baseline_output, s.desired);
     s.ms_kbc = mean_square_error(s.output, s.desired);

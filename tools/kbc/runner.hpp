@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "faults.hpp"
 #include "scenario.hpp"
 
 namespace kbc {
@@ -17,6 +18,7 @@ struct AxisSeries {
   std::vector<double> desired, reference, output, baseline_output, augment, predicted_error, predicted_output;
   std::vector<int> iterations;
   std::vector<char> passed_through;
+  std::vector<Fault> faults;  // per sample, when any fault occurred (else empty)
   double ms_baseline = 0, ms_kbc = 0;
   long warmup_samples = 0;         // samples before the predictor was first trusted on this axis
   double ms_kbc_after_warmup = 0;  // MS over the samples whose output the searched references decided
@@ -34,6 +36,16 @@ struct AxisSeries {
   } error_bound;
 };
 
+// How an injected fault went: MS from its start until the axis was searched again (plus the
+// horizon), for the controlled run and the servo alone over the same samples.
+struct FaultOutcome {
+  FaultSpec spec;
+  int axis = 0;
+  long recovered_at = -1;        // first sample searched again after the fault (-1: never)
+  long samples_to_recover = -1;  // from the fault's end
+  double ms_kbc = 0, ms_baseline = 0;
+};
+
 struct RunReport {
   std::string scenario;
   std::string predictor;
@@ -49,6 +61,8 @@ struct RunReport {
   long firing_cap_samples = 0;
   long fault_samples = 0;
   long operator_requests = 0;    // the rules asked the operator for a new bound
+  std::map<std::string, long> fault_counts;  // axis-samples per kind of fault (controller-detected)
+  std::vector<FaultOutcome> fault_outcomes;
   double predictions_mean = 0;   // predictor evaluations per sample
   std::vector<int> firings;      // per sample
 };

@@ -29,7 +29,7 @@ class ScenarioLoader {
   void load(const YAML::Node& root) {
     if (looks_like_rule_file(root)) return;
     in_.check_map(root, "scenario", {"steps", "plant", "servo", "trajectory", "predictor", "controller"},
-                  {"name", "description", "sample_time"});
+                  {"name", "description", "sample_time", "faults"});
     if (!root.IsMap()) return;
     out_.name = fs::path(out_.file).stem().string();
     if (auto v = Reader::get(root, "name")) out_.name = in_.text(*v, "name").value_or(out_.name);
@@ -50,6 +50,35 @@ class ScenarioLoader {
     if (auto v = Reader::get(root, "predictor")) predictor(*v);
     if (auto v = Reader::get(root, "trajectory")) trajectory(*v);
     if (auto v = Reader::get(root, "controller")) controller(*v);
+    if (auto v = Reader::get(root, "faults")) faults(*v);
+  }
+
+  void faults(const YAML::Node& node) {
+    if (!node.IsSequence()) { in_.error(node, "faults must be a list of {kind, from, to, axis, value}"); return; }
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      if (!in_.check_map(*it, "fault", {"kind", "from", "to"}, {"axis", "value"})) continue;
+      FaultSpec f;
+      auto kind = in_.text(*Reader::get(*it, "kind"), "fault kind");
+      const std::vector<std::string> kinds = {"measurement_nan", "measurement_spike", "predictor_nan", "host_throw"};
+      if (kind && std::find(kinds.begin(), kinds.end(), *kind) == kinds.end()) {
+        in_.error(*Reader::get(*it, "kind"), "unknown fault kind '" + *kind + "'" + yaml::did_you_mean(*kind, kinds));
+        continue;
+      }
+      f.kind = kind.value_or("");
+      auto from = in_.integer(*Reader::get(*it, "from"), "fault from");
+      auto to = in_.integer(*Reader::get(*it, "to"), "fault to");
+      if (!from || !to) continue;
+      if (*from < 0 || *to <= *from) { in_.error(*it, "a fault needs 0 <= from < to"); continue; }
+      f.from = *from;
+      f.to = *to;
+      if (auto a = Reader::get(*it, "axis")) {
+        auto v = in_.integer(*a, "fault axis");
+        if (v && (*v < 0 || *v >= axes())) { in_.error(*a, "fault axis out of range"); continue; }
+        f.axis = static_cast<int>(v.value_or(-1));
+      }
+      if (auto v = Reader::get(*it, "value")) f.value = in_.number(*v, "fault value").value_or(f.value);
+      out_.faults.push_back(f);
+    }
   }
 
  private:
@@ -337,7 +366,15 @@ class ScenarioLoader {
   }
 
   void controller(const YAML::Node& node) {
-    if (!in_.check_map(node, "controller", {"rules"}, {"parameters", "max_firings", "operator"})) return;
+    if (!in_.check_map(node, "controller", {"rules"}, {"parameters", "max_firings", "operator", "output_range"})) return;
+    if (auto range = Reader::get(node, "output_range")) {
+      auto v = in_.numbers(*range, "controller.output_range");
+      if (v && (v->size() != 2 || !((*v)[0] < (*v)[1]))) in_.error(*range, "controller.output_range is [low, high] with low < high");
+      else if (v) {
+        out_.controller.output_low = (*v)[0];
+        out_.controller.output_high = (*v)[1];
+      }
+    }
     if (auto op = Reader::get(node, "operator")) {
       if (in_.check_map(*op, "controller.operator", {"factor"}, {})) {
         auto f = in_.number(*Reader::get(*op, "factor"), "controller.operator.factor");

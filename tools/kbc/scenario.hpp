@@ -10,6 +10,7 @@
 #include "kbc/control/controller.hpp"
 #include "kbc/control/subsystem.hpp"
 #include "kbc/predictors/self_tuning.hpp"
+#include "faults.hpp"
 #include "trajectory.hpp"
 
 namespace kbc {
@@ -34,6 +35,7 @@ struct Scenario {
   ControllerOptions controller;
   // The answer the stand-in operator gives when the rules ask for a new bound: the bound times this.
   double operator_factor = 2.0;
+  std::vector<FaultSpec> faults;  // injected into the controlled run (scenario key `faults:`)
 };
 
 // KEY.PATH=VALUE assignments applied to the scenario's YAML before it is read.

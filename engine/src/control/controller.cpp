@@ -15,6 +15,18 @@ const char* to_string(StepStatus status) {
   return "unknown";
 }
 
+const char* to_string(Fault fault) {
+  switch (fault) {
+    case Fault::none: return "";
+    case Fault::measurement: return "measurement";
+    case Fault::predictor: return "predictor";
+    case Fault::host_function: return "host_function";
+    case Fault::runaway: return "runaway";
+    case Fault::engine_capacity: return "engine_capacity";
+  }
+  return "unknown";
+}
+
 namespace {
 // Resolves `controller.<key>` to a template (kind "template") or one of its slots.
 class BindingResolver {
@@ -96,7 +108,16 @@ std::unique_ptr<Controller> Controller::create(std::shared_ptr<const RuleBase> r
   c->engine_.bind_function(predict_name, [raw = c.get()](const double* args, int count) { return raw->predict(args, count); });
   for (const auto& [name, function] : options.functions) {
     std::string why;
-    if (!c->engine_.bind_function(name, function, &why)) diagnostics.warning({c->engine_.rules().source_file, 0, 0}, why);
+    // Whatever the host's function throws stops here, inside the step, and becomes a fault.
+    auto guarded = [raw = c.get(), f = function](const double* args, int count) {
+      try {
+        return f(args, count);
+      } catch (...) {
+        ++raw->host_failures_;
+        return std::nan("");
+      }
+    };
+    if (!c->engine_.bind_function(name, guarded, &why)) diagnostics.warning({c->engine_.rules().source_file, 0, 0}, why);
   }
   for (const auto& missing : c->engine_.unbound_functions())
     diagnostics.error(c->engine_.rules().functions[*c->engine_.rules().find_function(missing)].where,
@@ -117,7 +138,11 @@ Controller::Controller(std::shared_ptr<const RuleBase> rules, std::shared_ptr<co
       outputs_(axes, 0.0),
       expected_(axes, 0.0),
       ready_(axes, 0),
-      reports_(axes) {
+      reports_(axes),
+      output_low_(options.output_low),
+      output_high_(options.output_high),
+      observed_(axes, 0.0),
+      predictor_fault_(axes, 0) {
   for (int axis = 0; axis < axes; ++axis) {
     const FactId sample = engine_.assert_fact(slots_.sample_template);
     engine_.set_slot(sample, slots_.sample_axis, axis);
@@ -139,22 +164,30 @@ double Controller::predict(const double* args, int count) noexcept {
   if (!(axis_value >= 0 && axis_value < axes_) || std::floor(axis_value) != axis_value) return std::nan("");
   const int axis = static_cast<int>(axis_value);
   ++predictions_;
-  return predictor_->predict(*predictor_state_, axis, desired_[axis] + args[1]);
+  const double predicted = predictor_->predict(*predictor_state_, axis, desired_[axis] + args[1]);
+  if (!std::isfinite(predicted)) predictor_fault_[axis] = 1;
+  return predicted;
+}
+
+bool Controller::measurement_ok(double value) const {
+  return std::isfinite(value) && value >= output_low_ && value <= output_high_;
 }
 
 StepStatus Controller::step(const SampleInput& input, double* references) noexcept {
   for (int axis = 0; axis < axes_; ++axis) {
     desired_[axis] = input.desired[axis];
     outputs_[axis] = input.outputs[axis];
+    observed_[axis] = measurement_ok(input.outputs[axis]) ? input.outputs[axis] : std::nan("");  // teaches nothing
+    predictor_fault_[axis] = 0;
   }
-  predictor_->observe(*predictor_state_, input.outputs, first_sample_ ? input.outputs : applied_.data());
+  predictor_->observe(*predictor_state_, observed_.data(), first_sample_ ? observed_.data() : applied_.data());
   first_sample_ = false;
   for (int axis = 0; axis < axes_; ++axis) expected_[axis] = input.desired[axis] + reports_[axis].augment;
   predictor_->expect(*predictor_state_, expected_.data());
   predictor_->begin_sample(*predictor_state_, input.desired);
   for (int axis = 0; axis < axes_; ++axis) {
     ready_[axis] = predictor_->ready(*predictor_state_, axis) && std::isfinite(input.desired[axis]) &&
-                   std::isfinite(input.target[axis]);
+                   std::isfinite(input.target[axis]) && !std::isnan(observed_[axis]);
     if (!ready_[axis]) continue;  // its facts stay untouched: the rules see no new sample on this axis
     const FactId sample = sample_facts_[axis];
     engine_.set_slot(sample, slots_.sample_desired, input.desired[axis]);
@@ -162,10 +195,12 @@ StepStatus Controller::step(const SampleInput& input, double* references) noexce
     engine_.set_slot(sample, slots_.sample_k, static_cast<double>(input.k));
   }
   predictions_ = 0;
+  const int host_failures_before = host_failures_;
   last_run_ = engine_.run();
   last_predictions_ = predictions_;
   StepStatus status = StepStatus::ok;
-  if (last_run_.status == RunStatus::capacity_exceeded) status = StepStatus::fault;
+  const bool host_failed = host_failures_ != host_failures_before;
+  if (last_run_.status == RunStatus::capacity_exceeded || host_failed) status = StepStatus::fault;
   else if (last_run_.status == RunStatus::firing_cap) status = StepStatus::firing_cap;
   for (int axis = 0; axis < axes_; ++axis) {
     AxisReport& report = reports_[axis];
@@ -176,7 +211,13 @@ StepStatus Controller::step(const SampleInput& input, double* references) noexce
     report.iterations = slots_.answer_iterations >= 0 && ready_[axis]
                             ? static_cast<int>(engine_.slot(answer, slots_.answer_iterations)) : 0;
     report.predicted_error = slots_.answer_error >= 0 ? engine_.slot(answer, slots_.answer_error) : 0.0;
-    report.passed_through = !ready_[axis] || status == StepStatus::fault || !std::isfinite(augment);
+    report.fault = Fault::none;
+    if (std::isnan(observed_[axis])) report.fault = Fault::measurement;
+    else if (host_failed) report.fault = Fault::host_function;
+    else if (last_run_.status == RunStatus::capacity_exceeded) report.fault = Fault::engine_capacity;
+    else if (ready_[axis] && (predictor_fault_[axis] || !std::isfinite(augment))) report.fault = Fault::predictor;
+    else if (last_run_.status == RunStatus::firing_cap) report.fault = Fault::runaway;
+    report.passed_through = !ready_[axis] || (report.fault != Fault::none && report.fault != Fault::runaway);
     report.augment = report.passed_through ? 0.0 : augment;
     report.reference = input.desired[axis] + report.augment;
     // Asked of the predictor itself, not taken from the rules' e: reports check eq. (10) with it.

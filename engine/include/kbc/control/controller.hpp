@@ -29,6 +29,17 @@ enum class StepStatus {
 };
 const char* to_string(StepStatus status);
 
+// Why an axis fell back to passing Xd through (the servo as it was) this sample.
+enum class Fault {
+  none,
+  measurement,      // X(k) was NaN, infinite or outside ControllerOptions::output_range
+  predictor,        // the predictor returned NaN or infinity for this axis
+  host_function,    // a host function (other than predict) threw; every axis falls back
+  runaway,          // the rules hit the firing cap: the best augment so far was used (not a pass-through)
+  engine_capacity,  // the agenda or fact capacity overflowed; every axis falls back
+};
+const char* to_string(Fault fault);
+
 struct AxisReport {
   double reference = 0.0;
   double augment = 0.0;
@@ -36,12 +47,16 @@ struct AxisReport {
   double predicted_output = 0.0; // the predictor's X̂(k+d | k) at the chosen reference (NaN if passed through)
   int iterations = 0;
   bool passed_through = true;
+  Fault fault = Fault::none;
 };
 
 struct ControllerOptions {
   EngineOptions engine;
-  // Host functions the rule base declares besides `predict` (e.g. `ask_operator`), by name.
+  // Host functions the rule base declares besides `predict` (e.g. `ask_operator`), by name. The
+  // controller catches what they throw: the sample then falls back to Xd (Fault::host_function).
   std::vector<std::pair<std::string, HostFunction>> functions;
+  // A measurement outside [low, high] is treated as missing (Fault::measurement).
+  double output_low = -1e300, output_high = 1e300;
 };
 
 // Use (tests/host/main.cpp is a complete host):
@@ -94,6 +109,7 @@ class Controller {
   Controller(std::shared_ptr<const RuleBase> rules, std::shared_ptr<const Predictor> predictor, int axes,
              const ControllerOptions& options, const Slots& slots);
   double predict(const double* args, int count) noexcept;
+  bool measurement_ok(double value) const;
 
   Engine engine_;
   std::shared_ptr<const Predictor> predictor_;
@@ -105,6 +121,10 @@ class Controller {
   std::vector<double> desired_, applied_, outputs_, expected_;
   std::vector<char> ready_;
   std::vector<AxisReport> reports_;
+  double output_low_, output_high_;
+  std::vector<double> observed_;      // X(k) as the predictor sees it: NaN where the measurement is bad
+  std::vector<char> predictor_fault_;  // the predictor failed on this axis during this sample
+  int host_failures_ = 0;
   RunResult last_run_;
   bool first_sample_ = true;
 };

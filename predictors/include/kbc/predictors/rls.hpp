@@ -2,7 +2,8 @@
 // max_rls_parameters parameters, sizes chosen at run time, never on the heap):
 //   ε = y − φᵀθ,  L = Pφ / (λ + φᵀPφ),  θ ← θ + Lε,  P ← (P − LφᵀP) / λ.
 // Guarded against windup: P is symmetrised after every update and, when its trace exceeds
-// `covariance_limit`, scaled back to it (a trace bound, Goodwin & Sin).
+// `covariance_limit`, scaled back to it (a trace bound, Goodwin & Sin). Guarded against divergence:
+// an update that would leave θ or P non-finite is undone and P reset to p0 I (counted in resets()).
 #pragma once
 
 #include <Eigen/Core>
@@ -28,11 +29,14 @@ class Rls {
   void set_theta(const RlsVector& theta) { theta_ = theta; }  // e.g. a test's hand-made model
   const RlsMatrix& covariance() const { return covariance_; }
   int size() const { return static_cast<int>(theta_.size()); }
+  long resets() const { return resets_; }
+  void reset_covariance();  // P = p0 I: relearn quickly, keeping θ
 
  private:
   RlsOptions options_;
   RlsVector theta_;
   RlsMatrix covariance_;
+  long resets_ = 0;
 };
 
 }  // namespace kbc

@@ -42,6 +42,11 @@ struct SelfTuningOptions {
   // A constant term in each axis's model: it absorbs a slowly varying disturbance (a wrong gravity
   // or friction model in the servo), which a forgetting factor below 1 lets it follow.
   bool offset = false;
+  // Outlier gate: once trusted, a measurement whose one-step error exceeds `outlier_gate` times the
+  // model's RMS error (floor 1e-6 (1 + |X|)) is not learned from and is treated as missing, at most
+  // `outlier_limit` samples in a row; then it is accepted as a change and P is reset to relearn. 0: off.
+  double outlier_gate = 50;
+  int outlier_limit = 3;
 };
 
 inline constexpr int max_history = 16;
@@ -53,9 +58,12 @@ class SelfTuningState final : public PredictorState {
     std::array<double, max_history> outputs{};     // X(k), X(k−1), ...
     std::array<double, max_history> references{};  // Xr(k−1), Xr(k−2), ...
     long observed = 0;
+    long history = 0;  // consecutive good measurements: a bad one breaks the regressor's history
     double model_error_ms = 0.0, naive_error_ms = 0.0;
     double nominal = 0.0, first_prediction = 0.0, gain = 0.0;
     double last_innovation = 0.0;
+    int outliers_in_a_row = 0;
+    long outliers = 0;
   };
   std::vector<Axis> axes;
   std::vector<double> expected;  // the references the axes are expected to take this sample

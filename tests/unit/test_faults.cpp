@@ -1,0 +1,109 @@
+// Faults inside the loop: each is detected, the controller falls back to the servo as it was (Xd
+// passed through), reports it, and resumes when the fault clears. MS over the fault is compared with
+// the servo alone over the same samples.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "kbc/predictors/rls.hpp"
+#include "runner.hpp"
+
+namespace {
+std::string source(const std::string& path) { return std::string(KBC_SOURCE_DIR) + "/" + path; }
+
+kbc::RunReport run(const std::string& scenario, const std::vector<kbc::Override>& overrides = {}) {
+  kbc::Diagnostics d;
+  auto s = kbc::load_scenario(scenario, overrides, d);
+  INFO(d.format());
+  REQUIRE(s);
+  auto r = kbc::run_scenario(*s, {}, d);
+  INFO(d.format());
+  REQUIRE(r);
+  return *r;
+}
+
+void check_outcomes(const kbc::RunReport& report) {
+  REQUIRE(!report.fault_outcomes.empty());
+  for (const auto& o : report.fault_outcomes) {
+    INFO(o.spec.kind << " at " << o.spec.from << ": MS " << o.ms_kbc << " vs servo alone " << o.ms_baseline
+                     << ", recovered after " << o.samples_to_recover);
+    CHECK(o.samples_to_recover >= 0);
+    CHECK(o.samples_to_recover <= 10);
+    CHECK(o.ms_kbc <= o.ms_baseline * 1.05);  // never worse than the servo alone over the same samples
+    const auto& axis = report.axes[o.axis];
+    for (long k = o.spec.from; k < o.spec.to; ++k) {
+      CHECK(axis.passed_through[k]);
+      CHECK(axis.reference[k] == axis.desired[k]);
+    }
+  }
+}
+}  // namespace
+
+TEST_CASE("a NaN measurement, a spike outside the output range and a NaN prediction each fall back and recover", "[faults]") {
+  const auto report = run(source("scenarios/paper_linear_faults.yaml"));
+  CHECK(report.fault_counts.at("measurement") == 5 + 2);
+  CHECK(report.fault_counts.at("predictor") == 5);
+  check_outcomes(report);
+  // Outside the faults the search runs: far better than the servo alone over the whole run.
+  CHECK(report.axes[0].ms_baseline / report.axes[0].ms_kbc > 10);
+}
+
+TEST_CASE("a measurement spike that passes the range check does not corrupt the model for good", "[faults]") {
+  // Without an output range, 1e6 reaches the predictor: its outlier gate refuses to learn from it and
+  // treats it as a missing measurement, so Xd is passed through until the history refills.
+  const auto report = run(source("scenarios/paper_linear_faults.yaml"),
+                          {{"controller.output_range", "[-1e300, 1e300]"}});
+  CHECK(report.axes[0].ms_baseline / report.axes[0].ms_kbc > 2.69);
+  bool searched_at_end = false;
+  for (long k = report.steps - 20; k < report.steps; ++k) searched_at_end = searched_at_end || !report.axes[0].passed_through[k];
+  CHECK(searched_at_end);
+}
+
+TEST_CASE("a host callback that throws is caught inside the step: that sample passes Xd through", "[faults]") {
+  const auto report = run(source("scenarios/paper_linear_narrow_bounds.yaml"),
+                          {{"controller.parameters.bound_action", "2"},
+                           {"faults", "[{kind: host_throw, from: 0, to: 400}]"}});
+  REQUIRE(report.fault_counts.count("host_function") == 1);
+  CHECK(report.fault_counts.at("host_function") > 0);
+  CHECK(report.operator_requests == 0);  // every call threw
+  const auto& axis = report.axes[0];
+  for (long k = 0; k < report.steps; ++k)
+    if (!axis.faults.empty() && axis.faults[k] == kbc::Fault::host_function) CHECK(axis.reference[k] == axis.desired[k]);
+  CHECK(axis.ms_kbc <= axis.ms_baseline);
+}
+
+TEST_CASE("a rule base that would fire forever stops at the firing cap and the best augment so far is used", "[faults]") {
+  // A copy of rules/paper.yaml with one more rule that keeps changing the node it matches.
+  std::ifstream in(source("rules/paper.yaml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string runaway = text.str() +
+                              "\n  - name: spin\n    group: search\n    salience: 50\n    match: {n: node}\n"
+                              "    if: n.done == 0\n    then:\n      - set: {n.back: n.back + 1}\n";
+  const std::string dir = "/tmp/kbc_test_runaway";
+  std::system(("mkdir -p " + dir + "/rules " + dir + "/scenarios").c_str());
+  std::ofstream(dir + "/rules/paper.yaml") << runaway;
+  std::ifstream scenario_in(source("scenarios/paper_linear_sine.yaml"));
+  std::stringstream scenario;
+  scenario << scenario_in.rdbuf();
+  std::ofstream(dir + "/scenarios/sine.yaml") << scenario.str();
+  const auto report = run(dir + "/scenarios/sine.yaml", {{"controller.max_firings", "50"}});
+  CHECK(report.firings_max == 50);
+  CHECK(report.firing_cap_samples > 250);
+  CHECK(report.fault_counts.at("runaway") == report.firing_cap_samples);
+  // The search never got going: the best augment is the root's c = 0, the servo as it was.
+  CHECK(report.axes[0].ms_kbc == Approx(report.axes[0].ms_baseline).epsilon(1e-9));
+}
+
+TEST_CASE("RLS that would diverge is reset: the last finite estimate is kept and P restarts at p0 I", "[faults][rls]") {
+  kbc::Rls rls(2, {1e-300, 1e10, 1e308});  // a forgetting factor so small that P overflows at once
+  kbc::RlsVector phi(2);
+  phi << 1.0, 2.0;
+  const kbc::RlsVector before = rls.theta();
+  rls.update(phi, 3.0);
+  CHECK(rls.resets() == 1);
+  CHECK(rls.theta().allFinite());
+  CHECK(rls.theta() == before);
+  CHECK(rls.covariance().trace() == Approx(2e10));
+}
