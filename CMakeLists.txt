@@ -10,6 +10,7 @@ option(KBC_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(KBC_BUILD_CLI "Build the kbc command-line program" ${PROJECT_IS_TOP_LEVEL})
 option(KBC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(KBC_INSTALL "Generate install rules and the kbc CMake package" ${PROJECT_IS_TOP_LEVEL})
+option(KBC_BUILD_FUZZERS "Build tests/fuzz as libFuzzer programs (clang; the fuzz preset)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -29,6 +30,14 @@ endif()
 add_library(kbc_warnings INTERFACE)
 target_compile_options(kbc_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   $<$<BOOL:${KBC_WARNINGS_AS_ERRORS}>:-Werror>)
+
+# libFuzzer's coverage instrumentation for all of kbc; tests/fuzz links its targets with -fsanitize=fuzzer.
+if(KBC_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "KBC_BUILD_FUZZERS needs clang (libFuzzer), e.g. cmake --preset fuzz")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 add_subdirectory(engine)
 add_subdirectory(plants)

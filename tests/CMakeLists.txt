@@ -62,6 +62,9 @@ if(KBC_GNUPLOT)
                    ${CMAKE_CURRENT_BINARY_DIR}/plots-with-gnuplot svg+png)
 endif()
 
+# Fuzz targets; in normal builds they replay their committed corpus (tests/fuzz/README.md).
+add_subdirectory(fuzz)
+
 # kbc sweep: the same table whatever --jobs; a bad grid is caught before anything runs.
 set(sweep_check [=[
 kbc=$1 scenario=$2 out=$3

@@ -1,0 +1,23 @@
+# Fuzz targets for the rule-file loader, the expression compiler and the scenario loader (README.md).
+# With KBC_BUILD_FUZZERS (clang, the `fuzz` preset) they are libFuzzer programs; otherwise (gcc, every
+# normal build) each gets replay_main.cpp. Either way `ctest` runs each one once on its committed
+# corpus, so every seed and every past finding stays a regression test.
+if(NOT TARGET kbc_scenario)  # the scenario layer is built with the CLI
+  return()
+endif()
+
+foreach(name rules expression scenario)
+  add_executable(fuzz_${name} fuzz_${name}.cpp)
+  target_link_libraries(fuzz_${name} PRIVATE kbc::kbc kbc_warnings)
+  if(KBC_BUILD_FUZZERS)
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  else()
+    target_sources(fuzz_${name} PRIVATE replay_main.cpp)
+  endif()
+  file(GLOB seeds CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}/*)
+  list(SORT seeds)
+  add_test(NAME "fuzz corpus: ${name}" COMMAND fuzz_${name} ${seeds})
+  set_tests_properties("fuzz corpus: ${name}" PROPERTIES LABELS fuzz TIMEOUT 300)
+endforeach()
+target_link_libraries(fuzz_scenario PRIVATE kbc_scenario)
+target_compile_definitions(fuzz_scenario PRIVATE KBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

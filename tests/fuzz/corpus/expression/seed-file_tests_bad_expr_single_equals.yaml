@@ -1,0 +1,8 @@
+# expect: 65 :7:17: error: '='
+kbc: 1
+templates: {node: {e: 0, done: 0}}
+rules:
+  - name: r
+    match: {n: node}
+    if: [n.done = 0]
+    then: [{set: {n.done: 1}}]

@@ -1,0 +1,9 @@
+# expect: 65 :8:21: error: '&'
+kbc: 1
+templates: {node: {e: 0, done: 0}}
+rules:
+  - name: r
+    match: {n: node}
+    if:
+      - n.done == 0 & n.e < 0
+    then: [{set: {n.done: 1}}]

@@ -1,0 +1,2 @@
+# expect: 65 :2:15: error: refers to itself
+steps: &a [1, *a]

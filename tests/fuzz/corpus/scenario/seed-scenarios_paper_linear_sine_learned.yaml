@@ -1,0 +1,12 @@
+# The sine scenario with the learned start node (Section III.C): after learn_after samples of
+# experience, each search starts near the augment the experience predicts instead of at the root.
+name: paper_linear_sine_learned
+steps: 300
+sample_time: 1.0
+plant: {type: arx, a: [0.45181, 0.47546], b: [-0.04560, -0.00404]}
+servo: {type: proportional, kp: -20.9}
+trajectory: {type: sine, amplitude: 20, period: 60}
+predictor: {type: self_tuning, horizon: 1}
+controller:
+  rules: ../rules/paper.yaml
+  parameters: {K: 0.6, eps: 0.01, a0: -30, b0: 30, N: 60, learn_start: 1}

@@ -1,0 +1,28 @@
+# The paper's two-link arm (Section VI, Fig. 7) under computed-torque control at 100 Hz, which receives
+# only the position reference; joint-space trajectory: slopes of 0.5 and -0.3 rad/s over 3 s.
+# The servo's model is the plant's own: the computed torque decouples the joints exactly.
+name: paper_robot_accurate_ramp
+steps: 300
+sample_time: 0.01
+plant:
+  type: two_link_arm
+  links:
+    - {length: 1.0, com: 0.5, mass: 20, inertia: 0.8}
+    - {length: 1.0, com: 0.5, mass: 10, inertia: 0.2}
+  gravity: 9.81
+servo:
+  type: computed_torque
+  kp: 986.96
+  kd: 62.83
+  model:
+    links:
+      - {length: 1.0, com: 0.5, mass: 20, inertia: 0.8}
+      - {length: 1.0, com: 0.5, mass: 10, inertia: 0.2}
+    gravity: 9.81
+trajectory:
+  q1: {type: ramp, slope: 0.5}
+  q2: {type: ramp, slope: -0.3}
+predictor: {type: self_tuning, horizon: 2}   # two samples ahead: see README, "Chatter"
+controller:
+  rules: ../rules/paper.yaml
+  parameters: {K: 0.6, eps: 0.0001, a0: -1, b0: 1, N: 60, delta: 0.001}

@@ -1,0 +1,25 @@
+# The accurate sine scenario with MuJoCo integrating the arm (plants/models/two_link_arm.xml, the
+# same parameters as Fig. 7) instead of kbc's own analytic model: an independent check of the plant.
+# The servo's model is the plant's own: the computed torque decouples the joints exactly.
+name: paper_robot_mujoco_sine
+steps: 300
+sample_time: 0.01
+plant:
+  type: mujoco
+  model: ../plants/models/two_link_arm.xml
+servo:
+  type: computed_torque
+  kp: 986.96
+  kd: 62.83
+  model:
+    links:
+      - {length: 1.0, com: 0.5, mass: 20, inertia: 0.8}
+      - {length: 1.0, com: 0.5, mass: 10, inertia: 0.2}
+    gravity: 9.81
+trajectory:
+  q1: {type: sine, amplitude: 0.5, period: 2}
+  q2: {type: sine, amplitude: -0.4, period: 2}
+predictor: {type: self_tuning, horizon: 2}   # two samples ahead: see README, "Chatter"
+controller:
+  rules: ../rules/paper.yaml
+  parameters: {K: 0.6, eps: 0.0001, a0: -1, b0: 1, N: 60, delta: 0.001}

@@ -1,0 +1,68 @@
+// Shared by the fuzz targets: the input bound, how a finding is reported, and a short run of the
+// engine on a loaded rule base so that the evaluator, matching and backward chaining get fuzzed too.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "kbc/rules/engine.hpp"
+#include "kbc/rules/rule_base.hpp"
+
+namespace kbc::fuzz {
+
+// Larger inputs are skipped: they only slow the fuzzer down (the loaders' own limits are tested in
+// tests/bad). Matches -max_len=65536 in tools/fuzz.
+inline constexpr std::size_t max_input_bytes = 64 * 1024;
+
+// A loader or compiler that throws is a finding: they must report diagnostics instead.
+[[noreturn]] inline void exception_finding(const char* target, const char* what) {
+  std::fprintf(stderr, "%s: FINDING: exception escaped: %s\n", target, what);
+  std::abort();
+}
+
+// Runs a loaded rule base for a few firings: one fact per template with its default slots, every
+// declared host function bound, then every goal proved once with those facts, then a changed slot
+// in each fact and a changed parameter, and another run. Set KBC_FUZZ_NO_ENGINE=1 to skip it.
+inline void exercise_engine(const std::shared_ptr<const RuleBase>& rules) {
+  static const bool skip = std::getenv("KBC_FUZZ_NO_ENGINE") != nullptr;
+  if (!rules || skip) return;
+  EngineOptions options;
+  options.facts_per_template = 4;
+  options.agenda_capacity = 64;
+  options.max_firings_per_run = 16;
+  options.trace_capacity = 16;
+  options.max_proof_depth = 4;
+  Engine engine(rules, options);
+  for (const auto& f : rules->functions)
+    engine.bind_function(f.name, [](const double* args, int count) {
+      double sum = 0.5;
+      for (int i = 0; i < count; ++i) sum += args[i];
+      return sum;
+    });
+  engine.set_tracing(true);
+  std::vector<FactId> facts;
+  for (std::size_t t = 0; t < rules->templates.size(); ++t) facts.push_back(engine.assert_fact(static_cast<int>(t)));
+  engine.run();
+  for (std::size_t g = 0; g < rules->goals.size(); ++g) {
+    std::vector<FactId> arguments;
+    bool alive = true;  // a rule may have retracted one; proving with a dead fact is the host's mistake
+    for (int t : rules->goals[g].argument_templates) {
+      arguments.push_back(facts[t]);
+      alive = alive && engine.memory().alive(facts[t]);
+    }
+    if (alive) engine.prove(static_cast<int>(g), arguments.data(), static_cast<int>(arguments.size()));
+  }
+  for (std::size_t t = 0; t < facts.size(); ++t)
+    if (engine.memory().alive(facts[t]) && !rules->templates[t].slots.empty())
+      engine.set_slot(facts[t], 0, engine.slot(facts[t], 0) + 1.0);
+  if (!rules->parameters.empty()) engine.set_parameter(0, engine.parameter(0) * 0.5);
+  engine.run();
+}
+
+}  // namespace kbc::fuzz
