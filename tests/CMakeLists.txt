@@ -98,3 +98,6 @@ done
 ]=])
 add_test(NAME "cli: kbc --help and every subcommand's help lead with examples"
          COMMAND sh -c "${help_check}" help_check $<TARGET_FILE:kbc_cli>)
+
+# The bad-input corpus: every file is refused with the documented exit code and FILE:LINE:COL lines.
+add_subdirectory(bad)

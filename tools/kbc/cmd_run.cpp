@@ -8,6 +8,10 @@
 
 #include "commands.hpp"
 #include "learned.hpp"
+#include "watch.hpp"
+
+#include <chrono>
+#include <thread>
 #include "plots.hpp"
 #include "report.hpp"
 #include "runner.hpp"
@@ -20,6 +24,8 @@ struct RunArgs {
   std::string scenario, out_dir, format = "text", save_learned, load_learned;
   std::vector<std::string> sets;
   long steps = 0;
+  bool watch = false;
+  double pace = 0;  // seconds per sample; 0: as fast as it goes
 };
 
 int run(const RunArgs& args) {
@@ -38,12 +44,25 @@ int run(const RunArgs& args) {
     if (!learned) return exit_for(diagnostics);
     options.before_step = [&](long k, Controller& c) { if (k == 0) apply_learned(*learned, c); };
   }
+  std::optional<RuleWatcher> watcher;
+  if (args.watch) watcher.emplace(scenario->rules->source_file);
+  if (args.watch || args.pace > 0 || learned) {
+    auto load_at_start = options.before_step;
+    options.before_step = [&, load_at_start](long k, Controller& c) {
+      if (load_at_start) load_at_start(k, c);
+      if (args.pace > 0 && k > 0) std::this_thread::sleep_for(std::chrono::duration<double>(args.pace));
+      if (watcher) watcher->poll(c, k, std::cerr);
+    };
+  }
   std::string save_error;
   bool saved = true;
   if (!args.save_learned.empty())
     options.after_run = [&](Controller& c) { saved = save_learned(args.save_learned, c, scenario->parameters, save_error); };
   auto report = run_scenario(*scenario, options, diagnostics);
   if (!report) return exit_for(diagnostics);
+  if (watcher)
+    std::cerr << "kbc run --watch: " << report->steps << " samples run, " << watcher->accepted() << " reloads accepted, "
+              << watcher->rejected() << " rejected\n";
   if (!saved) {
     std::cerr << args.save_learned << ": error: " << save_error << "\n";
     return exit_cannot_create;
@@ -81,6 +100,8 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", args->out_dir, "Write summary.json, trace.csv and the plots (plot.gp, <axis>.svg/.png) into this directory");
   cmd->add_option("--set", args->sets, "Override a scenario key: KEY.PATH=VALUE (repeatable)");
   cmd->add_option("--steps", args->steps, "Number of samples (overrides the scenario's steps)")->check(CLI::PositiveNumber);
+  cmd->add_flag("--watch", args->watch, "Reload the rule file between samples when it changes (keep the old one if the edit is invalid)");
+  cmd->add_option("--pace", args->pace, "Seconds per sample (e.g. with --watch, to edit rules while it runs)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--save-learned", args->save_learned, "Save what the rules learned (facts, changed parameters) to FILE");
   cmd->add_option("--load-learned", args->load_learned, "Start from knowledge saved by --save-learned");
   cmd->add_option("--format", args->format, "text or json")->check(CLI::IsMember({"text", "json"}))->capture_default_str();

@@ -1,4 +1,5 @@
 // kbc validate: check rule bases and scenarios without running them.
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -9,12 +10,19 @@ namespace kbc::cli {
 
 namespace {
 
-// A rule file has a top-level `rules:` list; anything else is read as a scenario.
+// A rule file has a top-level `rules:` list; anything else is read as a scenario (whose loader also
+// says when the file looks like a rule base after all). Only a regular file's first 1 MiB is looked at:
+// a device such as /dev/zero never ends.
 bool looks_like_rule_base(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return false;
   std::ifstream in(path);
   std::string line;
-  while (std::getline(in, line))
+  std::size_t read = 0;
+  while (read < (1u << 20) && std::getline(in, line)) {
+    read += line.size() + 1;
     if (line.rfind("rules:", 0) == 0) return true;
+  }
   return false;
 }
 

@@ -63,13 +63,10 @@ class BindingResolver {
 };
 }  // namespace
 
-std::unique_ptr<Controller> Controller::create(std::shared_ptr<const RuleBase> rules,
-                                               std::shared_ptr<const Predictor> predictor, int axes,
-                                               const std::vector<ParameterValue>& parameters,
-                                               const ControllerOptions& options, Diagnostics& diagnostics) {
+std::optional<Controller::Slots> Controller::resolve(const RuleBase& rules, Diagnostics& diagnostics) {
   Diagnostics local;
   Slots s;
-  BindingResolver bind(*rules, local);
+  BindingResolver bind(rules, local);
   s.sample_template = bind.template_of("sample");
   s.sample_axis = bind.slot(s.sample_template, "sample_axis", "axis", true);
   s.sample_k = bind.slot(s.sample_template, "sample_k", "k", true);
@@ -81,18 +78,51 @@ std::unique_ptr<Controller> Controller::create(std::shared_ptr<const RuleBase> r
   s.answer_iterations = bind.slot(s.answer_template, "iterations", nullptr, false);
   s.answer_error = bind.slot(s.answer_template, "error", nullptr, false);
   s.answer_best = bind.slot(s.answer_template, "best", nullptr, false);
-  if (rules->find_binding("learned")) {
+  if (rules.find_binding("learned")) {
     s.learned_template = bind.template_of("learned");
     s.learned_axis = bind.slot(s.learned_template, "learned_axis", "axis", true);
   }
-  const Binding* predict_binding = rules->find_binding("predict");
-  const std::string predict_name = predict_binding ? predict_binding->value : "predict";
-  if (auto f = rules->find_function(predict_name)) {
-    if (rules->functions[*f].arity != 2)
-      local.error(rules->functions[*f].where, "function '" + predict_name + "' must take 2 arguments (axis, augment)");
+  const Binding* predict_binding = rules.find_binding("predict");
+  s.predict_name = predict_binding ? predict_binding->value : "predict";
+  if (auto f = rules.find_function(s.predict_name)) {
+    if (rules.functions[*f].arity != 2)
+      local.error(rules.functions[*f].where, "function '" + s.predict_name + "' must take 2 arguments (axis, augment)");
   } else if (predict_binding) {
-    local.error(predict_binding->where, "controller.predict: the rule base declares no function '" + predict_name + "'");
+    local.error(predict_binding->where, "controller.predict: the rule base declares no function '" + s.predict_name + "'");
   }
+  diagnostics.append(local);
+  if (local.has_errors()) return std::nullopt;
+  return s;
+}
+
+// Binds predict and the host's functions into `engine`; false (with diagnostics) if one is missing.
+bool Controller::bind_functions(Engine& engine, Diagnostics& diagnostics) {
+  engine.bind_function(slots_.predict_name, [this](const double* args, int count) { return predict(args, count); });
+  for (const auto& [name, function] : functions_) {
+    std::string why;
+    // Whatever the host's function throws stops here, inside the step, and becomes a fault.
+    auto guarded = [this, f = function](const double* args, int count) {
+      try {
+        return f(args, count);
+      } catch (...) {
+        ++host_failures_;
+        return std::nan("");
+      }
+    };
+    if (!engine.bind_function(name, guarded, &why)) diagnostics.warning({engine.rules().source_file, 0, 0}, why);
+  }
+  for (const auto& missing : engine.unbound_functions())
+    diagnostics.error(engine.rules().functions[*engine.rules().find_function(missing)].where,
+                      "function '" + missing + "' is declared but the controller provides no such host function");
+  return engine.unbound_functions().empty();
+}
+
+std::unique_ptr<Controller> Controller::create(std::shared_ptr<const RuleBase> rules,
+                                               std::shared_ptr<const Predictor> predictor, int axes,
+                                               const std::vector<ParameterValue>& parameters,
+                                               const ControllerOptions& options, Diagnostics& diagnostics) {
+  Diagnostics local;
+  auto slots = resolve(*rules, local);
   if (parameters.size() != rules->parameters.size())
     local.error({rules->source_file, 0, 0}, "internal: parameter values do not match the rule base");
   else
@@ -101,29 +131,83 @@ std::unique_ptr<Controller> Controller::create(std::shared_ptr<const RuleBase> r
     local.error({rules->source_file, 0, 0}, "the controller supports 1 to " +
                                                 std::to_string(options.engine.facts_per_template) + " axes");
   diagnostics.append(local);
-  if (local.has_errors()) return nullptr;
+  if (local.has_errors() || !slots) return nullptr;
 
-  std::unique_ptr<Controller> c(new Controller(std::move(rules), std::move(predictor), axes, options, s));
+  std::unique_ptr<Controller> c(new Controller(std::move(rules), std::move(predictor), axes, options, *slots));
   for (std::size_t i = 0; i < parameters.size(); ++i) c->engine_.set_parameter(static_cast<int>(i), parameters[i].value);
-  c->engine_.bind_function(predict_name, [raw = c.get()](const double* args, int count) { return raw->predict(args, count); });
-  for (const auto& [name, function] : options.functions) {
-    std::string why;
-    // Whatever the host's function throws stops here, inside the step, and becomes a fault.
-    auto guarded = [raw = c.get(), f = function](const double* args, int count) {
-      try {
-        return f(args, count);
-      } catch (...) {
-        ++raw->host_failures_;
-        return std::nan("");
-      }
-    };
-    if (!c->engine_.bind_function(name, guarded, &why)) diagnostics.warning({c->engine_.rules().source_file, 0, 0}, why);
-  }
-  for (const auto& missing : c->engine_.unbound_functions())
-    diagnostics.error(c->engine_.rules().functions[*c->engine_.rules().find_function(missing)].where,
-                      "function '" + missing + "' is declared but the controller provides no such host function");
-  if (!c->engine_.unbound_functions().empty()) return nullptr;
+  if (!c->bind_functions(c->engine_, diagnostics)) return nullptr;
   return c;
+}
+
+bool Controller::reload(std::shared_ptr<const RuleBase> rules, Diagnostics& diagnostics) {
+  Diagnostics local;
+  auto slots = resolve(*rules, local);
+  if (!slots) {
+    diagnostics.append(local);
+    return false;
+  }
+  Engine next(rules, options_.engine);
+  const RuleBase& old_rules = engine_.rules();
+  // Parameters: a value the old rule base had (the scenario's, or what its rules learned) is kept
+  // where the new one admits it, unless the edit changed that parameter's default; new parameters
+  // start at their defaults.
+  std::vector<ParameterValue> values = rules->default_parameters();
+  for (std::size_t p = 0; p < rules->parameters.size(); ++p) {
+    auto old = old_rules.find_parameter(rules->parameters[p].name);
+    if (!old || old_rules.parameters[*old].value != rules->parameters[p].value) continue;
+    if (rules->parameters[p].admits(engine_.parameter(*old))) values[p].value = engine_.parameter(*old);
+  }
+  if (!rules->check_parameters(values, local)) {
+    diagnostics.append(local);
+    return false;
+  }
+  for (std::size_t p = 0; p < values.size(); ++p) next.set_parameter(static_cast<int>(p), values[p].value);
+  // Facts: each live fact whose template the new rule base still has (by name) moves over, with the
+  // values of the slots it still has; per-axis facts keep their roles.
+  std::vector<FactId> moved(engine_.memory().capacity(), no_fact);
+  for (std::size_t t = 0; t < old_rules.templates.size(); ++t) {
+    const Template& old_t = old_rules.templates[t];
+    auto new_t = rules->find_template(old_t.name);
+    if (!new_t) continue;
+    for (FactId f : engine_.memory().facts_of(static_cast<int>(t))) {
+      const FactId g = next.assert_fact(*new_t);
+      if (g == no_fact) continue;
+      for (std::size_t k = 0; k < old_t.slots.size(); ++k)
+        if (auto slot = rules->templates[*new_t].slot(old_t.slots[k])) next.set_slot(g, *slot, engine_.slot(f, static_cast<int>(k)));
+      moved[f] = g;
+    }
+  }
+  auto per_axis = [&](const std::vector<FactId>& old_facts, int tpl, int axis_slot) {
+    std::vector<FactId> out;
+    for (int axis = 0; axis < axes_; ++axis) {
+      FactId f = axis < static_cast<int>(old_facts.size()) ? moved[old_facts[axis]] : no_fact;
+      if (f != no_fact && next.memory().template_of(f) != tpl) f = no_fact;
+      if (f == no_fact) {  // a role the old rule base did not have: a fresh fact
+        f = next.assert_fact(tpl);
+        next.set_slot(f, axis_slot, axis);
+      }
+      out.push_back(f);
+    }
+    return out;
+  };
+  std::swap(slots_, *slots);  // bind_functions reads the new predict name
+  if (!bind_functions(next, local)) {
+    std::swap(slots_, *slots);
+    diagnostics.append(local);
+    return false;
+  }
+  auto samples = per_axis(sample_facts_, slots_.sample_template, slots_.sample_axis);
+  auto answers = per_axis(answer_facts_, slots_.answer_template, slots_.answer_axis);
+  std::vector<FactId> learned;
+  if (slots_.learned_template >= 0) learned = per_axis(learned_facts_, slots_.learned_template, slots_.learned_axis);
+  const bool tracing = engine_.trace().enabled();
+  engine_ = std::move(next);
+  engine_.set_tracing(tracing);
+  sample_facts_ = std::move(samples);
+  answer_facts_ = std::move(answers);
+  learned_facts_ = std::move(learned);
+  diagnostics.append(local);
+  return true;
 }
 
 Controller::Controller(std::shared_ptr<const RuleBase> rules, std::shared_ptr<const Predictor> predictor, int axes,
@@ -133,6 +217,8 @@ Controller::Controller(std::shared_ptr<const RuleBase> rules, std::shared_ptr<co
       predictor_state_(predictor_->make_state()),
       axes_(axes),
       slots_(slots),
+      functions_(options.functions),
+      options_(options),
       desired_(axes, 0.0),
       applied_(axes, 0.0),
       outputs_(axes, 0.0),

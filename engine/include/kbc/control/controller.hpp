@@ -5,6 +5,8 @@
 #pragma once
 
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "kbc/control/predictor.hpp"
@@ -84,6 +86,13 @@ class Controller {
   // kbc. The status and report(axis).passed_through say so.
   StepStatus step(const SampleInput& input, double* references) noexcept;
 
+  // Replaces the rule base between two steps (live reload). Facts whose template the new rule base
+  // still has move over with the slots it still has, per-axis roles included; parameters keep their
+  // current values where the new ranges admit them and the edit left their default alone. On any
+  // problem (bindings, parameters, host
+  // functions) returns false with diagnostics, and the old rule base keeps running untouched.
+  bool reload(std::shared_ptr<const RuleBase> rules, Diagnostics& diagnostics);
+
   int axes() const { return axes_; }
   const AxisReport& report(int axis) const { return reports_[axis]; }
   const Engine& engine() const { return engine_; }
@@ -105,7 +114,10 @@ class Controller {
     int answer_template = -1, answer_axis = -1, answer_augment = -1, answer_iterations = -1, answer_error = -1,
         answer_best = -1;
     int learned_template = -1, learned_axis = -1;
+    std::string predict_name = "predict";
   };
+  static std::optional<Slots> resolve(const RuleBase& rules, Diagnostics& diagnostics);
+  bool bind_functions(Engine& engine, Diagnostics& diagnostics);
   Controller(std::shared_ptr<const RuleBase> rules, std::shared_ptr<const Predictor> predictor, int axes,
              const ControllerOptions& options, const Slots& slots);
   double predict(const double* args, int count) noexcept;
@@ -116,6 +128,8 @@ class Controller {
   std::unique_ptr<PredictorState> predictor_state_;
   int axes_;
   Slots slots_;
+  std::vector<std::pair<std::string, HostFunction>> functions_;
+  ControllerOptions options_;
   std::vector<FactId> sample_facts_, answer_facts_, learned_facts_;
   int predictions_ = 0, last_predictions_ = 0;
   std::vector<double> desired_, applied_, outputs_, expected_;
