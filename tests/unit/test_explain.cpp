@@ -50,3 +50,22 @@ TEST_CASE("explain before the predictor is trusted says the sample was passed th
   CHECK_THAT(text, Catch::Contains("passed through"));
   CHECK_THAT(text, Catch::Contains("(none: no rule fired for this axis)"));
 }
+
+TEST_CASE("why-not for a goal rule says which rule proved the goal first", "[explain]") {
+  kbc::Diagnostics d;
+  auto scenario = kbc::load_scenario(std::string(KBC_SOURCE_DIR) + "/scenarios/paper_linear_sine_learned.yaml", {}, d);
+  REQUIRE(scenario);
+  std::ostringstream out;
+  kbc::RunOptions options;
+  options.stop_after = 150;
+  options.before_step = [&](long k, kbc::Controller& c) { if (k == 150) c.engine().set_tracing(true); };
+  options.after_step = [&](long k, kbc::Controller& c) {
+    if (k != 150) return;
+    kbc::ExplainRequest request;
+    request.step = 150;
+    request.why_not = "start_at_root";
+    kbc::explain_sample(out, c, request, "y", 0, 0, c.last_output(0));
+  };
+  REQUIRE(kbc::run_scenario(*scenario, options, d));
+  CHECK_THAT(out.str(), Catch::Contains("proved first by 'start_from_experience' (salience 10 against this rule's 0"));
+}

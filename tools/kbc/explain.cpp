@@ -193,8 +193,29 @@ void print_why_not(std::ostream& out, const Controller& controller, int rule_ind
     }
   };
   out << "why not '" << rule.name << "'";
-  if (rule.is_goal_rule()) out << " (it concludes goal '" << rules.goals[rule.concludes].name << "': tried only when that goal is proved)";
-  out << ":\n";
+  if (rule.is_goal_rule()) {
+    // A goal rule is tried only while its goal is being proved: say how each proof went.
+    const std::string goal = rules.goals[rule.concludes].name;
+    out << " (it concludes goal '" << goal << "', and is tried only when that goal is proved):\n";
+    int proofs = 0;
+    for (const ProofStep& p : trace.proofs()) {
+      if (p.goal != rule.concludes) continue;
+      ++proofs;
+      const std::string where = p.firing >= 0 ? "during firing " + std::to_string(p.firing + 1) : "from the host";
+      if (p.rule == rule_index) out << "  " << goal << " " << where << ": proved by this rule\n";
+      else if (p.rule >= 0)
+        out << "  " << goal << " " << where << ": proved first by '" << rules.rules[p.rule].name << "' (salience "
+            << rules.rules[p.rule].salience << " against this rule's " << rule.salience
+            << "; rules for a goal are tried by salience, then file order), so this rule was not needed\n";
+      else out << "  " << goal << " " << where << ": " << to_string(p.outcome) << "; this rule's conditions, below\n";
+    }
+    if (proofs == 0) out << "  nothing asked for goal '" << goal << "' in this sample\n";
+    if (proofs > 0 && std::none_of(trace.proofs().begin(), trace.proofs().end(),
+                                   [&](const ProofStep& p) { return p.goal == rule.concludes && p.rule < 0; }))
+      return;
+  } else {
+    out << ":\n";
+  }
   each(0);
   if (tuples == 0) out << "  no facts of the templates it matches on this axis\n";
 }
