@@ -107,3 +107,28 @@ TEST_CASE("RLS that would diverge is reset: the last finite estimate is kept and
   CHECK(rls.theta() == before);
   CHECK(rls.covariance().trace() == Approx(2e10));
 }
+
+TEST_CASE("a per-sample time budget read from the host's clock is never exceeded: past it the best c so far is used", "[faults][deadline]") {
+  kbc::Diagnostics d;
+  auto scenario = kbc::load_scenario(source("scenarios/paper_linear_sine.yaml"), {}, d);
+  REQUIRE(scenario);
+  // A clock that advances one unit per reading: a budget of 6 allows about six firings per sample.
+  auto ticks = std::make_shared<double>(0.0);
+  scenario->controller.clock = [ticks] { return *ticks += 1.0; };
+  scenario->controller.time_budget = 6;
+  auto report = kbc::run_scenario(*scenario, {}, d);
+  INFO(d.format());
+  REQUIRE(report);
+  REQUIRE(report->fault_counts.count("deadline") == 1);
+  const long misses = report->fault_counts.at("deadline");
+  CHECK(misses > 200);  // the paper's search needs about 16 firings a sample
+  CHECK(report->firings_max <= 7);
+  CHECK(report->firing_cap_samples == misses);
+  // The best augment so far is still far better than the servo alone.
+  CHECK(report->axes[0].ms_baseline / report->axes[0].ms_kbc > 2.69);
+
+  scenario->controller.time_budget = 1e9;  // a budget that is never reached changes nothing
+  auto relaxed = kbc::run_scenario(*scenario, {}, d);
+  REQUIRE(relaxed);
+  CHECK(relaxed->fault_counts.count("deadline") == 0);
+}

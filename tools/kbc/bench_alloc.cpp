@@ -15,11 +15,28 @@ void* __libc_realloc(void* p, std::size_t size);
 void __libc_free(void* p);
 }
 
+// AddressSanitizer owns malloc and friends (replacing them crashes at start-up): under it only
+// operator new/delete are replaced, and operator new counts.
+#if defined(__SANITIZE_ADDRESS__)
+#define KBC_REPLACE_MALLOC 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define KBC_REPLACE_MALLOC 0
+#endif
+#endif
+#ifndef KBC_REPLACE_MALLOC
+#define KBC_REPLACE_MALLOC 1
+#endif
+
 namespace {
 thread_local bool armed = false;
 thread_local std::size_t counted = 0;
 inline void note() noexcept {
   if (armed) ++counted;
+}
+void* counted_malloc(std::size_t size) noexcept {
+  if (!KBC_REPLACE_MALLOC) note();
+  return std::malloc(size ? size : 1);
 }
 void* or_throw(void* p) {
   if (!p) throw std::bad_alloc();
@@ -43,6 +60,7 @@ std::size_t count() noexcept { return counted; }
 bool counting() noexcept { return true; }
 }  // namespace kbc::bench::alloc
 
+#if KBC_REPLACE_MALLOC
 extern "C" {
 void* malloc(std::size_t size) {
   note();
@@ -58,12 +76,13 @@ void* realloc(void* p, std::size_t size) {
 }
 void free(void* p) { __libc_free(p); }
 }
+#endif
 
-// operator new goes through malloc above, which counts it.
-void* operator new(std::size_t size) { return or_throw(std::malloc(size ? size : 1)); }
-void* operator new[](std::size_t size) { return or_throw(std::malloc(size ? size : 1)); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return std::malloc(size ? size : 1); }
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept { return std::malloc(size ? size : 1); }
+// operator new goes through malloc above, which counts it (under ASan, counted_malloc counts).
+void* operator new(std::size_t size) { return or_throw(counted_malloc(size)); }
+void* operator new[](std::size_t size) { return or_throw(counted_malloc(size)); }
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return counted_malloc(size); }
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept { return counted_malloc(size); }
 void* operator new(std::size_t size, std::align_val_t a) { return or_throw(aligned(size, a)); }
 void* operator new[](std::size_t size, std::align_val_t a) { return or_throw(aligned(size, a)); }
 void* operator new(std::size_t size, std::align_val_t a, const std::nothrow_t&) noexcept { return aligned(size, a); }

@@ -2,6 +2,7 @@
 #include "runner.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "kbc/predictors/oracle.hpp"
@@ -60,6 +61,8 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
   if (!scenario.faults.empty()) predictor = std::make_shared<FaultyPredictor>(predictor, scenario.faults, &current_sample);
   RunReport report;
   ControllerOptions options = scenario.controller;
+  if (options.time_budget > 0 && !options.clock)  // the CLI's clock: monotonic seconds
+    options.clock = [] { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); };
   if (scenario.rules->find_function("ask_operator")) {
     // The CLI's stand-in operator: counts the request and answers with the configured default
     // (or throws, where a host_throw fault is injected).

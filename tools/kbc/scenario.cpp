@@ -366,7 +366,12 @@ class ScenarioLoader {
   }
 
   void controller(const YAML::Node& node) {
-    if (!in_.check_map(node, "controller", {"rules"}, {"parameters", "max_firings", "operator", "output_range"})) return;
+    if (!in_.check_map(node, "controller", {"rules"}, {"parameters", "max_firings", "operator", "output_range", "time_budget"})) return;
+    if (auto budget = Reader::get(node, "time_budget")) {
+      auto v = in_.number(*budget, "controller.time_budget");
+      if (v && !(*v > 0)) in_.error(*budget, "controller.time_budget is a time in seconds, greater than 0");
+      else if (v) out_.controller.time_budget = *v;
+    }
     if (auto range = Reader::get(node, "output_range")) {
       auto v = in_.numbers(*range, "controller.output_range");
       if (v && (v->size() != 2 || !((*v)[0] < (*v)[1]))) in_.error(*range, "controller.output_range is [low, high] with low < high");

@@ -22,6 +22,7 @@ const char* to_string(Fault fault) {
     case Fault::predictor: return "predictor";
     case Fault::host_function: return "host_function";
     case Fault::runaway: return "runaway";
+    case Fault::deadline: return "deadline";
     case Fault::engine_capacity: return "engine_capacity";
   }
   return "unknown";
@@ -136,6 +137,7 @@ std::unique_ptr<Controller> Controller::create(std::shared_ptr<const RuleBase> r
   std::unique_ptr<Controller> c(new Controller(std::move(rules), std::move(predictor), axes, options, *slots));
   for (std::size_t i = 0; i < parameters.size(); ++i) c->engine_.set_parameter(static_cast<int>(i), parameters[i].value);
   if (!c->bind_functions(c->engine_, diagnostics)) return nullptr;
+  c->arm_deadline(c->engine_);
   return c;
 }
 
@@ -201,6 +203,7 @@ bool Controller::reload(std::shared_ptr<const RuleBase> rules, Diagnostics& diag
   std::vector<FactId> learned;
   if (slots_.learned_template >= 0) learned = per_axis(learned_facts_, slots_.learned_template, slots_.learned_axis);
   const bool tracing = engine_.trace().enabled();
+  arm_deadline(next);
   engine_ = std::move(next);
   engine_.set_tracing(tracing);
   sample_facts_ = std::move(samples);
@@ -255,6 +258,15 @@ double Controller::predict(const double* args, int count) noexcept {
   return predicted;
 }
 
+bool Controller::deadline_passed(void* self) {
+  auto* c = static_cast<Controller*>(self);
+  return c->options_.clock() > c->deadline_;
+}
+
+void Controller::arm_deadline(Engine& engine) {
+  if (options_.clock && options_.time_budget > 0) engine.set_deadline_check(&Controller::deadline_passed, this);
+}
+
 bool Controller::measurement_ok(double value) const {
   return std::isfinite(value) && value >= output_low_ && value <= output_high_;
 }
@@ -282,12 +294,14 @@ StepStatus Controller::step(const SampleInput& input, double* references) noexce
   }
   predictions_ = 0;
   const int host_failures_before = host_failures_;
+  if (options_.clock && options_.time_budget > 0) deadline_ = options_.clock() + options_.time_budget;
   last_run_ = engine_.run();
   last_predictions_ = predictions_;
   StepStatus status = StepStatus::ok;
   const bool host_failed = host_failures_ != host_failures_before;
   if (last_run_.status == RunStatus::capacity_exceeded || host_failed) status = StepStatus::fault;
-  else if (last_run_.status == RunStatus::firing_cap) status = StepStatus::firing_cap;
+  else if (last_run_.status == RunStatus::firing_cap || last_run_.status == RunStatus::deadline)
+    status = StepStatus::firing_cap;
   for (int axis = 0; axis < axes_; ++axis) {
     AxisReport& report = reports_[axis];
     const FactId answer = answer_facts_[axis];
@@ -303,7 +317,9 @@ StepStatus Controller::step(const SampleInput& input, double* references) noexce
     else if (last_run_.status == RunStatus::capacity_exceeded) report.fault = Fault::engine_capacity;
     else if (ready_[axis] && (predictor_fault_[axis] || !std::isfinite(augment))) report.fault = Fault::predictor;
     else if (last_run_.status == RunStatus::firing_cap) report.fault = Fault::runaway;
-    report.passed_through = !ready_[axis] || (report.fault != Fault::none && report.fault != Fault::runaway);
+    else if (last_run_.status == RunStatus::deadline) report.fault = Fault::deadline;
+    report.passed_through = !ready_[axis] ||
+                            (report.fault != Fault::none && report.fault != Fault::runaway && report.fault != Fault::deadline);
     report.augment = report.passed_through ? 0.0 : augment;
     report.reference = input.desired[axis] + report.augment;
     // Asked of the predictor itself, not taken from the rules' e: reports check eq. (10) with it.

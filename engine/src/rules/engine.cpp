@@ -13,6 +13,7 @@ const char* to_string(RunStatus status) {
     case RunStatus::halted: return "halted";
     case RunStatus::firing_cap: return "firing_cap";
     case RunStatus::capacity_exceeded: return "capacity_exceeded";
+    case RunStatus::deadline: return "deadline";
   }
   return "unknown";
 }
@@ -284,6 +285,10 @@ RunResult Engine::run() noexcept {
       if (next < 0) break;
       if (result.firings >= options_.max_firings_per_run) {  // only a firing left undone hits the cap
         result.status = RunStatus::firing_cap;
+        return result;
+      }
+      if (deadline_expired_ && deadline_expired_(deadline_context_)) {  // the host's clock says time is up
+        result.status = RunStatus::deadline;
         return result;
       }
       const Activation activation = agenda_.take(next);

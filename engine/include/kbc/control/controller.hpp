@@ -4,6 +4,7 @@
 // rule base says, under `controller:`, which templates and slots carry its inputs and outputs.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -26,7 +27,7 @@ struct SampleInput {
 enum class StepStatus {
   ok,           // every axis searched
   passthrough,  // some axis passed Xd through (predictor not trusted yet, or a fault)
-  firing_cap,   // the engine hit its firing cap; the best augment so far was used
+  firing_cap,   // the engine hit its firing cap or the time budget; the best augment so far was used
   fault,        // the engine failed (capacity); every axis passed Xd through
 };
 const char* to_string(StepStatus status);
@@ -38,6 +39,7 @@ enum class Fault {
   predictor,        // the predictor returned NaN or infinity for this axis
   host_function,    // a host function (other than predict) threw; every axis falls back
   runaway,          // the rules hit the firing cap: the best augment so far was used (not a pass-through)
+  deadline,         // the sample's time budget ran out: the best augment so far was used (not a pass-through)
   engine_capacity,  // the agenda or fact capacity overflowed; every axis falls back
 };
 const char* to_string(Fault fault);
@@ -59,6 +61,11 @@ struct ControllerOptions {
   std::vector<std::pair<std::string, HostFunction>> functions;
   // A measurement outside [low, high] is treated as missing (Fault::measurement).
   double output_low = -1e300, output_high = 1e300;
+  // Optional wall-clock budget per sample, read from the host's clock (seconds, any epoch): past it
+  // the search stops where it is and the best augment so far is used, as on a timeout. The clock is
+  // read before each rule firing, so it must be cheap and must not block or throw.
+  std::function<double()> clock;
+  double time_budget = 0;  // seconds; 0: no time budget (the firing budget still applies)
 };
 
 // Use (tests/host/main.cpp is a complete host):
@@ -122,6 +129,8 @@ class Controller {
              const ControllerOptions& options, const Slots& slots);
   double predict(const double* args, int count) noexcept;
   bool measurement_ok(double value) const;
+  static bool deadline_passed(void* self);
+  void arm_deadline(Engine& engine);
 
   Engine engine_;
   std::shared_ptr<const Predictor> predictor_;
@@ -139,6 +148,7 @@ class Controller {
   std::vector<double> observed_;      // X(k) as the predictor sees it: NaN where the measurement is bad
   std::vector<char> predictor_fault_;  // the predictor failed on this axis during this sample
   int host_failures_ = 0;
+  double deadline_ = 0;
   RunResult last_run_;
   bool first_sample_ = true;
 };

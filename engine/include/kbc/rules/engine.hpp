@@ -41,6 +41,7 @@ enum class RunStatus {
   halted,             // a rule's `halt` ended the run
   firing_cap,         // max_firings_per_run reached; the run stopped there
   capacity_exceeded,  // the agenda or a template's fact capacity was full; some work was lost
+  deadline,           // the host's deadline check said the sample's time was up; the run stopped there
 };
 const char* to_string(RunStatus status);
 
@@ -76,6 +77,12 @@ class Engine {
   const std::vector<double>& parameters() const { return parameters_; }
 
   RunResult run() noexcept;
+  // A check asked before each firing (not at all when null): true stops the run with status
+  // `deadline`. The host reads its own clock there; it must not block or throw.
+  void set_deadline_check(bool (*expired)(void* context), void* context) {
+    deadline_expired_ = expired;
+    deadline_context_ = context;
+  }
   // Proves a goal from the host (its facts then matched); false when no rule proves it.
   bool prove(int goal, const FactId* arguments, int count) noexcept;
 
@@ -103,6 +110,8 @@ class Engine {
 
   std::shared_ptr<const RuleBase> rules_;
   EngineOptions options_;
+  bool (*deadline_expired_)(void*) = nullptr;
+  void* deadline_context_ = nullptr;
   WorkingMemory memory_;
   Agenda agenda_;
   Trace trace_;
