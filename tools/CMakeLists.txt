@@ -2,7 +2,7 @@ find_package(CLI11 2.1 CONFIG REQUIRED)
 find_package(nlohmann_json 3.10 CONFIG REQUIRED)
 
 # The scenario layer (loader, trajectories, runner, reports): used by the CLI and the tests.
-add_library(kbc_scenario STATIC kbc/scenario.cpp kbc/trajectory.cpp kbc/runner.cpp kbc/report.cpp kbc/rule_test.cpp kbc/explain.cpp kbc/learned.cpp kbc/scenario_plants.cpp kbc/faults.cpp kbc/watch.cpp)
+add_library(kbc_scenario STATIC kbc/scenario.cpp kbc/trajectory.cpp kbc/runner.cpp kbc/report.cpp kbc/rule_test.cpp kbc/explain.cpp kbc/learned.cpp kbc/scenario_plants.cpp kbc/faults.cpp kbc/watch.cpp kbc/certify.cpp)
 target_include_directories(kbc_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/kbc)
 target_link_libraries(kbc_scenario PUBLIC kbc::kbc PRIVATE kbc_yaml_internal nlohmann_json::nlohmann_json kbc_warnings)
 

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 
+#include "certify.hpp"
 #include "commands.hpp"
 
 namespace kbc::cli {
@@ -30,10 +31,13 @@ int validate(const std::vector<std::string>& files) {
   int worst = exit_ok;
   for (const auto& file : files) {
     Diagnostics diagnostics;
-    const bool ok = looks_like_rule_base(file) ? RuleBase::load_file(file, diagnostics) != nullptr
-                                               : load_scenario(file, {}, diagnostics).has_value();
+    std::shared_ptr<const RuleBase> rules;
+    bool ok;
+    if (looks_like_rule_base(file)) ok = (rules = RuleBase::load_file(file, diagnostics)) != nullptr;
+    else ok = load_scenario(file, {}, diagnostics).has_value();
     const int code = exit_for(diagnostics);
     if (ok) std::cout << file << ": ok\n";
+    if (rules && certify(*rules, std::cout).failures > 0 && worst == exit_ok) worst = exit_failed;
     if (code == exit_missing || (code == exit_invalid && worst != exit_missing)) worst = code;
   }
   return worst;
