@@ -17,20 +17,121 @@ bool fires_before(const Activation& a, const Activation& b) {
   return false;
 }
 
+Agenda::Agenda(int capacity) {
+  const std::size_t n = static_cast<std::size_t>(std::max(capacity, 0));
+  items_.reserve(n);
+  heap_position_.assign(n, -1);
+  next_.assign(n * max_patterns_per_rule, -1);
+  previous_.assign(n * max_patterns_per_rule, -1);
+}
+
+void Agenda::prepare(int groups, int facts) {
+  heaps_.resize(static_cast<std::size_t>(std::max(groups, 1)));
+  for (auto& heap : heaps_) heap.reserve(items_.capacity());
+  head_.assign(static_cast<std::size_t>(std::max(facts, 0)), -1);
+}
+
+void Agenda::link(int item) {
+  const Activation& a = items_[item];
+  for (int j = 0; j < a.fact_count; ++j) {
+    const auto f = static_cast<std::size_t>(a.facts[j]);
+    if (f >= head_.size()) head_.resize(f + 1, -1);  // only an agenda the engine did not prepare
+    const int n = node(item, j);
+    previous_[n] = -1;
+    next_[n] = head_[f];
+    if (head_[f] >= 0) previous_[head_[f]] = n;
+    head_[f] = n;
+  }
+}
+
+void Agenda::unlink(int item) {
+  const Activation& a = items_[item];
+  for (int j = 0; j < a.fact_count; ++j) {
+    const int n = node(item, j);
+    if (previous_[n] >= 0) next_[previous_[n]] = next_[n];
+    else head_[a.facts[j]] = next_[n];
+    if (next_[n] >= 0) previous_[next_[n]] = previous_[n];
+  }
+}
+
+void Agenda::sift_up(std::vector<int>& heap, int at) {
+  const int item = heap[at];
+  while (at > 0) {
+    const int parent = (at - 1) / 2;
+    if (!better(item, heap[parent])) break;
+    place(heap, at, heap[parent]);
+    at = parent;
+  }
+  place(heap, at, item);
+}
+
+void Agenda::sift_down(std::vector<int>& heap, int at) {
+  const int item = heap[at];
+  const int n = static_cast<int>(heap.size());
+  for (;;) {
+    int child = 2 * at + 1;
+    if (child >= n) break;
+    if (child + 1 < n && better(heap[child + 1], heap[child])) ++child;
+    if (!better(heap[child], item)) break;
+    place(heap, at, heap[child]);
+    at = child;
+  }
+  place(heap, at, item);
+}
+
 bool Agenda::add(const Activation& activation) {
-  if (items_.size() == items_.capacity()) return false;
-  items_.push_back(activation);
+  Activation* a = begin_add();
+  if (!a) return false;
+  *a = activation;
+  end_add();
   return true;
 }
 
+Activation* Agenda::begin_add() {
+  if (items_.size() == items_.capacity()) return nullptr;
+  return &items_.emplace_back();
+}
+
+void Agenda::end_add() {
+  const int item = static_cast<int>(items_.size()) - 1;
+  const Activation& activation = items_.back();
+  const auto g = static_cast<std::size_t>(std::max(activation.group, 0));
+  if (g >= heaps_.size()) heaps_.resize(g + 1);  // only an agenda the engine did not prepare
+  auto& heap = heaps_[g];
+  heap.push_back(item);
+  sift_up(heap, static_cast<int>(heap.size()) - 1);
+  link(item);
+}
+
+// Removes items_[index]; the last item moves into its place.
+void Agenda::erase(int index) {
+  unlink(index);
+  {
+    auto& heap = heaps_[static_cast<std::size_t>(std::max(items_[index].group, 0))];
+    const int at = heap_position_[index];
+    const int last = heap.back();
+    heap.pop_back();
+    if (at < static_cast<int>(heap.size())) {
+      place(heap, at, last);
+      sift_down(heap, at);
+      sift_up(heap, heap_position_[last]);
+    }
+  }
+  const int moved = static_cast<int>(items_.size()) - 1;
+  if (index != moved) {
+    unlink(moved);
+    items_[index] = items_[moved];
+    auto& heap = heaps_[static_cast<std::size_t>(std::max(items_[index].group, 0))];
+    place(heap, heap_position_[moved], index);
+    link(index);
+  }
+  heap_position_[moved] = -1;
+  items_.pop_back();
+}
+
 void Agenda::remove_with_fact(FactId fact) {
-  items_.erase(std::remove_if(items_.begin(), items_.end(),
-                              [fact](const Activation& a) {
-                                for (int i = 0; i < a.fact_count; ++i)
-                                  if (a.facts[i] == fact) return true;
-                                return false;
-                              }),
-               items_.end());
+  if (fact < 0 || static_cast<std::size_t>(fact) >= head_.size()) return;
+  while (head_[fact] >= 0) erase(head_[fact] / max_patterns_per_rule);
 }
 
 namespace {
@@ -45,30 +146,29 @@ bool same(const Activation& a, int rule, const FactId* facts, int count) {
 bool Agenda::remove(int rule, const FactId* facts, int count) {
   for (std::size_t i = 0; i < items_.size(); ++i) {
     if (!same(items_[i], rule, facts, count)) continue;
-    items_[i] = items_.back();
-    items_.pop_back();
+    erase(static_cast<int>(i));
     return true;
   }
   return false;
 }
 
 bool Agenda::contains(int rule, const FactId* facts, int count) const {
+  if (count > 0 && facts[0] >= 0 && static_cast<std::size_t>(facts[0]) < head_.size()) {
+    for (int n = head_[facts[0]]; n >= 0; n = next_[n])
+      if (same(items_[n / max_patterns_per_rule], rule, facts, count)) return true;
+    return false;
+  }
   return std::any_of(items_.begin(), items_.end(), [&](const Activation& a) { return same(a, rule, facts, count); });
 }
 
 int Agenda::next(int group) const {
-  int best = -1;
-  for (std::size_t i = 0; i < items_.size(); ++i) {
-    if (items_[i].group != group) continue;
-    if (best < 0 || fires_before(items_[i], items_[best])) best = static_cast<int>(i);
-  }
-  return best;
+  if (group < 0 || static_cast<std::size_t>(group) >= heaps_.size() || heaps_[group].empty()) return -1;
+  return heaps_[group][0];
 }
 
 Activation Agenda::take(int index) {
   Activation a = items_[index];
-  items_[index] = items_.back();
-  items_.pop_back();
+  erase(index);
   return a;
 }
 

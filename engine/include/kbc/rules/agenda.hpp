@@ -2,6 +2,8 @@
 // picks the next one to fire. The order is total: salience (higher first), then recency (the
 // instantiation whose facts changed most recently, compared newest stamp first), then the rule's
 // position in the file, then fact ids. Capacity is fixed when the engine is built.
+// Each group's activations form a heap in that order, and each fact lists the activations that
+// contain it, so that taking the next activation and removing a fact's cost O(log n) and O(k).
 #pragma once
 
 #include <array>
@@ -26,7 +28,7 @@ bool fires_before(const Activation& a, const Activation& b);
 
 class Agenda {
  public:
-  explicit Agenda(int capacity) { items_.reserve(capacity); }
+  explicit Agenda(int capacity);
   bool add(const Activation& activation);  // false when full
   void remove_with_fact(FactId fact);
   bool remove(int rule, const FactId* facts, int count);
@@ -37,7 +39,26 @@ class Agenda {
   bool contains(int rule, const FactId* facts, int count) const;
 
  private:
+  friend class Engine;
+  // Sizes the heaps and fact lists so that nothing allocates later (the engine calls it once).
+  void prepare(int groups, int facts);
+  // add() in two steps, so that the engine fills the activation in place: nullptr when full.
+  Activation* begin_add();
+  void end_add();
+  void erase(int index);
+  bool better(int a, int b) const { return fires_before(items_[a], items_[b]); }
+  void sift_up(std::vector<int>& heap, int at);
+  void sift_down(std::vector<int>& heap, int at);
+  void place(std::vector<int>& heap, int at, int item) { heap[at] = item; heap_position_[item] = at; }
+  int node(int item, int j) const { return item * max_patterns_per_rule + j; }
+  void link(int item);
+  void unlink(int item);
+
   std::vector<Activation> items_;
+  std::vector<std::vector<int>> heaps_;  // per group: item indexes, a binary heap on fires_before
+  std::vector<int> heap_position_;       // per item
+  std::vector<int> next_, previous_;     // per (item, fact position): the fact's list of activations
+  std::vector<int> head_;                // per fact: first node of its list, or -1
 };
 
 }  // namespace kbc

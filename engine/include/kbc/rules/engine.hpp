@@ -93,17 +93,34 @@ class Engine {
   std::uint64_t rejected_parameter_writes() const { return rejected_parameter_writes_; }
 
  private:
-  struct PatternRef { int rule; int position; };
+  // The rule base compiled for matching (engine.cpp): conditions as native comparisons where they
+  // are `x op y` over slots, parameters and constants (with abs), each template's distinct
+  // one-pattern conditions, range indexes over their constant bands, equality joins. Immutable and
+  // shared by copies of the engine.
+  struct Plan;
 
   void mark_changed(FactId fact);
   void settle();
+  void update_alpha(FactId fact);
+  void refresh_alpha_for_parameter(int parameter);
+  void refresh_alpha(int template_index, int ref);
+  void set_pass(int template_index, int local, int ref, bool pass);
+  void count_change(int template_index, int ref, int delta);
+  void activity_change(int rule, int delta);
+  void live_change(int template_index, int delta);
+  void update_gates(int parameter);
   void match_fact(FactId fact);
   void match_rule_for_parameters(int rule);
   void extend(int rule, int position, int fixed_position, FactId fixed_fact);
   bool stage_holds(const Rule& r, int position, const double* const* slots, const double* parameters) const;
+  bool alpha_holds(int template_index, int ref, int local, const double* slots);
   void add_activation(int rule);
   void fire(const Activation& activation);
   void execute(const Rule& rule, const FactId* facts);
+  void write_slot(FactId fact, int slot, double value);  // keeps the equality indexes
+  void index_insert(int index, FactId fact);
+  void index_erase(int index, FactId fact, double value);
+  int local_of(FactId fact) const { return fact - template_first_[memory_.template_of(fact)]; }
   // Backward chaining (backward.cpp).
   bool prove_goal(int goal, const FactId* arguments, int count, int depth);
   bool try_goal_rule(int rule, int position, FactId* binding, const double** slots, int depth);
@@ -115,14 +132,13 @@ class Engine {
   WorkingMemory memory_;
   Agenda agenda_;
   Trace trace_;
+  std::shared_ptr<const Plan> plan_;
   std::vector<double> parameters_;
   std::vector<double> settled_parameters_;  // values at the last match
   std::vector<char> parameter_changed_;
   bool any_parameter_changed_ = false;
   std::vector<HostFunction> host_;
   std::vector<char> host_bound_;
-  std::vector<std::vector<PatternRef>> patterns_by_template_;
-  std::vector<std::vector<int>> rules_by_parameter_;
   std::vector<FactId> changed_;
   std::vector<char> is_changed_;
   std::vector<std::uint64_t> rule_firings_;
@@ -136,6 +152,28 @@ class Engine {
   // Matching scratch: the tuple being built and its slot pointers.
   std::array<FactId, max_patterns_per_rule> binding_{};
   std::array<const double*, max_patterns_per_rule> bound_slots_{};
+
+  // Matching state (see engine.cpp): per rule whether its parameter-only conditions hold and how
+  // many reasons it has not to match (a pattern no live fact passes, a false gate); per template and
+  // fact which patterns' one-pattern conditions it passes (a bit per pattern reference), how many
+  // facts pass each, and the rules with no one-pattern conditions that can match now.
+  std::vector<char> gate_;
+  std::vector<int> inactive_;
+  std::vector<int> template_first_;                // first fact id of each template
+  std::vector<std::vector<std::uint64_t>> pass_;   // [template][local fact * words + word]
+  std::vector<std::vector<std::uint64_t>> frozen_; // [template][word]: bits of gated-off rules, not kept up to date
+  std::vector<std::vector<int>> pass_count_;       // [template][reference]
+  std::vector<std::vector<int>> open_refs_;        // [template]: references of active rules without conditions of their own
+  std::vector<std::vector<int>> open_position_;    // [template][reference]: index in open_refs_, or -1
+  // The outcome of each own condition on each fact, kept until a slot it reads changes.
+  std::vector<std::vector<std::uint64_t>> alpha_valid_, alpha_true_;  // [template][local fact * words + word]
+  std::vector<std::uint32_t> changed_slots_;       // per fact: slots written since it was last matched
+  std::vector<std::uint64_t> scratch_bits_;
+  std::vector<int> scratch_refs_;
+  struct IndexEntry { double value; std::uint64_t order; FactId fact; };
+  std::vector<std::vector<IndexEntry>> equality_;  // per equality index: live facts by (slot value, assertion order)
+  std::vector<std::uint64_t> assert_order_;        // per fact
+  std::uint64_t assertions_ = 0;
 };
 
 }  // namespace kbc
