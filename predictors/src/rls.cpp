@@ -8,7 +8,9 @@ namespace kbc {
 Rls::Rls(int parameters, const RlsOptions& options)
     : options_(options),
       theta_(RlsVector::Zero(parameters)),
-      covariance_(RlsMatrix::Identity(parameters, parameters) * options.initial_covariance) {}
+      covariance_(RlsMatrix::Identity(parameters, parameters) * options.initial_covariance) {
+  if (!(options_.covariance_limit > 0)) options_.covariance_limit = options_.initial_covariance * parameters;
+}
 
 double Rls::update(const RlsVector& regressor, double measurement) {
   const double error = measurement - regressor.dot(theta_);

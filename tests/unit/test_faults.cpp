@@ -132,3 +132,16 @@ TEST_CASE("a per-sample time budget read from the host's clock is never exceeded
   REQUIRE(relaxed);
   CHECK(relaxed->fault_counts.count("deadline") == 0);
 }
+
+TEST_CASE("RLS windup: a forgetting factor of 0.8 under a mostly constant reference with noise does not make the loop worse", "[faults][rls]") {
+  const std::vector<kbc::Override> windup = {{"predictor.forgetting", "0.8"},
+                                             {"trajectory", "{type: step, amplitude: 10, period: 1000}"},
+                                             {"steps", "2000"}};
+  const auto guarded = run(source("scenarios/paper_linear_noise.yaml"), windup);
+  INFO("MS " << guarded.axes[0].ms_kbc << " vs servo alone " << guarded.axes[0].ms_baseline);
+  CHECK(guarded.axes[0].ms_kbc < guarded.axes[0].ms_baseline / 5);  // the default trace bound holds P at p0 n
+  auto unbounded = windup;
+  unbounded.push_back({"predictor.covariance_limit", "1e15"});
+  const auto wound_up = run(source("scenarios/paper_linear_noise.yaml"), unbounded);
+  CHECK(wound_up.axes[0].ms_kbc > wound_up.axes[0].ms_baseline);  // without it, P winds up: worse than the servo
+}
