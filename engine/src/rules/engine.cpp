@@ -262,11 +262,11 @@ bool holds(const Test& t, const double* const* slots, const double* parameters) 
     }
     case Test::all:
       for (const Test& c : t.children)
-        if (!holds(c, slots, parameters)) return false;
+        if (!(c.direct.fn ? c.direct.fn(c.direct, slots, parameters) : holds(c, slots, parameters))) return false;
       return true;
     case Test::any:
       for (const Test& c : t.children)
-        if (holds(c, slots, parameters)) return true;
+        if (c.direct.fn ? c.direct.fn(c.direct, slots, parameters) : holds(c, slots, parameters)) return true;
       return false;
     case Test::expression: break;
   }
@@ -478,6 +478,10 @@ struct Engine::Plan {
     std::vector<int> gate_parameters;
     int patterns = 0, salience = 0, group = 0;
     std::vector<Value> values;              // per action (an assertion: per slot), in order
+    std::vector<int> templates, bits;       // per position: its template and pass bit
+    // [position * (max_patterns_per_rule + 1) + fixed position + 1]: the join that looks this
+    // position up when `fixed position` (-1: none) is bound first, or -1.
+    std::vector<int> join_for;
   };
   struct Ref {
     int rule = 0, position = 0;
@@ -511,8 +515,6 @@ struct Engine::Plan {
     // slot the bits whose own conditions read it.
     std::uint64_t unindexed_bits = 0;
     std::vector<std::uint64_t> bit_need, slot_bits;
-    int condition_words = 0;      // 64-bit words of a bit per own condition
-    std::vector<std::vector<std::uint64_t>> readers;  // per slot: the own conditions that read it
     std::vector<int> unindexed;   // references with own conditions but no constant band to index them by
     std::vector<int> open;        // references without own conditions
     std::vector<Range> ranges;
@@ -657,11 +659,10 @@ Engine::Plan::Plan(const RuleBase& base) {
       for (int& id : ref.alpha) id = id_of[id];
       std::sort(ref.alpha.begin(), ref.alpha.end());
     }
-    tp.condition_words = static_cast<int>((tp.alpha.size() + 63) / 64);
-    tp.readers.assign(base.templates[ti].slots.size(), std::vector<std::uint64_t>(tp.condition_words, 0));
-    for (std::size_t id = 0; id < tp.alpha.size(); ++id)
+    tp.slot_readers.assign(base.templates[ti].slots.size(), 0);
+    for (std::size_t id = 0; id < tp.alpha.size() && id < 64; ++id)
       for (const Instruction& in : tp.alpha[id].code->code)
-        if (in.op == OpCode::slot) tp.readers[in.index][id / 64] |= std::uint64_t{1} << (id % 64);
+        if (in.op == OpCode::slot) tp.slot_readers[in.index] |= std::uint64_t{1} << id;
     tp.ref_conds_begin.push_back(0);
     for (std::size_t i = 0; i < tp.refs.size(); ++i) {
       Ref& ref = tp.refs[i];
@@ -681,7 +682,7 @@ Engine::Plan::Plan(const RuleBase& base) {
       tp.ref_need.push_back(need);
     }
     tp.small = tp.alpha.size() <= 64 && tp.bit_ref.size() <= 64;
-    for (const auto& readers : tp.readers) tp.slot_readers.push_back(readers.empty() ? 0 : readers[0]);
+
     tp.words = static_cast<int>((tp.bit_ref.size() + 63) / 64);
     max_words = std::max(max_words, tp.words);
     max_refs = std::max(max_refs, tp.refs.size());
@@ -767,6 +768,23 @@ Engine::Plan::Plan(const RuleBase& base) {
   }
   for (auto& list : conditions_by_parameter)
     for (auto& [t, id] : list) id = renumbered[t][id];
+  for (std::size_t ri = 0; ri < base.rules.size(); ++ri) {
+    RulePlan& rp = rules[ri];
+    const Rule& r = base.rules[ri];
+    const int n = static_cast<int>(r.patterns.size());
+    for (int p = 0; p < n; ++p) {
+      rp.templates.push_back(r.patterns[p].template_index);
+      rp.bits.push_back(rp.ref[p] >= 0 ? templates[r.patterns[p].template_index].refs[rp.ref[p]].bit : -1);
+    }
+    rp.join_for.assign(static_cast<std::size_t>(std::max(n, 1)) * (max_patterns_per_rule + 1), -1);
+    for (int p = 0; p < n; ++p)
+      for (int fixed = -1; fixed < n; ++fixed)
+        for (std::size_t j = 0; j < rp.joins[p].size(); ++j)
+          if (rp.joins[p][j].other < p || rp.joins[p][j].other == fixed) {
+            rp.join_for[p * (max_patterns_per_rule + 1) + fixed + 1] = static_cast<int>(j);
+            break;
+          }
+  }
 }
 
 Engine::Engine(std::shared_ptr<const RuleBase> rules, EngineOptions options)
@@ -801,6 +819,8 @@ Engine::Engine(std::shared_ptr<const RuleBase> rules, EngineOptions options)
   for (FactId f = memory_.capacity() - 1; f >= 0; --f) template_first_[memory_.template_of(f)] = f;
   const std::size_t per_template = static_cast<std::size_t>(std::max(options_.facts_per_template, 0));
   pass_.resize(templates);
+  passing_.resize(templates);
+  passing_size_.resize(templates);
   frozen_.resize(templates);
   pass_count_.resize(templates);
   open_refs_.resize(templates);
@@ -810,14 +830,29 @@ Engine::Engine(std::shared_ptr<const RuleBase> rules, EngineOptions options)
   for (std::size_t t = 0; t < templates; ++t) {
     const Plan::TemplatePlan& tp = plan_->templates[t];
     pass_[t].assign(per_template * tp.words, 0);
+    if (!tp.small) {
+      passing_[t].assign(per_template * tp.bit_ref.size(), 0);
+      passing_size_[t].assign(per_template, 0);
+    }
     frozen_[t].assign(tp.words, 0);
     pass_count_[t].assign(tp.refs.size(), 0);
     open_refs_[t].reserve(tp.open.size());
     open_position_[t].assign(tp.refs.size(), -1);
-    alpha_valid_[t].assign(per_template * tp.condition_words, 0);
-    alpha_true_[t].assign(per_template * tp.condition_words, 0);
+    alpha_valid_[t].assign(tp.small ? per_template : 0, 0);
+    alpha_true_[t].assign(tp.small ? per_template : 0, 0);
   }
   scratch_bits_.assign(plan_->max_words, 0);
+  {
+    std::size_t conditions = 0, bits = 0;
+    for (const auto& tp : plan_->templates) {
+      conditions = std::max(conditions, tp.alpha.size());
+      bits = std::max(bits, tp.bit_ref.size());
+    }
+    seen_generation_.assign(conditions, 0);
+    seen_value_.assign(conditions, 0);
+    marked_.assign(bits, 0);
+    scratch_refs_.reserve(bits);
+  }
   equality_.resize(plan_->equality.size());
   for (auto& index : equality_) index.reserve(per_template);
   assert_order_.assign(memory_.capacity(), 0);
@@ -912,6 +947,17 @@ void Engine::set_pass(int template_index, int local, int ref, bool pass) {
   const std::uint64_t mask = std::uint64_t{1} << (bit % 64);
   if (((word & mask) != 0) == pass) return;
   word ^= mask;
+  if (!tp.small) {
+    int* list = passing_[template_index].data() + static_cast<std::size_t>(local) * tp.bit_ref.size();
+    int& size = passing_size_[template_index][local];
+    if (pass) {
+      list[size++] = bit;
+    } else {
+      int i = 0;
+      while (list[i] != bit) ++i;
+      list[i] = list[--size];
+    }
+  }
   count_change(template_index, ref, pass ? +1 : -1);
 }
 
@@ -920,21 +966,24 @@ void Engine::set_pass(int template_index, int local, int ref, bool pass) {
 bool Engine::alpha_holds(int template_index, int ref, int local, const double* slots) {
   const Plan::TemplatePlan& tp = plan_->templates[template_index];
   const double* const all[max_patterns_per_rule] = {slots, slots, slots, slots};  // one pattern: any position is it
-  const std::size_t row = static_cast<std::size_t>(local) * tp.condition_words;
-  std::uint64_t* valid = alpha_valid_[template_index].data() + row;
-  std::uint64_t* value = alpha_true_[template_index].data() + row;
+  const double* parameters = parameters_.data();
   const int* id = tp.ref_conds.data() + tp.ref_conds_begin[ref];
   const int* end = tp.ref_conds.data() + tp.ref_conds_begin[ref + 1];
-  const double* parameters = parameters_.data();
+  if (!tp.small) {  // many conditions: tested afresh, cheapest first
+    for (; id != end; ++id)
+      if (!check(tp.alpha[*id], all, parameters)) return false;
+    return true;
+  }
+  std::uint64_t& valid = alpha_valid_[template_index][local];
+  std::uint64_t& value = alpha_true_[template_index][local];
   for (; id != end; ++id) {
-    const int w = *id >> 6;
-    const std::uint64_t m = std::uint64_t{1} << (*id & 63);
-    if (!(valid[w] & m)) {
-      valid[w] |= m;
-      if (check(tp.alpha[*id], all, parameters)) value[w] |= m;
-      else value[w] &= ~m;
+    const std::uint64_t m = std::uint64_t{1} << *id;
+    if (!(valid & m)) {
+      valid |= m;
+      if (check(tp.alpha[*id], all, parameters)) value |= m;
+      else value &= ~m;
     }
-    if (!(value[w] & m)) return false;
+    if (!(value & m)) return false;
   }
   return true;
 }
@@ -1007,20 +1056,35 @@ void Engine::update_alpha(FactId fact) {
     return;
   }
 
-  std::uint64_t* valid = alpha_valid_[t].data() + static_cast<std::size_t>(local) * tp.condition_words;
-  for (std::uint32_t left = changed; left; left &= left - 1) {
-    const auto s = static_cast<std::size_t>(__builtin_ctz(left));
-    if (s >= tp.readers.size()) break;
-    const std::uint64_t* readers = tp.readers[s].data();
-    for (int w = 0; w < tp.condition_words; ++w) valid[w] &= ~readers[w];
+  // Many patterns: the candidates' conditions, each tested at most once in this update.
+  if (++generation_ == 0) {
+    std::fill(seen_generation_.begin(), seen_generation_.end(), 0);
+    std::fill(marked_.begin(), marked_.end(), 0);
+    generation_ = 1;
   }
-  std::uint64_t* fresh = scratch_bits_.data();
-  std::fill(fresh, fresh + tp.words, 0);
-  auto consider = [&](int ref) {  // a gated-off rule's bits wait until its gate opens
-    if (!gate[rule_of[ref]]) return;
+  const std::uint32_t now = generation_;
+  const std::size_t bits = tp.bit_ref.size();
+  int* list = passing_[t].data() + static_cast<std::size_t>(local) * bits;
+  int& size = passing_size_[t][local];
+  std::vector<int>& fresh = scratch_refs_;
+  fresh.clear();
+  auto condition = [&](int id) {
+    if (seen_generation_[id] != now) {
+      seen_generation_[id] = now;
+      seen_value_[id] = check(tp.alpha[id], all, parameters);
+    }
+    return seen_value_[id] != 0;
+  };
+  auto consider = [&](int ref) {
+    if (!gate[rule_of[ref]]) return;  // a gated-off rule's bits wait until its gate opens
     const int bit = bit_of[ref];
-    const std::uint64_t m = std::uint64_t{1} << (bit & 63);
-    if ((reads[ref] & changed) == 0 ? (row[bit >> 6] & m) != 0 : alpha_holds(t, ref, local, slots)) fresh[bit >> 6] |= m;
+    if ((reads[ref] & changed) == 0) {
+      if ((row[bit >> 6] >> (bit & 63)) & 1) fresh.push_back(bit);
+      return;
+    }
+    for (int i = tp.ref_conds_begin[ref]; i < tp.ref_conds_begin[ref + 1]; ++i)
+      if (!condition(tp.ref_conds[i])) return;
+    fresh.push_back(bit);
   };
   for (int ref : tp.unindexed) consider(ref);
   for (const Plan::Range& range : tp.ranges) {
@@ -1028,17 +1092,23 @@ void Engine::update_alpha(FactId fact) {
     if (cell < 0) continue;
     for (int i = range.offsets[cell]; i < range.offsets[cell + 1]; ++i) consider(range.refs[i]);
   }
-  const std::uint64_t* frozen = frozen_[t].data();
-  for (int w = 0; w < tp.words; ++w) {
-    fresh[w] = (fresh[w] & ~frozen[w]) | (row[w] & frozen[w]);
-    std::uint64_t diff = row[w] ^ fresh[w];
-    row[w] = fresh[w];
-    while (diff) {
-      const int b = __builtin_ctzll(diff);
-      diff &= diff - 1;
-      count_change(t, tp.bit_ref[w * 64 + b], (fresh[w] >> b) & 1 ? +1 : -1);
-    }
+  for (int i = 0; i < size; ++i)  // a gated-off rule keeps its bits
+    if (!gate[rule_of[tp.bit_ref[list[i]]]]) fresh.push_back(list[i]);
+  for (int bit : fresh) marked_[bit] = now;
+  for (int i = 0; i < size; ++i) {
+    const int bit = list[i];
+    if (marked_[bit] == now) continue;
+    row[bit >> 6] &= ~(std::uint64_t{1} << (bit & 63));
+    count_change(t, tp.bit_ref[bit], -1);
   }
+  for (int bit : fresh) {
+    const std::uint64_t m = std::uint64_t{1} << (bit & 63);
+    if (row[bit >> 6] & m) continue;
+    row[bit >> 6] |= m;
+    count_change(t, tp.bit_ref[bit], +1);
+  }
+  std::copy(fresh.begin(), fresh.end(), list);
+  size = static_cast<int>(fresh.size());
 }
 
 // Retests one pattern's own conditions on every live fact of its template.
@@ -1051,10 +1121,8 @@ void Engine::refresh_alpha(int template_index, int ref) {
 // fact, and retest the patterns that have them.
 void Engine::refresh_alpha_for_parameter(int parameter) {
   for (const auto& [t, id] : plan_->conditions_by_parameter[parameter]) {
-    const Plan::TemplatePlan& tp = plan_->templates[t];
-    auto& valid = alpha_valid_[t];
-    for (std::size_t row = 0; row < valid.size(); row += tp.condition_words)
-      valid[row + id / 64] &= ~(std::uint64_t{1} << (id % 64));
+    if (!plan_->templates[t].small) continue;  // nothing kept
+    for (std::uint64_t& valid : alpha_valid_[t]) valid &= ~(std::uint64_t{1} << id);
   }
   for (const auto& [t, ref] : plan_->alpha_by_parameter[parameter])
     if (gate_[plan_->templates[t].refs[ref].rule]) refresh_alpha(t, ref);
@@ -1146,6 +1214,7 @@ void Engine::retract(FactId fact) {
       count_change(t, tp.bit_ref[w * 64 + b], -1);
     }
   }
+  if (!tp.small) passing_size_[t][local_of(fact)] = 0;
   for (std::size_t s = 0; s < tp.slot_index.size(); ++s)
     if (tp.slot_index[s] >= 0) index_erase(tp.slot_index[s], fact, memory_.slots(fact)[s]);
   memory_.retract(fact);
@@ -1217,35 +1286,40 @@ void Engine::add_activation(int rule) {
 // binding_ and bound_slots_), whose own conditions hold. A pattern's own conditions are its pass
 // bit; the conditions that join it to earlier patterns are tested here.
 void Engine::extend(int rule, int position, int fixed_position, FactId fixed_fact) {
-  const Rule& r = rules_->rules[rule];
-  if (position == static_cast<int>(r.patterns.size())) {
+  const Plan::RulePlan& rp = plan_->rules[rule];
+  if (position == rp.patterns) {
     add_activation(rule);
     return;
   }
-  const Plan::RulePlan& rp = plan_->rules[rule];
-  const int t = r.patterns[position].template_index;
-  const Plan::TemplatePlan& tp = plan_->templates[t];
-  const int bit = tp.refs[rp.ref[position]].bit;
+  const double* parameters = parameters_.data();
+  auto joined = [&]() {  // the conditions that join this pattern to the earlier ones
+    for (const Test& test : rp.beta[position])
+      if (!check(test, bound_slots_.data(), parameters)) return false;
+    return true;
+  };
+  if (position == fixed_position) {
+    for (int q = 0; q < position; ++q)
+      if (binding_[q] == fixed_fact) return;  // facts in a tuple are distinct
+    if (joined()) extend(rule, position + 1, fixed_position, fixed_fact);
+    return;
+  }
+  const int t = rp.templates[position];
+  const int bit = rp.bits[position];
+  const int words = plan_->templates[t].words;
+  const std::uint64_t* pass = pass_[t].data();
+  const int first = template_first_[t];
   auto bind = [&](FactId fact) {
     for (int q = 0; q < position; ++q)
       if (binding_[q] == fact) return;  // facts in a tuple are distinct
-    if (position != fixed_position) {
-      if (fixed_position > position && fact == fixed_fact) return;
-      if (bit >= 0 && !((pass_[t][static_cast<std::size_t>(local_of(fact)) * tp.words + bit / 64] >> (bit % 64)) & 1))
-        return;
-    }
+    if (fixed_position > position && fact == fixed_fact) return;
+    if (bit >= 0 && !((pass[static_cast<std::size_t>(fact - first) * words + (bit >> 6)] >> (bit & 63)) & 1)) return;
     binding_[position] = fact;
     bound_slots_[position] = memory_.slots(fact);
-    for (const Test& test : rp.beta[position])
-      if (!holds(test, bound_slots_.data(), parameters_.data())) return;
-    extend(rule, position + 1, fixed_position, fixed_fact);
+    if (joined()) extend(rule, position + 1, fixed_position, fixed_fact);
   };
-  if (position == fixed_position) {
-    bind(fixed_fact);
-    return;
-  }
-  for (const Plan::Join& join : rp.joins[position]) {
-    if (join.other >= position && join.other != fixed_position) continue;
+  const int j = rp.join_for[position * (max_patterns_per_rule + 1) + fixed_position + 1];
+  if (j >= 0) {
+    const Plan::Join& join = rp.joins[position][j];
     const double value = bound_slots_[join.other][join.other_slot];
     if (std::isnan(value)) return;
     const auto& entries = equality_[join.index];
@@ -1271,10 +1345,17 @@ void Engine::match_fact(FactId fact) {
     bound_slots_[rf.position] = memory_.slots(fact);
     extend(rf.rule, 0, rf.position, fact);
   };
-  const std::uint64_t* row = pass_[t].data() + static_cast<std::size_t>(local_of(fact)) * tp.words;
-  for (int w = 0; w < tp.words; ++w) {
-    for (std::uint64_t bits = row[w]; bits; bits &= bits - 1) {
-      const int ref = tp.bit_ref[w * 64 + __builtin_ctzll(bits)];
+  const int local = local_of(fact);
+  if (tp.small) {
+    for (std::uint64_t bits = tp.words ? pass_[t][local] : 0; bits; bits &= bits - 1) {
+      const int ref = tp.bit_ref[__builtin_ctzll(bits)];
+      if (inactive_[tp.refs[ref].rule] == 0) start(ref);
+    }
+  } else {
+    const int* list = passing_[t].data() + static_cast<std::size_t>(local) * tp.bit_ref.size();
+    const int size = passing_size_[t][local];
+    for (int i = 0; i < size; ++i) {
+      const int ref = tp.bit_ref[list[i]];
       if (inactive_[tp.refs[ref].rule] == 0) start(ref);
     }
   }

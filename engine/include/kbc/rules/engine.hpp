@@ -168,6 +168,13 @@ class Engine {
   // The outcome of each own condition on each fact, kept until a slot it reads changes.
   std::vector<std::vector<std::uint64_t>> alpha_valid_, alpha_true_;  // [template][local fact * words + word]
   std::vector<std::uint32_t> changed_slots_;       // per fact: slots written since it was last matched
+  // Templates with many patterns: per fact, the list of pass bits it has set (so that nothing scans
+  // every pattern), and per-update scratch.
+  std::vector<std::vector<int>> passing_;          // [template][local * bits + i]
+  std::vector<std::vector<int>> passing_size_;     // [template][local]
+  std::vector<std::uint32_t> seen_generation_, marked_;
+  std::vector<char> seen_value_;
+  std::uint32_t generation_ = 0;
   std::vector<std::uint64_t> scratch_bits_;
   std::vector<int> scratch_refs_;
   struct IndexEntry { double value; std::uint64_t order; FactId fact; };
