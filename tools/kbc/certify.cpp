@@ -61,8 +61,10 @@ void directions(const RuleBase& base, const std::shared_ptr<const RuleBase>& rul
   const Template& node = base.templates[*tpl];
   auto c_slot = node.slot(augment->value), e_slot = node.slot(error->value);
   const Binding* best = base.find_binding("best");
-  auto best_slot = best ? node.slot(best->value) : std::nullopt;
-  auto a_slot = node.slot("a"), b_slot = node.slot("b");
+  // Plain indices (-1: none) rather than optionals: GCC 12 at -O3 warns about optionals read in loops.
+  const int best_slot = best && node.slot(best->value) ? *node.slot(best->value) : -1;
+  const int best_e_slot = node.slot("best_e") ? *node.slot("best_e") : -1;
+  const int a_slot = node.slot("a") ? *node.slot("a") : -1, b_slot = node.slot("b") ? *node.slot("b") : -1;
   if (!c_slot || !e_slot) return;
   const auto values = base.default_parameters();
   auto param = [&](const char* name, double fallback) {
@@ -89,12 +91,12 @@ void directions(const RuleBase& base, const std::shared_ptr<const RuleBase>& rul
       if (name == "done" || name == "learned" || name == "iter" || name == "turns" || name == "back" || name == "asked")
         engine.set_slot(n, static_cast<int>(s), 0);
     }
-    if (a_slot) engine.set_slot(n, *a_slot, a);
-    if (b_slot) engine.set_slot(n, *b_slot, b);
+    if (a_slot >= 0) engine.set_slot(n, a_slot, a);
+    if (b_slot >= 0) engine.set_slot(n, b_slot, b);
     engine.set_slot(n, *c_slot, cv);
     engine.set_slot(n, *e_slot, ev);
-    if (best_slot) engine.set_slot(n, *best_slot, cv);
-    if (auto best_e = node.slot("best_e")) engine.set_slot(n, *best_e, ev);
+    if (best_slot >= 0) engine.set_slot(n, best_slot, cv);
+    if (best_e_slot >= 0) engine.set_slot(n, best_e_slot, ev);
     engine.set_max_firings_per_run(1);
     engine.set_tracing(true);
     engine.run();
@@ -102,8 +104,7 @@ void directions(const RuleBase& base, const std::shared_ptr<const RuleBase>& rul
     const Firing& f = engine.trace().firings()[0];
     const double after = engine.slot(n, *c_slot);
     if (after == cv) continue;  // did not move c
-    const bool took_best = best_slot && after == engine.slot(n, *best_slot) && base.rules[f.rule].name.find("best") == std::string::npos;
-    if (took_best && after == cv) continue;
+
     const bool toward = (ev < 0 && after > cv) || (ev > 0 && after < cv);
     auto& m = moved[f.rule];
     if (toward) ++m.first; else ++m.second;
