@@ -101,3 +101,26 @@ add_test(NAME "cli: kbc --help and every subcommand's help lead with examples"
 
 # The bad-input corpus: every file is refused with the documented exit code and FILE:LINE:COL lines.
 add_subdirectory(bad)
+
+# Counts, not times (tools/kbc/bench*.cpp): after warm-up the control step allocates nothing, its
+# firings and iterations stay within their bounds and equal a hand-written search's, on the paper's
+# scenarios, with several axes and with rules that never match; and the check can fail.
+target_sources(kbc_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/kbc/bench.cpp ${PROJECT_SOURCE_DIR}/tools/kbc/bench_hand.cpp)
+foreach(name paper_linear_sine paper_linear_step paper_linear_ramp paper_linear_parabola paper_linear_noise
+        paper_linear_slow_K paper_robot_accurate_sine paper_robot_inaccurate_step)
+  set(steps 2000)
+  if(name MATCHES "robot")
+    set(steps 300)  # the arm's oracle integrates the arm for every prediction: slow in a Debug build
+  endif()
+  foreach(predictor self_tuning oracle)
+    add_test(NAME "counts: ${name} ${predictor}"
+             COMMAND kbc_cli bench ${PROJECT_SOURCE_DIR}/scenarios/${name}.yaml --set predictor.type=${predictor}
+                     --steps ${steps} --no-runner --check)
+  endforeach()
+endforeach()
+add_test(NAME "counts: the issue's oracle sine, 8 axes, 100x irrelevant rules"
+         COMMAND kbc_cli bench ${PROJECT_SOURCE_DIR}/scenarios/paper_linear_sine.yaml --set predictor.type=oracle
+                 --set trajectory.amplitude=10 --set trajectory.period=100 --axes 8 --irrelevant 100 --steps 1000
+                 --no-runner --check)
+add_test(NAME "counts: the check fails when the rules decide differently"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/check_fails.sh $<TARGET_FILE:kbc_cli> ${PROJECT_SOURCE_DIR})

@@ -312,7 +312,8 @@ std::optional<BenchReport> run_bench(const Scenario& scenario_in, const BenchOpt
   if (options.hand_written) {
     std::string why;
     if (auto hp = hand_parameters(*scenario.rules, scenario.parameters, why)) {
-      hand = std::make_unique<HandWrittenController>(predictor, axes, *hp);
+      hand = std::make_unique<HandWrittenController>(predictor, axes, *hp, scenario.controller.output_low,
+                                                     scenario.controller.output_high);
       report.has_hand_written = true;
     } else {
       report.hand_written_absent = why;

@@ -55,18 +55,23 @@ std::optional<HandParameters> hand_parameters(const RuleBase& rules, const std::
 }
 
 HandWrittenController::HandWrittenController(std::shared_ptr<const Predictor> predictor, int axes,
-                                             const HandParameters& parameters)
+                                             const HandParameters& parameters, double output_low, double output_high)
     : predictor_(std::move(predictor)),
       state_(predictor_->make_state()),
       p_(parameters),
       axes_(axes),
       desired_(axes, 0.0),
-      outputs_(axes, 0.0),
-      applied_(axes, 0.0) {}
+      observed_(axes, 0.0),
+      applied_(axes, 0.0),
+      expected_(axes, 0.0),
+      output_low_(output_low),
+      output_high_(output_high) {}
 
 double HandWrittenController::predict(int axis, double augment) noexcept {
   ++predictions_;
-  return predictor_->predict(*state_, axis, desired_[axis] + augment);
+  const double predicted = predictor_->predict(*state_, axis, desired_[axis] + augment);
+  if (!std::isfinite(predicted)) axes_[axis].fault = true;
+  return predicted;
 }
 
 // One axis's search: the root node, then the first rule that holds, by salience, until none does.
@@ -150,16 +155,20 @@ void HandWrittenController::step(const SampleInput& input, double* references) n
   const long firings_before = counts_.firings();
   for (int axis = 0; axis < n; ++axis) {
     desired_[axis] = input.desired[axis];
-    outputs_[axis] = input.outputs[axis];
+    const double y = input.outputs[axis];
+    observed_[axis] = std::isfinite(y) && y >= output_low_ && y <= output_high_ ? y : std::nan("");
+    axes_[axis].fault = false;
   }
-  predictor_->observe(*state_, input.outputs, first_sample_ ? input.outputs : applied_.data());
+  predictor_->observe(*state_, observed_.data(), first_sample_ ? observed_.data() : applied_.data());
   first_sample_ = false;
+  for (int axis = 0; axis < n; ++axis) expected_[axis] = input.desired[axis] + axes_[axis].reported;
+  predictor_->expect(*state_, expected_.data());
   predictor_->begin_sample(*state_, input.desired);
   predictions_ = 0;
   for (int axis = 0; axis < n; ++axis) {
     Axis& x = axes_[axis];
     x.ready = predictor_->ready(*state_, axis) && std::isfinite(input.desired[axis]) &&
-              std::isfinite(input.target[axis]);
+              std::isfinite(input.target[axis]) && !std::isnan(observed_[axis]);
     x.iterations = 0;
     if (x.ready) search(axis, input.target[axis]);
   }
@@ -169,8 +178,11 @@ void HandWrittenController::step(const SampleInput& input, double* references) n
   last_predictions_ = predictions_;
   last_firings_ = counts_.firings() - firings_before;
   for (int axis = 0; axis < n; ++axis) {
-    const bool passed = !axes_[axis].ready || !std::isfinite(axes_[axis].augment);
-    references[axis] = input.desired[axis] + (passed ? 0.0 : axes_[axis].augment);
+    Axis& x = axes_[axis];
+    const bool passed = !x.ready || x.fault || !std::isfinite(x.augment);
+    x.reported = passed ? 0.0 : x.augment;
+    references[axis] = input.desired[axis] + x.reported;
+    x.predicted_output = passed ? std::nan("") : predictor_->predict(*state_, axis, references[axis]);
     applied_[axis] = references[axis];
   }
 }

@@ -3,8 +3,10 @@
 // rules/paper.yaml that fire when learn_start = 0 and bound_action is 0 (off) or 3 (stop with the
 // best c): start at the root, remember_best, converged, stop_at_bound, timeout (with its change of
 // K), increase, decrease; and the learn group's experience statistics, so both do the same work.
-// It calls the same Predictor through the same interface, in the same order, as the Controller
-// does, so its references agree with the engine's to rounding.
+// Around the search it does what Controller::step does outside the engine (measurement check,
+// observe, expect, begin_sample, readiness, fall-back to Xd, the reported predicted output), calling
+// the same Predictor through the same interface in the same order, so that its references agree with
+// the engine's to the last bit and the ratio of the two times is the cost of the engine.
 #pragma once
 
 #include <memory>
@@ -45,7 +47,8 @@ struct HandCounts {
 
 class HandWrittenController {
  public:
-  HandWrittenController(std::shared_ptr<const Predictor> predictor, int axes, const HandParameters& parameters);
+  HandWrittenController(std::shared_ptr<const Predictor> predictor, int axes, const HandParameters& parameters,
+                        double output_low = -1e300, double output_high = 1e300);
 
   // One sampling interval, as Controller::step: observe, begin the sample, search every ready axis.
   void step(const SampleInput& input, double* references) noexcept;
@@ -63,10 +66,9 @@ class HandWrittenController {
 
  private:
   struct Axis {
-    double desired = 0, applied = 0;
-    double augment = 0;
+    double augment = 0, reported = 0, predicted_output = 0;
     int iterations = 0;
-    bool ready = false, searched = false;
+    bool ready = false, searched = false, fault = false;
     Experience experience;
   };
   double predict(int axis, double augment) noexcept;
@@ -77,7 +79,8 @@ class HandWrittenController {
   std::unique_ptr<PredictorState> state_;
   HandParameters p_;
   std::vector<Axis> axes_;
-  std::vector<double> desired_, outputs_, applied_;
+  std::vector<double> desired_, observed_, applied_, expected_;
+  double output_low_, output_high_;
   HandCounts counts_;
   int predictions_ = 0, last_predictions_ = 0;
   long last_firings_ = 0;
