@@ -376,7 +376,8 @@ inline bool check(const Test& t, const double* const* slots, const double* param
 }
 
 // A value an action computes: a slot, parameter or constant, or two of them combined, natively;
-// anything else on the expression machine.
+// anything else on the expression machine. (A tree evaluated by recursion was tried: it cost more
+// than the machine with its top of stack in a register.)
 struct Value {
   bool native = false;
   Operand operand;
@@ -386,7 +387,7 @@ Value compile_value(const Expression& e) {
   Value v;
   v.code = &e;
   const int end = static_cast<int>(e.code.size());
-  v.native = parse_operand(e.code, 0, end, v.operand) == end;
+  v.native = end > 0 && parse_operand(e.code, 0, end, v.operand) == end;
   return v;
 }
 inline double value_of(const Value& v, const EvalContext& context) noexcept {
@@ -478,6 +479,7 @@ struct Engine::Plan {
     std::vector<int> gate_parameters;
     int patterns = 0, salience = 0, group = 0;
     std::vector<Value> values;              // per action (an assertion: per slot), in order
+    std::vector<char> indexed;              // per action: a set_slot of a slot an equality index keeps
     std::vector<int> templates, bits;       // per position: its template and pass bit
     // [position * (max_patterns_per_rule + 1) + fixed position + 1]: the join that looks this
     // position up when `fixed position` (-1: none) is bound first, or -1.
@@ -569,6 +571,8 @@ Engine::Plan::Plan(const RuleBase& base) {
     rp.salience = r.salience;
     rp.group = r.group;
     for (const Action& action : r.actions) {
+      rp.indexed.push_back(0);
+      if (action.kind == ActionKind::set_slot) rp.indexed.back() = 2;  // decided once the indexes are known
       if (action.kind == ActionKind::assert_fact)
         for (const auto& sv : action.slot_values) rp.values.push_back(compile_value(sv.second));
       else
@@ -776,6 +780,9 @@ Engine::Plan::Plan(const RuleBase& base) {
       rp.templates.push_back(r.patterns[p].template_index);
       rp.bits.push_back(rp.ref[p] >= 0 ? templates[r.patterns[p].template_index].refs[rp.ref[p]].bit : -1);
     }
+    for (std::size_t i = 0; i < r.actions.size(); ++i)
+      if (rp.indexed[i] == 2)
+        rp.indexed[i] = templates[r.patterns[r.actions[i].pattern].template_index].slot_index[r.actions[i].slot] >= 0;
     rp.join_for.assign(static_cast<std::size_t>(std::max(n, 1)) * (max_patterns_per_rule + 1), -1);
     for (int p = 0; p < n; ++p)
       for (int fixed = -1; fixed < n; ++fixed)
@@ -1439,18 +1446,33 @@ void Engine::execute(const Rule& r, const FactId* facts) {
   context.parameters = parameters_.data();
   context.host = host_.data();
   const Value* value = rp.values.data();
+  const char* indexed = rp.indexed.data();
   for (const Action& action : r.actions) {
     switch (action.kind) {
-      case ActionKind::set_slot:
-        set_slot(facts[action.pattern], action.slot, value_of(*value++, context));
+      case ActionKind::set_slot: {
+        const double v = value_of(*value++, context);
+        const FactId fact = facts[action.pattern];
+        if (*indexed++) {
+          set_slot(fact, action.slot, v);
+          break;
+        }
+        double& current = memory_.slots(fact)[action.slot];  // set_slot without an index to keep
+        if (same_value(current, v)) break;
+        current = v;
+        changed_slots_[fact] |= 1u << action.slot;
+        memory_.touch(fact);
+        mark_changed(fact);
         break;
+      }
       case ActionKind::set_parameter: {
+        ++indexed;
         const double v = value_of(*value++, context);
         if (rules_->parameters[action.parameter].admits(v)) set_parameter(action.parameter, v);
         else ++rejected_parameter_writes_;
         break;
       }
       case ActionKind::assert_fact: {
+        ++indexed;
         const FactId fact = assert_fact(action.template_index);
         for (const auto& sv : action.slot_values) {
           const Value& v = *value++;
@@ -1458,11 +1480,12 @@ void Engine::execute(const Rule& r, const FactId* facts) {
         }
         break;
       }
-      case ActionKind::retract: ++value; retract(facts[action.pattern]); break;
-      case ActionKind::call: (void)value_of(*value++, context); break;
-      case ActionKind::halt: ++value; halted_ = true; break;
+      case ActionKind::retract: ++value; ++indexed; retract(facts[action.pattern]); break;
+      case ActionKind::call: ++indexed; (void)value_of(*value++, context); break;
+      case ActionKind::halt: ++value; ++indexed; halted_ = true; break;
       case ActionKind::prove: {
         ++value;
+        ++indexed;
         std::array<FactId, max_patterns_per_rule> arguments{};
         const int count = static_cast<int>(action.goal.argument_patterns.size());
         for (int i = 0; i < count; ++i) arguments[i] = facts[action.goal.argument_patterns[i]];
