@@ -133,7 +133,11 @@ Percentiles percentiles(std::vector<double> v) {
   p.p99 = v[std::min(n - 1, static_cast<std::size_t>(std::ceil(0.99 * static_cast<double>(n))) - 1)];
   p.max = v.back();
   double sum = 0;
-  for (double x : v) sum += x;
+  for (double x : v) {
+    sum += x;
+    p.over_10us += x > 10.0;
+    p.over_50us += x > 50.0;
+  }
   p.mean = sum / static_cast<double>(n);
   return p;
 }
@@ -476,7 +480,7 @@ std::string quoted(const std::string& text) {
 void loop_json(std::ostream& o, const LoopFigures& f, const char* indent) {
   o << "{\n" << indent << "  \"us_per_step\": {\"median\": " << num(f.us_per_step.median) << ", \"p99\": "
     << num(f.us_per_step.p99) << ", \"max\": " << num(f.us_per_step.max) << ", \"mean\": " << num(f.us_per_step.mean)
-    << "},\n"
+    << ", \"over_10us\": " << f.us_per_step.over_10us << ", \"over_50us\": " << f.us_per_step.over_50us << "},\n"
     << indent << "  \"allocations_per_step\": " << num(f.allocations_per_step) << ",\n"
     << indent << "  \"allocations\": " << f.allocations << ",\n"
     << indent << "  \"iterations_per_step\": " << num(f.iterations_per_step) << ",\n"
@@ -502,7 +506,8 @@ std::string bench_json(const BenchReport& r) {
     << "  \"warmup\": " << r.warmup << ",\n"
     << "  \"measured_steps\": " << r.measured << ",\n"
     << "  \"us_per_step\": {\"median\": " << num(e.us_per_step.median) << ", \"p99\": " << num(e.us_per_step.p99)
-    << ", \"max\": " << num(e.us_per_step.max) << ", \"mean\": " << num(e.us_per_step.mean) << "},\n"
+    << ", \"max\": " << num(e.us_per_step.max) << ", \"mean\": " << num(e.us_per_step.mean)
+    << ", \"over_10us\": " << e.us_per_step.over_10us << ", \"over_50us\": " << e.us_per_step.over_50us << "},\n"
     << "  \"allocations_per_step\": " << num(e.allocations_per_step) << ",\n"
     << "  \"allocations\": " << e.allocations << ",\n"
     << "  \"allocations_counted\": " << (r.allocations_counted ? "true" : "false") << ",\n"

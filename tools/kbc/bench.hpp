@@ -25,6 +25,7 @@ bool counting() noexcept;
 
 struct Percentiles {
   double median = 0, p99 = 0, max = 0, mean = 0;
+  long over_10us = 0, over_50us = 0;  // steps that took longer than 10 us, 50 us
 };
 
 struct LoopFigures {

@@ -481,6 +481,7 @@ struct Engine::Plan {
     std::vector<Value> values;              // per action (an assertion: per slot), in order
     std::vector<char> indexed;              // per action: a set_slot of a slot an equality index keeps
     std::vector<int> templates, bits;       // per position: its template and pass bit
+    std::vector<std::uint32_t> reads;       // per position: the slots any of the rule's conditions read there
     // [position * (max_patterns_per_rule + 1) + fixed position + 1]: the join that looks this
     // position up when `fixed position` (-1: none) is bound first, or -1.
     std::vector<int> join_for;
@@ -776,6 +777,10 @@ Engine::Plan::Plan(const RuleBase& base) {
     RulePlan& rp = rules[ri];
     const Rule& r = base.rules[ri];
     const int n = static_cast<int>(r.patterns.size());
+    rp.reads.assign(n, 0);
+    for (const Condition& c : r.conditions)
+      for (const Instruction& in : c.test.code)
+        if (in.op == OpCode::slot && in.count < n) rp.reads[in.count] |= 1u << in.index;
     for (int p = 0; p < n; ++p) {
       rp.templates.push_back(r.patterns[p].template_index);
       rp.bits.push_back(rp.ref[p] >= 0 ? templates[r.patterns[p].template_index].refs[rp.ref[p]].bit : -1);
@@ -864,6 +869,9 @@ Engine::Engine(std::shared_ptr<const RuleBase> rules, EngineOptions options)
   for (auto& index : equality_) index.reserve(per_template);
   assert_order_.assign(memory_.capacity(), 0);
   changed_slots_.assign(memory_.capacity(), 0);
+  facts_per_template_ = static_cast<int>(per_template);
+  nothing_.resize(templates);
+  for (std::size_t t = 0; t < templates; ++t) nothing_[t].assign(plan_->templates[t].refs.size() * per_template, 0);
   gate_.assign(base.rules.size(), 1);
   inactive_.assign(base.rules.size(), 0);
   for (std::size_t r = 0; r < base.rules.size(); ++r) {
@@ -1000,8 +1008,7 @@ bool Engine::alpha_holds(int template_index, int ref, int local, const double* s
 void Engine::update_alpha(FactId fact) {
   const int t = memory_.template_of(fact);
   const Plan::TemplatePlan& tp = plan_->templates[t];
-  const std::uint32_t changed = changed_slots_[fact];
-  changed_slots_[fact] = 0;
+  const std::uint32_t changed = changed_slots_[fact];  // cleared by match_fact
   if (tp.words == 0) return;
   const int local = local_of(fact);
   const double* slots = memory_.slots(fact);
@@ -1200,6 +1207,11 @@ FactId Engine::assert_fact(int template_index) {
   }
   assert_order_[fact] = ++assertions_;
   changed_slots_[fact] = ~0u;  // every slot is new
+  {
+    const std::size_t refs = plan_->templates[template_index].refs.size();
+    const std::size_t local = static_cast<std::size_t>(local_of(fact));
+    for (std::size_t ref = 0; ref < refs; ++ref) nothing_[template_index][ref * facts_per_template_ + local] = 0;
+  }
   const Plan::TemplatePlan& tp = plan_->templates[template_index];
   for (int index : tp.slot_index)
     if (index >= 0) index_insert(index, fact);
@@ -1269,7 +1281,12 @@ bool Engine::stage_holds(const Rule& r, int position, const double* const* slots
 }
 
 void Engine::add_activation(int rule) {
+  ++instantiations_;
   const Plan::RulePlan& rp = plan_->rules[rule];
+  const int n = rp.patterns;
+  if (n > 1)  // an instantiation with these facts exists: their joins must run again
+    for (int i = 0; i < n; ++i)
+      nothing_[rp.templates[i]][static_cast<std::size_t>(rp.ref[i]) * facts_per_template_ + local_of(binding_[i])] = 0;
   Activation* a = agenda_.begin_add();
   if (!a) {
     capacity_exceeded_ = true;
@@ -1278,7 +1295,6 @@ void Engine::add_activation(int rule) {
   a->rule = rule;
   a->salience = rp.salience;
   a->group = rp.group;
-  const int n = rp.patterns;
   a->fact_count = n;
   for (int i = 0; i < n; ++i) {
     a->facts[i] = binding_[i];
@@ -1342,17 +1358,24 @@ void Engine::match_fact(FactId fact) {
   agenda_.remove_with_fact(fact);
   const int t = memory_.template_of(fact);
   const Plan::TemplatePlan& tp = plan_->templates[t];
+  const int local = local_of(fact);
+  const std::uint32_t changed = changed_slots_[fact];
+  changed_slots_[fact] = 0;
   auto start = [&](int ref) {
     const Plan::Ref& rf = tp.refs[ref];
     binding_[rf.position] = fact;
-    if (plan_->rules[rf.rule].patterns == 1) {  // its conditions are its own and its gate: they hold
+    const Plan::RulePlan& rp = plan_->rules[rf.rule];
+    if (rp.patterns == 1) {  // its conditions are its own and its gate: they hold
       add_activation(rf.rule);
       return;
     }
+    char& nothing = nothing_[t][static_cast<std::size_t>(ref) * facts_per_template_ + local];
+    if (nothing && (changed & rp.reads[rf.position]) == 0) return;  // no instantiation then, none now
     bound_slots_[rf.position] = memory_.slots(fact);
+    const std::uint64_t before = instantiations_;
     extend(rf.rule, 0, rf.position, fact);
+    nothing = instantiations_ == before;
   };
-  const int local = local_of(fact);
   if (tp.small) {
     for (std::uint64_t bits = tp.words ? pass_[t][local] : 0; bits; bits &= bits - 1) {
       const int ref = tp.bit_ref[__builtin_ctzll(bits)];
