@@ -311,6 +311,12 @@ std::optional<BenchReport> run_bench(const Scenario& scenario_in, const BenchOpt
     });
   auto controller = Controller::create(scenario.rules, predictor, axes, scenario.parameters, controller_options, diagnostics);
   if (!controller) return std::nullopt;
+  std::unique_ptr<Controller> plain;  // the rule base without the irrelevant rules, side by side
+  if (options.irrelevant > 0) {
+    plain = Controller::create(scenario_in.rules, predictor, axes, scenario.parameters, controller_options, diagnostics);
+    if (!plain) return std::nullopt;
+    report.has_plain = true;
+  }
 
   std::unique_ptr<HandWrittenController> hand;
   if (options.hand_written) {
@@ -356,11 +362,14 @@ std::optional<BenchReport> run_bench(const Scenario& scenario_in, const BenchOpt
   auto state = plant->make_state();
   track(controller->predictor_state(), state.get());
   if (hand) track(hand->predictor_state(), state.get());
+  if (plain) track(plain->predictor_state(), state.get());
 
-  std::vector<double> y(axes), r_engine(axes), r_hand(axes), desired(axes), target(axes);
-  std::vector<double> t_engine, t_hand;
+  std::vector<double> y(axes), r_engine(axes), r_hand(axes), r_plain(axes), desired(axes), target(axes);
+  std::vector<double> t_engine, t_hand, t_plain;
   t_engine.reserve(steps);
   t_hand.reserve(steps);
+  if (plain) t_plain.reserve(steps);
+  std::size_t alloc_plain = 0;
   long iterations_engine = 0, iterations_hand = 0, firings_engine = 0, firings_hand = 0;
   long predictions_engine = 0, predictions_hand = 0;
   std::size_t alloc_engine = 0, alloc_hand = 0;
@@ -398,10 +407,33 @@ std::optional<BenchReport> run_bench(const Scenario& scenario_in, const BenchOpt
       us_hand = microseconds(t0, t1);
       if (measured) alloc_hand += a1 - a0;
     };
-    // Alternate which loop runs first, so that neither always finds the caches warmed by the other.
-    if (!hand) engine_step();
-    else if (k % 2 == 0) { engine_step(); hand_step(); }
-    else { hand_step(); engine_step(); }
+    double us_plain = 0;
+    auto plain_step = [&] {
+      a0 = alloc::count();
+      alloc::arm(true);
+      const auto t0 = Clock::now();
+      plain->step(input, r_plain.data());
+      const auto t1 = Clock::now();
+      alloc::arm(false);
+      a1 = alloc::count();
+      us_plain = microseconds(t0, t1);
+      if (measured) alloc_plain += a1 - a0;
+    };
+    // Alternate which loop runs first, so that none always finds the caches warmed by another.
+    if (k % 2 == 0) {
+      engine_step();
+      if (plain) plain_step();
+      if (hand) hand_step();
+    } else {
+      if (hand) hand_step();
+      if (plain) plain_step();
+      engine_step();
+    }
+    if (plain) {
+      for (int a = 0; a < axes; ++a)
+        if (!(std::fabs(r_engine[a] - r_plain[a]) <= 1e-9 * (1 + std::fabs(r_engine[a])))) ++report.plain_mismatches;
+      if (measured) t_plain.push_back(us_plain);
+    }
 
     if (status == StepStatus::firing_cap) ++report.firing_cap_samples;
     if (status == StepStatus::fault) ++report.fault_samples;
@@ -453,6 +485,12 @@ std::optional<BenchReport> run_bench(const Scenario& scenario_in, const BenchOpt
     f.predictions_per_step = static_cast<double>(pr) / n;
   };
   fill(report.engine, t_engine, alloc_engine, iterations_engine, firings_engine, predictions_engine);
+  if (plain) {
+    report.plain.us_per_step = percentiles(t_plain);
+    report.plain.allocations = alloc_plain;
+    report.plain.allocations_per_step = static_cast<double>(alloc_plain) / n;
+    report.ratio_to_plain = report.engine.us_per_step.median / report.plain.us_per_step.median;
+  }
   if (hand) {
     fill(report.hand_written, t_hand, alloc_hand, iterations_hand, firings_hand, predictions_hand);
     report.ratio_median = report.engine.us_per_step.median / report.hand_written.us_per_step.median;
@@ -533,6 +571,12 @@ std::string bench_json(const BenchReport& r) {
     o << "  \"hand_written\": null,\n  \"hand_written_absent\": " << quoted(r.hand_written_absent) << ",\n"
       << "  \"ratio_to_hand_written\": null,\n";
   }
+  if (r.has_plain)
+    o << "  \"without_irrelevant_rules\": {\"us_per_step\": {\"median\": " << num(r.plain.us_per_step.median)
+      << ", \"p99\": " << num(r.plain.us_per_step.p99) << ", \"max\": " << num(r.plain.us_per_step.max)
+      << ", \"mean\": " << num(r.plain.us_per_step.mean) << "}, \"allocations\": " << r.plain.allocations
+      << ", \"reference_mismatches\": " << r.plain_mismatches << "},\n"
+      << "  \"ratio_to_without_irrelevant_rules\": " << num(r.ratio_to_plain) << ",\n";
   o << "  \"load_ms\": " << num(r.load_ms) << ",\n";
   if (r.runner_steps > 0)
     o << "  \"runner\": {\"steps\": " << r.runner_steps << ", \"seconds\": " << num(r.runner_seconds)
@@ -569,6 +613,10 @@ void print_bench_table(std::ostream& out, const BenchReport& r) {
   } else {
     out << "\nno hand-written comparison: " << r.hand_written_absent << "\n";
   }
+  if (r.has_plain)
+    out << std::fixed << std::setprecision(3) << "without the irrelevant rules, side by side: " << r.plain.us_per_step.median
+        << " us per step (median); ratio " << std::setprecision(2) << r.ratio_to_plain << ", " << r.plain_mismatches
+        << " references differ\n";
   if (!r.allocations_counted) out << "(allocations not counted: no allocation hook in this binary)\n";
   out << std::setprecision(3) << "rule file loads in " << r.load_ms << " ms (median)\n";
   if (r.runner_steps > 0)
@@ -592,6 +640,10 @@ std::vector<std::string> check_counts(const BenchReport& r) {
   if (r.firing_cap_samples || r.fault_samples)
     say(std::to_string(r.firing_cap_samples) + " samples hit the firing cap, " + std::to_string(r.fault_samples) +
         " faulted");
+  if (r.has_plain && r.plain_mismatches)
+    say(std::to_string(r.plain_mismatches) + " references differ from those of the rule base without the irrelevant rules");
+  if (r.has_plain && r.plain.allocations)
+    say(std::to_string(r.plain.allocations) + " heap allocations in the rule base without the irrelevant rules");
   if (r.has_hand_written) {
     if (r.reference_mismatches)
       say(std::to_string(r.reference_mismatches) + " references differ from the hand-written search's");

@@ -57,6 +57,11 @@ struct BenchReport {
   std::string hand_written_absent;  // why there is no hand-written comparison
   LoopFigures hand_written;
   double ratio_median = 0, ratio_mean = 0;  // engine / hand-written
+  // With irrelevant rules: the same engine on the rule base without them, run side by side.
+  bool has_plain = false;
+  LoopFigures plain;
+  double ratio_to_plain = 0;       // medians
+  long plain_mismatches = 0;       // samples where the two engines chose different references
   // Agreement of the two loops on every sample (warm-up included).
   double max_reference_difference = 0;
   long reference_mismatches = 0;   // samples with |r_engine - r_hand| > 1e-9 (1 + |r|)
