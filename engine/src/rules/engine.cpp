@@ -517,6 +517,7 @@ struct Engine::Plan {
     // Small templates, by pass bit: the references not indexed, each bit's own conditions, and per
     // slot the bits whose own conditions read it.
     std::uint64_t unindexed_bits = 0;
+    std::uint64_t joined_bits = 0;  // the bits of rules with more than one pattern (their memories are counted)
     std::vector<std::uint64_t> bit_need, slot_bits;
     std::vector<int> unindexed;   // references with own conditions but no constant band to index them by
     std::vector<int> open;        // references without own conditions
@@ -758,6 +759,8 @@ Engine::Plan::Plan(const RuleBase& base) {
     }
     if (tp.small) {
       for (int ref : tp.unindexed) tp.unindexed_bits |= std::uint64_t{1} << tp.refs[ref].bit;
+      for (int bit = 0; bit < static_cast<int>(tp.bit_ref.size()); ++bit)
+        if (base.rules[tp.refs[tp.bit_ref[bit]].rule].patterns.size() > 1) tp.joined_bits |= std::uint64_t{1} << bit;
       for (int ref : tp.bit_ref) tp.bit_need.push_back(tp.ref_need[ref]);
       tp.slot_bits.assign(base.templates[ti].slots.size(), 0);
       for (int bit = 0; bit < static_cast<int>(tp.bit_ref.size()); ++bit)
@@ -941,10 +944,11 @@ void Engine::activity_change(int rule, int delta) {
 }
 
 void Engine::count_change(int template_index, int ref, int delta) {
+  const int rule = plan_->templates[template_index].refs[ref].rule;
+  if (plan_->rules[rule].patterns == 1) return;  // its pass bit says all: no memory to count
   int& count = pass_count_[template_index][ref];
   const int before = count;
   count += delta;
-  const int rule = plan_->templates[template_index].refs[ref].rule;
   if (before == 0 && count > 0) activity_change(rule, -1);
   else if (before > 0 && count == 0) activity_change(rule, +1);
 }
@@ -1063,7 +1067,7 @@ void Engine::update_alpha(FactId fact) {
     valid_word = valid;
     value_word = value;
     row[0] = fresh;
-    for (std::uint64_t diff = old ^ fresh; diff; diff &= diff - 1) {
+    for (std::uint64_t diff = (old ^ fresh) & tp.joined_bits; diff; diff &= diff - 1) {
       const int b = __builtin_ctzll(diff);
       count_change(t, tp.bit_ref[b], (fresh >> b) & 1 ? +1 : -1);
     }
@@ -1376,17 +1380,19 @@ void Engine::match_fact(FactId fact) {
     extend(rf.rule, 0, rf.position, fact);
     nothing = instantiations_ == before;
   };
+  // A single-pattern rule matches when its bit is set and its gate open; a join when it is active.
+  auto can = [&](int rule) { return plan_->rules[rule].patterns == 1 ? gate_[rule] != 0 : inactive_[rule] == 0; };
   if (tp.small) {
     for (std::uint64_t bits = tp.words ? pass_[t][local] : 0; bits; bits &= bits - 1) {
       const int ref = tp.bit_ref[__builtin_ctzll(bits)];
-      if (inactive_[tp.refs[ref].rule] == 0) start(ref);
+      if (can(tp.refs[ref].rule)) start(ref);
     }
   } else {
     const int* list = passing_[t].data() + static_cast<std::size_t>(local) * tp.bit_ref.size();
     const int size = passing_size_[t][local];
     for (int i = 0; i < size; ++i) {
       const int ref = tp.bit_ref[list[i]];
-      if (inactive_[tp.refs[ref].rule] == 0) start(ref);
+      if (can(tp.refs[ref].rule)) start(ref);
     }
   }
   for (int ref : open_refs_[t]) start(ref);
