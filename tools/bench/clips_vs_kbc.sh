@@ -6,8 +6,10 @@
 # kbc runs the closed loop and dumps every sample (plant state, Xd(k), Xd(k+1), its reference);
 # CLIPS replays the samples and decides each one. Prints the time per sample of both, the ratio,
 # and whether every chosen reference and iteration count agrees; exits 1 when one does not.
-# Times are wall clock for kbc (per control step, predictor included) and CLIPS's (time) around
-# assert + run (the prediction, a CLIPS function, included).
+# Times: kbc's are wall clock per control step (predictor included); CLIPS's (time) is the process's
+# CPU time (it does not advance while the process is descheduled), summed around assert + run (the
+# prediction, a CLIPS function, included). So the ratio uses kbc's median, which excludes the
+# preemptions a mean of wall-clock times would count; the ratio of means is printed too.
 set -eu
 KBC=${1:-build/release/tools/kbc}
 STEPS=${2:-20000}
@@ -69,6 +71,6 @@ set -- $AGREE
 echo "samples:                    $1 (linear example, sine amplitude 10 period 100, oracle predictor)"
 echo "kbc:                        $KBC_MEAN us per step (mean), $KBC_MEDIAN (median), $KBC_FIRINGS firings per step"
 echo "clips 6.30:                 $CLIPS_US us per sample (mean), $(awk -v f="$CLIPS_FIRED" -v n="$CLIPS_SAMPLES" 'BEGIN {printf "%.2f", f / n}') firings per sample"
-echo "ratio clips / kbc:          $(awk -v c="$CLIPS_US" -v k="$KBC_MEAN" 'BEGIN {printf "%.1f", c / k}') (means)"
-echo "references that disagree:   $2 of $1 (max |difference| $4); iteration counts that disagree: $3"
+echo "ratio clips / kbc:          $(awk -v c="$CLIPS_US" -v k="$KBC_MEDIAN" 'BEGIN {printf "%.1f", c / k}') (CLIPS mean CPU time / kbc median), $(awk -v c="$CLIPS_US" -v k="$KBC_MEAN" 'BEGIN {printf "%.1f", c / k}') (means)"
+echo "references that disagree:   $2 of $1 (largest difference $4); iteration counts that disagree: $3"
 [ "$2" -eq 0 ] && [ "$3" -eq 0 ] && [ "$1" -eq "$STEPS" ]
