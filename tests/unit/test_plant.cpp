@@ -4,11 +4,19 @@
 
 #include "kbc/plants/arx_servo.hpp"
 
-TEST_CASE("the ARX plant with a P servo follows its difference equation step by step", "[plant]") {
+namespace {
+// Section VI's linear plant under the stable P servo (DESIGN.md: the paper's Kp = 20.9 is kp = -20.9).
+kbc::ArxServoModel paper_loop() {
   kbc::ArxServoModel m;
   m.a = {0.45181, 0.47546};
   m.b = {-0.04560, -0.00404};
   m.kp = -20.9;
+  return m;
+}
+}  // namespace
+
+TEST_CASE("the ARX plant with a P servo follows its difference equation step by step", "[plant]") {
+  kbc::ArxServoModel m = paper_loop();
   kbc::ArxServo loop(m);
   auto s = loop.make_state();
   double y = -1;
@@ -29,10 +37,7 @@ TEST_CASE("the ARX plant with a P servo follows its difference equation step by 
 }
 
 TEST_CASE("kp = -20.9 is the stable loop: a held reference settles at the closed-loop DC gain 0.934", "[plant]") {
-  kbc::ArxServoModel m;
-  m.a = {0.45181, 0.47546};
-  m.b = {-0.04560, -0.00404};
-  m.kp = -20.9;
+  kbc::ArxServoModel m = paper_loop();
   kbc::ArxServo loop(m);
   auto s = loop.make_state();
   const double r = 1.0;
