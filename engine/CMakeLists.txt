@@ -4,6 +4,11 @@ add_library(kbc_engine
   src/rules/expression_eval.cpp
   src/rules/rule_base.cpp
   src/rules/rule_loader.cpp
+  src/rules/rule_loader_declarations.cpp
+  src/rules/rule_loader_rules.cpp
+  src/rules/rule_loader_actions.cpp
+  src/rules/rule_loader_goals.cpp
+  src/rules/rule_scope.cpp
   src/rules/working_memory.cpp
   src/rules/agenda.cpp
   src/rules/trace.cpp

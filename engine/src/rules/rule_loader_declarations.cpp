@@ -1,0 +1,180 @@
+// The rule file's declarations, read before its rules: templates, parameters (with their ranges),
+// host functions, groups, `require` checks and the `controller` mapping.
+#include "rules/rule_loader.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+
+namespace kbc::rule_loading {
+
+namespace {
+
+std::string format_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+}  // namespace
+
+void Loader::templates(const YAML::Node& node) {
+  if (!in_.check_open_map(node, "templates") || too_many(node, max_section_entries, "templates")) return;
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    if (!name_ok(it->first, "template")) {
+      unusable_templates_.insert(it->first.Scalar());
+      continue;
+    }
+    Template t;
+    t.name = it->first.Scalar();
+    t.where = in_.where(it->first);
+    const std::string what = "template '" + t.name + "'";
+    if (!in_.check_open_map(it->second, what + " (a map of slot: default value)")) {
+      unusable_templates_.insert(t.name);
+      continue;
+    }
+    for (auto s = it->second.begin(); s != it->second.end(); ++s) {
+      if (!name_ok(s->first, "slot")) continue;
+      auto value = in_.number(s->second, what + " slot '" + s->first.Scalar() + "' default");
+      t.slots.push_back(s->first.Scalar());
+      t.defaults.push_back(value.value_or(0.0));
+    }
+    if (t.slots.size() > static_cast<std::size_t>(max_slots_per_template))
+      in_.error(it->first, what + " has more than " + std::to_string(max_slots_per_template) + " slots");
+    if (t.slots.empty()) in_.error(it->first, what + " needs at least one slot");
+    if (out_.find_template(t.name)) continue;  // duplicate key already reported
+    out_.templates.push_back(std::move(t));
+  }
+}
+
+void Loader::parameters(const YAML::Node& node) {
+  if (!in_.check_open_map(node, "parameters") || too_many(node, max_section_entries, "parameters")) return;
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    if (!name_ok(it->first, "parameter")) continue;
+    ParameterSpec p;
+    p.name = it->first.Scalar();
+    p.where = in_.where(it->second);
+    const std::string what = "parameter '" + p.name + "'";
+    const YAML::Node spec = it->second;  // yaml-cpp iterators yield temporaries: copy the handle
+    bool ok = true;
+    if (spec.IsMap()) {
+      if (!in_.check_map(spec, what, {"default"}, {"range", "integer", "doc"})) ok = false;
+      if (auto d = yaml::Reader::get(spec, "default")) {
+        auto v = in_.number(*d, what + " default");
+        ok = ok && v;
+        p.value = v.value_or(0.0);
+        p.where = in_.where(*d);
+      }
+      if (auto r = yaml::Reader::get(spec, "range")) ok = range(*r, what, p) && ok;
+      if (auto i = yaml::Reader::get(spec, "integer")) p.integer = in_.boolean(*i, what + " integer").value_or(false);
+      if (auto d = yaml::Reader::get(spec, "doc")) p.doc = in_.text(*d, what + " doc").value_or("");
+    } else {  // `K: 0.6`, the default alone
+      auto v = in_.number(spec, what + " default");
+      ok = v.has_value();
+      p.value = v.value_or(0.0);
+    }
+    if (ok && !p.admits(p.value))
+      in_.error(yaml::Reader::get(spec, "default").value_or(spec),
+                what + " default " + format_number(p.value) + " is outside its range " + p.range_text());
+    if (!out_.find_parameter(p.name)) out_.parameters.push_back(std::move(p));
+  }
+}
+
+// "(0, 1)", "[1, inf)", "(-inf, 0]"
+bool Loader::range(const YAML::Node& node, const std::string& what, ParameterSpec& p) {
+  auto text = in_.text(node, what + " range");
+  if (!text) return false;
+  std::string s;
+  for (char c : *text) if (!std::isspace(static_cast<unsigned char>(c))) s += c;
+  const auto comma = s.find(',');
+  if (s.size() < 5 || (s.front() != '(' && s.front() != '[') || (s.back() != ')' && s.back() != ']') ||
+      comma == std::string::npos) {
+    in_.error(node, what + " range must read like \"(0, 1)\", \"[1, inf)\" or \"(-inf, 0]\"");
+    return false;
+  }
+  auto bound = [&](const std::string& b, double infinite) -> std::optional<double> {
+    if (b == "inf" || b == "+inf") return infinite > 0 ? std::optional<double>(1e300) : std::nullopt;
+    if (b == "-inf") return infinite < 0 ? std::optional<double>(-1e300) : std::nullopt;
+    return yaml::parse_finite_number(b);
+  };
+  auto low = bound(s.substr(1, comma - 1), -1), high = bound(s.substr(comma + 1, s.size() - comma - 2), 1);
+  if (!low || !high || *low > *high) {
+    in_.error(node, what + " range '" + *text + "' is not a valid interval");
+    return false;
+  }
+  p.low = *low;
+  p.high = *high;
+  p.low_open = s.front() == '(';
+  p.high_open = s.back() == ')';
+  return true;
+}
+
+void Loader::functions(const YAML::Node& node) {
+  if (!in_.check_open_map(node, "functions") || too_many(node, max_section_entries, "functions")) return;
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    if (!name_ok(it->first, "function")) continue;
+    FunctionSpec f;
+    f.name = it->first.Scalar();
+    f.where = in_.where(it->first);
+    const std::string what = "function '" + f.name + "'";
+    // Declared even when its spec has other problems, so that calls to it are checked normally.
+    in_.check_map(it->second, what, {"args"}, {"doc"});
+    const auto args_node = yaml::Reader::get(it->second, "args");
+    auto args = args_node ? in_.integer(*args_node, what + " args") : std::nullopt;
+    if (args && (*args < 0 || *args > 8)) {
+      in_.error(it->second, what + " args must be between 0 and 8");
+      args.reset();
+    }
+    if (!args) unknown_arity_.insert(f.name);  // calls cannot be checked: do not report them
+    f.arity = static_cast<int>(args.value_or(0));
+    if (auto d = yaml::Reader::get(it->second, "doc")) f.doc = in_.text(*d, what + " doc").value_or("");
+    if (!out_.find_function(f.name)) out_.functions.push_back(std::move(f));
+  }
+}
+
+void Loader::groups(const std::optional<YAML::Node>& node) {
+  if (!node) { out_.groups = {"main"}; return; }
+  if (!node->IsSequence() || node->size() == 0) {
+    in_.error(*node, "groups must be a non-empty list of group names, in the order they run");
+    out_.groups = {"main"};
+    return;
+  }
+  if (too_many(*node, max_section_entries, "groups")) return;
+  for (auto it = node->begin(); it != node->end(); ++it) {
+    if (!it->IsScalar()) {
+      in_.error(*it, "groups: a group is a name, got " + yaml::describe(*it));
+      continue;
+    }
+    if (!name_ok(*it, "group")) continue;
+    if (std::find(out_.groups.begin(), out_.groups.end(), it->Scalar()) != out_.groups.end())
+      in_.error(*it, "group '" + it->Scalar() + "' is listed twice");
+    else
+      out_.groups.push_back(it->Scalar());
+  }
+}
+
+void Loader::requirements(const YAML::Node& node) {
+  if (!node.IsSequence()) {
+    in_.error(node, "require must be a list of {check, message}, got " + yaml::describe(node));
+    return;
+  }
+  RuleScope scope(out_, nullptr, false);
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    in_.check_map(*it, "requirement", {"check"}, {"message"});
+    const auto check_node = yaml::Reader::get(*it, "check");
+    if (!check_node) continue;
+    auto check = expression(*check_node, scope, "requirement");
+    std::string message;
+    if (auto m = yaml::Reader::get(*it, "message")) message = in_.text(*m, "requirement message").value_or("");
+    if (check) out_.requirements.push_back({std::move(*check), message, in_.where(*it)});
+  }
+}
+
+void Loader::bindings(const YAML::Node& node) {
+  if (!in_.check_open_map(node, "controller")) return;
+  for (auto it = node.begin(); it != node.end(); ++it)
+    if (auto v = in_.text(it->second, "controller." + it->first.Scalar()))
+      out_.bindings.push_back({it->first.Scalar(), *v, in_.where(it->second)});
+}
+
+}  // namespace kbc::rule_loading
