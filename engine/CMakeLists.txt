@@ -15,7 +15,12 @@ add_library(kbc_engine
   src/rules/engine.cpp
   src/rules/backward.cpp
   src/control/controller.cpp
-  src/yaml/yaml_reader.cpp)
+  src/yaml/yaml_reader.cpp
+  src/yaml/yaml_locations.cpp
+  src/yaml/yaml_values.cpp
+  src/yaml/did_you_mean.cpp
+  src/yaml/structure_check.cpp
+  src/yaml/text_scan.cpp)
 add_library(kbc::engine ALIAS kbc_engine)
 target_include_directories(kbc_engine
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
