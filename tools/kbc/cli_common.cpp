@@ -28,4 +28,23 @@ std::optional<std::vector<Override>> parse_overrides(const std::vector<std::stri
   return out;
 }
 
+std::optional<std::vector<Override>> scenario_overrides(const std::vector<std::string>& sets, long steps,
+                                                        const char* command) {
+  auto overrides = parse_overrides(sets, command);
+  if (overrides && steps > 0) overrides->push_back({"steps", std::to_string(steps)});
+  return overrides;
+}
+
+std::optional<Scenario> load_command_scenario(const std::string& file, const std::vector<std::string>& sets, long steps,
+                                              const char* command, Diagnostics& diagnostics, int& exit_code) {
+  const auto overrides = scenario_overrides(sets, steps, command);
+  if (!overrides) {
+    exit_code = exit_usage;
+    return std::nullopt;
+  }
+  auto scenario = load_scenario(file, *overrides, diagnostics);
+  if (!scenario) exit_code = exit_for(diagnostics);
+  return scenario;
+}
+
 }  // namespace kbc::cli

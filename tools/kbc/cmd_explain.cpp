@@ -17,11 +17,10 @@ struct ExplainArgs {
 };
 
 int explain(const ExplainArgs& args) {
-  auto overrides = parse_overrides(args.sets, "explain");
-  if (!overrides) return exit_usage;
   Diagnostics diagnostics;
-  auto scenario = load_scenario(args.scenario, *overrides, diagnostics);
-  if (!scenario) return exit_for(diagnostics);
+  int failed = exit_ok;
+  auto scenario = load_command_scenario(args.scenario, args.sets, 0, "explain", diagnostics, failed);
+  if (!scenario) return failed;
   if (args.step < 0 || args.step >= scenario->steps) {
     std::cerr << "kbc explain: --step must be between 0 and " << scenario->steps - 1 << "\n";
     return exit_usage;

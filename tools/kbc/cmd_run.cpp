@@ -29,12 +29,10 @@ struct RunArgs {
 };
 
 int run(const RunArgs& args) {
-  auto overrides = parse_overrides(args.sets, "run");
-  if (!overrides) return exit_usage;
-  if (args.steps > 0) overrides->push_back({"steps", std::to_string(args.steps)});
   Diagnostics diagnostics;
-  auto scenario = load_scenario(args.scenario, *overrides, diagnostics);
-  if (!scenario) return exit_for(diagnostics);
+  int failed = exit_ok;
+  auto scenario = load_command_scenario(args.scenario, args.sets, args.steps, "run", diagnostics, failed);
+  if (!scenario) return failed;
   std::cerr << diagnostics.format();  // warnings
   spdlog::info("scenario {}: {} steps, rule base {}", scenario->name, scenario->steps, scenario->rules->source_file);
   RunOptions options;

@@ -57,9 +57,9 @@ class Progress {
 };
 
 int sweep(const SweepArgs& args) {
-  auto overrides = parse_overrides(args.sets, "sweep");
+  // Not load_command_scenario: a bad --grid is reported before the scenario is read.
+  const auto overrides = scenario_overrides(args.sets, args.steps, "sweep");
   if (!overrides) return exit_usage;
-  if (args.steps > 0) overrides->push_back({"steps", std::to_string(args.steps)});
   std::vector<GridAxis> grid;
   for (const auto& text : args.grids) {
     std::string error;

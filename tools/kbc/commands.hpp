@@ -19,6 +19,14 @@ inline constexpr int exit_ok = 0, exit_failed = 1, exit_usage = 64, exit_invalid
 int exit_for(const Diagnostics& diagnostics);
 // KEY.PATH=VALUE options; nullopt (after saying why) when one is malformed.
 std::optional<std::vector<Override>> parse_overrides(const std::vector<std::string>& sets, const char* command);
+// The --set options, then --steps as a `steps` override when it is positive; nullopt as parse_overrides.
+std::optional<std::vector<Override>> scenario_overrides(const std::vector<std::string>& sets, long steps,
+                                                        const char* command);
+// The scenario FILE as a command runs it, with scenario_overrides(sets, steps) applied; warnings stay in
+// `diagnostics`. nullopt, after saying why, when it cannot: `exit_code` is then exit_usage (a malformed
+// --set) or exit_for(diagnostics).
+std::optional<Scenario> load_command_scenario(const std::string& file, const std::vector<std::string>& sets, long steps,
+                                              const char* command, Diagnostics& diagnostics, int& exit_code);
 
 void add_run_command(CLI::App& app, int& exit_code);
 void add_validate_command(CLI::App& app, int& exit_code);
