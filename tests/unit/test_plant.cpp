@@ -3,17 +3,7 @@
 #include <cmath>
 
 #include "kbc/plants/arx_servo.hpp"
-
-namespace {
-// Section VI's linear plant under the stable P servo (DESIGN.md: the paper's Kp = 20.9 is kp = -20.9).
-kbc::ArxServoModel paper_loop() {
-  kbc::ArxServoModel m;
-  m.a = {0.45181, 0.47546};
-  m.b = {-0.04560, -0.00404};
-  m.kp = -20.9;
-  return m;
-}
-}  // namespace
+#include "paper_loop.hpp"
 
 TEST_CASE("the ARX plant with a P servo follows its difference equation step by step", "[plant]") {
   kbc::ArxServoModel m = paper_loop();

@@ -6,15 +6,9 @@
 #include "kbc/plants/arx_servo.hpp"
 #include "kbc/predictors/rls.hpp"
 #include "kbc/predictors/self_tuning.hpp"
+#include "paper_loop.hpp"
 
 namespace {
-kbc::ArxServoModel paper_loop() {
-  kbc::ArxServoModel m;
-  m.a = {0.45181, 0.47546};
-  m.b = {-0.04560, -0.00404};
-  m.kp = -20.9;
-  return m;
-}
 // Closed loop with u = kp (r - y): y(k) = (a1 - b1 kp) y(k-1) + (a2 - b2 kp) y(k-2) + b1 kp r(k-1) + b2 kp r(k-2).
 std::array<double, 4> closed_loop_coefficients() {
   const auto m = paper_loop();
