@@ -105,7 +105,7 @@ add_subdirectory(bad)
 # Counts, not times (tools/kbc/bench*.cpp): after warm-up the control step allocates nothing, its
 # firings and iterations stay within their bounds and equal a hand-written search's, on the paper's
 # scenarios, with several axes and with rules that never match; and the check can fail.
-target_sources(kbc_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/kbc/bench.cpp ${PROJECT_SOURCE_DIR}/tools/kbc/bench_hand.cpp)
+target_link_libraries(kbc_tests PRIVATE kbc_bench)
 foreach(name paper_linear_sine paper_linear_step paper_linear_ramp paper_linear_parabola paper_linear_noise
         paper_linear_slow_K paper_robot_accurate_sine paper_robot_inaccurate_step)
   set(steps 2000)

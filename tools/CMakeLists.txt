@@ -17,4 +17,9 @@ target_sources(kbc_scenario PRIVATE kbc/plots.cpp kbc/sweep.cpp)
 target_link_libraries(kbc_scenario PRIVATE Threads::Threads)
 target_sources(kbc_cli PRIVATE kbc/cmd_sweep.cpp)
 target_compile_definitions(kbc_cli PRIVATE KBC_VERSION="${PROJECT_VERSION}")  # kbc --version
-target_sources(kbc_cli PRIVATE kbc/cmd_bench.cpp kbc/bench.cpp kbc/bench_hand.cpp kbc/bench_alloc.cpp)
+# kbc bench's measurement (tools/kbc/bench*.cpp but the allocation hook): run by the CLI and by the count tests.
+add_library(kbc_bench STATIC kbc/bench.cpp kbc/bench_measure.cpp kbc/bench_stats.cpp kbc/bench_replicated.cpp
+  kbc/bench_irrelevant.cpp kbc/bench_report.cpp kbc/bench_hand.cpp)
+target_link_libraries(kbc_bench PUBLIC kbc_scenario PRIVATE kbc_warnings)
+target_sources(kbc_cli PRIVATE kbc/cmd_bench.cpp kbc/bench_alloc.cpp)
+target_link_libraries(kbc_cli PRIVATE kbc_bench)
