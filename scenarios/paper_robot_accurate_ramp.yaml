@@ -22,7 +22,10 @@ servo:
 trajectory:
   q1: {type: ramp, slope: 0.5}
   q2: {type: ramp, slope: -0.3}
-predictor: {type: self_tuning, horizon: 2}   # two samples ahead: see README, "Chatter"
+# The RLS starts from P(0) = 1e6 I, not the default 1e4 I: the arm's signals are radians (|phi|^2 ~ 1e-4),
+# so with 1e4 the prior theta = 0 weighs as much as the first samples and the first trusted model's gain
+# is far too small (README, "The two-link arm"). Every robot scenario meets its figure for 3e5..3e6.
+predictor: {type: self_tuning, horizon: 2, initial_covariance: 1.0e6}   # two samples ahead: see README, "Chatter"
 controller:
   rules: ../rules/paper.yaml
   parameters: {K: 0.6, eps: 0.0001, a0: -1, b0: 1, N: 60, delta: 0.001}

@@ -8,9 +8,12 @@ namespace kbc {
 
 SelfTuningPredictor::SelfTuningPredictor(int axes, SelfTuningOptions options) : axes_(axes), options_(options) {
   // Default: the first sample at which the RLS has had as many updates as it has parameters.
-  if (options_.warmup <= 0)
-    options_.warmup = options_.output_order + options_.input_order +
-                      std::max(options_.output_order, options_.delay + options_.input_order);
+  if (options_.warmup <= 0) options_.warmup = options_.output_order + options_.input_order + history_needed();
+}
+
+int SelfTuningPredictor::history_needed() const {
+  const int extra = options_.model == ModelForm::incremental ? 1 : 0;  // an increment reads one more sample
+  return std::max(options_.output_order, options_.delay + options_.input_order) + extra;
 }
 
 int SelfTuningPredictor::parameters() const {
@@ -30,17 +33,22 @@ void SelfTuningPredictor::expect(PredictorState& state, const double* references
 }
 
 // φ(k) = [X(k−1) .. X(k−na), Xr(k−delay) .. Xr(k−delay−nb+1), (with coupling) the same for the other
-// axes' references], read after the reference histories shifted and before the output history does.
+// axes' references], read after the reference histories shifted and before the output history does;
+// with the incremental model, the increments of the same terms (ΔX(k−1) = X(k−1) − X(k−2), ...).
 RlsVector SelfTuningPredictor::regressor(const SelfTuningState& state, int axis_index) const {
   const auto& axis = state.axes[axis_index];
+  const bool inc = options_.model == ModelForm::incremental;
+  auto term = [inc](const std::array<double, max_history>& history, int i) {
+    return inc ? history[i] - history[i + 1] : history[i];
+  };
   RlsVector phi(parameters());
-  for (int i = 0; i < options_.output_order; ++i) phi[i] = axis.outputs[i];
+  for (int i = 0; i < options_.output_order; ++i) phi[i] = term(axis.outputs, i);
   int at = options_.output_order;
-  for (int j = 0; j < options_.input_order; ++j) phi[at++] = axis.references[options_.delay - 1 + j];
+  for (int j = 0; j < options_.input_order; ++j) phi[at++] = term(axis.references, options_.delay - 1 + j);
   if (options_.coupling)
     for (int other = 0; other < axes_; ++other)
       if (other != axis_index)
-        for (int j = 0; j < options_.input_order; ++j) phi[at++] = state.axes[other].references[options_.delay - 1 + j];
+        for (int j = 0; j < options_.input_order; ++j) phi[at++] = term(state.axes[other].references, options_.delay - 1 + j);
   if (options_.offset) phi[at] = 1.0;
   return phi;
 }
@@ -55,9 +63,11 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
   for (int a = 0; a < axes_; ++a) {
     auto& axis = s.axes[a];
     double y = outputs[a];
-    const long needed = std::max(options_.output_order, options_.delay + options_.input_order);
+    const long needed = history_needed();
+    // What the model predicts from φ: X(k), or ΔX(k) = X(k) − X(k−1) with the incremental model.
+    const double base = options_.model == ModelForm::incremental ? axis.outputs[0] : 0.0;
     if (std::isfinite(y) && options_.outlier_gate > 0 && axis.observed >= options_.warmup && axis.history >= needed) {
-      const double error = y - regressor(s, a).dot(axis.rls.theta());
+      const double error = y - base - regressor(s, a).dot(axis.rls.theta());
       const double scale = std::max(std::sqrt(axis.model_error_ms), 1e-6 * (1 + std::fabs(y)));
       if (std::fabs(error) > options_.outlier_gate * scale) {
         ++axis.outliers;
@@ -78,7 +88,7 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
       continue;
     }
     if (axis.observed >= needed && axis.history >= needed) {
-      const double innovation = axis.rls.update(regressor(s, a), y);
+      const double innovation = axis.rls.update(regressor(s, a), y - base);
       const double naive = y - axis.outputs[0];
       const double w = options_.trust_window;
       axis.model_error_ms = w * axis.model_error_ms + (1 - w) * innovation * innovation;
@@ -93,34 +103,39 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
 }
 
 // X̂(k+d | k) by iterating the identified one-step model with Xr held at `reference` from k on (and,
-// with coupling, the other axes' references held at what they are expected to take).
+// with coupling, the other axes' references held at what they are expected to take). The incremental
+// model predicts ΔX̂(k+step) from the increments and adds it to X̂(k+step−1).
 double SelfTuningPredictor::iterate_model(const SelfTuningState& state, int axis_index, double reference) const {
   const auto& axis = state.axes[axis_index];
   const auto& theta = axis.rls.theta();
+  const bool inc = options_.model == ModelForm::incremental;
   std::array<double, max_history + 8> y{};  // y[h + i] = X(k − i); predictions fill in front
   std::array<double, max_history + 8> r{};  // r[h + i] = Xr(k − i)
   const int h = options_.horizon;
   for (int i = 0; i < max_history && h + i < static_cast<int>(y.size()); ++i) y[h + i] = axis.outputs[i];
   for (int i = 1; i < max_history && h + i < static_cast<int>(r.size()); ++i) r[h + i] = axis.references[i - 1];
   for (int i = 0; i <= h; ++i) r[i] = reference;  // Xr(k), Xr(k+1), ... held
+  auto term = [inc](const std::array<double, max_history + 8>& x, int i) { return inc ? x[i] - x[i + 1] : x[i]; };
   for (int step = 1; step <= h; ++step) {
     const int now = h - step;  // index of X(k+step)
     double value = 0.0;
-    for (int i = 0; i < options_.output_order; ++i) value += theta[i] * y[now + 1 + i];
+    for (int i = 0; i < options_.output_order; ++i) value += theta[i] * term(y, now + 1 + i);
     for (int j = 0; j < options_.input_order; ++j)
-      value += theta[options_.output_order + j] * r[now + options_.delay + j];
+      value += theta[options_.output_order + j] * term(r, now + options_.delay + j);
     if (options_.coupling) {
       int at = options_.output_order + options_.input_order;
       for (int other = 0; other < axes_; ++other) {
         if (other == axis_index) continue;
+        const auto& past = state.axes[other].references;
+        auto at_time = [&](int back) { return back <= 0 ? state.expected[other] : past[back - 1]; };  // Xr(k − back)
         for (int j = 0; j < options_.input_order; ++j, ++at) {
           const int back = now + options_.delay + j - h;  // time k − back; ≤ 0 is the future
-          value += theta[at] * (back <= 0 ? state.expected[other] : state.axes[other].references[back - 1]);
+          value += theta[at] * (inc ? at_time(back) - at_time(back + 1) : at_time(back));
         }
       }
     }
     if (options_.offset) value += theta[parameters() - 1];
-    y[now] = value;
+    y[now] = inc ? y[now + 1] + value : value;
   }
   return y[0];
 }
@@ -138,7 +153,7 @@ void SelfTuningPredictor::begin_sample(PredictorState& state, const double* nomi
 bool SelfTuningPredictor::ready(const PredictorState& state, int axis_index) const {
   const auto& axis = static_cast<const SelfTuningState&>(state).axes[axis_index];
   if (axis.observed < options_.warmup) return false;
-  if (axis.history < std::max(options_.output_order, options_.delay + options_.input_order)) return false;
+  if (axis.history < history_needed()) return false;
   if (!std::isfinite(axis.first_prediction) || !std::isfinite(axis.gain) || std::fabs(axis.gain) < 1e-9) return false;
   return axis.model_error_ms <= options_.trust_ratio * axis.naive_error_ms + 1e-12;
 }

@@ -72,12 +72,8 @@ TEST_CASE("the two-link arm: every joint of every robot scenario improves on the
         INFO(name << " " << axis.name << ": MS " << axis.ms_baseline << " -> " << axis.ms_kbc << " (x" << improvement << ")");
         CHECK(improvement > 1.5);
         const bool smooth = std::string(trajectory) != "step";
-        // The paper's factors: x32 with the accurate model, x9.2 with the inaccurate one. One joint misses
-        // it (inaccurate ramp, q2: its error comes from the coupling with q1 that a per-joint linear model
-        // cannot predict; README, "Robot"); it is held to what it reaches, so a regression shows.
-        const bool known_miss = name == "paper_robot_inaccurate_ramp" && axis.name == "q2";
-        if (smooth && !known_miss) CHECK(improvement >= (std::string(model) == "accurate" ? 32.0 : 9.2));
-        if (known_miss) CHECK(improvement >= 4.5);
+        // The paper's factors: x32 with the accurate model, x9.2 with the inaccurate one, on every joint.
+        if (smooth) CHECK(improvement >= (std::string(model) == "accurate" ? 32.0 : 9.2));
       }
     }
   }

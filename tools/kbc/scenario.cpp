@@ -154,7 +154,7 @@ class ScenarioLoader {
   void predictor(const YAML::Node& node) {
     if (!in_.check_map(node, "predictor", {"type"},
                        {"horizon", "output_order", "input_order", "delay", "forgetting", "initial_covariance",
-                        "covariance_limit", "iteration", "warmup", "trust_ratio", "coupling", "offset"}))
+                        "covariance_limit", "iteration", "warmup", "trust_ratio", "coupling", "offset", "model"}))
       return;
     auto type = type_of(node, "predictor", {"self_tuning", "oracle"});
     if (!type) return;
@@ -203,6 +203,12 @@ class ScenarioLoader {
       if (s && *s == "affine") st.iteration = IterationRule::affine;
       else if (s && *s == "eq6") st.iteration = IterationRule::eq6;
       else if (s) in_.error(*it, "predictor.iteration must be 'affine' (exact increment) or 'eq6' (the paper's eq. (6))");
+    }
+    if (auto m = Reader::get(node, "model")) {
+      auto s = in_.text(*m, "predictor.model");
+      if (s && *s == "positional") st.model = ModelForm::positional;
+      else if (s && *s == "incremental") st.model = ModelForm::incremental;
+      else if (s) in_.error(*m, "predictor.model must be 'positional' (ARX in X, Xr) or 'incremental' (ARX in their increments)");
     }
   }
 

@@ -26,6 +26,14 @@ namespace kbc {
 
 enum class IterationRule { affine, eq6 };
 
+// The form of each axis's one-step model. positional: the ARX above, in X and Xr. incremental: the
+// same ARX in the increments ΔX(k) = X(k) − X(k−1) and ΔXr (the CARIMA model of GPC, Clarke et al.
+// 1987, with C = 1), identified from ΔX and predicted by summing the predicted increments onto X(k):
+//   ΔX(k) = Σ α_i ΔX(k−i) + Σ β_j ΔXr(k−delay−j) + ξ(k)/Δ.
+// A constant disturbance (a wrong gravity torque in the servo) cancels in the increments, and a slowly
+// varying one leaves only its own small increments, so it needs no parameter and no relearning.
+enum class ModelForm { positional, incremental };
+
 struct SelfTuningOptions {
   int output_order = 2;   // na
   int input_order = 2;    // nb
@@ -33,7 +41,9 @@ struct SelfTuningOptions {
   int horizon = 1;        // d ≥ delay
   RlsOptions rls;
   IterationRule iteration = IterationRule::affine;
-  int warmup = 0;         // 0: (na + nb) + max(na, delay + nb), the first sample with na + nb updates
+  ModelForm model = ModelForm::positional;
+  // 0: (na + nb) + max(na, delay + nb) (+ 1 with the incremental model): the first sample with na + nb updates
+  int warmup = 0;
   double trust_ratio = 1.0;
   double trust_window = 0.95;  // exponential forgetting of the trust statistics
   // Multi-axis: each axis's model also takes the other axes' references (input_order terms each), so
@@ -84,6 +94,7 @@ class SelfTuningPredictor final : public Predictor {
 
  private:
   int parameters() const;
+  int history_needed() const;  // samples of history a regressor reads
   RlsVector regressor(const SelfTuningState& state, int axis) const;
   double iterate_model(const SelfTuningState& state, int axis, double reference) const;
 

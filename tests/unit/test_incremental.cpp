@@ -1,0 +1,113 @@
+// The self-tuning predictor's incremental model (predictor.model: incremental): the ARX identified in
+// the increments ΔX, ΔXr and summed onto X(k), which rejects a constant output offset that the plain
+// (positional) ARX without a constant term cannot represent.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+
+#include "kbc/plants/arx_servo.hpp"
+#include "kbc/predictors/self_tuning.hpp"
+#include "paper_loop.hpp"
+#include "runner.hpp"
+
+namespace {
+
+// The paper's linear loop, measured with a constant offset on its output (a sensor bias, or the
+// steady effect of a wrong gravity torque): returns the largest |one-step prediction error| over the
+// samples after `settle`, with a random reference so the model is identifiable.
+double worst_prediction_error(kbc::ModelForm model, double offset, int horizon = 1) {
+  kbc::ArxServo loop(paper_loop());
+  auto plant = loop.make_state();
+  kbc::SelfTuningOptions options;
+  options.model = model;
+  options.horizon = horizon;
+  options.rls.initial_covariance = 1e6;
+  kbc::SelfTuningPredictor predictor(1, options);
+  auto state = predictor.make_state();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> reference(-5, 5);
+  double applied = 0, worst = 0;
+  bool first = true;
+  for (int k = 0; k < 150; ++k) {
+    double y = 0;
+    loop.output(*plant, &y);
+    y += offset;
+    predictor.observe(*state, &y, first ? &y : &applied);
+    first = false;
+    applied = reference(rng);
+    predictor.begin_sample(*state, &applied);
+    if (k > 40) {
+      REQUIRE(predictor.ready(*state, 0));
+      const double predicted = predictor.predict(*state, 0, applied);
+      auto copy = plant->clone();  // the truth: the loop stepped `horizon` samples with the reference held
+      double truth = 0;
+      for (int i = 0; i < horizon; ++i) loop.step(*copy, &applied);
+      loop.output(*copy, &truth);
+      worst = std::max(worst, std::fabs(predicted - (truth + offset)));
+    }
+    loop.step(*plant, &applied);
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("the incremental model predicts a loop with a constant output offset exactly; the positional ARX does not", "[predictor]") {
+  CHECK(worst_prediction_error(kbc::ModelForm::incremental, 3.0) < 1e-6);
+  CHECK(worst_prediction_error(kbc::ModelForm::incremental, 3.0, 2) < 1e-6);  // iterated d = 2 steps
+  CHECK(worst_prediction_error(kbc::ModelForm::incremental, 0.0) < 1e-6);
+  // Without a constant term the positional model cannot represent the offset: it stays biased.
+  CHECK(worst_prediction_error(kbc::ModelForm::positional, 0.0) < 1e-6);
+  CHECK(worst_prediction_error(kbc::ModelForm::positional, 3.0) > 1e-2);
+}
+
+TEST_CASE("the incremental model sums the predicted increments onto X(k) and is affine in the reference", "[predictor]") {
+  kbc::SelfTuningOptions options;
+  options.model = kbc::ModelForm::incremental;
+  options.warmup = 1;
+  kbc::SelfTuningPredictor predictor(1, options);
+  auto state = predictor.make_state();
+  auto& axis = static_cast<kbc::SelfTuningState&>(*state).axes[0];
+  // A hand-set model: ΔX(k+1) = 0.5 ΔX(k) + 0.8 ΔXr(k).
+  kbc::RlsVector theta(4);
+  theta << 0.5, 0.0, 0.8, 0.0;
+  axis.rls.set_theta(theta);
+  axis.outputs[0] = 2.0;     // X(k)
+  axis.outputs[1] = 1.0;     // X(k-1)
+  axis.references[0] = 3.0;  // Xr(k-1)
+  double nominal = 4.0;
+  predictor.begin_sample(*state, &nominal);
+  CHECK(predictor.predict(*state, 0, 4.0) == Approx(2.0 + 0.5 * (2.0 - 1.0) + 0.8 * (4.0 - 3.0)));
+  CHECK(predictor.predict(*state, 0, 6.0) - predictor.predict(*state, 0, 5.0) == Approx(0.8));
+
+  // Two steps with Xr held: ΔXr(k+1) = 0, so X̂(k+2) = X̂(k+1) + 0.5 ΔX̂(k+1).
+  options.horizon = 2;
+  kbc::SelfTuningPredictor two(1, options);
+  auto state2 = two.make_state();
+  auto& axis2 = static_cast<kbc::SelfTuningState&>(*state2).axes[0];
+  axis2.rls.set_theta(theta);
+  axis2.outputs = axis.outputs;
+  axis2.references = axis.references;
+  two.begin_sample(*state2, &nominal);
+  const double first_increment = 0.5 * 1.0 + 0.8 * 1.0;
+  CHECK(two.predict(*state2, 0, 4.0) == Approx(2.0 + first_increment + 0.5 * first_increment));
+}
+
+TEST_CASE("the incremental model's default warm-up waits one sample more: an increment reads one more output", "[predictor]") {
+  kbc::SelfTuningOptions incremental;
+  incremental.model = kbc::ModelForm::incremental;
+  CHECK(kbc::SelfTuningPredictor(1, incremental).options().warmup == kbc::SelfTuningPredictor(1, {}).options().warmup + 1);
+}
+
+TEST_CASE("predictor.model selects the model form in a scenario", "[predictor][scenario]") {
+  const std::string file = std::string(KBC_SOURCE_DIR) + "/scenarios/paper_linear_sine.yaml";
+  kbc::Diagnostics diagnostics;
+  auto plain = kbc::load_scenario(file, {}, diagnostics);
+  auto incremental = kbc::load_scenario(file, {{"predictor.model", "incremental"}}, diagnostics);
+  INFO(diagnostics.format());
+  REQUIRE(plain);
+  REQUIRE(incremental);
+  CHECK(plain->predictor.self_tuning.model == kbc::ModelForm::positional);
+  CHECK(incremental->predictor.self_tuning.model == kbc::ModelForm::incremental);
+  CHECK_FALSE(kbc::load_scenario(file, {{"predictor.model", "differenced"}}, diagnostics));
+}
