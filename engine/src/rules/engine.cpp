@@ -375,23 +375,76 @@ inline bool check(const Test& t, const double* const* slots, const double* param
   return t.direct.fn ? t.direct.fn(t.direct, slots, parameters) : holds(t, slots, parameters);
 }
 
-// A value an action computes: a slot, parameter or constant, or two of them combined, natively;
-// anything else on the expression machine. (A tree evaluated by recursion was tried: it cost more
-// than the machine with its top of stack in a register.)
+// A value an action computes: a slot, parameter or constant, or two of them combined, natively; a
+// host function of such terms, then combined with one (`predict(n.axis, n.c) - n.target`),
+// natively; anything else on the expression machine. (A tree evaluated by recursion was tried: it
+// cost more than the machine with its top of stack in a register.)
 struct Value {
-  bool native = false;
-  Operand operand;
+  enum Kind : std::uint8_t { on_machine, native_operand, native_call };
+  Kind kind = on_machine;
+  Operand operand;                    // native_operand: the value; native_call: its b and combine apply to the result
+  std::uint8_t arity = 0;             // native_call
+  std::int32_t function = 0;          // native_call: host function index
+  std::array<Term, 4> arguments{};    // native_call
   const Expression* code = nullptr;
 };
+// code[0, end) as `f(t1, ..., tn)` or `f(t1, ..., tn) op t` of terms; false otherwise.
+bool parse_call(const std::vector<Instruction>& code, int end, Value& v) {
+  int i = 0, n = 0;
+  while (i < end && code[i].op != OpCode::host) {
+    if (n == static_cast<int>(v.arguments.size())) return false;
+    i = parse_term(code, i, end, v.arguments[n++]);
+    if (i < 0) return false;
+  }
+  if (i >= end || code[i].count != n) return false;
+  v.arity = static_cast<std::uint8_t>(n);
+  v.function = code[i].index;
+  if (++i == end) return true;
+  const int j = parse_term(code, i, end, v.operand.b);
+  if (j < 0 || j + 1 != end) return false;
+  const OpCode op = code[j].op;
+  if (op != OpCode::add && op != OpCode::subtract && op != OpCode::multiply && op != OpCode::divide) return false;
+  v.operand.combine = op;
+  return true;
+}
 Value compile_value(const Expression& e) {
   Value v;
   v.code = &e;
   const int end = static_cast<int>(e.code.size());
-  v.native = end > 0 && parse_operand(e.code, 0, end, v.operand) == end;
+  if (end > 0 && parse_operand(e.code, 0, end, v.operand) == end) {
+    v.kind = Value::native_operand;
+  } else {
+    Value c;
+    c.code = &e;
+    if (end > 0 && parse_call(e.code, end, c)) {
+      c.kind = Value::native_call;
+      v = c;
+    }
+  }
   return v;
 }
+inline double combined(OpCode op, double a, double b) noexcept {
+  switch (op) {
+    case OpCode::add: return a + b;
+    case OpCode::subtract: return a - b;
+    case OpCode::multiply: return a * b;
+    case OpCode::divide: return a / b;
+    default: return a;
+  }
+}
 inline double value_of(const Value& v, const EvalContext& context) noexcept {
-  return v.native ? operand_value(v.operand, context.facts, context.parameters) : evaluate(*v.code, context);
+  switch (v.kind) {
+    case Value::native_operand: return operand_value(v.operand, context.facts, context.parameters);
+    case Value::native_call: {
+      double arguments[4];
+      for (int i = 0; i < v.arity; ++i) arguments[i] = term_value(v.arguments[i], context.facts, context.parameters);
+      const double result = context.host[v.function](arguments, v.arity);
+      if (v.operand.single()) return result;
+      return combined(v.operand.combine, result, term_value(v.operand.b, context.facts, context.parameters));
+    }
+    case Value::on_machine: break;
+  }
+  return evaluate(*v.code, context);
 }
 
 void cheap_first(std::vector<Test>& tests) {
@@ -469,6 +522,12 @@ constexpr std::size_t max_range_entries = std::size_t{1} << 22;  // memory guard
 }  // namespace
 
 struct Engine::Plan {
+  struct Step {  // an action, compactly: what execute() needs for a set_slot
+    ActionKind kind = ActionKind::halt;
+    bool indexed = false;     // set_slot of a slot an equality index keeps
+    std::uint8_t pattern = 0;
+    std::int32_t slot = 0;
+  };
   struct Join { int other; int other_slot; int index; };  // this pattern's slot == other's slot, by index
   struct RulePlan {
     std::vector<Test> gate;                 // conditions on parameters only
@@ -479,7 +538,7 @@ struct Engine::Plan {
     std::vector<int> gate_parameters;
     int patterns = 0, salience = 0, group = 0;
     std::vector<Value> values;              // per action (an assertion: per slot), in order
-    std::vector<char> indexed;              // per action: a set_slot of a slot an equality index keeps
+    std::vector<Step> steps;                // per action
     std::vector<int> templates, bits;       // per position: its template and pass bit
     std::vector<std::uint32_t> reads;       // per position: the slots any of the rule's conditions read there
     // [position * (max_patterns_per_rule + 1) + fixed position + 1]: the join that looks this
@@ -573,8 +632,13 @@ Engine::Plan::Plan(const RuleBase& base) {
     rp.salience = r.salience;
     rp.group = r.group;
     for (const Action& action : r.actions) {
-      rp.indexed.push_back(0);
-      if (action.kind == ActionKind::set_slot) rp.indexed.back() = 2;  // decided once the indexes are known
+      Step step;
+      step.kind = action.kind;
+      if (action.kind == ActionKind::set_slot) {
+        step.pattern = static_cast<std::uint8_t>(action.pattern);
+        step.slot = action.slot;
+      }
+      rp.steps.push_back(step);
       if (action.kind == ActionKind::assert_fact)
         for (const auto& sv : action.slot_values) rp.values.push_back(compile_value(sv.second));
       else
@@ -788,9 +852,9 @@ Engine::Plan::Plan(const RuleBase& base) {
       rp.templates.push_back(r.patterns[p].template_index);
       rp.bits.push_back(rp.ref[p] >= 0 ? templates[r.patterns[p].template_index].refs[rp.ref[p]].bit : -1);
     }
-    for (std::size_t i = 0; i < r.actions.size(); ++i)
-      if (rp.indexed[i] == 2)
-        rp.indexed[i] = templates[r.patterns[r.actions[i].pattern].template_index].slot_index[r.actions[i].slot] >= 0;
+    for (Step& step : rp.steps)  // the indexes are known now
+      if (step.kind == ActionKind::set_slot)
+        step.indexed = templates[r.patterns[step.pattern].template_index].slot_index[step.slot] >= 0;
     rp.join_for.assign(static_cast<std::size_t>(std::max(n, 1)) * (max_patterns_per_rule + 1), -1);
     for (int p = 0; p < n; ++p)
       for (int fixed = -1; fixed < n; ++fixed)
@@ -1475,33 +1539,34 @@ void Engine::execute(const Rule& r, const FactId* facts) {
   context.parameters = parameters_.data();
   context.host = host_.data();
   const Value* value = rp.values.data();
-  const char* indexed = rp.indexed.data();
-  for (const Action& action : r.actions) {
-    switch (action.kind) {
-      case ActionKind::set_slot: {
-        const double v = value_of(*value++, context);
-        const FactId fact = facts[action.pattern];
-        if (*indexed++) {
-          set_slot(fact, action.slot, v);
-          break;
-        }
-        double& current = memory_.slots(fact)[action.slot];  // set_slot without an index to keep
-        if (same_value(current, v)) break;
-        current = v;
-        changed_slots_[fact] |= 1u << action.slot;
-        memory_.touch(fact);
-        mark_changed(fact);
-        break;
+  const Plan::Step* step = rp.steps.data();
+  const Plan::Step* const last = step + rp.steps.size();
+  for (; step != last; ++step) {
+    if (step->kind == ActionKind::set_slot) {  // the common case, without touching the Action
+      const double v = value_of(*value++, context);
+      const FactId fact = facts[step->pattern];
+      if (step->indexed) {
+        set_slot(fact, step->slot, v);
+        continue;
       }
+      double& current = memory_.slots(fact)[step->slot];  // set_slot without an index to keep
+      if (same_value(current, v)) continue;
+      current = v;
+      changed_slots_[fact] |= 1u << step->slot;
+      memory_.touch(fact);
+      mark_changed(fact);
+      continue;
+    }
+    const Action& action = r.actions[static_cast<std::size_t>(step - rp.steps.data())];
+    switch (action.kind) {
+      case ActionKind::set_slot: break;
       case ActionKind::set_parameter: {
-        ++indexed;
         const double v = value_of(*value++, context);
         if (rules_->parameters[action.parameter].admits(v)) set_parameter(action.parameter, v);
         else ++rejected_parameter_writes_;
         break;
       }
       case ActionKind::assert_fact: {
-        ++indexed;
         const FactId fact = assert_fact(action.template_index);
         for (const auto& sv : action.slot_values) {
           const Value& v = *value++;
@@ -1509,12 +1574,11 @@ void Engine::execute(const Rule& r, const FactId* facts) {
         }
         break;
       }
-      case ActionKind::retract: ++value; ++indexed; retract(facts[action.pattern]); break;
-      case ActionKind::call: ++indexed; (void)value_of(*value++, context); break;
-      case ActionKind::halt: ++value; ++indexed; halted_ = true; break;
+      case ActionKind::retract: ++value; retract(facts[action.pattern]); break;
+      case ActionKind::call: (void)value_of(*value++, context); break;
+      case ActionKind::halt: ++value; halted_ = true; break;
       case ActionKind::prove: {
         ++value;
-        ++indexed;
         std::array<FactId, max_patterns_per_rule> arguments{};
         const int count = static_cast<int>(action.goal.argument_patterns.size());
         for (int i = 0; i < count; ++i) arguments[i] = facts[action.goal.argument_patterns[i]];

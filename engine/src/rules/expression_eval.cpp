@@ -1,4 +1,5 @@
-// The stack machine that evaluates compiled expressions: no allocation, no exceptions.
+// The machines that evaluate compiled expressions: no allocation, no exceptions. evaluate() runs the
+// fused accumulator program (expression.hpp), evaluate_reference() the plain stack program it must match.
 #include <algorithm>
 #include <cmath>
 
@@ -23,9 +24,14 @@ double call_builtin(Builtin id, const double* a, int n) noexcept {
   }
   return 0.0;
 }
+// The truth of a value: NaN is false (rules/README.md).
+inline bool truthy(double x) noexcept { return x != 0.0 && !std::isnan(x); }
+inline double as_value(bool b) noexcept { return b ? 1.0 : 0.0; }
+// `!=` with NaN on either side is false, like every comparison with NaN; islessgreater is exactly that.
+inline bool differs(double a, double b) noexcept { return std::islessgreater(a, b); }
 }  // namespace
 
-double evaluate(const Expression& expression, const EvalContext& context) noexcept {
+double evaluate_reference(const Expression& expression, const EvalContext& context) noexcept {
   double stack[max_expression_stack];
   int top = -1;
   const Instruction* code = expression.code.data();
@@ -76,5 +82,172 @@ double evaluate(const Expression& expression, const EvalContext& context) noexce
   }
   return top >= 0 ? stack[top] : 0.0;
 }
+
+// The accumulator machine. Each operation is written once below, between OP(name) and NEXT; with GCC or
+// clang they are labels reached by computed goto (one indirect jump per instruction, no bounds check),
+// otherwise cases of a switch. Invariant: with d values on the stack, the top is `acc` and the other
+// d - 1 are stack[0..top], top = d - 2; the compiler picked load_ or push_, and a plain or _pop jump,
+// knowing d. -DKBC_EXPRESSION_SWITCH builds the switch with GCC too, to test it.
+#if defined(__GNUC__) && !defined(KBC_EXPRESSION_SWITCH)
+#define KBC_COMPUTED_GOTO 1
+#else
+#define KBC_COMPUTED_GOTO 0
+#endif
+#if KBC_COMPUTED_GOTO
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpedantic"  // labels as values
+#define KBC_LABEL(name) &&op_##name,
+#define OP(name) op_##name:
+#define DISPATCH goto* dispatch[static_cast<int>(pc->op)]
+#else
+#define OP(name) case FusedOp::name:
+#define DISPATCH continue
+#endif
+#define NEXT \
+  ++pc;      \
+  DISPATCH
+#define SLOT (context.facts[pc->count][pc->index])
+#define PARAMETER (context.parameters[pc->index])
+#define CONSTANT (pc->value)
+#define POP (stack[top--])
+// op with the left operand popped, or the leaf operand from the instruction on either side.
+#define BINARY(name, expr_of_a_b)                                 \
+  OP(name) {                                                      \
+    const double a = POP, b = acc;                                \
+    acc = (expr_of_a_b);                                          \
+  }                                                               \
+  NEXT;                                                           \
+  OP(name##_slot) {                                               \
+    const double a = acc, b = SLOT;                               \
+    acc = (expr_of_a_b);                                          \
+  }                                                               \
+  NEXT;                                                           \
+  OP(name##_parameter) {                                          \
+    const double a = acc, b = PARAMETER;                          \
+    acc = (expr_of_a_b);                                          \
+  }                                                               \
+  NEXT;                                                           \
+  OP(name##_constant) {                                           \
+    const double a = acc, b = CONSTANT;                           \
+    acc = (expr_of_a_b);                                          \
+  }                                                               \
+  NEXT;
+#define REVERSED(name, expr_of_a_b)                               \
+  OP(r##name##_slot) {                                            \
+    const double a = SLOT, b = acc;                               \
+    acc = (expr_of_a_b);                                          \
+  }                                                               \
+  NEXT;                                                           \
+  OP(r##name##_parameter) {                                       \
+    const double a = PARAMETER, b = acc;                          \
+    acc = (expr_of_a_b);                                          \
+  }                                                               \
+  NEXT;                                                           \
+  OP(r##name##_constant) {                                        \
+    const double a = CONSTANT, b = acc;                           \
+    acc = (expr_of_a_b);                                          \
+  }                                                               \
+  NEXT;
+
+double evaluate(const Expression& expression, const EvalContext& context) noexcept {
+  if (expression.fused.empty()) return evaluate_reference(expression, context);
+#if KBC_COMPUTED_GOTO
+  static void* const dispatch[] = {KBC_FUSED_OPS(KBC_LABEL)};
+#endif
+  double stack[max_expression_stack];
+  int top = -1;
+  double acc = 0.0;
+  const FusedInstruction* const code = expression.fused.data();
+  const FusedInstruction* pc = code;
+#if !KBC_COMPUTED_GOTO
+  for (;;) switch (pc->op) {
+#endif
+  DISPATCH;
+  OP(load_slot) acc = SLOT; NEXT;
+  OP(load_parameter) acc = PARAMETER; NEXT;
+  OP(load_constant) acc = CONSTANT; NEXT;
+  OP(push_slot) stack[++top] = acc; acc = SLOT; NEXT;
+  OP(push_parameter) stack[++top] = acc; acc = PARAMETER; NEXT;
+  OP(push_constant) stack[++top] = acc; acc = CONSTANT; NEXT;
+  OP(negate) acc = -acc; NEXT;
+  OP(logical_not) acc = as_value(acc == 0.0); NEXT;
+  OP(truth) acc = as_value(truthy(acc)); NEXT;
+  BINARY(add, a + b)
+  BINARY(subtract, a - b)
+  REVERSED(subtract, a - b)
+  BINARY(multiply, a * b)
+  BINARY(divide, a / b)
+  REVERSED(divide, a / b)
+  OP(modulo) { const double a = POP; acc = std::fmod(a, acc); } NEXT;
+  OP(power) { const double a = POP; acc = std::pow(a, acc); } NEXT;
+  OP(power_constant) acc = std::pow(acc, CONSTANT); NEXT;
+  // A leaf on the left of a comparison is compiled as the mirrored comparison, so there are no r-forms.
+  BINARY(less, as_value(a < b))
+  BINARY(less_equal, as_value(a <= b))
+  BINARY(greater, as_value(a > b))
+  BINARY(greater_equal, as_value(a >= b))
+  BINARY(equal, as_value(a == b))
+  BINARY(not_equal, as_value(differs(a, b)))
+  OP(jump) pc = code + pc->index; DISPATCH;
+  OP(jump_if_false) if (!truthy(acc)) { pc = code + pc->index; DISPATCH; } NEXT;
+  OP(jump_if_false_pop) {
+    const bool holds = truthy(acc);
+    acc = POP;
+    if (!holds) { pc = code + pc->index; DISPATCH; }
+  }
+  NEXT;
+  // a && b: a false -> result 0 without evaluating b; a || b: a true -> 1.
+  OP(and_jump) if (!truthy(acc)) { acc = 0.0; pc = code + pc->index; DISPATCH; } NEXT;
+  OP(and_jump_pop) if (!truthy(acc)) { acc = 0.0; pc = code + pc->index; DISPATCH; } acc = POP; NEXT;
+  OP(or_jump) if (truthy(acc)) { acc = 1.0; pc = code + pc->index; DISPATCH; } NEXT;
+  OP(or_jump_pop) if (truthy(acc)) { acc = 1.0; pc = code + pc->index; DISPATCH; } acc = POP; NEXT;
+  // The builtins as call_builtin computes them, on acc and the stack.
+  OP(abs) acc = std::fabs(acc); NEXT;
+  OP(sign) acc = acc > 0 ? 1.0 : acc < 0 ? -1.0 : 0.0; NEXT;
+  OP(sqrt) acc = std::sqrt(acc); NEXT;
+  OP(exp) acc = std::exp(acc); NEXT;
+  OP(log) acc = std::log(acc); NEXT;
+  OP(floor) acc = std::floor(acc); NEXT;
+  OP(ceil) acc = std::ceil(acc); NEXT;
+  OP(min2) { const double a = POP; acc = acc < a ? acc : a; } NEXT;  // *std::min_element of {a, acc}
+  OP(max2) { const double a = POP; acc = a < acc ? acc : a; } NEXT;  // *std::max_element of {a, acc}
+  OP(clamp) {
+    const double high = acc, low = POP, x = POP;
+    acc = std::min(std::max(x, low), high);
+  }
+  NEXT;
+  OP(builtin) {
+    stack[++top] = acc;
+    top -= pc->count;
+    acc = call_builtin(static_cast<Builtin>(pc->index), &stack[top + 1], pc->count);
+  }
+  NEXT;
+  OP(host) {
+    stack[++top] = acc;
+    top -= pc->count;
+    acc = context.host[pc->index](&stack[top + 1], pc->count);
+  }
+  NEXT;
+  OP(host_empty_stack) acc = context.host[pc->index](stack, 0); NEXT;  // a call without arguments, first
+  OP(end) return acc;
+#if !KBC_COMPUTED_GOTO
+  }
+#endif
+}
+
+#undef REVERSED
+#undef BINARY
+#undef POP
+#undef CONSTANT
+#undef PARAMETER
+#undef SLOT
+#undef NEXT
+#undef DISPATCH
+#undef OP
+#if KBC_COMPUTED_GOTO
+#undef KBC_LABEL
+#pragma GCC diagnostic pop
+#endif
+#undef KBC_COMPUTED_GOTO
 
 }  // namespace kbc

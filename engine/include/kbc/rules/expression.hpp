@@ -29,9 +29,49 @@ struct Instruction {
   double value = 0.0;      // constant
 };
 
+// The program evaluate() runs: the same computation as `code`, with the top of the stack held in a local
+// (the accumulator, "acc") and a slot, parameter or constant operand fused into the instruction that
+// uses it, so `n.b - (n.b - n.c) * K` is 4 instructions instead of 7 and pushes nothing. Suffixes:
+// _slot/_parameter/_constant take that operand from the instruction (acc = acc op operand); r-forms
+// (rsubtract_slot) have it on the left (acc = operand op acc); no suffix: the left operand is popped
+// (acc = popped op acc). load_* set acc on an empty stack, push_* push acc first; *_pop variants pop
+// the next value into acc where the plain ones leave an empty stack. Listed once here so the enum and
+// the evaluator's dispatch table cannot disagree.
+#define KBC_FUSED_OPS(X)                                                                                   \
+  X(load_slot) X(load_parameter) X(load_constant) X(push_slot) X(push_parameter) X(push_constant)          \
+  X(negate) X(logical_not) X(truth)                                                                        \
+  X(add) X(add_slot) X(add_parameter) X(add_constant)                                                      \
+  X(subtract) X(subtract_slot) X(subtract_parameter) X(subtract_constant)                                  \
+  X(rsubtract_slot) X(rsubtract_parameter) X(rsubtract_constant)                                           \
+  X(multiply) X(multiply_slot) X(multiply_parameter) X(multiply_constant)                                  \
+  X(divide) X(divide_slot) X(divide_parameter) X(divide_constant)                                          \
+  X(rdivide_slot) X(rdivide_parameter) X(rdivide_constant)                                                 \
+  X(modulo) X(power) X(power_constant)                                                                     \
+  X(less) X(less_slot) X(less_parameter) X(less_constant)                                                  \
+  X(less_equal) X(less_equal_slot) X(less_equal_parameter) X(less_equal_constant)                          \
+  X(greater) X(greater_slot) X(greater_parameter) X(greater_constant)                                      \
+  X(greater_equal) X(greater_equal_slot) X(greater_equal_parameter) X(greater_equal_constant)              \
+  X(equal) X(equal_slot) X(equal_parameter) X(equal_constant)                                              \
+  X(not_equal) X(not_equal_slot) X(not_equal_parameter) X(not_equal_constant)                              \
+  X(jump) X(jump_if_false) X(jump_if_false_pop) X(and_jump) X(and_jump_pop) X(or_jump) X(or_jump_pop)      \
+  X(abs) X(sign) X(sqrt) X(exp) X(log) X(floor) X(ceil) X(min2) X(max2) X(clamp) X(builtin)                \
+  X(host) X(host_empty_stack) X(end)
+
+#define KBC_FUSED_OP_NAME(name) name,
+enum class FusedOp : std::uint8_t { KBC_FUSED_OPS(KBC_FUSED_OP_NAME) };
+#undef KBC_FUSED_OP_NAME
+
+struct FusedInstruction {
+  FusedOp op;
+  std::uint8_t count = 0;  // as in Instruction
+  std::int32_t index = 0;  // as in Instruction; a jump target indexes `fused`
+  double value = 0.0;
+};
+
 // A compiled expression. Immutable once built.
 struct Expression {
-  std::vector<Instruction> code;
+  std::vector<Instruction> code;          // what the engine, explain and certify read
+  std::vector<FusedInstruction> fused;    // what evaluate() runs; ends with `end`; empty: evaluate runs `code`
   int max_stack = 0;
   std::string source;
   std::uint32_t patterns_used = 0;   // bit i: reads a slot of the fact bound to pattern i
@@ -54,6 +94,9 @@ struct EvalContext {
 inline constexpr int max_expression_stack = 64;
 
 double evaluate(const Expression& expression, const EvalContext& context) noexcept;
+// The plain stack machine over `code`, the definition evaluate() must match bit for bit
+// (tests/unit/test_expression_fused.cpp); also what evaluate() runs for an Expression built by hand.
+double evaluate_reference(const Expression& expression, const EvalContext& context) noexcept;
 
 // How names in an expression resolve; supplied by the rule compiler.
 class NameResolver {
