@@ -5,6 +5,8 @@ include(Catch)
 file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(kbc_tests test_main.cpp ${unit_sources})
 target_link_libraries(kbc_tests PRIVATE kbc_scenario kbc_yaml_internal Catch2::Catch2 kbc_warnings)
+# alloc_counter.hpp: the allocation hook the kbc binary has too (tools/alloc_counter).
+target_link_libraries(kbc_tests PRIVATE kbc_alloc_counter)
 target_compile_definitions(kbc_tests PRIVATE KBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(kbc_tests TEST_PREFIX "unit: " PROPERTIES TIMEOUT 120)
 

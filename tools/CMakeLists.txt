@@ -17,9 +17,17 @@ target_sources(kbc_scenario PRIVATE kbc/plots.cpp kbc/sweep.cpp)
 target_link_libraries(kbc_scenario PRIVATE Threads::Threads)
 target_sources(kbc_cli PRIVATE kbc/cmd_sweep.cpp)
 target_compile_definitions(kbc_cli PRIVATE KBC_VERSION="${PROJECT_VERSION}")  # kbc --version
-# kbc bench's measurement (tools/kbc/bench*.cpp but the allocation hook): run by the CLI and by the count tests.
+# The allocation hook (replaced operator new and malloc, alloc_counter.hpp): an object library, so that a
+# program that links it always gets the replacement, whatever it references. The kbc executable and the test
+# binary link it; run_bench counts with it.
+add_library(kbc_alloc_counter OBJECT alloc_counter/alloc_counter.cpp)
+target_include_directories(kbc_alloc_counter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/alloc_counter)
+target_link_libraries(kbc_alloc_counter PRIVATE kbc_warnings)
+
+# kbc bench's measurement (tools/kbc/bench*.cpp): run by the CLI and by the count tests.
 add_library(kbc_bench STATIC kbc/bench.cpp kbc/bench_measure.cpp kbc/bench_stats.cpp kbc/bench_replicated.cpp
-  kbc/bench_irrelevant.cpp kbc/bench_report.cpp kbc/bench_hand.cpp)
+  kbc/bench_irrelevant.cpp kbc/bench_report.cpp kbc/bench_hand.cpp kbc/bench_realtime.cpp)
+target_include_directories(kbc_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/alloc_counter)
 target_link_libraries(kbc_bench PUBLIC kbc_scenario PRIVATE kbc_warnings)
-target_sources(kbc_cli PRIVATE kbc/cmd_bench.cpp kbc/bench_alloc.cpp)
-target_link_libraries(kbc_cli PRIVATE kbc_bench)
+target_sources(kbc_cli PRIVATE kbc/cmd_bench.cpp)
+target_link_libraries(kbc_cli PRIVATE kbc_bench kbc_alloc_counter)

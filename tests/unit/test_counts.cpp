@@ -2,7 +2,10 @@
 // allocation after warm-up, its firings and iterations stay within the rule base's bounds, and it
 // decides exactly as the hand-written search of tools/kbc/bench_hand.cpp does - with several axes
 // and with many rules that never match too. The measuring loop is `kbc bench`'s own (run_bench);
-// allocations are counted by this binary's operator new (alloc_counter.cpp).
+// allocations are counted by the allocation hook that the kbc binary has too
+// (tools/alloc_counter/alloc_counter.cpp).
+#include <sched.h>
+
 #include <catch2/catch.hpp>
 #include <fstream>
 #include <sstream>
@@ -11,14 +14,6 @@
 #include "alloc_counter.hpp"
 #include "bench.hpp"
 #include "bench_hand.hpp"
-
-// run_bench counts through kbc::bench::alloc, which the kbc binary implements with its own hook;
-// here it is the test binary's.
-namespace kbc::bench::alloc {
-void arm(bool on) noexcept { alloc_counter::arm(on); }
-std::size_t count() noexcept { return alloc_counter::count(); }
-bool counting() noexcept { return true; }
-}  // namespace kbc::bench::alloc
 
 namespace {
 
@@ -129,6 +124,48 @@ TEST_CASE("the irrelevant rules are what they say: other templates, groups, band
   CHECK(rules->find_template("bench_other"));
   CHECK(rules->groups.back() == "bench_idle");
   CHECK(kbc::bench::with_irrelevant_rules("kbc: 1\nrules:\n  - name: r\n", 1, 1, why).empty());
+}
+
+TEST_CASE("--realtime measures the same counts, says what took effect and puts the thread back", "[counts]") {
+  const int policy_before = sched_getscheduler(0);
+  cpu_set_t cpus_before;
+  REQUIRE(sched_getaffinity(0, sizeof cpus_before, &cpus_before) == 0);
+  kbc::bench::BenchOptions options;
+  options.steps = 3000;
+  options.warmup = 50;
+  options.runner = false;
+  options.load_repeats = 1;
+  options.realtime = true;
+  kbc::Diagnostics d;
+  auto report = kbc::bench::run_bench(scenario("paper_linear_sine", "oracle"), options, d);
+  REQUIRE(report);
+  check_paper_counts(*report);
+  const auto& rt = report->realtime;
+  CHECK(rt.requested);
+  // Each measure either took effect or is reported as not having done so.
+  const auto warned = [&](const std::string& call) {
+    for (const auto& w : rt.warnings)
+      if (w.find(call) != std::string::npos) return true;
+    return false;
+  };
+  CHECK((rt.mlockall || warned("mlockall")));
+  CHECK((rt.sched_fifo || warned("pthread_setschedparam")));
+  CHECK((rt.cpu >= 0 || warned("sched_")));
+  CHECK(rt.involuntary_switches >= 0);  // measured
+  CHECK(rt.pauses >= 0);
+  CHECK(kbc::bench::bench_json(*report).find("\"realtime\": {\"mlockall\"") != std::string::npos);
+  // back as it was
+  CHECK(sched_getscheduler(0) == policy_before);
+  cpu_set_t cpus_after;
+  REQUIRE(sched_getaffinity(0, sizeof cpus_after, &cpus_after) == 0);
+  CHECK(CPU_EQUAL(&cpus_before, &cpus_after));
+}
+
+TEST_CASE("without --realtime the JSON says so", "[counts]") {
+  const auto report = bench(scenario("paper_linear_sine", "oracle"), 300);
+  CHECK_FALSE(report.realtime.requested);
+  CHECK(report.realtime.warnings.empty());
+  CHECK(kbc::bench::bench_json(report).find("\"realtime\": null") != std::string::npos);
 }
 
 TEST_CASE("the count check fails when it must", "[counts]") {

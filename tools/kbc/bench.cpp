@@ -10,6 +10,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "alloc_counter.hpp"
 #include "bench_measure.hpp"
 #include "bench_replicated.hpp"
 #include "bench_stats.hpp"
@@ -52,12 +53,12 @@ std::optional<BenchReport> run_bench(const Scenario& scenario_in, const BenchOpt
   report.warmup = options.warmup >= 0 ? std::min(options.warmup, scenario.steps)
                                       : std::min<long>(100, scenario.steps / 10);
   {  // the hook counts: one allocation armed, none disarmed
-    const std::size_t before = alloc::count();
-    alloc::arm(true);
+    const std::size_t before = alloc_counter::count();
+    alloc_counter::arm(true);
     auto probe = std::make_unique<std::vector<double>>(8);
-    alloc::arm(false);
+    alloc_counter::arm(false);
     std::vector<double> unarmed(8);
-    report.allocations_counted = alloc::counting() && alloc::count() - before == 2 && probe->size() == unarmed.size();
+    report.allocations_counted = alloc_counter::count() - before == 2 && probe->size() == unarmed.size();
   }
 
   // The rule base, with irrelevant rules when asked.
@@ -181,6 +182,7 @@ std::optional<BenchReport> run_bench(const Scenario& scenario_in, const BenchOpt
 
   loops.plant = plant;
   loops.base_axes = base_axes;
+  report.realtime.requested = options.realtime;
   measure(scenario, loops, report);
   return report;
 }

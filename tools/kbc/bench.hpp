@@ -14,17 +14,8 @@
 
 namespace kbc::bench {
 
-// Heap allocations on this thread while armed: counted by the replacement operator new/malloc of
-// the kbc binary (bench_alloc.cpp). Without that file linked in, count() stays 0 and
-// counting() is false.
-namespace alloc {
-void arm(bool on) noexcept;
-std::size_t count() noexcept;
-bool counting() noexcept;
-}  // namespace alloc
-
 struct Percentiles {
-  double median = 0, p99 = 0, max = 0, mean = 0;
+  double median = 0, p99 = 0, p999 = 0, max = 0, mean = 0;
   long over_10us = 0, over_50us = 0;  // steps that took longer than 10 us, 50 us
 };
 
@@ -36,6 +27,19 @@ struct LoopFigures {
   int iterations_max = 0, firings_max = 0;                                       // per step, all axes
 };
 
+// What `--realtime` asked for and what took effect (bench_realtime.hpp).
+struct RealtimeFigures {
+  bool requested = false;
+  bool mlockall = false, sched_fifo = false;
+  int cpu = -1, priority = 0, stack_prefault_kib = 0;
+  long busy_us = 0, pause_us = 0, pauses = 0;
+  // While measuring (getrusage(RUSAGE_THREAD)): preemptions and page faults the kernel saw. Both 0 with
+  // step times far over the median leave the hypervisor or interrupts as the cause.
+  long involuntary_switches = -1, minor_faults = -1, major_faults = -1;
+  std::optional<long> rt_runtime_us, rt_period_us;  // the kernel's RT throttling, when readable
+  std::vector<std::string> warnings;                // calls that failed, and what follows from it
+};
+
 struct BenchOptions {
   long steps = 0;       // 0: the scenario's
   long warmup = -1;     // steps before measuring; -1: min(100, steps / 10)
@@ -45,6 +49,7 @@ struct BenchOptions {
   bool runner = true;   // also time the scenario runner end to end (kbc run without output)
   int load_repeats = 21;
   std::string dump_path;  // write every sample (plant state, desired, target, reference) for CLIPS
+  bool realtime = false;  // measure under mlockall, one pinned CPU and SCHED_FIFO (bench_realtime.hpp)
 };
 
 struct BenchReport {
@@ -73,6 +78,7 @@ struct BenchReport {
   double runner_samples_per_second = 0, runner_seconds = 0;
   long runner_steps = 0;
   bool allocations_counted = false;
+  RealtimeFigures realtime;
 };
 
 // A rule file's text with `factor` times its rule count of rules added that never match: rules on a

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <vector>
 
+#include "alloc_counter.hpp"
+#include "bench_realtime.hpp"
 #include "bench_replicated.hpp"
 #include "bench_stats.hpp"
 #include "kbc/plants/arx_servo.hpp"
@@ -37,6 +39,7 @@ void measure(const Scenario& scenario, BenchLoops& loops, BenchReport& report) {
   long predictions_engine = 0, predictions_hand = 0;
   std::size_t alloc_engine = 0, alloc_hand = 0;
 
+  RealtimeSection realtime(report.realtime);  // with --realtime: locked, pinned, SCHED_FIFO until the loop ends
   for (long k = 0; k < steps; ++k) {
     plant->output(*state, y.data());
     for (int a = 0; a < axes; ++a) {
@@ -49,36 +52,36 @@ void measure(const Scenario& scenario, BenchLoops& loops, BenchReport& report) {
     std::size_t a0 = 0, a1 = 0;
     StepStatus status = StepStatus::ok;
     auto engine_step = [&] {
-      a0 = alloc::count();
-      alloc::arm(true);
+      a0 = alloc_counter::count();
+      alloc_counter::arm(true);
       const auto t0 = Clock::now();
       status = controller->step(input, r_engine.data());
       const auto t1 = Clock::now();
-      alloc::arm(false);
-      a1 = alloc::count();
+      alloc_counter::arm(false);
+      a1 = alloc_counter::count();
       us_engine = microseconds(t0, t1);
       if (measured) alloc_engine += a1 - a0;
     };
     auto hand_step = [&] {
-      a0 = alloc::count();
-      alloc::arm(true);
+      a0 = alloc_counter::count();
+      alloc_counter::arm(true);
       const auto t0 = Clock::now();
       hand->step(input, r_hand.data());
       const auto t1 = Clock::now();
-      alloc::arm(false);
-      a1 = alloc::count();
+      alloc_counter::arm(false);
+      a1 = alloc_counter::count();
       us_hand = microseconds(t0, t1);
       if (measured) alloc_hand += a1 - a0;
     };
     double us_plain = 0;
     auto plain_step = [&] {
-      a0 = alloc::count();
-      alloc::arm(true);
+      a0 = alloc_counter::count();
+      alloc_counter::arm(true);
       const auto t0 = Clock::now();
       plain->step(input, r_plain.data());
       const auto t1 = Clock::now();
-      alloc::arm(false);
-      a1 = alloc::count();
+      alloc_counter::arm(false);
+      a1 = alloc_counter::count();
       us_plain = microseconds(t0, t1);
       if (measured) alloc_plain += a1 - a0;
     };
@@ -135,7 +138,9 @@ void measure(const Scenario& scenario, BenchLoops& loops, BenchReport& report) {
            << target[0] << ' ' << r_engine[0] << ' ' << it_e << '\n';
     }
     plant->step(*state, r_engine.data());
+    realtime.pace();
   }
+  realtime.end();
 
   report.measured = static_cast<long>(t_engine.size());
   const double n = std::max<double>(1.0, static_cast<double>(report.measured));

@@ -26,7 +26,7 @@ std::string quoted(const std::string& text) {
 }
 void loop_json(std::ostream& o, const LoopFigures& f, const char* indent) {
   o << "{\n" << indent << "  \"us_per_step\": {\"median\": " << num(f.us_per_step.median) << ", \"p99\": "
-    << num(f.us_per_step.p99) << ", \"max\": " << num(f.us_per_step.max) << ", \"mean\": " << num(f.us_per_step.mean)
+    << num(f.us_per_step.p99) << ", \"p99_9\": " << num(f.us_per_step.p999) << ", \"max\": " << num(f.us_per_step.max) << ", \"mean\": " << num(f.us_per_step.mean)
     << ", \"over_10us\": " << f.us_per_step.over_10us << ", \"over_50us\": " << f.us_per_step.over_50us << "},\n"
     << indent << "  \"allocations_per_step\": " << num(f.allocations_per_step) << ",\n"
     << indent << "  \"allocations\": " << f.allocations << ",\n"
@@ -36,6 +36,24 @@ void loop_json(std::ostream& o, const LoopFigures& f, const char* indent) {
     << indent << "  \"firings_max\": " << f.firings_max << ",\n"
     << indent << "  \"predictions_per_step\": " << num(f.predictions_per_step) << "\n"
     << indent << "}";
+}
+// "realtime": null without --realtime, else what took effect.
+void realtime_json(std::ostream& o, const RealtimeFigures& rt) {
+  if (!rt.requested) {
+    o << "  \"realtime\": null,\n";
+    return;
+  }
+  auto optional = [](const std::optional<long>& v) { return v ? std::to_string(*v) : std::string("null"); };
+  o << "  \"realtime\": {\"mlockall\": " << (rt.mlockall ? "true" : "false")
+    << ", \"sched_fifo\": " << (rt.sched_fifo ? "true" : "false") << ", \"priority\": " << rt.priority
+    << ", \"cpu\": " << rt.cpu << ", \"stack_prefault_kib\": " << rt.stack_prefault_kib
+    << ", \"busy_us\": " << rt.busy_us << ", \"pause_us\": " << rt.pause_us << ", \"pauses\": " << rt.pauses
+    << ", \"involuntary_switches\": " << rt.involuntary_switches << ", \"minor_faults\": " << rt.minor_faults
+    << ", \"major_faults\": " << rt.major_faults
+    << ", \"sched_rt_runtime_us\": " << optional(rt.rt_runtime_us)
+    << ", \"sched_rt_period_us\": " << optional(rt.rt_period_us) << ", \"warnings\": [";
+  for (std::size_t i = 0; i < rt.warnings.size(); ++i) o << (i ? ", " : "") << quoted(rt.warnings[i]);
+  o << "]},\n";
 }
 }  // namespace
 
@@ -53,7 +71,7 @@ std::string bench_json(const BenchReport& r) {
     << "  \"warmup\": " << r.warmup << ",\n"
     << "  \"measured_steps\": " << r.measured << ",\n"
     << "  \"us_per_step\": {\"median\": " << num(e.us_per_step.median) << ", \"p99\": " << num(e.us_per_step.p99)
-    << ", \"max\": " << num(e.us_per_step.max) << ", \"mean\": " << num(e.us_per_step.mean)
+    << ", \"p99_9\": " << num(e.us_per_step.p999)    << ", \"max\": " << num(e.us_per_step.max) << ", \"mean\": " << num(e.us_per_step.mean)
     << ", \"over_10us\": " << e.us_per_step.over_10us << ", \"over_50us\": " << e.us_per_step.over_50us << "},\n"
     << "  \"allocations_per_step\": " << num(e.allocations_per_step) << ",\n"
     << "  \"allocations\": " << e.allocations << ",\n"
@@ -86,6 +104,7 @@ std::string bench_json(const BenchReport& r) {
       << ", \"mean\": " << num(r.plain.us_per_step.mean) << "}, \"allocations\": " << r.plain.allocations
       << ", \"reference_mismatches\": " << r.plain_mismatches << "},\n"
       << "  \"ratio_to_without_irrelevant_rules\": " << num(r.ratio_to_plain) << ",\n";
+  realtime_json(o, r.realtime);
   o << "  \"load_ms\": " << num(r.load_ms) << ",\n";
   if (r.runner_steps > 0)
     o << "  \"runner\": {\"steps\": " << r.runner_steps << ", \"seconds\": " << num(r.runner_seconds)
@@ -127,6 +146,13 @@ void print_bench_table(std::ostream& out, const BenchReport& r) {
         << " us per step (median); ratio " << std::setprecision(2) << r.ratio_to_plain << ", " << r.plain_mismatches
         << " references differ\n";
   if (!r.allocations_counted) out << "(allocations not counted: no allocation hook in this binary)\n";
+  if (r.realtime.requested)
+    out << "realtime: mlockall " << (r.realtime.mlockall ? "on" : "off") << ", SCHED_FIFO "
+        << (r.realtime.sched_fifo ? "priority " + std::to_string(r.realtime.priority) : std::string("off")) << ", CPU "
+        << (r.realtime.cpu >= 0 ? std::to_string(r.realtime.cpu) : std::string("not pinned")) << ", "
+        << r.realtime.pauses << " pauses of " << r.realtime.pause_us << " us; while measuring "
+        << r.realtime.involuntary_switches << " preemptions, " << r.realtime.minor_faults << " minor and "
+        << r.realtime.major_faults << " major page faults\n";
   out << std::setprecision(3) << "rule file loads in " << r.load_ms << " ms (median)\n";
   if (r.runner_steps > 0)
     out << "scenario runner end to end: " << std::setprecision(0) << r.runner_samples_per_second << " samples/s ("

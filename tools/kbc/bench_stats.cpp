@@ -13,6 +13,7 @@ Percentiles percentiles(std::vector<double> v) {
   const std::size_t n = v.size();
   p.median = n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
   p.p99 = v[std::min(n - 1, static_cast<std::size_t>(std::ceil(0.99 * static_cast<double>(n))) - 1)];
+  p.p999 = v[std::min(n - 1, static_cast<std::size_t>(std::ceil(0.999 * static_cast<double>(n))) - 1)];
   p.max = v.back();
   double sum = 0;
   for (double x : v) {

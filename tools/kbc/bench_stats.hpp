@@ -14,7 +14,7 @@ inline double microseconds(Clock::time_point from, Clock::time_point to) {
   return std::chrono::duration<double, std::micro>(to - from).count();
 }
 
-// Median, nearest-rank percentiles, max, mean and the counts over 10 and 50 us of `times` (us).
+// Median, nearest-rank percentiles (p99, p99.9), max, mean and the counts over 10 and 50 us of `times` (us).
 Percentiles percentiles(std::vector<double> times);
 
 }  // namespace kbc::bench

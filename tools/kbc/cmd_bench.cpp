@@ -14,7 +14,7 @@ struct BenchArgs {
   std::vector<std::string> sets;
   long steps = 0, warmup = -1;
   int axes = 0, irrelevant = 0;
-  bool check = false, no_hand = false, no_runner = false;
+  bool check = false, no_hand = false, no_runner = false, realtime = false;
 };
 
 int bench(const BenchArgs& args) {
@@ -32,9 +32,11 @@ int bench(const BenchArgs& args) {
   options.hand_written = !args.no_hand;
   options.runner = !args.no_runner;
   options.dump_path = args.dump;
+  options.realtime = args.realtime;
   Diagnostics run_diagnostics;
   auto report = bench::run_bench(*scenario, options, run_diagnostics);
   if (!report) return exit_for(run_diagnostics);
+  for (const auto& warning : report->realtime.warnings) std::cerr << "warning: " << warning << "\n";
   if (args.format == "json") std::cout << bench::bench_json(*report) << "\n";
   else bench::print_bench_table(std::cout, *report);
   if (!args.check) return exit_ok;
@@ -59,7 +61,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
       "      --set trajectory.period=100 --steps 20000 --format json\n"
       "  kbc bench scenarios/paper_linear_sine.yaml --axes 8 --no-runner\n"
       "  kbc bench scenarios/paper_linear_sine.yaml --irrelevant 100 --no-runner\n"
-      "  kbc bench scenarios/paper_linear_step.yaml --check");
+      "  kbc bench scenarios/paper_linear_step.yaml --check\n"
+      "  kbc bench scenarios/paper_linear_sine.yaml --set predictor.type=oracle --steps 1000000 --realtime --no-runner");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
   cmd->add_option("--set", args->sets, "Override a scenario key: KEY.PATH=VALUE (repeatable)");
   cmd->add_option("--steps", args->steps, "Number of samples (overrides the scenario's steps)")->check(CLI::PositiveNumber);
@@ -73,6 +76,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--dump", args->dump, "Write every sample (plant state, desired, target, reference) to this file");
   cmd->add_flag("--no-hand-written", args->no_hand, "Do not run the hand-written search");
   cmd->add_flag("--no-runner", args->no_runner, "Do not time the scenario runner end to end");
+  cmd->add_flag("--realtime", args->realtime,
+                "Measure locked in memory (mlockall), pinned to one CPU, under SCHED_FIFO; needs root or CAP_SYS_NICE");
   cmd->add_flag("--check", args->check, "Exit 1 unless the counts hold (0 allocations, bounds, agreement)");
   cmd->add_option("--format", args->format, "text or json")->check(CLI::IsMember({"text", "json"}))->capture_default_str();
   cmd->callback([args, &exit_code] { exit_code = bench(*args); });

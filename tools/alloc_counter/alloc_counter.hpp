@@ -1,6 +1,8 @@
-// Counts heap allocations made through operator new on this thread while a scope is armed, so a
-// test can say "this call allocates nothing". The replacement operators live in alloc_counter.cpp;
-// disarmed (the default, and on every other thread) they only forward to malloc/free.
+// Counts the heap allocations made on this thread while it is armed, so that `kbc bench` and the
+// tests can say "this call allocates nothing". alloc_counter.cpp replaces the global operator
+// new/delete and malloc/calloc/realloc/free (forwarding to glibc's allocator); disarmed (the default,
+// and on every other thread) they only forward. Linked (the kbc_alloc_counter object library) into
+// the kbc executable and the test binary only, never into the libraries a host links.
 #pragma once
 
 #include <cstddef>

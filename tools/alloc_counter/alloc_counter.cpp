@@ -1,12 +1,11 @@
-// The kbc binary's allocation counter for `kbc bench`: replacement global operator new/delete and
+// The allocation counter of alloc_counter.hpp: replacement global operator new/delete and
 // malloc/calloc/realloc that count, on the calling thread and only while armed, every heap
-// allocation, then forward to glibc's allocator. Linked into the kbc executable only, never into
-// the libraries a host links.
-#include <cstddef>
+// allocation, then forward to glibc's allocator. One source for the kbc executable (kbc bench) and
+// the test binary; never linked into the libraries a host links.
+#include "alloc_counter.hpp"
+
 #include <cstdlib>
 #include <new>
-
-#include "bench.hpp"
 
 extern "C" {
 void* __libc_malloc(std::size_t size);
@@ -54,11 +53,10 @@ void* aligned(std::size_t size, std::align_val_t alignment) noexcept {
 }
 }  // namespace
 
-namespace kbc::bench::alloc {
+namespace alloc_counter {
 void arm(bool on) noexcept { armed = on; }
 std::size_t count() noexcept { return counted; }
-bool counting() noexcept { return true; }
-}  // namespace kbc::bench::alloc
+}  // namespace alloc_counter
 
 #if KBC_REPLACE_MALLOC
 extern "C" {
