@@ -13,6 +13,10 @@ add_library(kbc_engine
   src/rules/agenda.cpp
   src/rules/trace.cpp
   src/rules/engine.cpp
+  src/rules/engine_compiled.cpp
+  src/rules/engine_plan.cpp
+  src/rules/engine_memory.cpp
+  src/rules/engine_match.cpp
   src/rules/backward.cpp
   src/control/controller.cpp
   src/yaml/yaml_reader.cpp

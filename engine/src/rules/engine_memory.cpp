@@ -1,0 +1,361 @@
+// Working memory as matching sees it: facts, parameters, pass bits (alpha memories), gates, equality indexes.
+#include <algorithm>
+#include <cmath>
+
+#include "rules/engine_plan.hpp"
+
+namespace kbc {
+
+using detail::check;
+using detail::holds;
+using detail::same_value;
+using detail::Test;
+
+// --- Matching state -------------------------------------------------------------------------
+
+// A rule gained (delta < 0) or lost (delta > 0) a reason not to match; when it becomes able to
+// match, its patterns without own conditions join their template's open list, and leave it when not.
+void Engine::activity_change(int rule, int delta) {
+  const int before = inactive_[rule];
+  inactive_[rule] += delta;
+  if ((before == 0) == (inactive_[rule] == 0)) return;
+  const Rule& r = rules_->rules[rule];
+  const Plan::RulePlan& rp = plan_->rules[rule];
+  for (std::size_t p = 0; p < r.patterns.size(); ++p) {
+    const int t = r.patterns[p].template_index;
+    const int ref = rp.ref[p];
+    if (plan_->templates[t].refs[ref].bit >= 0) continue;
+    auto& open = open_refs_[t];
+    auto& position = open_position_[t];
+    if (inactive_[rule] == 0) {
+      position[ref] = static_cast<int>(open.size());
+      open.push_back(ref);  // capacity reserved: at most every open reference
+    } else {
+      const int at = position[ref];
+      position[open.back()] = at;
+      open[at] = open.back();
+      open.pop_back();
+      position[ref] = -1;
+    }
+  }
+}
+
+void Engine::count_change(int template_index, int ref, int delta) {
+  const int rule = plan_->templates[template_index].refs[ref].rule;
+  if (plan_->rules[rule].patterns == 1) return;  // its pass bit says all: no memory to count
+  int& count = pass_count_[template_index][ref];
+  const int before = count;
+  count += delta;
+  if (before == 0 && count > 0) activity_change(rule, -1);
+  else if (before > 0 && count == 0) activity_change(rule, +1);
+}
+
+// The template's live fact count went from 0 to 1 (delta +1) or from 1 to 0 (delta -1).
+void Engine::live_change(int template_index, int delta) {
+  for (int ref : plan_->templates[template_index].open)
+    activity_change(plan_->templates[template_index].refs[ref].rule, -delta);
+}
+
+void Engine::set_pass(int template_index, int local, int ref, bool pass) {
+  const Plan::TemplatePlan& tp = plan_->templates[template_index];
+  const int bit = tp.refs[ref].bit;
+  std::uint64_t& word = pass_[template_index][static_cast<std::size_t>(local) * tp.words + bit / 64];
+  const std::uint64_t mask = std::uint64_t{1} << (bit % 64);
+  if (((word & mask) != 0) == pass) return;
+  word ^= mask;
+  if (!tp.small) {
+    int* list = passing_[template_index].data() + static_cast<std::size_t>(local) * tp.bit_ref.size();
+    int& size = passing_size_[template_index][local];
+    if (pass) {
+      list[size++] = bit;
+    } else {
+      int i = 0;
+      while (list[i] != bit) ++i;
+      list[i] = list[--size];
+    }
+  }
+  count_change(template_index, ref, pass ? +1 : -1);
+}
+
+// Whether a fact passes a pattern's own conditions; each condition's outcome is kept until a slot
+// (or parameter) it reads changes.
+bool Engine::alpha_holds(int template_index, int ref, int local, const double* slots) {
+  const Plan::TemplatePlan& tp = plan_->templates[template_index];
+  const double* const all[max_patterns_per_rule] = {slots, slots, slots, slots};  // one pattern: any position is it
+  const double* parameters = parameters_.data();
+  const int* id = tp.ref_conds.data() + tp.ref_conds_begin[ref];
+  const int* end = tp.ref_conds.data() + tp.ref_conds_begin[ref + 1];
+  if (!tp.small) {  // many conditions: tested afresh, cheapest first
+    for (; id != end; ++id)
+      if (!check(tp.alpha[*id], all, parameters)) return false;
+    return true;
+  }
+  std::uint64_t& valid = alpha_valid_[template_index][local];
+  std::uint64_t& value = alpha_true_[template_index][local];
+  for (; id != end; ++id) {
+    const std::uint64_t m = std::uint64_t{1} << *id;
+    if (!(valid & m)) {
+      valid |= m;
+      if (check(tp.alpha[*id], all, parameters)) value |= m;
+      else value &= ~m;
+    }
+    if (!(value & m)) return false;
+  }
+  return true;
+}
+
+// Recomputes which patterns a changed fact passes: only the candidates the range indexes give, and
+// of those only the ones whose own conditions read a slot that changed.
+void Engine::update_alpha(FactId fact) {
+  const int t = memory_.template_of(fact);
+  const Plan::TemplatePlan& tp = plan_->templates[t];
+  const std::uint32_t changed = changed_slots_[fact];  // cleared by match_fact
+  if (tp.words == 0) return;
+  const int local = local_of(fact);
+  const double* slots = memory_.slots(fact);
+  const double* const all[max_patterns_per_rule] = {slots, slots, slots, slots};
+  const double* parameters = parameters_.data();
+  std::uint64_t* row = pass_[t].data() + static_cast<std::size_t>(local) * tp.words;
+  const int* rule_of = tp.ref_rule.data();
+  const int* bit_of = tp.ref_bit.data();
+  const std::uint32_t* reads = tp.ref_reads.data();
+  const char* gate = gate_.data();
+
+  if (tp.small) {  // one word of bits: candidates, conditions and passes all in registers
+    std::uint64_t& valid_word = alpha_valid_[t][local];
+    std::uint64_t& value_word = alpha_true_[t][local];
+    std::uint64_t valid = valid_word, value = value_word, affected = 0;
+    for (std::uint32_t left = changed; left; left &= left - 1) {
+      const auto s = static_cast<std::size_t>(__builtin_ctz(left));
+      if (s >= tp.slot_readers.size()) break;
+      valid &= ~tp.slot_readers[s];
+      affected |= tp.slot_bits[s];
+    }
+    std::uint64_t candidates = tp.unindexed_bits;
+    for (const Plan::Range& range : tp.ranges) {
+      const int cell = range.cell(slots[range.slot]);
+      if (cell >= 0) candidates |= range.cell_bits[cell];
+    }
+    const std::uint64_t frozen = frozen_[t][0];  // a gated-off rule's bits wait until its gate opens
+    const std::uint64_t old = row[0];
+    candidates &= ~frozen;
+    std::uint64_t fresh = (old & candidates & ~affected) | (old & frozen);  // nothing they read changed
+    const std::uint64_t* need_of = tp.bit_need.data();
+    const Test* conditions = tp.alpha.data();
+    for (std::uint64_t todo = candidates & affected; todo; todo &= todo - 1) {
+      const int bit = __builtin_ctzll(todo);
+      const std::uint64_t need = need_of[bit];
+      if (need & valid & ~value) continue;  // a condition already known false
+      bool pass = true;
+      for (std::uint64_t missing = need & ~valid; missing; missing &= missing - 1) {
+        const int id = __builtin_ctzll(missing);  // cheapest first: ids are in order of cost
+        const std::uint64_t m = std::uint64_t{1} << id;
+        valid |= m;
+        if (check(conditions[id], all, parameters)) {
+          value |= m;
+        } else {
+          value &= ~m;
+          pass = false;
+          break;
+        }
+      }
+      if (pass) fresh |= std::uint64_t{1} << bit;
+    }
+    valid_word = valid;
+    value_word = value;
+    row[0] = fresh;
+    for (std::uint64_t diff = (old ^ fresh) & tp.joined_bits; diff; diff &= diff - 1) {
+      const int b = __builtin_ctzll(diff);
+      count_change(t, tp.bit_ref[b], (fresh >> b) & 1 ? +1 : -1);
+    }
+    return;
+  }
+
+  // Many patterns: the candidates' conditions, each tested at most once in this update.
+  if (++generation_ == 0) {
+    std::fill(seen_generation_.begin(), seen_generation_.end(), 0);
+    std::fill(marked_.begin(), marked_.end(), 0);
+    generation_ = 1;
+  }
+  const std::uint32_t now = generation_;
+  const std::size_t bits = tp.bit_ref.size();
+  int* list = passing_[t].data() + static_cast<std::size_t>(local) * bits;
+  int& size = passing_size_[t][local];
+  std::vector<int>& fresh = scratch_refs_;
+  fresh.clear();
+  auto condition = [&](int id) {
+    if (seen_generation_[id] != now) {
+      seen_generation_[id] = now;
+      seen_value_[id] = check(tp.alpha[id], all, parameters);
+    }
+    return seen_value_[id] != 0;
+  };
+  auto consider = [&](int ref) {
+    if (!gate[rule_of[ref]]) return;  // a gated-off rule's bits wait until its gate opens
+    const int bit = bit_of[ref];
+    if ((reads[ref] & changed) == 0) {
+      if ((row[bit >> 6] >> (bit & 63)) & 1) fresh.push_back(bit);
+      return;
+    }
+    for (int i = tp.ref_conds_begin[ref]; i < tp.ref_conds_begin[ref + 1]; ++i)
+      if (!condition(tp.ref_conds[i])) return;
+    fresh.push_back(bit);
+  };
+  for (int ref : tp.unindexed) consider(ref);
+  for (const Plan::Range& range : tp.ranges) {
+    const int cell = range.cell(slots[range.slot]);
+    if (cell < 0) continue;
+    for (int i = range.offsets[cell]; i < range.offsets[cell + 1]; ++i) consider(range.refs[i]);
+  }
+  for (int i = 0; i < size; ++i)  // a gated-off rule keeps its bits
+    if (!gate[rule_of[tp.bit_ref[list[i]]]]) fresh.push_back(list[i]);
+  for (int bit : fresh) marked_[bit] = now;
+  for (int i = 0; i < size; ++i) {
+    const int bit = list[i];
+    if (marked_[bit] == now) continue;
+    row[bit >> 6] &= ~(std::uint64_t{1} << (bit & 63));
+    count_change(t, tp.bit_ref[bit], -1);
+  }
+  for (int bit : fresh) {
+    const std::uint64_t m = std::uint64_t{1} << (bit & 63);
+    if (row[bit >> 6] & m) continue;
+    row[bit >> 6] |= m;
+    count_change(t, tp.bit_ref[bit], +1);
+  }
+  std::copy(fresh.begin(), fresh.end(), list);
+  size = static_cast<int>(fresh.size());
+}
+
+// Retests one pattern's own conditions on every live fact of its template.
+void Engine::refresh_alpha(int template_index, int ref) {
+  for (FactId fact : memory_.facts_of(template_index))
+    set_pass(template_index, local_of(fact), ref, alpha_holds(template_index, ref, local_of(fact), memory_.slots(fact)));
+}
+
+// A parameter that own conditions read has changed: forget those conditions' outcomes on every
+// fact, and retest the patterns that have them.
+void Engine::refresh_alpha_for_parameter(int parameter) {
+  for (const auto& [t, id] : plan_->conditions_by_parameter[parameter]) {
+    if (!plan_->templates[t].small) continue;  // nothing kept
+    for (std::uint64_t& valid : alpha_valid_[t]) valid &= ~(std::uint64_t{1} << id);
+  }
+  for (const auto& [t, ref] : plan_->alpha_by_parameter[parameter])
+    if (gate_[plan_->templates[t].refs[ref].rule]) refresh_alpha(t, ref);
+}
+
+void Engine::update_gates(int parameter) {
+  for (int rule : plan_->gates_by_parameter[parameter]) {
+    bool gate = true;
+    for (const Test& t : plan_->rules[rule].gate) gate = gate && holds(t, nullptr, parameters_.data());
+    if (gate == static_cast<bool>(gate_[rule])) continue;
+    gate_[rule] = gate;
+    const Rule& r = rules_->rules[rule];
+    if (r.is_goal_rule()) continue;
+    for (std::size_t p = 0; p < r.patterns.size(); ++p) {
+      const int t = r.patterns[p].template_index;
+      const int ref = plan_->rules[rule].ref[p];
+      const int bit = plan_->templates[t].refs[ref].bit;
+      if (bit < 0) continue;
+      frozen_[t][bit / 64] ^= std::uint64_t{1} << (bit % 64);
+      if (gate) refresh_alpha(t, ref);  // its bits are stale
+    }
+    activity_change(rule, gate ? -1 : +1);
+  }
+}
+
+// Equality indexes: the live facts of a template sorted by one slot's value, then assertion order.
+void Engine::index_insert(int index, FactId fact) {
+  const double value = memory_.slots(fact)[plan_->equality[index].second];
+  if (std::isnan(value)) return;  // equal to nothing
+  auto& entries = equality_[index];
+  const IndexEntry entry{value, assert_order_[fact], fact};
+  auto at = std::lower_bound(entries.begin(), entries.end(), entry, [](const IndexEntry& a, const IndexEntry& b) {
+    return a.value < b.value || (!(b.value < a.value) && a.order < b.order);
+  });
+  entries.insert(at, entry);  // capacity reserved: at most every fact of the template
+}
+
+void Engine::index_erase(int index, FactId fact, double value) {
+  if (std::isnan(value)) return;
+  auto& entries = equality_[index];
+  const IndexEntry entry{value, assert_order_[fact], fact};
+  auto at = std::lower_bound(entries.begin(), entries.end(), entry, [](const IndexEntry& a, const IndexEntry& b) {
+    return a.value < b.value || (!(b.value < a.value) && a.order < b.order);
+  });
+  if (at != entries.end() && at->fact == fact) entries.erase(at);
+}
+
+void Engine::write_slot(FactId fact, int slot, double value) {
+  changed_slots_[fact] |= 1u << slot;
+  double& current = memory_.slots(fact)[slot];
+  const int index = plan_->templates[memory_.template_of(fact)].slot_index[slot];
+  if (index < 0) {
+    current = value;
+    return;
+  }
+  index_erase(index, fact, current);
+  current = value;
+  index_insert(index, fact);
+}
+
+// --- Facts and parameters -------------------------------------------------------------------
+
+FactId Engine::assert_fact(int template_index) {
+  const FactId fact = memory_.assert_fact(template_index);
+  if (fact == no_fact) {
+    capacity_exceeded_ = true;
+    return no_fact;
+  }
+  assert_order_[fact] = ++assertions_;
+  changed_slots_[fact] = ~0u;  // every slot is new
+  {
+    const std::size_t refs = plan_->templates[template_index].refs.size();
+    const std::size_t local = static_cast<std::size_t>(local_of(fact));
+    for (std::size_t ref = 0; ref < refs; ++ref) nothing_[template_index][ref * facts_per_template_ + local] = 0;
+  }
+  const Plan::TemplatePlan& tp = plan_->templates[template_index];
+  for (int index : tp.slot_index)
+    if (index >= 0) index_insert(index, fact);
+  if (memory_.facts_of(template_index).size() == 1) live_change(template_index, +1);
+  mark_changed(fact);
+  return fact;
+}
+
+void Engine::retract(FactId fact) {
+  if (!memory_.alive(fact)) return;
+  agenda_.remove_with_fact(fact);
+  const int t = memory_.template_of(fact);
+  const Plan::TemplatePlan& tp = plan_->templates[t];
+  std::uint64_t* row = pass_[t].data() + static_cast<std::size_t>(local_of(fact)) * tp.words;
+  for (int w = 0; w < tp.words; ++w) {
+    while (row[w]) {
+      const int b = __builtin_ctzll(row[w]);
+      row[w] &= row[w] - 1;
+      count_change(t, tp.bit_ref[w * 64 + b], -1);
+    }
+  }
+  if (!tp.small) passing_size_[t][local_of(fact)] = 0;
+  for (std::size_t s = 0; s < tp.slot_index.size(); ++s)
+    if (tp.slot_index[s] >= 0) index_erase(tp.slot_index[s], fact, memory_.slots(fact)[s]);
+  memory_.retract(fact);
+  if (memory_.facts_of(t).empty()) live_change(t, -1);
+  is_changed_[fact] = 0;  // a stale entry in changed_ is skipped by settle()
+}
+
+void Engine::set_slot(FactId fact, int slot, double value) {
+  const double current = memory_.slots(fact)[slot];
+  if (same_value(current, value)) return;
+  write_slot(fact, slot, value);
+  memory_.touch(fact);  // recency is the time of the latest change, not of the first in a batch
+  mark_changed(fact);
+}
+
+void Engine::set_parameter(int index, double value) {
+  if (same_value(parameters_[index], value)) return;
+  parameters_[index] = value;
+  parameter_changed_[index] = 1;
+  any_parameter_changed_ = true;
+  update_gates(index);
+}
+
+}  // namespace kbc

@@ -1,0 +1,98 @@
+// Engine::Plan, the rule base compiled for matching (internal to the engine; built by engine_plan.cpp).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "kbc/rules/engine.hpp"
+#include "rules/engine_compiled.hpp"
+
+namespace kbc {
+
+struct Engine::Plan {
+  struct Step {  // an action, compactly: what execute() needs for a set_slot
+    ActionKind kind = ActionKind::halt;
+    bool indexed = false;     // set_slot of a slot an equality index keeps
+    std::uint8_t pattern = 0;
+    std::int32_t slot = 0;
+  };
+  struct Join { int other; int other_slot; int index; };  // this pattern's slot == other's slot, by index
+  struct RulePlan {
+    std::vector<detail::Test> gate;                 // conditions on parameters only
+    std::vector<std::vector<detail::Test>> stage;   // every condition of each stage, cheapest first
+    std::vector<std::vector<detail::Test>> beta;    // the stage's conditions that read an earlier pattern too
+    std::vector<std::vector<Join>> joins;           // per position: equality joins that can look it up
+    std::vector<int> ref;                           // per position: its reference in the template's plan
+    std::vector<int> gate_parameters;
+    int patterns = 0, salience = 0, group = 0;
+    std::vector<detail::Value> values;              // per action (an assertion: per slot), in order
+    std::vector<Step> steps;                        // per action
+    std::vector<int> templates, bits;               // per position: its template and pass bit
+    std::vector<std::uint32_t> reads;               // per position: the slots any of the rule's conditions read there
+    // [position * (max_patterns_per_rule + 1) + fixed position + 1]: the join that looks this
+    // position up when `fixed position` (-1: none) is bound first, or -1.
+    std::vector<int> join_for;
+  };
+  struct Ref {
+    int rule = 0, position = 0;
+    int bit = -1;            // -1: no own conditions, the pattern passes every live fact
+    std::vector<int> alpha;  // its own conditions: indexes into TemplatePlan::alpha, cheapest first
+    std::uint32_t reads = 0; // slots its own conditions read
+  };
+  struct Range {  // the references keyed on one slot, by the cell of the slot's value
+    int slot = 0;
+    std::vector<double> ends;  // distinct endpoints, sorted; cell 2i+1 is ends[i], cell 2i the gap before it
+    std::vector<int> offsets;  // cell c holds refs[offsets[c] .. offsets[c+1])
+    std::vector<int> refs;
+    std::vector<std::uint64_t> cell_bits;  // small templates: the pass bits of each cell's references
+    int cell(double v) const {
+      if (std::isnan(v)) return -1;
+      const auto i = static_cast<int>(std::lower_bound(ends.begin(), ends.end(), v) - ends.begin());
+      return i < static_cast<int>(ends.size()) && ends[i] == v ? 2 * i + 1 : 2 * i;
+    }
+  };
+  struct TemplatePlan {
+    std::vector<Ref> refs;
+    std::vector<int> bit_ref;     // bit -> reference
+    int words = 0;                // 64-bit words of pass bits per fact
+    std::vector<detail::Test> alpha;  // distinct own conditions of the template's patterns, cheapest first
+    std::vector<int> ref_rule, ref_bit, ref_conds_begin, ref_conds;  // per reference (flat): rule, bit, own conditions
+    std::vector<std::uint32_t> ref_reads;
+    std::vector<std::uint64_t> ref_need;       // per reference: its own conditions as a mask (small templates)
+    std::vector<std::uint64_t> slot_readers;   // per slot: the own conditions that read it (small templates)
+    bool small = false;                        // at most 64 own conditions and 64 references with some
+    // Small templates, by pass bit: the references not indexed, each bit's own conditions, and per
+    // slot the bits whose own conditions read it.
+    std::uint64_t unindexed_bits = 0;
+    std::uint64_t joined_bits = 0;  // the bits of rules with more than one pattern (their memories are counted)
+    std::vector<std::uint64_t> bit_need, slot_bits;
+    std::vector<int> unindexed;   // references with own conditions but no constant band to index them by
+    std::vector<int> open;        // references without own conditions
+    std::vector<Range> ranges;
+    std::vector<int> slot_index;  // per slot: its equality index, or -1
+  };
+  std::vector<RulePlan> rules;
+  std::vector<TemplatePlan> templates;
+  std::vector<std::pair<int, int>> equality;                            // index -> (template, slot)
+  std::vector<std::vector<std::pair<int, int>>> alpha_by_parameter;     // parameter -> (template, reference)
+  std::vector<std::vector<std::pair<int, int>>> conditions_by_parameter;  // parameter -> (template, own condition)
+  std::vector<std::vector<int>> gates_by_parameter;                    // parameter -> rules
+  std::vector<std::vector<int>> rules_by_parameter;                    // parameter -> forward rules reading it
+  int max_words = 0;
+  std::size_t max_refs = 0;
+
+  explicit Plan(const RuleBase& base);
+  int equality_index(int template_index, int slot) {
+    int& id = templates[template_index].slot_index[slot];
+    if (id < 0) {
+      id = static_cast<int>(equality.size());
+      equality.emplace_back(template_index, slot);
+    }
+    return id;
+  }
+};
+
+}  // namespace kbc
