@@ -126,7 +126,7 @@ TEST_CASE("the irrelevant rules are what they say: other templates, groups, band
   CHECK(kbc::bench::with_irrelevant_rules("kbc: 1\nrules:\n  - name: r\n", 1, 1, why).empty());
 }
 
-TEST_CASE("--realtime measures the same counts, says what took effect and puts the thread back", "[counts]") {
+TEST_CASE("kbc bench --realtime measures the same counts, says what took effect and puts the thread back", "[counts]") {
   const int policy_before = sched_getscheduler(0);
   cpu_set_t cpus_before;
   REQUIRE(sched_getaffinity(0, sizeof cpus_before, &cpus_before) == 0);

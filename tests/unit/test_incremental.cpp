@@ -7,6 +7,7 @@
 
 #include "kbc/plants/arx_servo.hpp"
 #include "kbc/predictors/self_tuning.hpp"
+#include "hand_set_model.hpp"
 #include "paper_loop.hpp"
 #include "runner.hpp"
 
@@ -67,11 +68,7 @@ TEST_CASE("the incremental model sums the predicted increments onto X(k) and is 
   options.warmup = 1;
   kbc::SelfTuningPredictor predictor(1, options);
   auto state = predictor.make_state();
-  auto& axis = static_cast<kbc::SelfTuningState&>(*state).axes[0];
-  // A hand-set model: ΔX(k+1) = 0.5 ΔX(k) + 0.8 ΔXr(k).
-  kbc::RlsVector theta(4);
-  theta << 0.5, 0.0, 0.8, 0.0;
-  axis.rls.set_theta(theta);
+  auto& axis = hand_set_model(*state, 0.5, 0.0, 0.8, 0.0);  // ΔX(k+1) = 0.5 ΔX(k) + 0.8 ΔXr(k)
   axis.outputs[0] = 2.0;     // X(k)
   axis.outputs[1] = 1.0;     // X(k-1)
   axis.references[0] = 3.0;  // Xr(k-1)
@@ -84,8 +81,7 @@ TEST_CASE("the incremental model sums the predicted increments onto X(k) and is 
   options.horizon = 2;
   kbc::SelfTuningPredictor two(1, options);
   auto state2 = two.make_state();
-  auto& axis2 = static_cast<kbc::SelfTuningState&>(*state2).axes[0];
-  axis2.rls.set_theta(theta);
+  auto& axis2 = hand_set_model(*state2, 0.5, 0.0, 0.8, 0.0);
   axis2.outputs = axis.outputs;
   axis2.references = axis.references;
   two.begin_sample(*state2, &nominal);

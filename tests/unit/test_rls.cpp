@@ -6,6 +6,7 @@
 #include "kbc/plants/arx_servo.hpp"
 #include "kbc/predictors/rls.hpp"
 #include "kbc/predictors/self_tuning.hpp"
+#include "hand_set_model.hpp"
 #include "paper_loop.hpp"
 
 namespace {
@@ -95,11 +96,7 @@ TEST_CASE("eq. (6) scales the first prediction by Xr/Xd and falls back to the af
   options.warmup = 1;
   kbc::SelfTuningPredictor predictor(1, options);
   auto state = predictor.make_state();
-  auto& axis = static_cast<kbc::SelfTuningState&>(*state).axes[0];
-  // A hand-set model: y(k+1) = 0.5 y(k) + 0.8 r(k).
-  kbc::RlsVector theta(4);
-  theta << 0.5, 0.0, 0.8, 0.0;
-  axis.rls.set_theta(theta);
+  auto& axis = hand_set_model(*state, 0.5, 0.0, 0.8, 0.0);  // y(k+1) = 0.5 y(k) + 0.8 r(k)
   axis.outputs[0] = 2.0;
   double nominal = 4.0;
   predictor.begin_sample(*state, &nominal);
