@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <ctime>
 #include <iomanip>
 #include <sstream>
 
@@ -28,18 +29,32 @@ std::string read_file(const std::string& path) {
   return s.str();
 }
 
-// Loads the rule file (or text) `repeats` times; the median time in ms.
-double load_time_ms(const std::string& file, const std::string& text, int repeats) {
-  std::vector<double> times;
+double thread_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+}
+
+// Loads the rule file (or text) `repeats` times: the median wall-clock and CPU (this thread's) times in
+// ms. On a loaded machine the wall clock counts the time the process waited for a CPU; the CPU time not.
+void time_loading(const std::string& file, const std::string& text, int repeats, BenchReport& report) {
+  std::vector<double> wall, cpu;
   for (int i = 0; i < repeats; ++i) {
     Diagnostics d;
+    const double c0 = thread_cpu_ms();
     const auto t0 = Clock::now();
     auto rules = text.empty() ? RuleBase::load_file(file, d) : RuleBase::load_string(text, file, d);
     const auto t1 = Clock::now();
-    if (!rules) return std::nan("");
-    times.push_back(microseconds(t0, t1) / 1000.0);
+    const double c1 = thread_cpu_ms();
+    if (!rules) {
+      report.load_ms = report.load_cpu_ms = std::nan("");
+      return;
+    }
+    wall.push_back(microseconds(t0, t1) / 1000.0);
+    cpu.push_back(c1 - c0);
   }
-  return percentiles(times).median;
+  report.load_ms = percentiles(wall).median;
+  report.load_cpu_ms = percentiles(cpu).median;
 }
 }  // namespace
 
@@ -77,7 +92,7 @@ std::optional<BenchReport> run_bench(const Scenario& scenario_in, const BenchOpt
     scenario.rules = rules;
   }
   report.rules = static_cast<int>(scenario.rules->rules.size());
-  report.load_ms = load_time_ms(scenario.rules->source_file, irrelevant_text, options.load_repeats);
+  time_loading(scenario.rules->source_file, irrelevant_text, options.load_repeats, report);
 
   // The scenario runner end to end, as `kbc run` runs it (no tracing, no output): best of three.
   if (options.runner && options.axes <= 0 && options.irrelevant <= 0) {

@@ -74,7 +74,7 @@ struct BenchReport {
   long firing_cap_samples = 0, fault_samples = 0;
   // Bounds the counts must stay within: per axis and sample, iterations <= N and firings <= 2 N + 3.
   int iteration_bound = 0, firing_bound = 0;
-  double load_ms = 0;  // median time to load the rule file
+  double load_ms = 0, load_cpu_ms = 0;  // median time to load the rule file: wall clock, this thread's CPU
   double runner_samples_per_second = 0, runner_seconds = 0;
   long runner_steps = 0;
   bool allocations_counted = false;

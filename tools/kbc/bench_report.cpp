@@ -105,7 +105,8 @@ std::string bench_json(const BenchReport& r) {
       << ", \"reference_mismatches\": " << r.plain_mismatches << "},\n"
       << "  \"ratio_to_without_irrelevant_rules\": " << num(r.ratio_to_plain) << ",\n";
   realtime_json(o, r.realtime);
-  o << "  \"load_ms\": " << num(r.load_ms) << ",\n";
+  o << "  \"load_ms\": " << num(r.load_ms) << ",\n"
+    << "  \"load_cpu_ms\": " << num(r.load_cpu_ms) << ",\n";
   if (r.runner_steps > 0)
     o << "  \"runner\": {\"steps\": " << r.runner_steps << ", \"seconds\": " << num(r.runner_seconds)
       << ", \"samples_per_second\": " << num(r.runner_samples_per_second) << "}\n";
@@ -153,7 +154,8 @@ void print_bench_table(std::ostream& out, const BenchReport& r) {
         << r.realtime.pauses << " pauses of " << r.realtime.pause_us << " us; while measuring "
         << r.realtime.involuntary_switches << " preemptions, " << r.realtime.minor_faults << " minor and "
         << r.realtime.major_faults << " major page faults\n";
-  out << std::setprecision(3) << "rule file loads in " << r.load_ms << " ms (median)\n";
+  out << std::setprecision(3) << "rule file loads in " << r.load_ms << " ms (median; " << r.load_cpu_ms
+      << " ms of CPU)\n";
   if (r.runner_steps > 0)
     out << "scenario runner end to end: " << std::setprecision(0) << r.runner_samples_per_second << " samples/s ("
         << r.runner_steps << " steps in " << std::setprecision(4) << r.runner_seconds << " s)\n";
