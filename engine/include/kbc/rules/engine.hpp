@@ -93,7 +93,7 @@ class Engine {
   std::uint64_t rejected_parameter_writes() const { return rejected_parameter_writes_; }
 
  private:
-  // The rule base compiled for matching (engine.cpp): conditions as native comparisons where they
+  // The rule base compiled for matching (engine_plan.hpp): conditions as native comparisons where they
   // are `x op y` over slots, parameters and constants (with abs), each template's distinct
   // one-pattern conditions, range indexes over their constant bands, equality joins. Immutable and
   // shared by copies of the engine.
@@ -153,7 +153,7 @@ class Engine {
   std::array<FactId, max_patterns_per_rule> binding_{};
   std::array<const double*, max_patterns_per_rule> bound_slots_{};
 
-  // Matching state (see engine.cpp): per rule whether its parameter-only conditions hold and how
+  // Matching state (see engine_memory.cpp, engine_match.cpp): per rule whether its parameter-only conditions hold and how
   // many reasons it has not to match (a pattern no live fact passes, a false gate); per template and
   // fact which patterns' one-pattern conditions it passes (a bit per pattern reference), how many
   // facts pass each, and the rules with no one-pattern conditions that can match now.
