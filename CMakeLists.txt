@@ -21,6 +21,9 @@ endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp 0.7 CONFIG REQUIRED)
+# libyaml (Debian libyaml-dev): the fast structural pass of the YAML reader (structure_check_fast.hpp).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(libyaml REQUIRED IMPORTED_TARGET yaml-0.1)
 find_package(spdlog 1.10 CONFIG REQUIRED)
 if(NOT TARGET yaml-cpp::yaml-cpp)  # yaml-cpp 0.7 exports an un-namespaced target
   add_library(yaml-cpp::yaml-cpp INTERFACE IMPORTED)

@@ -24,6 +24,7 @@ add_library(kbc_engine
   src/yaml/yaml_values.cpp
   src/yaml/did_you_mean.cpp
   src/yaml/structure_check.cpp
+  src/yaml/structure_check_fast.cpp
   src/yaml/text_scan.cpp)
 add_library(kbc::engine ALIAS kbc_engine)
 target_include_directories(kbc_engine
@@ -31,7 +32,7 @@ target_include_directories(kbc_engine
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # yaml-cpp is private: no public header includes it. kbc_warnings is a build-only flag set, kept out of the
 # exported link interface (a static kbc_engine would otherwise name it as $<LINK_ONLY:kbc_warnings>).
-target_link_libraries(kbc_engine PRIVATE yaml-cpp::yaml-cpp $<BUILD_INTERFACE:kbc_warnings>)
+target_link_libraries(kbc_engine PRIVATE yaml-cpp::yaml-cpp PkgConfig::libyaml $<BUILD_INTERFACE:kbc_warnings>)
 set_target_properties(kbc_engine PROPERTIES EXPORT_NAME engine)
 target_compile_features(kbc_engine PUBLIC cxx_std_17)  # the public headers need C++17; hosts get it too
 
@@ -39,4 +40,4 @@ target_compile_features(kbc_engine PUBLIC cxx_std_17)  # the public headers need
 # installed or exported: only kbc_scenario and the CLI link it).
 add_library(kbc_yaml_internal INTERFACE)
 target_include_directories(kbc_yaml_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(kbc_yaml_internal INTERFACE yaml-cpp::yaml-cpp)
+target_link_libraries(kbc_yaml_internal INTERFACE yaml-cpp::yaml-cpp PkgConfig::libyaml)

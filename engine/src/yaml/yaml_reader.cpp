@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "yaml/structure_check.hpp"
+#include "yaml/structure_check_fast.hpp"
 #include "yaml/text_scan.hpp"
 
 namespace kbc::yaml {
@@ -75,8 +76,10 @@ bool Reader::check_text(const std::string& text) {
   return true;
 }
 
-// Runs StructureCheck; false when the document cannot be read at all.
+// Runs StructureCheck; false when the document cannot be read at all. On libyaml's events first (a
+// tenth of the time); only a document that does not pass there is checked on yaml-cpp's, which says why.
 bool Reader::check_structure(const std::string& text) {
+  if (detail::structure_is_clean(text)) return true;
   StructureCheck check(text, file_, diagnostics_);
   try {
     std::istringstream in(text);
