@@ -6,6 +6,15 @@
 
 namespace kbc {
 
+namespace {
+// A regressor term from a newest-first series: x[i], or with the incremental model its increment
+// x[i] - x[i + 1].
+template <class Series>
+double term(const Series& x, int i, bool incremental) {
+  return incremental ? x[i] - x[i + 1] : x[i];
+}
+}  // namespace
+
 SelfTuningPredictor::SelfTuningPredictor(int axes, SelfTuningOptions options) : axes_(axes), options_(options) {
   // Default: the first sample at which the RLS has had as many updates as it has parameters.
   if (options_.warmup <= 0) options_.warmup = options_.output_order + options_.input_order + history_needed();
@@ -38,17 +47,14 @@ void SelfTuningPredictor::expect(PredictorState& state, const double* references
 RlsVector SelfTuningPredictor::regressor(const SelfTuningState& state, int axis_index) const {
   const auto& axis = state.axes[axis_index];
   const bool inc = options_.model == ModelForm::incremental;
-  auto term = [inc](const std::array<double, max_history>& history, int i) {
-    return inc ? history[i] - history[i + 1] : history[i];
-  };
   RlsVector phi(parameters());
-  for (int i = 0; i < options_.output_order; ++i) phi[i] = term(axis.outputs, i);
+  for (int i = 0; i < options_.output_order; ++i) phi[i] = term(axis.outputs, i, inc);
   int at = options_.output_order;
-  for (int j = 0; j < options_.input_order; ++j) phi[at++] = term(axis.references, options_.delay - 1 + j);
+  for (int j = 0; j < options_.input_order; ++j) phi[at++] = term(axis.references, options_.delay - 1 + j, inc);
   if (options_.coupling)
     for (int other = 0; other < axes_; ++other)
       if (other != axis_index)
-        for (int j = 0; j < options_.input_order; ++j) phi[at++] = term(state.axes[other].references, options_.delay - 1 + j);
+        for (int j = 0; j < options_.input_order; ++j) phi[at++] = term(state.axes[other].references, options_.delay - 1 + j, inc);
   if (options_.offset) phi[at] = 1.0;
   return phi;
 }
@@ -115,13 +121,12 @@ double SelfTuningPredictor::iterate_model(const SelfTuningState& state, int axis
   for (int i = 0; i < max_history && h + i < static_cast<int>(y.size()); ++i) y[h + i] = axis.outputs[i];
   for (int i = 1; i < max_history && h + i < static_cast<int>(r.size()); ++i) r[h + i] = axis.references[i - 1];
   for (int i = 0; i <= h; ++i) r[i] = reference;  // Xr(k), Xr(k+1), ... held
-  auto term = [inc](const std::array<double, max_history + 8>& x, int i) { return inc ? x[i] - x[i + 1] : x[i]; };
   for (int step = 1; step <= h; ++step) {
     const int now = h - step;  // index of X(k+step)
     double value = 0.0;
-    for (int i = 0; i < options_.output_order; ++i) value += theta[i] * term(y, now + 1 + i);
+    for (int i = 0; i < options_.output_order; ++i) value += theta[i] * term(y, now + 1 + i, inc);
     for (int j = 0; j < options_.input_order; ++j)
-      value += theta[options_.output_order + j] * term(r, now + options_.delay + j);
+      value += theta[options_.output_order + j] * term(r, now + options_.delay + j, inc);
     if (options_.coupling) {
       int at = options_.output_order + options_.input_order;
       for (int other = 0; other < axes_; ++other) {

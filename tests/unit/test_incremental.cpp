@@ -3,7 +3,6 @@
 // (positional) ARX without a constant term cannot represent.
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <random>
 
 #include "kbc/plants/arx_servo.hpp"
 #include "kbc/predictors/self_tuning.hpp"
@@ -14,8 +13,8 @@
 namespace {
 
 // The paper's linear loop, measured with a constant offset on its output (a sensor bias, or the
-// steady effect of a wrong gravity torque): returns the largest |one-step prediction error| over the
-// samples after `settle`, with a random reference so the model is identifiable.
+// steady effect of a wrong gravity torque): returns the largest |d-step prediction error| over the
+// samples after the first 40, with a random reference so the model is identifiable.
 double worst_prediction_error(kbc::ModelForm model, double offset, int horizon = 1) {
   kbc::ArxServo loop(paper_loop());
   auto plant = loop.make_state();
@@ -25,29 +24,14 @@ double worst_prediction_error(kbc::ModelForm model, double offset, int horizon =
   options.rls.initial_covariance = 1e6;
   kbc::SelfTuningPredictor predictor(1, options);
   auto state = predictor.make_state();
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> reference(-5, 5);
-  double applied = 0, worst = 0;
-  bool first = true;
-  for (int k = 0; k < 150; ++k) {
-    double y = 0;
-    loop.output(*plant, &y);
-    y += offset;
-    predictor.observe(*state, &y, first ? &y : &applied);
-    first = false;
-    applied = reference(rng);
-    predictor.begin_sample(*state, &applied);
-    if (k > 40) {
-      REQUIRE(predictor.ready(*state, 0));
-      const double predicted = predictor.predict(*state, 0, applied);
-      auto copy = plant->clone();  // the truth: the loop stepped `horizon` samples with the reference held
-      double truth = 0;
-      for (int i = 0; i < horizon; ++i) loop.step(*copy, &applied);
-      loop.output(*copy, &truth);
-      worst = std::max(worst, std::fabs(predicted - (truth + offset)));
-    }
-    loop.step(*plant, &applied);
-  }
+  double worst = 0;
+  drive_paper_loop(loop, *plant, predictor, *state, 11, 150, offset, [&](int k, double applied) {
+    if (k <= 40) return;
+    REQUIRE(predictor.ready(*state, 0));
+    const double predicted = predictor.predict(*state, 0, applied);
+    const double truth = output_ahead(loop, *plant, applied, horizon);  // the reference held `horizon` samples
+    worst = std::max(worst, std::fabs(predicted - (truth + offset)));
+  });
   return worst;
 }
 

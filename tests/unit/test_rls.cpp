@@ -62,32 +62,17 @@ TEST_CASE("the self-tuning predictor predicts the next output exactly once ident
   options.rls.initial_covariance = 1e6;
   kbc::SelfTuningPredictor predictor(1, options);
   auto state = predictor.make_state();
-  double applied = 0, y = 0;
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> reference(-5, 5);
-  bool first = true;
-  for (int k = 0; k < 100; ++k) {
-    loop.output(*plant, &y);
-    predictor.observe(*state, &y, first ? &y : &applied);
-    first = false;
-    applied = reference(rng);
-    predictor.begin_sample(*state, &applied);
-    if (k > 20) {
-      REQUIRE(predictor.ready(*state, 0));
-      const double predicted = predictor.predict(*state, 0, applied);
-      auto copy = plant->clone();
-      loop.step(*copy, &applied);
-      double truth = 0;
-      loop.output(*copy, &truth);
-      CHECK(predicted == Approx(truth).margin(1e-6));
-      // Affine: equal steps in the reference give equal steps in the prediction, of size b1 kp.
-      const double g1 = predictor.predict(*state, 0, applied + 1) - predicted;
-      const double g2 = predictor.predict(*state, 0, applied + 2) - predictor.predict(*state, 0, applied + 1);
-      CHECK(g1 == Approx(g2).epsilon(1e-12));
-      CHECK(g1 == Approx(closed_loop_coefficients()[2]).margin(1e-6));
-    }
-    loop.step(*plant, &applied);
-  }
+  drive_paper_loop(loop, *plant, predictor, *state, 5, 100, 0.0, [&](int k, double applied) {
+    if (k <= 20) return;
+    REQUIRE(predictor.ready(*state, 0));
+    const double predicted = predictor.predict(*state, 0, applied);
+    CHECK(predicted == Approx(output_ahead(loop, *plant, applied)).margin(1e-6));
+    // Affine: equal steps in the reference give equal steps in the prediction, of size b1 kp.
+    const double g1 = predictor.predict(*state, 0, applied + 1) - predicted;
+    const double g2 = predictor.predict(*state, 0, applied + 2) - predictor.predict(*state, 0, applied + 1);
+    CHECK(g1 == Approx(g2).epsilon(1e-12));
+    CHECK(g1 == Approx(closed_loop_coefficients()[2]).margin(1e-6));
+  });
 }
 
 TEST_CASE("eq. (6) scales the first prediction by Xr/Xd and falls back to the affine increment where Xd = 0", "[predictor]") {

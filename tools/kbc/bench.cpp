@@ -6,8 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <ctime>
+#include <fstream>
 #include <iomanip>
 #include <sstream>
 

@@ -48,43 +48,20 @@ void measure(const Scenario& scenario, BenchLoops& loops, BenchReport& report) {
     }
     const SampleInput input{k, y.data(), desired.data(), target.data()};
     const bool measured = k >= report.warmup;
-    double us_engine = 0, us_hand = 0;
-    std::size_t a0 = 0, a1 = 0;
+    double us_engine = 0, us_hand = 0, us_plain = 0;
     StepStatus status = StepStatus::ok;
-    auto engine_step = [&] {
-      a0 = alloc_counter::count();
-      alloc_counter::arm(true);
+    // One loop's step, timed, with its heap allocations counted after warm-up.
+    auto timed = [measured](auto&& step, double& us, std::size_t& allocations) {
+      alloc_counter::Scope counting;
       const auto t0 = Clock::now();
-      status = controller->step(input, r_engine.data());
+      step();
       const auto t1 = Clock::now();
-      alloc_counter::arm(false);
-      a1 = alloc_counter::count();
-      us_engine = microseconds(t0, t1);
-      if (measured) alloc_engine += a1 - a0;
+      us = microseconds(t0, t1);
+      if (measured) allocations += counting.allocations();
     };
-    auto hand_step = [&] {
-      a0 = alloc_counter::count();
-      alloc_counter::arm(true);
-      const auto t0 = Clock::now();
-      hand->step(input, r_hand.data());
-      const auto t1 = Clock::now();
-      alloc_counter::arm(false);
-      a1 = alloc_counter::count();
-      us_hand = microseconds(t0, t1);
-      if (measured) alloc_hand += a1 - a0;
-    };
-    double us_plain = 0;
-    auto plain_step = [&] {
-      a0 = alloc_counter::count();
-      alloc_counter::arm(true);
-      const auto t0 = Clock::now();
-      plain->step(input, r_plain.data());
-      const auto t1 = Clock::now();
-      alloc_counter::arm(false);
-      a1 = alloc_counter::count();
-      us_plain = microseconds(t0, t1);
-      if (measured) alloc_plain += a1 - a0;
-    };
+    auto engine_step = [&] { timed([&] { status = controller->step(input, r_engine.data()); }, us_engine, alloc_engine); };
+    auto hand_step = [&] { timed([&] { hand->step(input, r_hand.data()); }, us_hand, alloc_hand); };
+    auto plain_step = [&] { timed([&] { plain->step(input, r_plain.data()); }, us_plain, alloc_plain); };
     // Alternate which loop runs first, so that none always finds the caches warmed by another.
     if (k % 2 == 0) {
       engine_step();

@@ -55,40 +55,8 @@ RealtimeSection::RealtimeSection(RealtimeFigures& figures) : figures_(figures) {
   touch_stack();
   figures_.stack_prefault_kib = stack_prefault_kib;
 
-  if (sched_getaffinity(0, sizeof old_cpus_, &old_cpus_) == 0) {
-    int last = -1;
-    for (int cpu = CPU_SETSIZE - 1; cpu >= 0 && last < 0; --cpu)
-      if (CPU_ISSET(cpu, &old_cpus_)) last = cpu;
-    cpu_set_t one;
-    CPU_ZERO(&one);
-    CPU_SET(last, &one);
-    if (last >= 0 && sched_setaffinity(0, sizeof one, &one) == 0) {
-      restore_cpus_ = true;
-      figures_.cpu = last;
-    } else {
-      warn.push_back(failed("sched_setaffinity(CPU " + std::to_string(last) + ")", errno,
-                            "the thread may migrate between CPUs"));
-    }
-  } else {
-    warn.push_back(failed("sched_getaffinity", errno, "the thread may migrate between CPUs"));
-  }
-
-  const int get_error = pthread_getschedparam(pthread_self(), &old_policy_, &old_param_);
-  if (get_error == 0) {
-    sched_param param{};
-    param.sched_priority = priority;
-    const int error = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param);
-    if (error == 0) {
-      restore_scheduling_ = true;
-      figures_.sched_fifo = true;
-      figures_.priority = priority;
-    } else {
-      warn.push_back(failed("pthread_setschedparam(SCHED_FIFO, " + std::to_string(priority) + ")", error,
-                            "measuring under the normal scheduler"));
-    }
-  } else {
-    warn.push_back(failed("pthread_getschedparam", get_error, "measuring under the normal scheduler"));
-  }
+  pin_to_one_cpu();
+  enter_sched_fifo();
   figures_.busy_us = busy_us;
   figures_.pause_us = pause_us;
   rusage usage{};
@@ -106,6 +74,46 @@ void RealtimeSection::end() noexcept {
   figures_.involuntary_switches = usage.ru_nivcsw - switches_;
   figures_.minor_faults = usage.ru_minflt - minor_;
   figures_.major_faults = usage.ru_majflt - major_;
+}
+
+// Pins the thread to the last CPU it may run on.
+void RealtimeSection::pin_to_one_cpu() {
+  if (sched_getaffinity(0, sizeof old_cpus_, &old_cpus_) != 0) {
+    figures_.warnings.push_back(failed("sched_getaffinity", errno, "the thread may migrate between CPUs"));
+    return;
+  }
+  int last = -1;
+  for (int cpu = CPU_SETSIZE - 1; cpu >= 0 && last < 0; --cpu)
+    if (CPU_ISSET(cpu, &old_cpus_)) last = cpu;
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  CPU_SET(last, &one);
+  if (last < 0 || sched_setaffinity(0, sizeof one, &one) != 0) {
+    figures_.warnings.push_back(failed("sched_setaffinity(CPU " + std::to_string(last) + ")", errno,
+                                       "the thread may migrate between CPUs"));
+    return;
+  }
+  restore_cpus_ = true;
+  figures_.cpu = last;
+}
+
+void RealtimeSection::enter_sched_fifo() {
+  const int get_error = pthread_getschedparam(pthread_self(), &old_policy_, &old_param_);
+  if (get_error != 0) {
+    figures_.warnings.push_back(failed("pthread_getschedparam", get_error, "measuring under the normal scheduler"));
+    return;
+  }
+  sched_param param{};
+  param.sched_priority = priority;
+  const int error = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param);
+  if (error != 0) {
+    figures_.warnings.push_back(failed("pthread_setschedparam(SCHED_FIFO, " + std::to_string(priority) + ")", error,
+                                       "measuring under the normal scheduler"));
+    return;
+  }
+  restore_scheduling_ = true;
+  figures_.sched_fifo = true;
+  figures_.priority = priority;
 }
 
 RealtimeSection::~RealtimeSection() {

@@ -44,6 +44,8 @@ class RealtimeSection {
   }
 
  private:
+  void pin_to_one_cpu();    // each of these records what took effect, or a warning
+  void enter_sched_fifo();
   void pause() noexcept;
 
   RealtimeFigures& figures_;

@@ -24,10 +24,16 @@ std::string quoted(const std::string& text) {
   }
   return out + "\"";
 }
+// {"median": .., "p99": .., "p99_9": .., "max": .., "mean": .., "over_10us": .., "over_50us": ..}
+std::string percentiles_json(const Percentiles& p) {
+  std::ostringstream o;
+  o << "{\"median\": " << num(p.median) << ", \"p99\": " << num(p.p99) << ", \"p99_9\": " << num(p.p999)
+    << ", \"max\": " << num(p.max) << ", \"mean\": " << num(p.mean) << ", \"over_10us\": " << p.over_10us
+    << ", \"over_50us\": " << p.over_50us << "}";
+  return o.str();
+}
 void loop_json(std::ostream& o, const LoopFigures& f, const char* indent) {
-  o << "{\n" << indent << "  \"us_per_step\": {\"median\": " << num(f.us_per_step.median) << ", \"p99\": "
-    << num(f.us_per_step.p99) << ", \"p99_9\": " << num(f.us_per_step.p999) << ", \"max\": " << num(f.us_per_step.max) << ", \"mean\": " << num(f.us_per_step.mean)
-    << ", \"over_10us\": " << f.us_per_step.over_10us << ", \"over_50us\": " << f.us_per_step.over_50us << "},\n"
+  o << "{\n" << indent << "  \"us_per_step\": " << percentiles_json(f.us_per_step) << ",\n"
     << indent << "  \"allocations_per_step\": " << num(f.allocations_per_step) << ",\n"
     << indent << "  \"allocations\": " << f.allocations << ",\n"
     << indent << "  \"iterations_per_step\": " << num(f.iterations_per_step) << ",\n"
@@ -70,9 +76,7 @@ std::string bench_json(const BenchReport& r) {
     << "  \"steps\": " << r.steps << ",\n"
     << "  \"warmup\": " << r.warmup << ",\n"
     << "  \"measured_steps\": " << r.measured << ",\n"
-    << "  \"us_per_step\": {\"median\": " << num(e.us_per_step.median) << ", \"p99\": " << num(e.us_per_step.p99)
-    << ", \"p99_9\": " << num(e.us_per_step.p999)    << ", \"max\": " << num(e.us_per_step.max) << ", \"mean\": " << num(e.us_per_step.mean)
-    << ", \"over_10us\": " << e.us_per_step.over_10us << ", \"over_50us\": " << e.us_per_step.over_50us << "},\n"
+    << "  \"us_per_step\": " << percentiles_json(e.us_per_step) << ",\n"
     << "  \"allocations_per_step\": " << num(e.allocations_per_step) << ",\n"
     << "  \"allocations\": " << e.allocations << ",\n"
     << "  \"allocations_counted\": " << (r.allocations_counted ? "true" : "false") << ",\n"

@@ -178,16 +178,19 @@ int parse_term(const std::vector<Instruction>& code, int i, int end, Term& o) {
   return i;
 }
 
+bool is_arithmetic(OpCode op) {
+  return op == OpCode::add || op == OpCode::subtract || op == OpCode::multiply || op == OpCode::divide;
+}
+
 int parse_operand(const std::vector<Instruction>& code, int i, int end, Operand& o) {
   i = parse_term(code, i, end, o.a);
   if (i < 0) return -1;
   Term b;
   const int j = parse_term(code, i, end, b);
   if (j >= 0 && j < end) {
-    const OpCode op = code[j].op;
-    if (op == OpCode::add || op == OpCode::subtract || op == OpCode::multiply || op == OpCode::divide) {
+    if (is_arithmetic(code[j].op)) {
       o.b = b;
-      o.combine = op;
+      o.combine = code[j].op;
       return j + 1;
     }
   }
@@ -267,29 +270,26 @@ bool parse_call(const std::vector<Instruction>& code, int end, Value& v) {
   if (++i == end) return true;
   const int j = parse_term(code, i, end, v.operand.b);
   if (j < 0 || j + 1 != end) return false;
-  const OpCode op = code[j].op;
-  if (op != OpCode::add && op != OpCode::subtract && op != OpCode::multiply && op != OpCode::divide) return false;
-  v.operand.combine = op;
+  if (!is_arithmetic(code[j].op)) return false;
+  v.operand.combine = code[j].op;
   return true;
 }
 
 }  // namespace
 
 Value compile_value(const Expression& e) {
-  Value v;
-  v.code = &e;
   const int end = static_cast<int>(e.code.size());
-  if (end > 0 && parse_operand(e.code, 0, end, v.operand) == end) {
-    v.kind = Value::native_operand;
-  } else {
-    Value c;
-    c.code = &e;
-    if (end > 0 && parse_call(e.code, end, c)) {
-      c.kind = Value::native_call;
-      v = c;
-    }
-  }
-  return v;
+  Value operand;
+  operand.code = &e;
+  operand.kind = Value::native_operand;
+  if (end > 0 && parse_operand(e.code, 0, end, operand.operand) == end) return operand;
+  Value call;
+  call.code = &e;
+  call.kind = Value::native_call;
+  if (end > 0 && parse_call(e.code, end, call)) return call;
+  Value machine;
+  machine.code = &e;
+  return machine;
 }
 
 }  // namespace kbc::detail

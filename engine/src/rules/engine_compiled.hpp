@@ -84,15 +84,19 @@ inline double term_value(const Term& o, const double* const* slots, const double
   return o.negate ? -v : v;
 }
 
-inline double operand_value(const Operand& o, const double* const* slots, const double* parameters) noexcept {
-  const double a = term_value(o.a, slots, parameters);
-  switch (o.combine) {
-    case OpCode::add: return a + term_value(o.b, slots, parameters);
-    case OpCode::subtract: return a - term_value(o.b, slots, parameters);
-    case OpCode::multiply: return a * term_value(o.b, slots, parameters);
-    case OpCode::divide: return a / term_value(o.b, slots, parameters);
+inline double combined(OpCode op, double a, double b) noexcept {
+  switch (op) {
+    case OpCode::add: return a + b;
+    case OpCode::subtract: return a - b;
+    case OpCode::multiply: return a * b;
+    case OpCode::divide: return a / b;
     default: return a;
   }
+}
+
+inline double operand_value(const Operand& o, const double* const* slots, const double* parameters) noexcept {
+  const double a = term_value(o.a, slots, parameters);
+  return o.single() ? a : combined(o.combine, a, term_value(o.b, slots, parameters));
 }
 
 inline bool holds(const Test& t, const double* const* slots, const double* parameters) noexcept {
@@ -130,15 +134,6 @@ inline bool check(const Test& t, const double* const* slots, const double* param
   return t.direct.fn ? t.direct.fn(t.direct, slots, parameters) : holds(t, slots, parameters);
 }
 
-inline double combined(OpCode op, double a, double b) noexcept {
-  switch (op) {
-    case OpCode::add: return a + b;
-    case OpCode::subtract: return a - b;
-    case OpCode::multiply: return a * b;
-    case OpCode::divide: return a / b;
-    default: return a;
-  }
-}
 inline double value_of(const Value& v, const EvalContext& context) noexcept {
   switch (v.kind) {
     case Value::native_operand: return operand_value(v.operand, context.facts, context.parameters);

@@ -110,44 +110,24 @@ double evaluate_reference(const Expression& expression, const EvalContext& conte
 #define PARAMETER (context.parameters[pc->index])
 #define CONSTANT (pc->value)
 #define POP (stack[top--])
-// op with the left operand popped, or the leaf operand from the instruction on either side.
-#define BINARY(name, expr_of_a_b)                                 \
-  OP(name) {                                                      \
-    const double a = POP, b = acc;                                \
-    acc = (expr_of_a_b);                                          \
-  }                                                               \
-  NEXT;                                                           \
-  OP(name##_slot) {                                               \
-    const double a = acc, b = SLOT;                               \
-    acc = (expr_of_a_b);                                          \
-  }                                                               \
-  NEXT;                                                           \
-  OP(name##_parameter) {                                          \
-    const double a = acc, b = PARAMETER;                          \
-    acc = (expr_of_a_b);                                          \
-  }                                                               \
-  NEXT;                                                           \
-  OP(name##_constant) {                                           \
-    const double a = acc, b = CONSTANT;                           \
-    acc = (expr_of_a_b);                                          \
-  }                                                               \
+// One operation: acc = expr_of_a_b with a and b taken from `left` and `right`.
+#define APPLY(label, left, right, expr_of_a_b) \
+  OP(label) {                                  \
+    const double a = left, b = right;          \
+    acc = (expr_of_a_b);                       \
+  }                                            \
   NEXT;
-#define REVERSED(name, expr_of_a_b)                               \
-  OP(r##name##_slot) {                                            \
-    const double a = SLOT, b = acc;                               \
-    acc = (expr_of_a_b);                                          \
-  }                                                               \
-  NEXT;                                                           \
-  OP(r##name##_parameter) {                                       \
-    const double a = PARAMETER, b = acc;                          \
-    acc = (expr_of_a_b);                                          \
-  }                                                               \
-  NEXT;                                                           \
-  OP(r##name##_constant) {                                        \
-    const double a = CONSTANT, b = acc;                           \
-    acc = (expr_of_a_b);                                          \
-  }                                                               \
-  NEXT;
+// op with the left operand popped, or the leaf operand from the instruction on the right...
+#define BINARY(name, expr_of_a_b)                        \
+  APPLY(name, POP, acc, expr_of_a_b)                     \
+  APPLY(name##_slot, acc, SLOT, expr_of_a_b)             \
+  APPLY(name##_parameter, acc, PARAMETER, expr_of_a_b)   \
+  APPLY(name##_constant, acc, CONSTANT, expr_of_a_b)
+// ... or on the left (the r-forms).
+#define REVERSED(name, expr_of_a_b)                         \
+  APPLY(r##name##_slot, SLOT, acc, expr_of_a_b)             \
+  APPLY(r##name##_parameter, PARAMETER, acc, expr_of_a_b)   \
+  APPLY(r##name##_constant, CONSTANT, acc, expr_of_a_b)
 
 double evaluate(const Expression& expression, const EvalContext& context) noexcept {
   if (expression.fused.empty()) return evaluate_reference(expression, context);
@@ -237,6 +217,7 @@ double evaluate(const Expression& expression, const EvalContext& context) noexce
 
 #undef REVERSED
 #undef BINARY
+#undef APPLY
 #undef POP
 #undef CONSTANT
 #undef PARAMETER

@@ -23,10 +23,9 @@ YAML::Mark mark_of(const yaml_mark_t& m) {
 std::string text_of(const yaml_char_t* s) { return s ? std::string(reinterpret_cast<const char*>(s)) : std::string(); }
 
 // yaml-cpp reports a plain scalar that spells null (or is empty) as a null, not as a scalar.
-bool is_null(const yaml_event_t& e) {
-  if (e.data.scalar.style != YAML_PLAIN_SCALAR_STYLE) return false;
-  const std::string value(reinterpret_cast<const char*>(e.data.scalar.value), e.data.scalar.length);
-  return value.empty() || value == "~" || value == "null" || value == "Null" || value == "NULL";
+bool is_null(const yaml_event_t& e, const std::string& value) {
+  return e.data.scalar.style == YAML_PLAIN_SCALAR_STYLE &&
+         (value.empty() || value == "~" || value == "null" || value == "Null" || value == "NULL");
 }
 
 // yaml-cpp numbers anchors in the order they are defined; an alias names the latest of its name.
@@ -63,12 +62,9 @@ bool feed(StructureCheck& check, Anchors& anchors, const yaml_event_t& e) {
     }
     case YAML_SCALAR_EVENT: {
       const YAML::anchor_t id = anchors.define(check, e.start_mark, e.data.scalar.anchor);
-      if (is_null(e)) {
-        check.OnNull(mark, id);
-      } else {
-        const std::string value(reinterpret_cast<const char*>(e.data.scalar.value), e.data.scalar.length);
-        check.OnScalar(mark, text_of(e.data.scalar.tag), id, value);
-      }
+      const std::string value(reinterpret_cast<const char*>(e.data.scalar.value), e.data.scalar.length);
+      if (is_null(e, value)) check.OnNull(mark, id);
+      else check.OnScalar(mark, text_of(e.data.scalar.tag), id, value);
       break;
     }
     case YAML_SEQUENCE_START_EVENT: {
