@@ -21,7 +21,7 @@ SelfTuningPredictor::SelfTuningPredictor(int axes, SelfTuningOptions options) : 
 }
 
 int SelfTuningPredictor::history_needed() const {
-  const int extra = options_.model == ModelForm::incremental ? 1 : 0;  // an increment reads one more sample
+  const int extra = incremental() ? 1 : 0;  // an increment reads one more sample
   return std::max(options_.output_order, options_.delay + options_.input_order) + extra;
 }
 
@@ -46,7 +46,7 @@ void SelfTuningPredictor::expect(PredictorState& state, const double* references
 // with the incremental model, the increments of the same terms (ΔX(k−1) = X(k−1) − X(k−2), ...).
 RlsVector SelfTuningPredictor::regressor(const SelfTuningState& state, int axis_index) const {
   const auto& axis = state.axes[axis_index];
-  const bool inc = options_.model == ModelForm::incremental;
+  const bool inc = incremental();
   RlsVector phi(parameters());
   for (int i = 0; i < options_.output_order; ++i) phi[i] = term(axis.outputs, i, inc);
   int at = options_.output_order;
@@ -71,7 +71,7 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
     double y = outputs[a];
     const long needed = history_needed();
     // What the model predicts from φ: X(k), or ΔX(k) = X(k) − X(k−1) with the incremental model.
-    const double base = options_.model == ModelForm::incremental ? axis.outputs[0] : 0.0;
+    const double base = incremental() ? axis.outputs[0] : 0.0;
     if (std::isfinite(y) && options_.outlier_gate > 0 && axis.observed >= options_.warmup && axis.history >= needed) {
       const double error = y - base - regressor(s, a).dot(axis.rls.theta());
       const double scale = std::max(std::sqrt(axis.model_error_ms), 1e-6 * (1 + std::fabs(y)));
@@ -114,7 +114,7 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
 double SelfTuningPredictor::iterate_model(const SelfTuningState& state, int axis_index, double reference) const {
   const auto& axis = state.axes[axis_index];
   const auto& theta = axis.rls.theta();
-  const bool inc = options_.model == ModelForm::incremental;
+  const bool inc = incremental();
   std::array<double, max_history + 8> y{};  // y[h + i] = X(k − i); predictions fill in front
   std::array<double, max_history + 8> r{};  // r[h + i] = Xr(k − i)
   const int h = options_.horizon;

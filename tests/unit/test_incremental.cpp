@@ -50,9 +50,8 @@ TEST_CASE("the incremental model sums the predicted increments onto X(k) and is 
   kbc::SelfTuningOptions options;
   options.model = kbc::ModelForm::incremental;
   options.warmup = 1;
-  kbc::SelfTuningPredictor predictor(1, options);
-  auto state = predictor.make_state();
-  auto& axis = hand_set_model(*state, 0.5, 0.0, 0.8, 0.0);  // ΔX(k+1) = 0.5 ΔX(k) + 0.8 ΔXr(k)
+  HandSetPredictor one_step(options, 0.5, 0.0, 0.8, 0.0);  // ΔX(k+1) = 0.5 ΔX(k) + 0.8 ΔXr(k)
+  auto& [predictor, state, axis] = one_step;
   axis.outputs[0] = 2.0;     // X(k)
   axis.outputs[1] = 1.0;     // X(k-1)
   axis.references[0] = 3.0;  // Xr(k-1)
@@ -63,9 +62,8 @@ TEST_CASE("the incremental model sums the predicted increments onto X(k) and is 
 
   // Two steps with Xr held: ΔXr(k+1) = 0, so X̂(k+2) = X̂(k+1) + 0.5 ΔX̂(k+1).
   options.horizon = 2;
-  kbc::SelfTuningPredictor two(1, options);
-  auto state2 = two.make_state();
-  auto& axis2 = hand_set_model(*state2, 0.5, 0.0, 0.8, 0.0);
+  HandSetPredictor two_steps(options, 0.5, 0.0, 0.8, 0.0);
+  auto& [two, state2, axis2] = two_steps;
   axis2.outputs = axis.outputs;
   axis2.references = axis.references;
   two.begin_sample(*state2, &nominal);

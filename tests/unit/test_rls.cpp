@@ -79,9 +79,8 @@ TEST_CASE("eq. (6) scales the first prediction by Xr/Xd and falls back to the af
   kbc::SelfTuningOptions options;
   options.iteration = kbc::IterationRule::eq6;
   options.warmup = 1;
-  kbc::SelfTuningPredictor predictor(1, options);
-  auto state = predictor.make_state();
-  auto& axis = hand_set_model(*state, 0.5, 0.0, 0.8, 0.0);  // y(k+1) = 0.5 y(k) + 0.8 r(k)
+  HandSetPredictor hand_set(options, 0.5, 0.0, 0.8, 0.0);  // y(k+1) = 0.5 y(k) + 0.8 r(k)
+  auto& [predictor, state, axis] = hand_set;
   axis.outputs[0] = 2.0;
   double nominal = 4.0;
   predictor.begin_sample(*state, &nominal);

@@ -95,6 +95,7 @@ class SelfTuningPredictor final : public Predictor {
  private:
   int parameters() const;
   int history_needed() const;  // samples of history a regressor reads
+  bool incremental() const { return options_.model == ModelForm::incremental; }  // predicts increments
   RlsVector regressor(const SelfTuningState& state, int axis) const;
   double iterate_model(const SelfTuningState& state, int axis, double reference) const;
 
