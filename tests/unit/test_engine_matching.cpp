@@ -296,3 +296,26 @@ rules:
   bench.set_param("limit", 4);
   CHECK(bench.run_notes().empty());
 }
+
+TEST_CASE("a host write to a retracted fact is ignored: nothing matches a fact that is gone", "[engine][matching]") {
+  Bench bench(R"yaml(
+kbc: 1
+name: gone
+templates:
+  item: {x: 0}
+functions:
+  note: {args: 1}
+rules:
+  - name: big
+    match: {n: item}
+    if: [n.x > 1]
+    then:
+      - call: note(n.x)
+)yaml");
+  const kbc::FactId kept = bench.add("item");
+  const kbc::FactId gone = bench.add("item");
+  bench.engine.retract(gone);
+  bench.set(gone, "x", 5);  // a host bug; before the guard the dead fact matched and `big` fired on it
+  bench.set(kept, "x", 2);
+  CHECK(bench.run_notes() == Notes{{2}});
+}

@@ -343,6 +343,7 @@ void Engine::retract(FactId fact) {
 }
 
 void Engine::set_slot(FactId fact, int slot, double value) {
+  if (!memory_.alive(fact)) return;  // a retracted (or never asserted) fact: nothing to write or match
   const double current = memory_.slots(fact)[slot];
   if (same_value(current, value)) return;
   write_slot(fact, slot, value);
