@@ -144,6 +144,15 @@ bool same(const Activation& a, int rule, const FactId* facts, int count) {
 }  // namespace
 
 bool Agenda::remove(int rule, const FactId* facts, int count) {
+  if (count > 0 && facts[0] >= 0 && static_cast<std::size_t>(facts[0]) < head_.size()) {  // the first fact's list
+    for (int n = head_[facts[0]]; n >= 0; n = next_[n]) {
+      const int item = n / max_patterns_per_rule;
+      if (!same(items_[item], rule, facts, count)) continue;
+      erase(item);
+      return true;
+    }
+    return false;
+  }
   for (std::size_t i = 0; i < items_.size(); ++i) {
     if (!same(items_[i], rule, facts, count)) continue;
     erase(static_cast<int>(i));
