@@ -16,6 +16,8 @@ add_library(kbc_engine
   src/rules/engine.cpp
   src/rules/engine_compiled.cpp
   src/rules/engine_plan.cpp
+  src/rules/engine_plan_direct.cpp
+  src/rules/engine_direct.cpp
   src/rules/engine_memory.cpp
   src/rules/engine_match.cpp
   src/rules/backward.cpp

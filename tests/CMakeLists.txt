@@ -10,12 +10,26 @@ target_link_libraries(kbc_tests PRIVATE kbc_alloc_counter)
 target_compile_definitions(kbc_tests PRIVATE KBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(kbc_tests TEST_PREFIX "unit: " PROPERTIES TIMEOUT 120)
 
-# Every scenario runs end to end through the CLI.
+# Every scenario runs end to end through the CLI; and gives the same trace and summary with the direct
+# groups (engine_direct.cpp) as with every group through the agenda.
+set(direct_check [=[
+kbc=$1 scenario=$2 out=$3
+rm -rf "$out"
+PATH=/nonexistent "$kbc" run "$scenario" --out "$out/direct" >/dev/null 2>&1 || { echo "kbc run failed"; exit 1; }
+PATH=/nonexistent "$kbc" run "$scenario" --out "$out/agenda" --set controller.direct_groups=false >/dev/null 2>&1 ||
+  { echo "kbc run --set controller.direct_groups=false failed"; exit 1; }
+cmp "$out/direct/trace.csv" "$out/agenda/trace.csv" && cmp "$out/direct/summary.json" "$out/agenda/summary.json" ||
+  { echo "direct groups change the run"; exit 1; }
+echo "same trace.csv ($(wc -l <"$out/direct/trace.csv") lines) and summary.json"
+]=])
 file(GLOB scenario_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
 foreach(scenario ${scenario_files})
   get_filename_component(name ${scenario} NAME_WE)
   add_test(NAME "scenario: ${name}" COMMAND kbc_cli run ${scenario} --format json)
   add_test(NAME "validate: ${name}" COMMAND kbc_cli validate ${scenario})
+  add_test(NAME "direct groups: ${name}"
+           COMMAND sh -c "${direct_check}" direct_check $<TARGET_FILE:kbc_cli> ${scenario}
+                   ${CMAKE_CURRENT_BINARY_DIR}/direct-groups/${name})
 endforeach()
 add_test(NAME "validate: rules/paper.yaml" COMMAND kbc_cli validate ${PROJECT_SOURCE_DIR}/rules/paper.yaml)
 

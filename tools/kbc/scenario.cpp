@@ -372,7 +372,10 @@ class ScenarioLoader {
   }
 
   void controller(const YAML::Node& node) {
-    if (!in_.check_map(node, "controller", {"rules"}, {"parameters", "max_firings", "operator", "output_range", "time_budget"})) return;
+    if (!in_.check_map(node, "controller", {"rules"}, {"parameters", "max_firings", "direct_groups", "operator", "output_range", "time_budget"}))
+      return;
+    if (auto direct = Reader::get(node, "direct_groups"))
+      if (auto v = in_.boolean(*direct, "controller.direct_groups")) out_.controller.engine.direct_groups = *v;
     if (auto budget = Reader::get(node, "time_budget")) {
       auto v = in_.number(*budget, "controller.time_budget");
       if (v && !(*v > 0)) in_.error(*budget, "controller.time_budget is a time in seconds, greater than 0");

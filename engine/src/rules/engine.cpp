@@ -118,6 +118,11 @@ Engine::Engine(std::shared_ptr<const RuleBase> rules, EngineOptions options)
   facts_per_template_ = static_cast<int>(per_template);
   nothing_.resize(templates);
   for (std::size_t t = 0; t < templates; ++t) nothing_[t].assign(plan_->templates[t].refs.size() * per_template, 0);
+  direct_words_ = plan_->direct_words;
+  direct_fact_.assign(memory_.capacity(), {});
+  direct_masks_.assign(static_cast<std::size_t>(memory_.capacity()) * 3 * direct_words_, 0);
+  direct_facts_.reserve(memory_.capacity());
+  direct_heap_.reserve(memory_.capacity());
   gate_.assign(base.rules.size(), 1);
   inactive_.assign(base.rules.size(), 0);
   for (std::size_t r = 0; r < base.rules.size(); ++r) {
@@ -248,6 +253,10 @@ RunResult Engine::run() noexcept {
   settle();
   const int groups = static_cast<int>(rules_->groups.size());
   for (int group = 0; group < groups && !halted_; ++group) {
+    if (options_.direct_groups && plan_->direct_groups[group].direct) {
+      if (!run_direct(group, result)) return result;
+      continue;
+    }
     for (;;) {
       const int next = agenda_.next(group);
       if (next < 0) break;

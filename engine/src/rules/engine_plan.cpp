@@ -349,6 +349,7 @@ Engine::Plan::Plan(const RuleBase& base) {
             break;
           }
   }
+  plan_direct_groups(base);
 }
 
 }  // namespace kbc

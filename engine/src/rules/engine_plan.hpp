@@ -74,8 +74,25 @@ struct Engine::Plan {
     std::vector<Range> ranges;
     std::vector<int> slot_index;  // per slot: its equality index, or -1
   };
+  // A group whose rules can run without the agenda (engine_direct.cpp): each of its forward rules has
+  // one pattern, and actions that only set slots of that fact or parameters, call the host or halt.
+  // Its rules are numbered by position, in the order the agenda would prefer them on one fact.
+  struct DirectGroup {
+    bool direct = false;
+    int words = 0;                           // 64-bit words of a mask of positions
+    std::vector<int> rule, salience, ref;    // by position: salience high to low, then file order
+    std::vector<std::uint64_t> need;         // by position: its own conditions, as a mask of their ids
+    std::vector<char> need_fits;             // by position: every one of its own conditions' ids is below 64
+    bool one_word = false;                   // at most 64 positions, and need_fits for every one
+    std::vector<std::uint64_t> of_template;  // [template * words + word]: the positions whose pattern is of it
+    // [template][own condition * words + word]: the positions that have that condition.
+    std::vector<std::vector<std::uint64_t>> needed_by;
+  };
   std::vector<RulePlan> rules;
   std::vector<TemplatePlan> templates;
+  std::vector<DirectGroup> direct_groups;  // per group
+  std::vector<int> direct_position;        // per rule: its position in its group if that is direct, else -1
+  int direct_words = 0;                    // the most words of any direct group
   std::vector<std::pair<int, int>> equality;                            // index -> (template, slot)
   std::vector<std::vector<std::pair<int, int>>> alpha_by_parameter;     // parameter -> (template, reference)
   std::vector<std::vector<std::pair<int, int>>> conditions_by_parameter;  // parameter -> (template, own condition)
@@ -85,6 +102,7 @@ struct Engine::Plan {
   std::size_t max_refs = 0;
 
   explicit Plan(const RuleBase& base);
+  void plan_direct_groups(const RuleBase& base);  // engine_plan_direct.cpp
   int equality_index(int template_index, int slot) {
     int& id = templates[template_index].slot_index[slot];
     if (id < 0) {

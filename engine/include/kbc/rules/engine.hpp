@@ -34,6 +34,11 @@ struct EngineOptions {
   int max_firings_per_run = 1000;
   int trace_capacity = 1024;  // firings recorded per run when tracing
   int max_proof_depth = 16;   // nesting of sub-goals
+  // Fire a group whose rules each match one fact and only set its slots or parameters (rules/paper.yaml's
+  // search) without the agenda: the same firings in the same order, with the matching for other
+  // groups done once when the group ends. false: every group through the agenda (what the tests
+  // compare it with).
+  bool direct_groups = true;
 };
 
 enum class RunStatus {
@@ -67,7 +72,7 @@ class Engine {
   // Facts. Host-side changes are matched at the start of the next run().
   FactId assert_fact(int template_index);  // no_fact when the template's capacity is full
   void retract(FactId fact);
-  void set_slot(FactId fact, int slot, double value);
+  void set_slot(FactId fact, int slot, double value);  // ignored for a fact that is not live
   double slot(FactId fact, int slot) const { return memory_.slots(fact)[slot]; }
   const WorkingMemory& memory() const { return memory_; }
 
@@ -121,6 +126,18 @@ class Engine {
   void index_insert(int index, FactId fact);
   void index_erase(int index, FactId fact, double value);
   int local_of(FactId fact) const { return fact - template_first_[memory_.template_of(fact)]; }
+  // Direct groups (engine_direct.cpp): the group's activations as per-fact masks of its rules, the
+  // facts in a heap by their best activation; the rest of the matching waits for direct_flush().
+  bool run_direct(int group, RunResult& result);
+  void direct_enter(int group);
+  void direct_flush(int group);
+  int direct_best(int group, FactId fact);
+  bool direct_before(int group, FactId a, FactId b) const;
+  void direct_sift(int group, FactId fact);
+  void direct_pop(int group);
+  std::uint64_t* direct_mask(FactId fact, int which) {  // which: 0 active, 1 excluded, 2 fired
+    return direct_masks_.data() + (static_cast<std::size_t>(fact) * 3 + which) * direct_words_;
+  }
   // Backward chaining (backward.cpp).
   bool prove_goal(int goal, const FactId* arguments, int count, int depth);
   bool try_goal_rule(int rule, int position, FactId* binding, const double** slots, int depth);
@@ -187,6 +204,21 @@ class Engine {
   std::vector<std::vector<IndexEntry>> equality_;  // per equality index: live facts by (slot value, assertion order)
   std::vector<std::uint64_t> assert_order_;        // per fact
   std::uint64_t assertions_ = 0;
+  // Direct groups: per fact whether the running group has activations of it, its best position (-1: none), its place in the heap and the outcomes of
+  // its own conditions since it last changed; masks of positions per fact: active (an activation the
+  // agenda would hold), excluded (known not to be one), fired since the fact last changed.
+  struct DirectFact {
+    bool member = false;
+    int best = -1, heap_at = -1;
+    std::uint64_t valid = 0, value = 0;
+    std::uint64_t open_need = 0;  // one-word groups: the own conditions of the rules whose gate is open
+  };
+  std::vector<DirectFact> direct_fact_;
+  std::vector<std::uint64_t> direct_masks_;
+  int direct_words_ = 0;
+  std::uint64_t direct_closed_ = 0;
+  std::vector<FactId> direct_facts_;  // the facts with activations of the running group
+  std::vector<FactId> direct_heap_;
 };
 
 }  // namespace kbc

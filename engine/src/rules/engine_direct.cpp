@@ -1,0 +1,290 @@
+// Direct groups: a group whose rules each match one fact and change nothing but that fact and
+// parameters, fired without the agenda.
+//
+// The agenda's order among such activations is: salience, then the fact's stamp (newest first), then
+// the rule's position in the file, then the fact id. So each fact's best activation is the first of
+// the group's rules, by salience and then file order (the Plan's positions), that holds on it and has
+// not fired since the fact last changed; and the next firing is the best fact's best activation, by
+// salience and then stamp (stamps are unique, so the rule and fact-id ties never arise between facts).
+// Only the fact that fired can change, so after a firing only its best activation is looked for
+// again. A condition's outcome is kept until a slot it reads changes; one found false rules out every
+// rule of the group that has it. In a group of at most 64 rules with at most 64 conditions on the
+// template, every condition of the rules whose gate is open is brought up to date at once; otherwise
+// the rules are tested in order until one holds.
+//
+// The other groups' matching of the facts the group changes (pass bits, joins, their activations)
+// waits until the group ends, or until a firing changes a parameter (or the host changes something
+// else), and is then done once by settle(): the same agenda the firings one by one would have left,
+// because what settle() adds for a changed fact depends only on the facts and parameters then, except
+// for refraction, which direct_flush() restores by removing the activations that have fired since
+// their fact last changed. tests/unit/test_direct_groups.cpp compares both ways on random rule bases.
+#include <algorithm>
+
+#include "rules/engine_plan.hpp"
+
+namespace kbc {
+
+using detail::check;
+
+namespace {
+inline std::uint64_t bit_of(int position) { return std::uint64_t{1} << (position % 64); }
+}  // namespace
+
+// The fact's best activation in the group, as a position; -1 when it has none. The outcomes of the
+// fact's own conditions (ids below 64) are kept in its DirectFact until a slot they read changes.
+int Engine::direct_best(int group, FactId fact) {
+  const Plan::DirectGroup& g = plan_->direct_groups[group];
+  const int t = memory_.template_of(fact);
+  const Plan::TemplatePlan& tp = plan_->templates[t];
+  DirectFact& state = direct_fact_[fact];
+  std::uint64_t valid = state.valid, value = state.value;
+  const double* slots = memory_.slots(fact);
+  const double* const all[max_patterns_per_rule] = {slots, slots, slots, slots};
+  const double* parameters = parameters_.data();
+  std::uint64_t* active = direct_mask(fact, 0);
+  std::uint64_t* excluded = direct_mask(fact, 1);
+  const std::uint64_t* mine = g.of_template.data() + static_cast<std::size_t>(t) * g.words;
+  if (g.one_word) {  // every condition the open rules need, at once; then the first rule none of whose failed
+    const std::uint64_t need = state.open_need;
+    for (std::uint64_t missing = need & ~valid; missing; missing &= missing - 1) {
+      const int id = __builtin_ctzll(missing);
+      const std::uint64_t b = std::uint64_t{1} << id;
+      if (check(tp.alpha[id], all, parameters)) value |= b;
+      else value &= ~b;
+    }
+    valid |= need;
+    state.valid = valid;
+    state.value = value;
+    const std::uint64_t* needed = g.needed_by[t].data();
+    std::uint64_t failed = direct_closed_;
+    for (std::uint64_t bad = need & ~value; bad; bad &= bad - 1) failed |= needed[__builtin_ctzll(bad)];
+    const std::uint64_t pass = mine[0] & ~excluded[0] & ~failed;
+    return pass ? __builtin_ctzll(pass) : -1;
+  }
+  auto rule_out = [&](int id) {  // a false condition: no rule of the group that has it holds
+    const std::uint64_t* needed = g.needed_by[t].data() + static_cast<std::size_t>(id) * g.words;
+    for (int w = 0; w < g.words; ++w) excluded[w] |= needed[w];
+  };
+  auto condition = [&](int id) {
+    if (id >= 64) return check(tp.alpha[id], all, parameters);
+    const std::uint64_t b = std::uint64_t{1} << id;
+    if (!(valid & b)) {
+      valid |= b;
+      if (check(tp.alpha[id], all, parameters)) value |= b;
+      else value &= ~b;
+    }
+    return (value & b) != 0;
+  };
+  auto holds = [&](int position) {
+    if (!gate_[g.rule[position]]) return false;
+    if (g.need_fits[position]) {
+      const std::uint64_t need = g.need[position];
+      if (const std::uint64_t known_false = need & valid & ~value) {
+        rule_out(__builtin_ctzll(known_false));
+        return false;
+      }
+      for (std::uint64_t missing = need & ~valid; missing; missing &= missing - 1) {  // cheapest first
+        const int id = __builtin_ctzll(missing);
+        if (!condition(id)) {
+          rule_out(id);
+          return false;
+        }
+      }
+      return true;
+    }
+    const int ref = g.ref[position];
+    for (int i = tp.ref_conds_begin[ref]; i < tp.ref_conds_begin[ref + 1]; ++i)
+      if (!condition(tp.ref_conds[i])) {
+        rule_out(tp.ref_conds[i]);
+        return false;
+      }
+    return true;
+  };
+  int found = -1;
+  for (int w = 0; w < g.words && found < 0; ++w)
+    for (std::uint64_t open = mine[w] & ~excluded[w]; open; open = mine[w] & ~excluded[w]) {
+      const int position = w * 64 + __builtin_ctzll(open);
+      const std::uint64_t m = bit_of(position);
+      if ((active[w] & m) || holds(position)) {
+        active[w] |= m;
+        found = position;
+        break;
+      }
+      excluded[w] |= m;
+    }
+  state.valid = valid;
+  state.value = value;
+  return found;
+}
+
+bool Engine::direct_before(int group, FactId a, FactId b) const {
+  const Plan::DirectGroup& g = plan_->direct_groups[group];
+  const int pa = direct_fact_[a].best, pb = direct_fact_[b].best;
+  if (g.salience[pa] != g.salience[pb]) return g.salience[pa] > g.salience[pb];
+  return memory_.stamp(a) > memory_.stamp(b);  // distinct facts have distinct stamps: the agenda's rule
+}                                              // and fact-id ties cannot arise between them
+
+// Moves a fact whose best activation changed to its place in the heap.
+void Engine::direct_sift(int group, FactId fact) {
+  int at = direct_fact_[fact].heap_at;
+  auto place = [&](int i, FactId f) {
+    direct_heap_[i] = f;
+    direct_fact_[f].heap_at = i;
+  };
+  while (at > 0 && direct_before(group, fact, direct_heap_[(at - 1) / 2])) {
+    place(at, direct_heap_[(at - 1) / 2]);
+    at = (at - 1) / 2;
+  }
+  const int n = static_cast<int>(direct_heap_.size());
+  for (;;) {
+    int child = 2 * at + 1;
+    if (child >= n) break;
+    if (child + 1 < n && direct_before(group, direct_heap_[child + 1], direct_heap_[child])) ++child;
+    if (!direct_before(group, direct_heap_[child], fact)) break;
+    place(at, direct_heap_[child]);
+    at = child;
+  }
+  place(at, fact);
+}
+
+void Engine::direct_pop(int group) {
+  direct_fact_[direct_heap_[0]].heap_at = -1;
+  const FactId last = direct_heap_.back();
+  direct_heap_.pop_back();
+  if (direct_heap_.empty()) return;
+  direct_heap_[0] = last;
+  direct_fact_[last].heap_at = 0;
+  direct_sift(group, last);
+}
+
+// The group's activations, from the agenda (where they stay until they fire or settle() replaces them).
+void Engine::direct_enter(int group) {
+  const Plan::DirectGroup& g = plan_->direct_groups[group];
+  direct_facts_.clear();
+  direct_heap_.clear();
+  direct_closed_ = 0;  // one word: the positions whose gate is shut (gates change only with parameters)
+  if (g.one_word)
+    for (std::size_t position = 0; position < g.rule.size(); ++position)
+      if (!gate_[g.rule[position]]) direct_closed_ |= bit_of(static_cast<int>(position));
+  for (int item : agenda_.heaps_[group]) {
+    const Activation& a = agenda_.items_[item];
+    const FactId fact = a.facts[0];
+    DirectFact& state = direct_fact_[fact];
+    if (!state.member) {  // its first activation: nothing else known to be active
+      state.member = true;
+      state.valid = state.value = 0;
+      state.open_need = 0;
+      if (g.one_word) {
+        const std::uint64_t mine = g.of_template[static_cast<std::size_t>(memory_.template_of(fact))];
+        for (std::uint64_t open = mine & ~direct_closed_; open; open &= open - 1)
+          state.open_need |= g.need[__builtin_ctzll(open)];
+      }
+      direct_facts_.push_back(fact);
+      for (int w = 0; w < g.words; ++w) {
+        direct_mask(fact, 0)[w] = 0;
+        direct_mask(fact, 1)[w] = ~std::uint64_t{0};
+        direct_mask(fact, 2)[w] = 0;
+      }
+    }
+    const int position = plan_->direct_position[a.rule];
+    direct_mask(fact, 0)[position / 64] |= bit_of(position);
+    direct_mask(fact, 1)[position / 64] &= ~bit_of(position);
+  }
+  for (FactId fact : direct_facts_) {
+    direct_fact_[fact].best = direct_best(group, fact);  // >= 0: it has an activation
+    if (direct_fact_[fact].best < 0) continue;
+    direct_fact_[fact].heap_at = static_cast<int>(direct_heap_.size());
+    direct_heap_.push_back(fact);
+    direct_sift(group, fact);
+  }
+}
+
+// The matching the group's firings left waiting, and refraction for the facts it changed.
+void Engine::direct_flush(int group) {
+  const Plan::DirectGroup& g = plan_->direct_groups[group];
+  for (FactId fact : direct_facts_)  // an unchanged fact's firings were taken off the agenda as they fired
+    if (!is_changed_[fact])
+      for (int w = 0; w < g.words; ++w) direct_mask(fact, 2)[w] = 0;
+  settle();
+  for (FactId fact : direct_facts_) {
+    direct_fact_[fact].member = false;
+    direct_fact_[fact].heap_at = -1;
+    const std::uint64_t* fired = direct_mask(fact, 2);
+    for (int w = 0; w < g.words; ++w)
+      for (std::uint64_t left = fired[w]; left; left &= left - 1) {
+        const int position = w * 64 + __builtin_ctzll(left);
+        agenda_.remove(g.rule[position], &fact, 1);
+      }
+  }
+  direct_facts_.clear();
+  direct_heap_.clear();
+}
+
+// Fires the group until it has no activation left (true), or the run must stop (false, status set).
+bool Engine::run_direct(int group, RunResult& result) {
+  const Plan::DirectGroup& g = plan_->direct_groups[group];
+  direct_enter(group);
+  while (!direct_heap_.empty()) {
+    const FactId fact = direct_heap_[0];
+    const int position = direct_fact_[fact].best;
+    const int rule = g.rule[position];
+    if (result.firings >= options_.max_firings_per_run) {
+      direct_flush(group);
+      result.status = RunStatus::firing_cap;
+      return false;
+    }
+    if (deadline_expired_ && deadline_expired_(deadline_context_)) {
+      direct_flush(group);
+      result.status = RunStatus::deadline;
+      return false;
+    }
+    if (!is_changed_[fact]) agenda_.remove(rule, &fact, 1);  // still the agenda's: take it
+    Activation activation;
+    activation.rule = rule;
+    activation.salience = g.salience[position];
+    activation.group = group;
+    activation.fact_count = 1;
+    activation.facts[0] = fact;
+    activation.recency[0] = memory_.stamp(fact);
+    const std::size_t changed_before = changed_.size();
+    const bool was_changed = is_changed_[fact] != 0;
+    const std::uint32_t written_before = changed_slots_[fact];
+    changed_slots_[fact] = 0;
+    fire(activation);
+    ++result.firings;
+    const std::uint32_t written = changed_slots_[fact];
+    changed_slots_[fact] |= written_before;
+    const std::uint64_t m = bit_of(position);
+    const int w = position / 64;
+    if (memory_.stamp(fact) != activation.recency[0]) {  // changed: every rule may fire on it again
+      const auto& readers = plan_->templates[memory_.template_of(fact)].slot_readers;
+      for (std::uint32_t left = written; left; left &= left - 1) {
+        const auto slot = static_cast<std::size_t>(__builtin_ctz(left));
+        if (slot < readers.size()) direct_fact_[fact].valid &= ~readers[slot];
+      }
+      std::uint64_t* masks = direct_mask(fact, 0);  // active, excluded, fired: the group's words of each
+      if (direct_words_ == 1) masks[0] = masks[1] = masks[2] = 0;
+      else std::fill_n(masks, 3 * direct_words_, std::uint64_t{0});
+    } else {
+      direct_mask(fact, 0)[w] &= ~m;
+      direct_mask(fact, 1)[w] |= m;
+      direct_mask(fact, 2)[w] |= m;
+    }
+    // Anything beyond this fact's slots (a parameter, a halt, the host writing another fact): match all now.
+    const bool only_this_fact = changed_.size() == changed_before + (!was_changed && is_changed_[fact] ? 1 : 0);
+    if (any_parameter_changed_ || halted_ || !only_this_fact) {
+      direct_flush(group);
+      if (halted_) return true;
+      direct_enter(group);
+      continue;
+    }
+    const int best = direct_best(group, fact);
+    direct_fact_[fact].best = best;
+    if (best < 0) direct_pop(group);
+    else direct_sift(group, fact);
+  }
+  direct_flush(group);
+  return true;
+}
+
+}  // namespace kbc

@@ -1,0 +1,204 @@
+// Direct groups (engine_direct.cpp) fire without the agenda; they must fire exactly what the agenda
+// would. Random rule bases, run side by side with EngineOptions::direct_groups on and off: the same
+// firings in the same order, the same facts, parameters, statuses and agendas after every run.
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <random>
+#include <sstream>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "engine_fixtures.hpp"
+
+namespace {
+
+using Rng = std::mt19937;
+
+int pick(Rng& rng, int low, int high) { return std::uniform_int_distribution<int>(low, high)(rng); }
+
+// A condition on x (a fact of t: slots id a b c; of u: id v), some reading parameters P and Q.
+std::string condition(Rng& rng, bool on_t) {
+  if (!on_t) {
+    switch (pick(rng, 0, 2)) {
+      case 0: return "x.v < " + std::to_string(pick(rng, 0, 3));
+      case 1: return "x.v >= P";
+      default: return "Q == 0";
+    }
+  }
+  const char* slot[] = {"x.a", "x.b", "x.c"};
+  const std::string s = slot[pick(rng, 0, 2)], r = slot[pick(rng, 0, 2)];
+  switch (pick(rng, 0, 8)) {
+    case 0: return s + " < " + std::to_string(pick(rng, -2, 3));
+    case 1: return s + " >= " + r;
+    case 2: return "abs(" + s + " - " + r + ") <= 1";
+    case 3: return s + " + " + r + " > P";
+    case 4: return "P > " + std::to_string(pick(rng, 0, 3));       // a gate
+    case 5: return s + " == 1 || " + r + " == 2";
+    case 6: return s + " != " + r;
+    case 7: return "(" + s + " > 0 ? " + r + " : 1) < Q + 2";        // on the expression machine
+    default: return s + " > -1";
+  }
+}
+
+// An action's assignment; many of them stop changing anything after a while (refraction then matters).
+std::string assignment(Rng& rng, bool on_t) {
+  if (!on_t) {
+    switch (pick(rng, 0, 2)) {
+      case 0: return "x.v: \"min(x.v + 1, 3)\"";
+      case 1: return "x.v: 0";
+      default: return "Q: \"1 - Q\"";
+    }
+  }
+  switch (pick(rng, 0, 8)) {
+    case 0: return "x.a: \"min(x.a + 1, 3)\"";
+    case 1: return "x.b: \"max(x.b - 1, -2)\"";
+    case 2: return "x.c: x.a";
+    case 3: return "x.a: 0";
+    case 4: return "x.c: \"min(x.c + x.b, 2)\"";
+    case 5: return "P: \"min(P + 1, 4)\"";
+    case 6: return "Q: \"1 - Q\"";
+    case 7: return "x.b: \"x.a - x.c\"";
+    default: return "x.c: 1";
+  }
+}
+
+// Groups: before (a join, so not direct), the direct group under test, after (a join reading what it
+// wrote), and second (another direct group, often empty).
+std::string random_rule_base(Rng& rng, int rules) {
+  std::ostringstream out;
+  out << "kbc: 1\nname: random\ntemplates:\n  t: {id: 0, a: 0, b: 0, c: 0}\n  u: {id: 0, v: 0}\n"
+         "parameters:\n  P: {default: 1}\n  Q: {default: 0}\n"
+         "groups: [before, direct, after, second]\nrules:\n"
+         "  - name: before_join\n    group: before\n    match: {x: t, y: u}\n"
+         "    if: [x.id == y.id, y.v > x.b, x.b < 3]\n    then:\n      - set: {x.b: \"x.b + 1\"}\n";
+  const int second = pick(rng, 0, 4);  // a second direct group, of fewer words than the first
+  for (int i = 0; i < rules + second; ++i) {
+    const bool on_t = pick(rng, 0, 4) != 0;
+    out << "  - name: r" << i << "\n    group: " << (i < rules ? "direct" : "second")
+        << "\n    salience: " << 5 * pick(rng, 0, 2) << "\n"
+        << "    match: {x: " << (on_t ? "t" : "u") << "}\n";
+    const int conditions = pick(rng, 0, 3);
+    if (conditions > 0) {
+      out << "    if:\n";
+      for (int c = 0; c < conditions; ++c) out << "      - \"" << condition(rng, on_t) << "\"\n";
+    }
+    out << "    then:\n";
+    const int sets = pick(rng, 1, 2);
+    for (int s = 0; s < sets; ++s) out << "      - set: {" << assignment(rng, on_t) << "}\n";
+    if (pick(rng, 0, 40) == 0) out << "      - halt\n";
+  }
+  out << "  - name: after_join\n    group: after\n    match: {x: t, y: u}\n"
+         "    if: [x.id == y.id, x.a > y.v]\n    then:\n      - set: {y.v: \"y.v + 1\"}\n";
+  return out.str();
+}
+
+struct Pair {
+  engine_test::Bench agenda, direct;
+  Pair(const std::string& text, int cap)
+      : agenda(text, options(false, cap)), direct(text, options(true, cap)) {
+    agenda.engine.set_tracing(true);
+    direct.engine.set_tracing(true);
+  }
+  static kbc::EngineOptions options(bool direct, int cap) {
+    kbc::EngineOptions o;
+    o.direct_groups = direct;
+    o.max_firings_per_run = cap;
+    return o;
+  }
+};
+
+// The run's firings as "rule@fact ..." (rule indexes), so that a failure shows where they part.
+std::string firings(const kbc::Engine& engine) {
+  std::string out;
+  for (const auto& f : engine.trace().firings()) out += std::to_string(f.rule) + "@" + std::to_string(f.facts[0]) + " ";
+  return out;
+}
+std::vector<std::tuple<int, kbc::FactId, kbc::FactId>> agenda_of(const kbc::Engine& engine) {
+  std::vector<std::tuple<int, kbc::FactId, kbc::FactId>> out;
+  for (const auto& a : engine.agenda().items()) out.emplace_back(a.rule, a.facts[0], a.fact_count > 1 ? a.facts[1] : -1);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("a direct group fires what the agenda fires, in the same order, on random rule bases", "[engine][direct]") {
+  int direct_groups_seen = 0, multiword = 0, parameter_flushes = 0, caps = 0, halts = 0;
+  for (int seed = 1; seed <= 400; ++seed) {
+    Rng rng(static_cast<unsigned>(seed));
+    const int rules = seed % 10 == 0 ? pick(rng, 65, 90) : pick(rng, 1, 14);  // more than 64: several words
+    const std::string text = random_rule_base(rng, rules);
+    INFO("seed " << seed << "\n" << text);
+    Pair pair(text, pick(rng, 5, 120));
+    kbc::Engine& a = pair.agenda.engine;
+    kbc::Engine& d = pair.direct.engine;
+    const int t = pair.agenda.tpl("t"), u = pair.agenda.tpl("u");
+    const int facts = pick(rng, 1, 5), others = pick(rng, 0, 3);
+    std::vector<kbc::FactId> ids;
+    for (int i = 0; i < facts + others; ++i) {
+      const bool is_t = i < facts;
+      const kbc::FactId fa = a.assert_fact(is_t ? t : u), fd = d.assert_fact(is_t ? t : u);
+      REQUIRE(fa == fd);
+      ids.push_back(fa);
+      const int slots = is_t ? 4 : 2;
+      for (int s = 0; s < slots; ++s) {
+        const double v = s == 0 ? pick(rng, 0, facts - 1) : pick(rng, -2, 3);
+        a.set_slot(fa, s, v);
+        d.set_slot(fd, s, v);
+      }
+    }
+    for (int run = 0; run < 5; ++run) {
+      INFO("run " << run);
+      const kbc::RunResult ra = a.run(), rd = d.run();
+      REQUIRE(firings(d) == firings(a));
+      REQUIRE(rd.status == ra.status);
+      REQUIRE(rd.firings == ra.firings);
+      for (kbc::FactId f = 0; f < a.memory().capacity(); ++f) {
+        REQUIRE(d.memory().alive(f) == a.memory().alive(f));
+        if (!a.memory().alive(f)) continue;
+        for (int s = 0; s < a.memory().slot_count(f); ++s) REQUIRE(d.slot(f, s) == a.slot(f, s));
+        REQUIRE(d.memory().stamp(f) == a.memory().stamp(f));
+      }
+      REQUIRE(d.parameters() == a.parameters());
+      REQUIRE(agenda_of(d) == agenda_of(a));
+      caps += ra.status == kbc::RunStatus::firing_cap;
+      halts += ra.status == kbc::RunStatus::halted;
+      // The host changes a slot and sometimes a parameter between runs, the same in both.
+      const kbc::FactId f = ids[pick(rng, 0, facts + others - 1)];
+      const int slot = pick(rng, 1, a.memory().slot_count(f) - 1);
+      const double v = pick(rng, -2, 3);
+      a.set_slot(f, slot, v);
+      d.set_slot(f, slot, v);
+      if (pick(rng, 0, 2) == 0) {
+        const double p = pick(rng, 0, 3);
+        a.set_parameter(0, p);
+        d.set_parameter(0, p);
+      }
+    }
+    direct_groups_seen += 1;
+    multiword += rules > 64;
+    parameter_flushes += a.parameter(0) != 1 || a.parameter(1) != 0;
+  }
+  // The cases that matter were met (the generator is not degenerate).
+  CHECK(direct_groups_seen == 400);
+  CHECK(multiword >= 30);
+  CHECK(caps >= 20);
+  CHECK(halts >= 5);
+  CHECK(parameter_flushes >= 50);
+}
+
+TEST_CASE("a direct group's changes reach a later group's join", "[engine][direct]") {
+  engine_test::Bench bench(
+      "kbc: 1\nname: g\ntemplates:\n  t: {a: 0}\ngroups: [one, two]\nrules:\n"
+      "  - name: single\n    group: one\n    match: {x: t}\n    if: [x.a < 3]\n    then:\n      - set: {x.a: \"x.a + 1\"}\n"
+      "  - name: join\n    group: two\n    match: {x: t, y: t}\n    if: [x.a < y.a]\n    then:\n      - set: {x.a: y.a}\n");
+  bench.engine.set_tracing(true);
+  const kbc::FactId f = bench.add("t", {{"a", 0}});
+  bench.add("t", {{"a", 5}});
+  bench.run_notes();
+  // The direct group runs x.a up to 3, then the join lifts it to 5: what the agenda does too.
+  CHECK(bench.get(f, "a") == 5);
+  CHECK(bench.fired("single") == 3);
+  CHECK(bench.fired("join") == 1);
+}
