@@ -8,9 +8,8 @@
 // salience and then stamp (stamps are unique, so the rule and fact-id ties never arise between facts).
 // Only the fact that fired can change, so after a firing only its best activation is looked for
 // again. A condition's outcome is kept until a slot it reads changes; one found false rules out every
-// rule of the group that has it. In a group of at most 64 rules with at most 64 conditions on the
-// template, every condition of the rules whose gate is open is brought up to date at once; otherwise
-// the rules are tested in order until one holds.
+// rule of the group that has it. The rules are tested in order until one holds; in a group of at most
+// 64 rules whose conditions are among the template's first 64, with bit operations only.
 //
 // The other groups' matching of the facts the group changes (pass bits, joins, their activations)
 // waits until the group ends, or until a firing changes a parameter (or the host changes something
@@ -44,22 +43,30 @@ int Engine::direct_best(int group, FactId fact) {
   std::uint64_t* active = direct_mask(fact, 0);
   std::uint64_t* excluded = direct_mask(fact, 1);
   const std::uint64_t* mine = g.of_template.data() + static_cast<std::size_t>(t) * g.words;
-  if (g.one_word) {  // every condition the open rules need, at once; then the first rule none of whose failed
-    const std::uint64_t need = state.open_need;
-    for (std::uint64_t missing = need & ~valid; missing; missing &= missing - 1) {
-      const int id = __builtin_ctzll(missing);
+  if (g.one_word) {  // bit by bit: the first candidate's first unknown condition, until one passes
+    const std::uint64_t* needed = g.needed_by[t].data();
+    int found = -1;
+    for (std::uint64_t candidates = mine[0] & ~excluded[0] & ~direct_closed_; candidates;) {
+      const int position = __builtin_ctzll(candidates);
+      const std::uint64_t need = g.need[position];
+      if (const std::uint64_t known_false = need & valid & ~value) {  // rules out every rule that has it
+        candidates &= ~needed[__builtin_ctzll(known_false)];
+        continue;
+      }
+      const std::uint64_t missing = need & ~valid;
+      if (!missing) {
+        found = position;
+        break;
+      }
+      const int id = __builtin_ctzll(missing);  // cheapest first
       const std::uint64_t b = std::uint64_t{1} << id;
+      valid |= b;
       if (check(tp.alpha[id], all, parameters)) value |= b;
       else value &= ~b;
     }
-    valid |= need;
     state.valid = valid;
     state.value = value;
-    const std::uint64_t* needed = g.needed_by[t].data();
-    std::uint64_t failed = direct_closed_;
-    for (std::uint64_t bad = need & ~value; bad; bad &= bad - 1) failed |= needed[__builtin_ctzll(bad)];
-    const std::uint64_t pass = mine[0] & ~excluded[0] & ~failed;
-    return pass ? __builtin_ctzll(pass) : -1;
+    return found;
   }
   auto rule_out = [&](int id) {  // a false condition: no rule of the group that has it holds
     const std::uint64_t* needed = g.needed_by[t].data() + static_cast<std::size_t>(id) * g.words;
@@ -173,12 +180,6 @@ void Engine::direct_enter(int group) {
     if (!state.member) {  // its first activation: nothing else known to be active
       state.member = true;
       state.valid = state.value = 0;
-      state.open_need = 0;
-      if (g.one_word) {
-        const std::uint64_t mine = g.of_template[static_cast<std::size_t>(memory_.template_of(fact))];
-        for (std::uint64_t open = mine & ~direct_closed_; open; open &= open - 1)
-          state.open_need |= g.need[__builtin_ctzll(open)];
-      }
       direct_facts_.push_back(fact);
       for (int w = 0; w < g.words; ++w) {
         direct_mask(fact, 0)[w] = 0;

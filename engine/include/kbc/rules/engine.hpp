@@ -211,7 +211,6 @@ class Engine {
     bool member = false;
     int best = -1, heap_at = -1;
     std::uint64_t valid = 0, value = 0;
-    std::uint64_t open_need = 0;  // one-word groups: the own conditions of the rules whose gate is open
   };
   std::vector<DirectFact> direct_fact_;
   std::vector<std::uint64_t> direct_masks_;
