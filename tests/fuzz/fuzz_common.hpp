@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <exception>
 #include <memory>
 #include <string>
@@ -28,16 +29,17 @@ inline constexpr std::size_t max_input_bytes = 64 * 1024;
 
 // Runs a loaded rule base for a few firings: one fact per template with its default slots, every
 // declared host function bound, then every goal proved once with those facts, then a changed slot
-// in each fact and a changed parameter, and another run. Set KBC_FUZZ_NO_ENGINE=1 to skip it.
-inline void exercise_engine(const std::shared_ptr<const RuleBase>& rules) {
-  static const bool skip = std::getenv("KBC_FUZZ_NO_ENGINE") != nullptr;
-  if (!rules || skip) return;
+// in each fact and a changed parameter, and another run. Returns what happened (statuses, firings,
+// the rules and facts of every traced firing, every live fact's slots, the parameters), so that
+// two engines can be compared. Set KBC_FUZZ_NO_ENGINE=1 to skip it.
+inline std::vector<double> exercise_one_engine(const std::shared_ptr<const RuleBase>& rules, bool direct_groups) {
   EngineOptions options;
   options.facts_per_template = 4;
   options.agenda_capacity = 64;
   options.max_firings_per_run = 16;
   options.trace_capacity = 16;
   options.max_proof_depth = 4;
+  options.direct_groups = direct_groups;
   Engine engine(rules, options);
   for (const auto& f : rules->functions)
     engine.bind_function(f.name, [](const double* args, int count) {
@@ -46,9 +48,22 @@ inline void exercise_engine(const std::shared_ptr<const RuleBase>& rules) {
       return sum;
     });
   engine.set_tracing(true);
+  std::vector<double> transcript;
+  auto record = [&](const RunResult& r) {
+    transcript.push_back(static_cast<double>(r.status));
+    transcript.push_back(r.firings);
+    for (const auto& f : engine.trace().firings()) {
+      transcript.push_back(f.rule);
+      for (int i = 0; i < f.fact_count; ++i) transcript.push_back(f.facts[i]);
+    }
+    for (FactId fact = 0; fact < engine.memory().capacity(); ++fact)
+      if (engine.memory().alive(fact))
+        for (int s = 0; s < engine.memory().slot_count(fact); ++s) transcript.push_back(engine.slot(fact, s));
+    for (double p : engine.parameters()) transcript.push_back(p);
+  };
   std::vector<FactId> facts;
   for (std::size_t t = 0; t < rules->templates.size(); ++t) facts.push_back(engine.assert_fact(static_cast<int>(t)));
-  engine.run();
+  record(engine.run());
   for (std::size_t g = 0; g < rules->goals.size(); ++g) {
     std::vector<FactId> arguments;
     bool alive = true;  // a rule may have retracted one; proving with a dead fact is the host's mistake
@@ -62,7 +77,21 @@ inline void exercise_engine(const std::shared_ptr<const RuleBase>& rules) {
     if (engine.memory().alive(facts[t]) && !rules->templates[t].slots.empty())
       engine.set_slot(facts[t], 0, engine.slot(facts[t], 0) + 1.0);
   if (!rules->parameters.empty()) engine.set_parameter(0, engine.parameter(0) * 0.5);
-  engine.run();
+  record(engine.run());
+  return transcript;
+}
+
+// The engine with its direct groups and with every group through the agenda must do the same
+// (compared bit for bit, NaN included): a difference is a finding.
+inline void exercise_engine(const std::shared_ptr<const RuleBase>& rules, const char* target) {
+  static const bool skip = std::getenv("KBC_FUZZ_NO_ENGINE") != nullptr;
+  if (!rules || skip) return;
+  const std::vector<double> direct = exercise_one_engine(rules, true), agenda = exercise_one_engine(rules, false);
+  if (direct.size() == agenda.size() &&
+      (direct.empty() || std::memcmp(direct.data(), agenda.data(), direct.size() * sizeof(double)) == 0))
+    return;
+  std::fprintf(stderr, "%s: FINDING: direct groups and the agenda disagree\n", target);
+  std::abort();
 }
 
 }  // namespace kbc::fuzz

@@ -15,7 +15,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (rules && diagnostics.has_errors()) kbc::fuzz::exception_finding("fuzz_rules", "a rule base with errors");
     if (!rules && !diagnostics.has_errors()) kbc::fuzz::exception_finding("fuzz_rules", "no rule base and no error");
     (void)diagnostics.format();
-    kbc::fuzz::exercise_engine(rules);
+    kbc::fuzz::exercise_engine(rules, "fuzz_rules");
   } catch (const std::exception& e) {
     kbc::fuzz::exception_finding("fuzz_rules", e.what());
   } catch (...) {

@@ -86,7 +86,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     auto scenario = kbc::load_scenario(path.string(), overrides_in(text), diagnostics);
     if (!scenario && !diagnostics.has_errors()) kbc::fuzz::exception_finding("fuzz_scenario", "no scenario and no error");
     (void)diagnostics.format();
-    if (scenario) kbc::fuzz::exercise_engine(scenario->rules);
+    if (scenario) kbc::fuzz::exercise_engine(scenario->rules, "fuzz_scenario");
   } catch (const std::exception& e) {
     kbc::fuzz::exception_finding("fuzz_scenario", e.what());
   } catch (...) {
