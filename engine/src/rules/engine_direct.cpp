@@ -61,8 +61,12 @@ int Engine::direct_best(int group, FactId fact) {
       const int id = __builtin_ctzll(missing);  // cheapest first
       const std::uint64_t b = std::uint64_t{1} << id;
       valid |= b;
-      if (check(tp.alpha[id], all, parameters)) value |= b;
-      else value &= ~b;
+      if (check(tp.alpha[id], all, parameters)) {
+        value |= b;
+      } else {
+        value &= ~b;
+        candidates &= ~needed[id];
+      }
     }
     state.valid = valid;
     state.value = value;
