@@ -40,8 +40,8 @@ int Engine::direct_best(int group, FactId fact) {
   const double* slots = memory_.slots(fact);
   const double* const all[max_patterns_per_rule] = {slots, slots, slots, slots};
   const double* parameters = parameters_.data();
-  std::uint64_t* active = direct_mask(fact, 0);
-  std::uint64_t* excluded = direct_mask(fact, 1);
+  std::uint64_t* active = direct_mask(fact, active_mask);
+  std::uint64_t* excluded = direct_mask(fact, excluded_mask);
   const std::uint64_t* mine = g.of_template.data() + static_cast<std::size_t>(t) * g.words;
   if (g.one_word) {  // bit by bit: the first candidate's first unknown condition, until one passes
     const std::uint64_t* needed = g.needed_by[t].data();
@@ -186,14 +186,14 @@ void Engine::direct_enter(int group) {
       state.valid = state.value = 0;
       direct_facts_.push_back(fact);
       for (int w = 0; w < g.words; ++w) {
-        direct_mask(fact, 0)[w] = 0;
-        direct_mask(fact, 1)[w] = ~std::uint64_t{0};
-        direct_mask(fact, 2)[w] = 0;
+        direct_mask(fact, active_mask)[w] = 0;
+        direct_mask(fact, excluded_mask)[w] = ~std::uint64_t{0};
+        direct_mask(fact, fired_mask)[w] = 0;
       }
     }
     const int position = plan_->direct_position[a.rule];
-    direct_mask(fact, 0)[position / 64] |= bit_of(position);
-    direct_mask(fact, 1)[position / 64] &= ~bit_of(position);
+    direct_mask(fact, active_mask)[position / 64] |= bit_of(position);
+    direct_mask(fact, excluded_mask)[position / 64] &= ~bit_of(position);
   }
   for (FactId fact : direct_facts_) {
     direct_fact_[fact].best = direct_best(group, fact);  // >= 0: it has an activation
@@ -209,12 +209,12 @@ void Engine::direct_flush(int group) {
   const Plan::DirectGroup& g = plan_->direct_groups[group];
   for (FactId fact : direct_facts_)  // an unchanged fact's firings were taken off the agenda as they fired
     if (!is_changed_[fact])
-      for (int w = 0; w < g.words; ++w) direct_mask(fact, 2)[w] = 0;
+      for (int w = 0; w < g.words; ++w) direct_mask(fact, fired_mask)[w] = 0;
   settle();
   for (FactId fact : direct_facts_) {
     direct_fact_[fact].member = false;
     direct_fact_[fact].heap_at = -1;
-    const std::uint64_t* fired = direct_mask(fact, 2);
+    const std::uint64_t* fired = direct_mask(fact, fired_mask);
     for (int w = 0; w < g.words; ++w)
       for (std::uint64_t left = fired[w]; left; left &= left - 1) {
         const int position = w * 64 + __builtin_ctzll(left);
@@ -267,13 +267,13 @@ bool Engine::run_direct(int group, RunResult& result) {
         const auto slot = static_cast<std::size_t>(__builtin_ctz(left));
         if (slot < readers.size()) direct_fact_[fact].valid &= ~readers[slot];
       }
-      std::uint64_t* masks = direct_mask(fact, 0);  // active, excluded, fired: the group's words of each
+      std::uint64_t* masks = direct_mask(fact, active_mask);  // and the excluded and fired masks after it
       if (direct_words_ == 1) masks[0] = masks[1] = masks[2] = 0;
       else std::fill_n(masks, 3 * direct_words_, std::uint64_t{0});
     } else {
-      direct_mask(fact, 0)[w] &= ~m;
-      direct_mask(fact, 1)[w] |= m;
-      direct_mask(fact, 2)[w] |= m;
+      direct_mask(fact, active_mask)[w] &= ~m;
+      direct_mask(fact, excluded_mask)[w] |= m;
+      direct_mask(fact, fired_mask)[w] |= m;
     }
     // Anything beyond this fact's slots (a parameter, a halt, the host writing another fact): match all now.
     const bool only_this_fact = changed_.size() == changed_before + (!was_changed && is_changed_[fact] ? 1 : 0);

@@ -135,7 +135,10 @@ class Engine {
   bool direct_before(int group, FactId a, FactId b) const;
   void direct_sift(int group, FactId fact);
   void direct_pop(int group);
-  std::uint64_t* direct_mask(FactId fact, int which) {  // which: 0 active, 1 excluded, 2 fired
+  // A fact's masks of positions: active (an activation the agenda would hold), excluded (known not
+  // to be one), fired (since the fact last changed); each direct_words_ words, one after the other.
+  enum DirectMask { active_mask = 0, excluded_mask = 1, fired_mask = 2 };
+  std::uint64_t* direct_mask(FactId fact, DirectMask which) {
     return direct_masks_.data() + (static_cast<std::size_t>(fact) * 3 + which) * direct_words_;
   }
   // Backward chaining (backward.cpp).
@@ -204,9 +207,9 @@ class Engine {
   std::vector<std::vector<IndexEntry>> equality_;  // per equality index: live facts by (slot value, assertion order)
   std::vector<std::uint64_t> assert_order_;        // per fact
   std::uint64_t assertions_ = 0;
-  // Direct groups: per fact whether the running group has activations of it, its best position (-1: none), its place in the heap and the outcomes of
-  // its own conditions since it last changed; masks of positions per fact: active (an activation the
-  // agenda would hold), excluded (known not to be one), fired since the fact last changed.
+  // Direct groups: per fact whether the running group has activations of it, its best position
+  // (-1: none), its place in the heap and the outcomes of its own conditions (ids below 64) until a
+  // slot they read changes; and its masks (direct_mask()).
   struct DirectFact {
     bool member = false;
     int best = -1, heap_at = -1;
@@ -214,10 +217,10 @@ class Engine {
   };
   std::vector<DirectFact> direct_fact_;
   std::vector<std::uint64_t> direct_masks_;
-  int direct_words_ = 0;
-  std::uint64_t direct_closed_ = 0;
+  int direct_words_ = 0;              // the most words of a mask of any direct group
+  std::uint64_t direct_closed_ = 0;   // one-word groups: the positions whose gate is shut in this run
   std::vector<FactId> direct_facts_;  // the facts with activations of the running group
-  std::vector<FactId> direct_heap_;
+  std::vector<FactId> direct_heap_;   // those with one, best first (direct_before())
 };
 
 }  // namespace kbc
