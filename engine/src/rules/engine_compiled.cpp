@@ -282,7 +282,14 @@ Value compile_value(const Expression& e) {
   Value operand;
   operand.code = &e;
   operand.kind = Value::native_operand;
-  if (end > 0 && parse_operand(e.code, 0, end, operand.operand) == end) return operand;
+  if (end > 0 && parse_operand(e.code, 0, end, operand.operand) == end) {
+    const Term& a = operand.operand.a;
+    if (operand.operand.single() && !a.abs && !a.negate) {  // the commonest values: a slot, a constant
+      if (a.kind == Term::slot) operand.kind = Value::native_slot;
+      else if (a.kind == Term::constant) operand.kind = Value::native_constant;
+    }
+    return operand;
+  }
   Value call;
   call.code = &e;
   call.kind = Value::native_call;

@@ -62,9 +62,10 @@ struct Test {
 // natively; anything else on the expression machine. (A tree evaluated by recursion was tried: it
 // cost more than the machine with its top of stack in a register.)
 struct Value {
-  enum Kind : std::uint8_t { on_machine, native_operand, native_call };
+  enum Kind : std::uint8_t { on_machine, native_operand, native_call, native_slot, native_constant };
   Kind kind = on_machine;
-  Operand operand;                    // native_operand: the value; native_call: its b and combine apply to the result
+  Operand operand;                    // native_operand: the value; native_call: its b and combine apply to the result;
+                                      // native_slot, native_constant: operand.a is the plain slot or the constant
   std::uint8_t arity = 0;             // native_call
   std::int32_t function = 0;          // native_call: host function index
   std::array<Term, 4> arguments{};    // native_call
@@ -136,6 +137,8 @@ inline bool check(const Test& t, const double* const* slots, const double* param
 
 inline double value_of(const Value& v, const EvalContext& context) noexcept {
   switch (v.kind) {
+    case Value::native_slot: return context.facts[v.operand.a.pattern][v.operand.a.index];
+    case Value::native_constant: return v.operand.a.value;
     case Value::native_operand: return operand_value(v.operand, context.facts, context.parameters);
     case Value::native_call: {
       double arguments[4];
