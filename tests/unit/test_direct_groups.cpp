@@ -68,10 +68,10 @@ std::string assignment(Rng& rng, bool on_t) {
 std::string random_rule_base(Rng& rng, int rules) {
   std::ostringstream out;
   out << "kbc: 1\nname: random\ntemplates:\n  t: {id: 0, a: 0, b: 0, c: 0}\n  u: {id: 0, v: 0}\n"
-         "parameters:\n  P: {default: 1}\n  Q: {default: 0}\n"
+         "parameters:\n  P: {default: 1}\n  Q: {default: 0}\nfunctions:\n  note: {args: 1}\n"
          "groups: [before, direct, after, second]\nrules:\n"
          "  - name: before_join\n    group: before\n    match: {x: t, y: u}\n"
-         "    if: [x.id == y.id, y.v > x.b, x.b < 3]\n    then:\n      - set: {x.b: \"x.b + 1\"}\n";
+         "    if: [x.id == y.id, y.v > x.b + Q, x.b < 3]\n    then:\n      - set: {x.b: \"x.b + 1\"}\n";
   const int second = pick(rng, 0, 4);  // a second direct group, of fewer words than the first
   for (int i = 0; i < rules + second; ++i) {
     const bool on_t = pick(rng, 0, 4) != 0;
@@ -86,10 +86,12 @@ std::string random_rule_base(Rng& rng, int rules) {
     out << "    then:\n";
     const int sets = pick(rng, 1, 2);
     for (int s = 0; s < sets; ++s) out << "      - set: {" << assignment(rng, on_t) << "}\n";
+    if (pick(rng, 0, 6) == 0) out << "      - call: note(" << (on_t ? "x.a" : "x.v") << ")\n";
     if (pick(rng, 0, 40) == 0) out << "      - halt\n";
   }
   out << "  - name: after_join\n    group: after\n    match: {x: t, y: u}\n"
-         "    if: [x.id == y.id, x.a > y.v]\n    then:\n      - set: {y.v: \"y.v + 1\"}\n";
+         "    if: [x.id == y.id, x.a > y.v + P - 2]\n    then:\n      - set: {y.v: \"y.v + 1\"}\n"
+         "      - call: note(y.v)\n";
   return out.str();
 }
 
@@ -124,7 +126,7 @@ std::vector<std::tuple<int, kbc::FactId, kbc::FactId>> agenda_of(const kbc::Engi
 }  // namespace
 
 TEST_CASE("a direct group fires what the agenda fires, in the same order, on random rule bases", "[engine][direct]") {
-  int direct_groups_seen = 0, multiword = 0, parameter_flushes = 0, caps = 0, halts = 0;
+  int direct_groups_seen = 0, multiword = 0, parameter_flushes = 0, caps = 0, halts = 0, reasserted = 0;
   for (int seed = 1; seed <= 400; ++seed) {
     Rng rng(static_cast<unsigned>(seed));
     const int rules = seed % 10 == 0 ? pick(rng, 65, 90) : pick(rng, 1, 14);  // more than 64: several words
@@ -150,8 +152,11 @@ TEST_CASE("a direct group fires what the agenda fires, in the same order, on ran
     }
     for (int run = 0; run < 5; ++run) {
       INFO("run " << run);
+      pair.agenda.notes.clear();
+      pair.direct.notes.clear();
       const kbc::RunResult ra = a.run(), rd = d.run();
       REQUIRE(firings(d) == firings(a));
+      REQUIRE(pair.direct.notes == pair.agenda.notes);  // the host called alike, in the same order
       REQUIRE(rd.status == ra.status);
       REQUIRE(rd.firings == ra.firings);
       for (kbc::FactId f = 0; f < a.memory().capacity(); ++f) {
@@ -175,6 +180,19 @@ TEST_CASE("a direct group fires what the agenda fires, in the same order, on ran
         a.set_parameter(0, p);
         d.set_parameter(0, p);
       }
+      if (pick(rng, 0, 3) == 0) {  // a fact retracted and one asserted in its place (its id reused)
+        const std::size_t i = static_cast<std::size_t>(pick(rng, 0, facts + others - 1));
+        const int tpl = a.memory().template_of(ids[i]);
+        a.retract(ids[i]);
+        d.retract(ids[i]);
+        const kbc::FactId fa = a.assert_fact(tpl), fd = d.assert_fact(tpl);
+        REQUIRE(fa == fd);
+        ids[i] = fa;
+        const double w = pick(rng, -2, 3);
+        a.set_slot(fa, 1, w);
+        d.set_slot(fd, 1, w);
+        ++reasserted;
+      }
     }
     direct_groups_seen += 1;
     multiword += rules > 64;
@@ -186,6 +204,7 @@ TEST_CASE("a direct group fires what the agenda fires, in the same order, on ran
   CHECK(caps >= 20);
   CHECK(halts >= 5);
   CHECK(parameter_flushes >= 50);
+  CHECK(reasserted >= 200);
 }
 
 TEST_CASE("a direct group's changes reach a later group's join", "[engine][direct]") {
@@ -201,4 +220,111 @@ TEST_CASE("a direct group's changes reach a later group's join", "[engine][direc
   CHECK(bench.get(f, "a") == 5);
   CHECK(bench.fired("single") == 3);
   CHECK(bench.fired("join") == 1);
+}
+
+// A join in a later group that only a parameter change makes true, when the fact it joins changed
+// earlier in the same settle (found by review: the join's "found nothing" memo ignored parameters).
+TEST_CASE("a join that a parameter change makes true is found though its fact changed too", "[engine][direct]") {
+  const std::string two_firings = R"yaml(
+kbc: 1
+name: late_join
+templates:
+  t: {a: 0, b: 0}
+  u: {v: 0}
+parameters:
+  P: {default: 0}
+functions:
+  note: {args: 1}
+groups: [d, j]
+rules:
+  - name: r1
+    group: d
+    salience: 10
+    match: {x: t}
+    if: [x.a < 1]
+    then:
+      - set: {x.a: 1}
+  - name: r2
+    group: d
+    match: {x: u}
+    if: [x.v < 1]
+    then:
+      - set: {P: 1}
+  - name: join
+    group: j
+    match: {x: t, y: u}
+    if: [x.b + y.v < P]
+    then:
+      - call: note(P)
+)yaml";
+  std::string one_firing = two_firings;  // r1 changes its fact and P in one firing
+  one_firing.replace(one_firing.find("      - set: {x.a: 1}"), 21, "      - set: {x.a: 1, P: 1}");
+  for (int one = 0; one < 2; ++one)
+    for (bool direct : {false, true}) {
+      const std::string& text = one ? one_firing : two_firings;
+      INFO((direct ? "direct groups, " : "agenda, ") << (one ? "one firing" : "two firings"));
+      kbc::EngineOptions options;
+      options.direct_groups = direct;
+      engine_test::Bench bench(text, options);
+      bench.add("t");
+      bench.add("u");
+      CHECK(bench.run_notes() == std::vector<std::vector<double>>{{1}});
+    }
+}
+
+// A host function that writes another fact, retracts one or asserts one while a direct group fires:
+// the group re-matches everything then, as the agenda does after every firing.
+TEST_CASE("a host function that changes other facts during a direct group's firing is matched as the agenda would", "[engine][direct]") {
+  const std::string text = R"yaml(
+kbc: 1
+name: meddling_host
+templates:
+  t: {id: 0, a: 0}
+functions:
+  poke: {args: 2}
+groups: [d]
+rules:
+  - name: step
+    group: d
+    salience: 5
+    match: {x: t}
+    if: [x.a < 3]
+    then:
+      - set: {x.a: "x.a + 1"}
+      - call: poke(x.id, x.a)
+  - name: low
+    group: d
+    match: {x: t}
+    if: [x.a >= 3]
+    then:
+      - call: poke(-1, x.id)
+)yaml";
+  for (int mode = 0; mode < 3; ++mode) {  // 0: write another fact, 1: retract one, 2: assert one
+    std::vector<std::string> runs[2];
+    for (bool direct : {false, true}) {
+      kbc::EngineOptions options;
+      options.direct_groups = direct;
+      engine_test::Bench bench(text, options);
+      bench.engine.set_tracing(true);
+      std::vector<kbc::FactId> facts;
+      for (int i = 0; i < 3; ++i) facts.push_back(bench.add("t", {{"id", static_cast<double>(i)}}));
+      kbc::Engine& e = bench.engine;
+      const int a = bench.slot_of(facts[0], "a"), t = bench.tpl("t");
+      bench.engine.bind_function("poke", [&, mode](const double* args, int) {
+        if (args[0] < 0) return 0.0;
+        const kbc::FactId other = facts[(static_cast<int>(args[0]) + 1) % 3];
+        if (mode == 0 && e.memory().alive(other)) e.set_slot(other, a, e.slot(other, a) - 1);
+        if (mode == 1 && args[1] == 2) e.retract(other);
+        if (mode == 2 && args[1] == 1 && e.memory().facts_of(t).size() < 5) e.assert_fact(t);
+        return 0.0;
+      });
+      const kbc::RunResult r = e.run();
+      runs[direct].push_back(firings(e) + "status " + kbc::to_string(r.status));
+      for (kbc::FactId f = 0; f < e.memory().capacity(); ++f)
+        if (e.memory().alive(f)) runs[direct].push_back(std::to_string(f) + ": " + std::to_string(e.slot(f, a)));
+    }
+    INFO("mode " << mode);
+    CHECK(runs[1] == runs[0]);
+    CHECK(std::count(runs[0][0].begin(), runs[0][0].end(), '@') >= 4);  // it fired, the host meddling
+  }
 }

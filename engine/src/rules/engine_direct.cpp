@@ -17,6 +17,8 @@
 // because what settle() adds for a changed fact depends only on the facts and parameters then, except
 // for refraction, which direct_flush() restores by removing the activations that have fired since
 // their fact last changed. tests/unit/test_direct_groups.cpp compares both ways on random rule bases.
+// The exception is an agenda that overflows (capacity_exceeded): the flush briefly holds the fired
+// activations it then removes, the firings one by one hold others, so the two may lose different ones.
 #include <algorithm>
 
 #include "rules/engine_plan.hpp"
@@ -251,11 +253,11 @@ bool Engine::run_direct(int group, RunResult& result) {
     activation.fact_count = 1;
     activation.facts[0] = fact;
     activation.recency[0] = memory_.stamp(fact);
-    const std::size_t changed_before = changed_.size();
-    const bool was_changed = is_changed_[fact] != 0;
     const std::uint32_t written_before = changed_slots_[fact];
     changed_slots_[fact] = 0;
+    direct_firing_ = fact;
     fire(activation);
+    direct_firing_ = no_fact;
     ++result.firings;
     const std::uint32_t written = changed_slots_[fact];
     changed_slots_[fact] |= written_before;
@@ -275,9 +277,10 @@ bool Engine::run_direct(int group, RunResult& result) {
       direct_mask(fact, excluded_mask)[w] |= m;
       direct_mask(fact, fired_mask)[w] |= m;
     }
-    // Anything beyond this fact's slots (a parameter, a halt, the host writing another fact): match all now.
-    const bool only_this_fact = changed_.size() == changed_before + (!was_changed && is_changed_[fact] ? 1 : 0);
-    if (any_parameter_changed_ || halted_ || !only_this_fact) {
+    // Anything beyond this fact's slots (a parameter, a halt, a host function writing another fact,
+    // asserting or retracting): match it all now, then carry on from the agenda.
+    if (any_parameter_changed_ || halted_ || direct_disturbed_) {
+      direct_disturbed_ = false;
       direct_flush(group);
       if (halted_) return true;
       direct_enter(group);

@@ -93,6 +93,13 @@ void Engine::extend(int rule, int position, int fixed_position, FactId fixed_fac
   for (FactId fact : memory_.facts_of(t)) bind(fact);
 }
 
+bool Engine::reads_changed_parameter(int rule) const {
+  if (!any_parameter_changed_) return false;
+  for (int p : rules_->rules[rule].parameters_read)
+    if (parameter_changed_[p]) return true;
+  return false;
+}
+
 void Engine::match_fact(FactId fact) {
   agenda_.remove_with_fact(fact);
   const int t = memory_.template_of(fact);
@@ -109,7 +116,9 @@ void Engine::match_fact(FactId fact) {
       return;
     }
     char& nothing = nothing_[t][static_cast<std::size_t>(ref) * facts_per_template_ + local];
-    if (nothing && (changed & rp.reads[rf.position]) == 0) return;  // no instantiation then, none now
+    // No instantiation then, none now: unless a slot it reads or a parameter its conditions read changed
+    // (match_rule_for_parameters() leaves the tuples with a changed fact to this).
+    if (nothing && (changed & rp.reads[rf.position]) == 0 && !reads_changed_parameter(rf.rule)) return;
     bound_slots_[rf.position] = memory_.slots(fact);
     const std::uint64_t before = instantiations_;
     extend(rf.rule, 0, rf.position, fact);
@@ -171,10 +180,11 @@ void Engine::settle() {
     for (std::size_t p = 0; p < parameters_.size(); ++p)
       if (parameter_changed_[p]) refresh_alpha_for_parameter(static_cast<int>(p));
   // Every changed fact's pass bits first: a join reads the bits of the other changed facts.
+  // (A fact a host function retracted during a firing may have been written after: it is skipped.)
   for (FactId fact : changed_)
-    if (is_changed_[fact]) update_alpha(fact);
+    if (is_changed_[fact] && memory_.alive(fact)) update_alpha(fact);
   for (FactId fact : changed_)
-    if (is_changed_[fact]) match_fact(fact);
+    if (is_changed_[fact] && memory_.alive(fact)) match_fact(fact);
   if (any_parameter_changed_) {
     for (std::size_t p = 0; p < parameters_.size(); ++p) {
       if (!parameter_changed_[p]) continue;

@@ -301,6 +301,7 @@ void Engine::write_slot(FactId fact, int slot, double value) {
 // --- Facts and parameters -------------------------------------------------------------------
 
 FactId Engine::assert_fact(int template_index) {
+  if (direct_firing_ != no_fact) direct_disturbed_ = true;  // from a host function: engine_direct.cpp re-matches
   const FactId fact = memory_.assert_fact(template_index);
   if (fact == no_fact) {
     capacity_exceeded_ = true;
@@ -323,6 +324,7 @@ FactId Engine::assert_fact(int template_index) {
 
 void Engine::retract(FactId fact) {
   if (!memory_.alive(fact)) return;
+  if (direct_firing_ != no_fact) direct_disturbed_ = true;
   agenda_.remove_with_fact(fact);
   const int t = memory_.template_of(fact);
   const Plan::TemplatePlan& tp = plan_->templates[t];
@@ -344,6 +346,7 @@ void Engine::retract(FactId fact) {
 
 void Engine::set_slot(FactId fact, int slot, double value) {
   if (!memory_.alive(fact)) return;  // a retracted (or never asserted) fact: nothing to write or match
+  if (direct_firing_ != no_fact && fact != direct_firing_) direct_disturbed_ = true;
   const double current = memory_.slots(fact)[slot];
   if (same_value(current, value)) return;
   write_slot(fact, slot, value);

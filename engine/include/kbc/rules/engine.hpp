@@ -37,7 +37,7 @@ struct EngineOptions {
   // Fire a group whose rules each match one fact and only set its slots or parameters (rules/paper.yaml's
   // search) without the agenda: the same firings in the same order, with the matching for other
   // groups done once when the group ends. false: every group through the agenda (what the tests
-  // compare it with).
+  // compare it with). They differ only when the agenda overflows (capacity_exceeded).
   bool direct_groups = true;
 };
 
@@ -115,6 +115,7 @@ class Engine {
   void live_change(int template_index, int delta);
   void update_gates(int parameter);
   void match_fact(FactId fact);
+  bool reads_changed_parameter(int rule) const;  // a parameter its conditions read changed since the last match
   void match_rule_for_parameters(int rule);
   void extend(int rule, int position, int fixed_position, FactId fixed_fact);
   bool stage_holds(const Rule& r, int position, const double* const* slots, const double* parameters) const;
@@ -217,6 +218,8 @@ class Engine {
   };
   std::vector<DirectFact> direct_fact_;
   std::vector<std::uint64_t> direct_masks_;
+  FactId direct_firing_ = no_fact;    // the fact a direct group is firing on, while its actions run
+  bool direct_disturbed_ = false;     // a host function wrote another fact, asserted or retracted meanwhile
   int direct_words_ = 0;              // the most words of a mask of any direct group
   std::uint64_t direct_closed_ = 0;   // one-word groups: the positions whose gate is shut in this run
   std::vector<FactId> direct_facts_;  // the facts with activations of the running group
