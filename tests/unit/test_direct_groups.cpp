@@ -263,9 +263,7 @@ rules:
     for (bool direct : {false, true}) {
       const std::string& text = one ? one_firing : two_firings;
       INFO((direct ? "direct groups, " : "agenda, ") << (one ? "one firing" : "two firings"));
-      kbc::EngineOptions options;
-      options.direct_groups = direct;
-      engine_test::Bench bench(text, options);
+      engine_test::Bench bench(text, Pair::options(direct, kbc::EngineOptions{}.max_firings_per_run));
       bench.add("t");
       bench.add("u");
       CHECK(bench.run_notes() == std::vector<std::vector<double>>{{1}});
@@ -302,9 +300,7 @@ rules:
   for (int mode = 0; mode < 3; ++mode) {  // 0: write another fact, 1: retract one, 2: assert one
     std::vector<std::string> runs[2];
     for (bool direct : {false, true}) {
-      kbc::EngineOptions options;
-      options.direct_groups = direct;
-      engine_test::Bench bench(text, options);
+      engine_test::Bench bench(text, Pair::options(direct, kbc::EngineOptions{}.max_firings_per_run));
       bench.engine.set_tracing(true);
       std::vector<kbc::FactId> facts;
       for (int i = 0; i < 3; ++i) facts.push_back(bench.add("t", {{"id", static_cast<double>(i)}}));

@@ -143,32 +143,26 @@ bool same(const Activation& a, int rule, const FactId* facts, int count) {
 }
 }  // namespace
 
-bool Agenda::remove(int rule, const FactId* facts, int count) {
-  if (count > 0 && facts[0] >= 0 && static_cast<std::size_t>(facts[0]) < head_.size()) {  // the first fact's list
-    for (int n = head_[facts[0]]; n >= 0; n = next_[n]) {
-      const int item = n / max_patterns_per_rule;
-      if (!same(items_[item], rule, facts, count)) continue;
-      erase(item);
-      return true;
-    }
-    return false;
-  }
-  for (std::size_t i = 0; i < items_.size(); ++i) {
-    if (!same(items_[i], rule, facts, count)) continue;
-    erase(static_cast<int>(i));
-    return true;
-  }
-  return false;
-}
-
-bool Agenda::contains(int rule, const FactId* facts, int count) const {
+// The item with this rule and these facts, or -1: looked for in the first fact's list of activations
+// (every item, for an agenda the engine did not prepare).
+int Agenda::find(int rule, const FactId* facts, int count) const {
   if (count > 0 && facts[0] >= 0 && static_cast<std::size_t>(facts[0]) < head_.size()) {
     for (int n = head_[facts[0]]; n >= 0; n = next_[n])
-      if (same(items_[n / max_patterns_per_rule], rule, facts, count)) return true;
-    return false;
+      if (same(items_[n / max_patterns_per_rule], rule, facts, count)) return n / max_patterns_per_rule;
+    return -1;
   }
-  return std::any_of(items_.begin(), items_.end(), [&](const Activation& a) { return same(a, rule, facts, count); });
+  for (std::size_t i = 0; i < items_.size(); ++i)
+    if (same(items_[i], rule, facts, count)) return static_cast<int>(i);
+  return -1;
 }
+
+bool Agenda::remove(int rule, const FactId* facts, int count) {
+  const int item = find(rule, facts, count);
+  if (item >= 0) erase(item);
+  return item >= 0;
+}
+
+bool Agenda::contains(int rule, const FactId* facts, int count) const { return find(rule, facts, count) >= 0; }
 
 int Agenda::next(int group) const {
   if (group < 0 || static_cast<std::size_t>(group) >= heaps_.size() || heaps_[group].empty()) return -1;

@@ -45,6 +45,7 @@ class Agenda {
   // add() in two steps, so that the engine fills the activation in place: nullptr when full.
   Activation* begin_add();
   void end_add();
+  int find(int rule, const FactId* facts, int count) const;
   void erase(int index);
   bool better(int a, int b) const { return fires_before(items_[a], items_[b]); }
   void sift_up(std::vector<int>& heap, int at);
