@@ -15,6 +15,9 @@ add_library(kbc_engine
   src/rules/trace.cpp
   src/rules/engine.cpp
   src/rules/engine_compiled.cpp
+  src/rules/engine_compiled_rules.cpp
+  src/rules/compiled_fingerprint.cpp
+  src/rules/compiled_codegen.cpp
   src/rules/engine_plan.cpp
   src/rules/engine_plan_direct.cpp
   src/rules/engine_direct.cpp

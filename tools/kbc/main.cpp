@@ -61,6 +61,7 @@ int main(int argc, char** argv) {
   add_explain_command(app, exit_code);
   add_sweep_command(app, exit_code);
   add_bench_command(app, exit_code);
+  add_compile_command(app, exit_code);
 
   try {
     app.parse(argc, argv);

@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "kbc/rules/compiled_firing.hpp"
 #include "rules/engine_plan.hpp"
 
 namespace kbc {
@@ -52,6 +53,7 @@ Engine::Engine(std::shared_ptr<const RuleBase> rules, EngineOptions options)
       agenda_(options.agenda_capacity) {
   const RuleBase& base = *rules_;
   plan_ = std::make_shared<const Plan>(base);
+  use_compiled(base);
   for (const auto& p : base.parameters) parameters_.push_back(p.value);
   settled_parameters_ = parameters_;
   parameter_changed_.assign(parameters_.size(), 0);
@@ -178,11 +180,9 @@ void Engine::fire(const Activation& activation) {
   if (record) trace_.end_firing(memory_, *record);
 }
 
-// Defined beside execute(), which calls it on a firing's hot path (a slot written), so that it inlines.
-void Engine::mark_changed(FactId fact) {
-  if (is_changed_[fact]) return;
-  is_changed_[fact] = 1;
-  changed_.push_back(fact);
+void Engine::write_parameter(int parameter, double value) {
+  if (rules_->parameters[parameter].admits(value)) set_parameter(parameter, value);
+  else ++rejected_parameter_writes_;
 }
 
 // Runs a rule's actions with its patterns bound to `facts`.
@@ -190,6 +190,13 @@ void Engine::execute(const Rule& r, const FactId* facts) {
   const Plan::RulePlan& rp = plan_->rules[static_cast<std::size_t>(&r - rules_->rules.data())];
   std::array<const double*, max_patterns_per_rule> slots{};
   for (int i = 0; i < rp.patterns; ++i) slots[i] = memory_.slots(facts[i]);
+  if (compiled_rules_) {
+    if (const auto fire = compiled_rules_[&r - rules_->rules.data()].fire) {
+      CompiledFiring firing(*this, facts, slots.data());
+      fire(firing);
+      return;
+    }
+  }
   EvalContext context;
   context.facts = slots.data();
   context.parameters = parameters_.data();
@@ -217,9 +224,7 @@ void Engine::execute(const Rule& r, const FactId* facts) {
     switch (action.kind) {
       case ActionKind::set_slot: break;
       case ActionKind::set_parameter: {
-        const double v = value_of(*value++, context);
-        if (rules_->parameters[action.parameter].admits(v)) set_parameter(action.parameter, v);
-        else ++rejected_parameter_writes_;
+        write_parameter(action.parameter, value_of(*value++, context));
         break;
       }
       case ActionKind::assert_fact: {

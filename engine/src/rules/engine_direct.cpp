@@ -34,6 +34,7 @@ inline std::uint64_t bit_of(int position) { return std::uint64_t{1} << (position
 // The fact's best activation in the group, as a position; -1 when it has none. The outcomes of the
 // fact's own conditions (ids below 64) are kept in its DirectFact until a slot they read changes.
 int Engine::direct_best(int group, FactId fact) {
+  if (compiled_best_[group]) return direct_best_compiled(group, fact);
   const Plan::DirectGroup& g = plan_->direct_groups[group];
   const int t = memory_.template_of(fact);
   const Plan::TemplatePlan& tp = plan_->templates[t];
@@ -130,6 +131,36 @@ int Engine::direct_best(int group, FactId fact) {
   return found;
 }
 
+// The same with the rules' compiled tests (kbc/rules/compiled.hpp), which evaluate all of a rule's
+// conditions: with nothing kept between calls but the masks, a position found false is excluded until
+// the fact changes (its conditions read only the fact and parameters, and a parameter's change re-enters).
+int Engine::direct_best_compiled(int group, FactId fact) {
+  const Plan::DirectGroup& g = plan_->direct_groups[group];
+  const double* slots = memory_.slots(fact);
+  const double* const all[max_patterns_per_rule] = {slots, slots, slots, slots};
+  const double* parameters = parameters_.data();
+  std::uint64_t* active = direct_mask(fact, active_mask);
+  std::uint64_t* excluded = direct_mask(fact, excluded_mask);
+  const std::uint64_t* mine = g.of_template.data() + static_cast<std::size_t>(memory_.template_of(fact)) * g.words;
+  if (const CompiledBest best = compiled_group_best_[group]) {  // one word: the group's own test, in one call
+    const int position = best(all, parameters, mine[0] & ~excluded[0] & ~direct_closed_);
+    if (position >= 0) active[0] |= bit_of(position);
+    return position;
+  }
+  for (int w = 0; w < g.words; ++w)
+    for (std::uint64_t open = mine[w] & ~excluded[w]; open; open &= open - 1) {
+      const int position = w * 64 + __builtin_ctzll(open);
+      const std::uint64_t m = bit_of(position);
+      const int rule = g.rule[position];
+      if ((active[w] & m) || (gate_[rule] && compiled_rules_[rule].holds(all, parameters))) {
+        active[w] |= m;
+        return position;
+      }
+      excluded[w] |= m;
+    }
+  return -1;
+}
+
 bool Engine::direct_before(int group, FactId a, FactId b) const {
   const Plan::DirectGroup& g = plan_->direct_groups[group];
   const int pa = direct_fact_[a].best, pb = direct_fact_[b].best;
@@ -176,7 +207,7 @@ void Engine::direct_enter(int group) {
   direct_facts_.clear();
   direct_heap_.clear();
   direct_closed_ = 0;  // one word: the positions whose gate is shut (gates change only with parameters)
-  if (g.one_word)
+  if (g.words == 1)
     for (std::size_t position = 0; position < g.rule.size(); ++position)
       if (!gate_[g.rule[position]]) direct_closed_ |= bit_of(static_cast<int>(position));
   for (int item : agenda_.heaps_[group]) {

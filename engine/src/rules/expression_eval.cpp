@@ -3,27 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "kbc/rules/builtins.hpp"
 #include "kbc/rules/expression.hpp"
 
 namespace kbc {
 
 namespace {
-double call_builtin(Builtin id, const double* a, int n) noexcept {
-  switch (id) {
-    case Builtin::abs: return std::fabs(a[0]);
-    case Builtin::min: return *std::min_element(a, a + n);
-    case Builtin::max: return *std::max_element(a, a + n);
-    case Builtin::sign: return a[0] > 0 ? 1.0 : a[0] < 0 ? -1.0 : 0.0;
-    case Builtin::sqrt: return std::sqrt(a[0]);
-    case Builtin::exp: return std::exp(a[0]);
-    case Builtin::log: return std::log(a[0]);
-    case Builtin::clamp: return std::min(std::max(a[0], a[1]), a[2]);
-    case Builtin::pow: return std::pow(a[0], a[1]);
-    case Builtin::floor: return std::floor(a[0]);
-    case Builtin::ceil: return std::ceil(a[0]);
-  }
-  return 0.0;
-}
 // The truth of a value: NaN is false (rules/README.md).
 inline bool truthy(double x) noexcept { return x != 0.0 && !std::isnan(x); }
 inline double as_value(bool b) noexcept { return b ? 1.0 : 0.0; }

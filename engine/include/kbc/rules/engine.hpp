@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "kbc/rules/agenda.hpp"
+#include "kbc/rules/compiled.hpp"
 #include "kbc/rules/rule_base.hpp"
 #include "kbc/rules/trace.hpp"
 #include "kbc/rules/working_memory.hpp"
@@ -39,6 +40,9 @@ struct EngineOptions {
   // groups done once when the group ends. false: every group through the agenda (what the tests
   // compare it with). They differ only when the agenda overflows (capacity_exceeded).
   bool direct_groups = true;
+  // Compiled rule bases (kbc/rules/compiled.hpp) the program links: the engine runs the one whose
+  // fingerprint is its rule base's, if any (Engine::compiled() says which); the others are ignored.
+  std::vector<const CompiledRuleBase*> compiled;
 };
 
 enum class RunStatus {
@@ -96,6 +100,8 @@ class Engine {
   const Agenda& agenda() const { return agenda_; }
   std::uint64_t firing_count(int rule) const { return rule_firings_[rule]; }
   std::uint64_t rejected_parameter_writes() const { return rejected_parameter_writes_; }
+  // The compiled form of the rule base the engine runs, or null: it interprets every rule.
+  const CompiledRuleBase* compiled() const { return compiled_; }
 
  private:
   // The rule base compiled for matching (engine_plan.hpp): conditions as native comparisons where they
@@ -103,8 +109,15 @@ class Engine {
   // one-pattern conditions, range indexes over their constant bands, equality joins. Immutable and
   // shared by copies of the engine.
   struct Plan;
+  friend class CompiledFiring;
 
-  void mark_changed(FactId fact);
+  void mark_changed(FactId fact) {
+    if (is_changed_[fact]) return;
+    is_changed_[fact] = 1;
+    changed_.push_back(fact);
+  }
+  void write_parameter(int parameter, double value);
+  void use_compiled(const RuleBase& base);  // picks options_.compiled's match (engine_compiled_rules.cpp)  // an action's: rejected (and counted) outside its range
   void settle();
   void update_alpha(FactId fact);
   void refresh_alpha_for_parameter(int parameter);
@@ -133,6 +146,7 @@ class Engine {
   void direct_enter(int group);
   void direct_flush(int group);
   int direct_best(int group, FactId fact);
+  int direct_best_compiled(int group, FactId fact);
   bool direct_before(int group, FactId a, FactId b) const;
   void direct_sift(int group, FactId fact);
   void direct_pop(int group);
@@ -154,6 +168,11 @@ class Engine {
   Agenda agenda_;
   Trace trace_;
   std::shared_ptr<const Plan> plan_;
+  const CompiledRuleBase* compiled_ = nullptr;
+  const CompiledRule* compiled_rules_ = nullptr;  // compiled_->rules
+  std::vector<char> compiled_best_;               // per group: direct_best_compiled() serves it
+  std::vector<CompiledBest> compiled_group_best_; // per group: ... with this, the whole group's test compiled
+  std::vector<std::uint32_t> indexed_slots_;      // per template: bit s set when an equality index keeps slot s
   std::vector<double> parameters_;
   std::vector<double> settled_parameters_;  // values at the last match
   std::vector<char> parameter_changed_;

@@ -1,0 +1,266 @@
+// generate_compiled_rules(): a rule base as C++ (kbc/rules/compiled.hpp).
+//
+// Each expression becomes a function that runs its stack program (Expression::code) with the stack
+// as local variables: the depth at every instruction is known, so stack entry i is the local s<i> and a
+// jump is a goto. The operations are evaluate_reference()'s, written out, so the results are the same
+// bit for bit (the generated file must be built without -ffast-math, as the engine is); the compiler
+// then keeps the locals in registers.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <sstream>
+#include <vector>
+
+#include "kbc/rules/compiled.hpp"
+#include "kbc/rules/rule_base.hpp"
+
+namespace kbc {
+
+namespace {
+
+std::string literal(double v) {
+  char buffer[64];
+  if (std::isfinite(v)) {
+    std::snprintf(buffer, sizeof buffer, "%a", v);
+  } else {  // inf and NaN by their bits, so that even a NaN's payload is kept
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    std::snprintf(buffer, sizeof buffer, "from_bits(0x%016llxull)", static_cast<unsigned long long>(bits));
+  }
+  return buffer;
+}
+
+const char* builtin_name(int id) {
+  switch (static_cast<Builtin>(id)) {
+    case Builtin::abs: return "abs";
+    case Builtin::min: return "min";
+    case Builtin::max: return "max";
+    case Builtin::sign: return "sign";
+    case Builtin::sqrt: return "sqrt";
+    case Builtin::exp: return "exp";
+    case Builtin::log: return "log";
+    case Builtin::clamp: return "clamp";
+    case Builtin::pow: return "pow";
+    case Builtin::floor: return "floor";
+    case Builtin::ceil: return "ceil";
+  }
+  return "?";
+}
+
+// A comment-safe copy of a name or source text.
+std::string comment(const std::string& text) {
+  std::string out;
+  for (char c : text) out += (c == '\n' || c == '\r' || c == '\\') ? ' ' : c;
+  return out;
+}
+
+// The function `name` computing `e`: double name(S, P, H), S[pattern][slot], P[parameter], H[function].
+void emit_expression(std::ostringstream& out, const Expression& e, const std::string& name) {
+  const std::vector<Instruction>& code = e.code;
+  const int size = static_cast<int>(code.size());
+  // Depth before each instruction (and at the end), and the jump targets.
+  std::vector<int> depth(static_cast<std::size_t>(size) + 1, -1);
+  std::vector<char> target(static_cast<std::size_t>(size) + 1, 0);
+  int d = 0, deepest = 0;
+  for (int pc = 0; pc < size; ++pc) {
+    if (depth[pc] >= 0) d = depth[pc];
+    depth[pc] = d;
+    const Instruction& in = code[pc];
+    switch (in.op) {
+      case OpCode::constant: case OpCode::slot: case OpCode::parameter: ++d; break;
+      case OpCode::negate: case OpCode::logical_not: case OpCode::truth: break;
+      case OpCode::builtin: case OpCode::host: d -= in.count - 1; break;
+      case OpCode::jump: target[in.index] = 1; depth[in.index] = d; d = -1; break;
+      case OpCode::jump_if_false: --d; target[in.index] = 1; depth[in.index] = d; break;
+      case OpCode::and_jump: case OpCode::or_jump: target[in.index] = 1; depth[in.index] = d; --d; break;
+      default: --d; break;  // the binary operations
+    }
+    deepest = std::max(deepest, d);
+  }
+  if (depth[size] < 0) depth[size] = d;
+  out << "// " << comment(e.source) << "\n";
+  out << "inline double " << name << "(const double* const* S, const double* P, const kbc::HostFunction* H) noexcept {\n";
+  out << "  (void)S; (void)P; (void)H;\n";
+  if (deepest > 0) {
+    out << "  double";
+    for (int i = 0; i < deepest; ++i) out << (i ? ", " : " ") << "s" << i << " = 0.0";
+    out << ";\n";
+  }
+  auto s = [](int i) { return "s" + std::to_string(i); };
+  for (int pc = 0; pc < size; ++pc) {
+    if (target[pc]) out << "L" << pc << ":;\n";
+    const Instruction& in = code[pc];
+    const int t = depth[pc];  // values on the stack before it; the top is s<t - 1>
+    const std::string top = t > 0 ? s(t - 1) : "", below = t > 1 ? s(t - 2) : "";
+    out << "  ";
+    auto binary = [&](const char* expression_of_A_B) {  // A: the value below the top, B: the top
+      std::string text = expression_of_A_B;
+      std::string result;
+      for (char c : text) result += c == 'A' ? below : c == 'B' ? top : std::string(1, c);
+      out << below << " = " << result << ";";
+    };
+    switch (in.op) {
+      case OpCode::constant: out << s(t) << " = " << literal(in.value) << ";"; break;
+      case OpCode::slot: out << s(t) << " = S[" << int(in.count) << "][" << in.index << "];"; break;
+      case OpCode::parameter: out << s(t) << " = P[" << in.index << "];"; break;
+      case OpCode::negate: out << top << " = -" << top << ";"; break;
+      case OpCode::logical_not: out << top << " = " << top << " == 0.0 ? 1.0 : 0.0;"; break;
+      case OpCode::truth: out << top << " = truthy(" << top << ") ? 1.0 : 0.0;"; break;
+      case OpCode::add: binary("A + B"); break;
+      case OpCode::subtract: binary("A - B"); break;
+      case OpCode::multiply: binary("A * B"); break;
+      case OpCode::divide: binary("A / B"); break;
+      case OpCode::modulo: binary("std::fmod(A, B)"); break;
+      case OpCode::power: binary("std::pow(A, B)"); break;
+      case OpCode::less: binary("A < B ? 1.0 : 0.0"); break;
+      case OpCode::less_equal: binary("A <= B ? 1.0 : 0.0"); break;
+      case OpCode::greater: binary("A > B ? 1.0 : 0.0"); break;
+      case OpCode::greater_equal: binary("A >= B ? 1.0 : 0.0"); break;
+      case OpCode::equal: binary("A == B ? 1.0 : 0.0"); break;
+      case OpCode::not_equal: binary("A != B && !std::isnan(A) && !std::isnan(B) ? 1.0 : 0.0"); break;
+      case OpCode::jump: out << "goto L" << in.index << ";"; break;
+      case OpCode::jump_if_false: out << "if (!truthy(" << top << ")) goto L" << in.index << ";"; break;
+      case OpCode::and_jump: out << "if (!truthy(" << top << ")) { " << top << " = 0.0; goto L" << in.index << "; }"; break;
+      case OpCode::or_jump: out << "if (truthy(" << top << ")) { " << top << " = 1.0; goto L" << in.index << "; }"; break;
+      case OpCode::builtin: case OpCode::host: {
+        const int n = in.count, first = t - n;
+        out << "{ const double a[] = {";
+        for (int i = 0; i < n; ++i) out << (i ? ", " : "") << s(first + i);
+        if (n == 0) out << "0.0";
+        out << "}; " << s(first) << " = ";
+        if (in.op == OpCode::builtin)
+          out << "kbc::call_builtin(kbc::Builtin::" << builtin_name(in.index) << ", a, " << n << "); }";
+        else
+          out << "H[" << in.index << "](a, " << n << "); }";
+        break;
+      }
+    }
+    out << "\n";
+  }
+  if (target[size]) out << "L" << size << ":;\n";
+  out << "  return " << (depth[size] > 0 ? s(depth[size] - 1) : std::string("0.0")) << ";\n}\n";
+}
+
+// The agenda's order of a direct group's rules on one fact (engine_plan_direct.cpp): empty when the
+// group is not direct (a forward rule with more patterns, or actions beyond its fact and parameters).
+std::vector<int> direct_order(const RuleBase& base, int group) {
+  std::vector<int> order;
+  for (std::size_t r = 0; r < base.rules.size(); ++r) {
+    const Rule& rule = base.rules[r];
+    if (rule.is_goal_rule() || rule.group != group) continue;
+    if (rule.patterns.size() != 1) return {};
+    for (const Action& a : rule.actions)
+      if (a.kind != ActionKind::set_slot && a.kind != ActionKind::set_parameter && a.kind != ActionKind::call &&
+          a.kind != ActionKind::halt)
+        return {};
+    order.push_back(static_cast<int>(r));
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return base.rules[a].salience > base.rules[b].salience; });
+  return order;
+}
+
+bool compiles_actions(const Rule& r) {
+  for (const Action& a : r.actions)
+    if (a.kind != ActionKind::set_slot && a.kind != ActionKind::set_parameter && a.kind != ActionKind::call &&
+        a.kind != ActionKind::halt)
+      return false;
+  return true;
+}
+
+}  // namespace
+
+std::string generate_compiled_rules(const RuleBase& base, std::string_view symbol) {
+  std::ostringstream out;
+  char fingerprint[32];
+  std::snprintf(fingerprint, sizeof fingerprint, "0x%016llxull",
+                static_cast<unsigned long long>(rule_base_fingerprint(base)));
+  out << "// Generated by `kbc compile` from the rule base '" << comment(base.name) << "' ("
+      << comment(base.source_file) << "). Do not edit: regenerate it.\n"
+      << "// Fingerprint " << fingerprint << "; the engine uses this code only for a rule base with the same one.\n"
+      << "#include <cmath>\n#include <cstdint>\n#include <cstring>\n\n"
+      << "#include \"kbc/rules/builtins.hpp\"\n#include \"kbc/rules/compiled_firing.hpp\"\n\n"
+      << "namespace {\n\n"
+      << "inline double from_bits(std::uint64_t bits) { double v; std::memcpy(&v, &bits, sizeof v); return v; }\n"
+      << "inline bool truthy(double v) { return v != 0.0 && !std::isnan(v); }\n\n";
+  std::vector<std::pair<std::string, std::string>> table;
+  for (std::size_t i = 0; i < base.rules.size(); ++i) {
+    const Rule& r = base.rules[i];
+    const std::string id = "r" + std::to_string(i);
+    out << "// ---- rule " << comment(r.name) << "\n\n";
+    std::string holds = "nullptr", fire = "nullptr";
+    if (r.patterns.size() == 1 && !r.is_goal_rule()) {
+      for (std::size_t c = 0; c < r.conditions.size(); ++c)
+        emit_expression(out, r.conditions[c].test, id + "_if" + std::to_string(c));
+      out << "bool " << id << "_holds(const double* const* S, const double* P) noexcept {\n";
+      for (std::size_t c = 0; c < r.conditions.size(); ++c)
+        out << "  if (!truthy(" << id << "_if" << c << "(S, P, nullptr))) return false;\n";
+      out << "  (void)S; (void)P;\n  return true;\n}\n\n";
+      holds = id + "_holds";
+    }
+    if (compiles_actions(r)) {
+      for (std::size_t a = 0; a < r.actions.size(); ++a)
+        if (r.actions[a].kind != ActionKind::halt) emit_expression(out, r.actions[a].value, id + "_do" + std::to_string(a));
+      out << "void " << id << "_fire(kbc::CompiledFiring& f) noexcept {\n"
+          << "  const double* const* S = f.slots;\n  const double* P = f.parameters;\n  const kbc::HostFunction* H = f.host;\n"
+          << "  (void)S; (void)P; (void)H;\n";
+      for (std::size_t a = 0; a < r.actions.size(); ++a) {
+        const Action& action = r.actions[a];
+        const std::string value = id + "_do" + std::to_string(a) + "(S, P, H)";
+        switch (action.kind) {
+          case ActionKind::set_slot:
+            out << "  f.set_slot(" << r.patterns[action.pattern].template_index << ", " << action.pattern << ", "
+                << action.slot << ", " << value << ");\n";
+            break;
+          case ActionKind::set_parameter: out << "  f.set_parameter(" << action.parameter << ", " << value << ");\n"; break;
+          case ActionKind::call: out << "  (void)" << value << ";\n"; break;
+          case ActionKind::halt: out << "  f.halt();\n"; break;
+          default: break;
+        }
+      }
+      out << "}\n\n";
+      fire = id + "_fire";
+    }
+    table.emplace_back(holds, fire);
+  }
+  std::vector<std::string> groups;
+  for (std::size_t g = 0; g < base.groups.size(); ++g) {
+    const std::vector<int> order = direct_order(base, static_cast<int>(g));
+    if (order.empty() || order.size() > 64) {
+      groups.push_back("{0, nullptr, nullptr}");
+      continue;
+    }
+    const std::string id = "g" + std::to_string(g);
+    out << "// ---- group " << comment(base.groups[g]) << ", in the agenda's order on one fact\n\n";
+    out << "const int " << id << "_rules[] = {";
+    for (std::size_t i = 0; i < order.size(); ++i) out << (i ? ", " : "") << order[i];
+    out << "};\n";
+    out << "int " << id << "_best(const double* const* S, const double* P, std::uint64_t candidates) noexcept {\n";
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      const Rule& r = base.rules[order[i]];
+      out << "  if ((candidates & 0x" << std::hex << (std::uint64_t{1} << i) << std::dec << "ull)";
+      for (std::size_t c = 0; c < r.conditions.size(); ++c)
+        out << "\n      && truthy(r" << order[i] << "_if" << c << "(S, P, nullptr))";
+      out << ")\n    return " << i << ";  // " << comment(r.name) << "\n";
+    }
+    out << "  (void)S; (void)P;\n  return -1;\n}\n\n";
+    groups.push_back("{" + std::to_string(order.size()) + ", " + id + "_rules, " + id + "_best}");
+  }
+  out << "const kbc::CompiledGroup groups[] = {\n";
+  for (const auto& g : groups) out << "    " << g << ",\n";
+  if (groups.empty()) out << "    {0, nullptr, nullptr},\n";
+  out << "};\n\n";
+  out << "const kbc::CompiledRule rules[] = {\n";
+  for (const auto& [holds, fire] : table) out << "    {" << holds << ", " << fire << "},\n";
+  if (table.empty()) out << "    {nullptr, nullptr},\n";
+  out << "};\n\n}  // namespace\n\n";
+  std::string name;
+  for (char c : base.name) name += (c == '"' || c == '\\' || c == '\n') ? '_' : c;
+  out << "extern const kbc::CompiledRuleBase " << symbol << ";\n"
+      << "const kbc::CompiledRuleBase " << symbol << "{\"" << name << "\", " << fingerprint << ", "
+      << base.rules.size() << ", rules, " << base.groups.size() << ", groups};\n";
+  return out.str();
+}
+
+}  // namespace kbc

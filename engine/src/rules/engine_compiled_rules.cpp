@@ -1,0 +1,38 @@
+// Choosing the compiled form of the rule base (kbc/rules/compiled.hpp) among those the host passed in
+// EngineOptions::compiled, and what the engine needs to run it.
+#include <algorithm>
+
+#include "kbc/rules/engine.hpp"
+#include "rules/engine_plan.hpp"
+
+namespace kbc {
+
+void Engine::use_compiled(const RuleBase& base) {
+  indexed_slots_.assign(base.templates.size(), 0);
+  for (std::size_t t = 0; t < base.templates.size(); ++t)
+    for (std::size_t slot = 0; slot < plan_->templates[t].slot_index.size(); ++slot)
+      if (plan_->templates[t].slot_index[slot] >= 0) indexed_slots_[t] |= 1u << slot;
+  compiled_best_.assign(base.groups.size(), 0);
+  compiled_group_best_.assign(base.groups.size(), nullptr);
+  if (options_.compiled.empty()) return;
+  const std::uint64_t fingerprint = rule_base_fingerprint(base);
+  for (const CompiledRuleBase* c : options_.compiled)
+    if (c && c->fingerprint == fingerprint && c->rule_count == static_cast<int>(base.rules.size())) {
+      compiled_ = c;
+      compiled_rules_ = c->rules;
+      break;
+    }
+  if (!compiled_) return;
+  for (std::size_t g = 0; g < base.groups.size(); ++g) {  // a direct group whose every rule has its test compiled
+    const Plan::DirectGroup& dg = plan_->direct_groups[g];
+    bool all = dg.direct;
+    for (int rule : dg.rule) all = all && compiled_rules_[rule].holds;
+    compiled_best_[g] = all;
+    if (!all || dg.words != 1 || g >= static_cast<std::size_t>(compiled_->group_count)) continue;
+    const CompiledGroup& cg = compiled_->groups[g];  // its order must be the plan's, position by position
+    if (cg.best && cg.size == static_cast<int>(dg.rule.size()) && std::equal(dg.rule.begin(), dg.rule.end(), cg.rules))
+      compiled_group_best_[g] = cg.best;
+  }
+}
+
+}  // namespace kbc

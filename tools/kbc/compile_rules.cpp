@@ -1,0 +1,50 @@
+#include "compile_rules.hpp"
+
+#include <cctype>
+#include <cstdio>
+#include <fstream>
+
+#include "kbc/rules/compiled.hpp"
+#include "kbc/rules/rule_base.hpp"
+
+namespace kbc::cli {
+
+namespace {
+bool identifier(const std::string& s) {
+  if (s.empty() || std::isdigit(static_cast<unsigned char>(s[0]))) return false;
+  for (char c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+  return true;
+}
+}  // namespace
+
+int compile_rule_file(const std::string& rules_path, const std::string& out, const std::string& symbol,
+                      std::ostream& errors) {
+  if (!identifier(symbol)) {
+    errors << "error: --symbol '" << symbol << "' is not a C++ identifier\n";
+    return 64;
+  }
+  Diagnostics diagnostics;
+  auto rules = RuleBase::load_file(rules_path, diagnostics);
+  errors << diagnostics.format();
+  if (!rules) return diagnostics.failure() == LoadFailure::missing ? 66 : 65;
+  const std::string temporary = out + ".tmp";
+  {
+    std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
+    file << generate_compiled_rules(*rules, symbol);
+    file.close();
+    if (!file) {
+      std::remove(temporary.c_str());
+      errors << out << ": error: cannot write the compiled rules\n";
+      return 73;
+    }
+  }
+  if (std::rename(temporary.c_str(), out.c_str()) != 0) {
+    std::remove(temporary.c_str());
+    errors << out << ": error: cannot write the compiled rules\n";
+    return 73;
+  }
+  return 0;
+}
+
+}  // namespace kbc::cli
