@@ -8,6 +8,21 @@ target_link_libraries(kbc_tests PRIVATE kbc_scenario kbc_yaml_internal Catch2::C
 # alloc_counter.hpp: the allocation hook the kbc binary has too (tools/alloc_counter).
 target_link_libraries(kbc_tests PRIVATE kbc_alloc_counter)
 target_compile_definitions(kbc_tests PRIVATE KBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Compiled code for test_compiled.cpp: random expressions and random rule bases generated as C++ at build time
+# (tests/compiled/), which the test draws again from the same seeds and holds to the interpreter.
+add_executable(kbc_make_compiled_tests compiled/make_compiled_tests.cpp)
+target_include_directories(kbc_make_compiled_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit ${CMAKE_CURRENT_SOURCE_DIR}/compiled)
+target_link_libraries(kbc_make_compiled_tests PRIVATE kbc_engine kbc_warnings)
+set(test_compiled_dir ${CMAKE_CURRENT_BINARY_DIR}/compiled)
+file(MAKE_DIRECTORY ${test_compiled_dir})
+add_custom_command(OUTPUT ${test_compiled_dir}/expressions.cpp ${test_compiled_dir}/random_rules.cpp
+                   COMMAND kbc_make_compiled_tests ${test_compiled_dir} DEPENDS kbc_make_compiled_tests
+                   COMMENT "Compiling the random expressions and rule bases of test_compiled.cpp" VERBATIM)
+add_library(kbc_test_compiled STATIC ${test_compiled_dir}/expressions.cpp ${test_compiled_dir}/random_rules.cpp)
+target_link_libraries(kbc_test_compiled PUBLIC kbc_engine)
+target_compile_options(kbc_test_compiled PRIVATE -ffp-contract=off)
+target_link_libraries(kbc_tests PRIVATE kbc_test_compiled)
+target_include_directories(kbc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/compiled)
 catch_discover_tests(kbc_tests TEST_PREFIX "unit: " PROPERTIES TIMEOUT 120)
 
 # Every scenario runs end to end through the CLI; and gives the same trace and summary with the direct
@@ -22,6 +37,17 @@ cmp "$out/direct/trace.csv" "$out/agenda/trace.csv" && cmp "$out/direct/summary.
   { echo "direct groups change the run"; exit 1; }
 echo "same trace.csv ($(wc -l <"$out/direct/trace.csv") lines) and summary.json"
 ]=])
+# ... and the same with the shipped compiled rules (kbc/rules/compiled.hpp) as with the interpreter.
+set(compiled_check [=[
+kbc=$1 scenario=$2 out=$3
+rm -rf "$out"
+PATH=/nonexistent "$kbc" run "$scenario" --out "$out/compiled" >/dev/null 2>&1 || { echo "kbc run failed"; exit 1; }
+PATH=/nonexistent "$kbc" run "$scenario" --out "$out/interpreted" --set controller.compiled=false >/dev/null 2>&1 ||
+  { echo "kbc run --set controller.compiled=false failed"; exit 1; }
+cmp "$out/compiled/trace.csv" "$out/interpreted/trace.csv" && cmp "$out/compiled/summary.json" "$out/interpreted/summary.json" ||
+  { echo "the compiled rules change the run"; exit 1; }
+echo "same trace.csv ($(wc -l <"$out/compiled/trace.csv") lines) and summary.json"
+]=])
 file(GLOB scenario_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
 foreach(scenario ${scenario_files})
   get_filename_component(name ${scenario} NAME_WE)
@@ -30,7 +56,13 @@ foreach(scenario ${scenario_files})
   add_test(NAME "direct groups: ${name}"
            COMMAND sh -c "${direct_check}" direct_check $<TARGET_FILE:kbc_cli> ${scenario}
                    ${CMAKE_CURRENT_BINARY_DIR}/direct-groups/${name})
+  add_test(NAME "compiled rules: ${name}"
+           COMMAND sh -c "${compiled_check}" compiled_check $<TARGET_FILE:kbc_cli> ${scenario}
+                   ${CMAKE_CURRENT_BINARY_DIR}/compiled-rules/${name})
 endforeach()
+add_test(NAME "kbc compile: paper.yaml as the build compiles it, and bad input"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compiled/check_kbc_compile.sh $<TARGET_FILE:kbc_cli> ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR}/tools/compiled_rules/paper.cpp ${CMAKE_CURRENT_BINARY_DIR}/kbc-compile)
 add_test(NAME "validate: rules/paper.yaml" COMMAND kbc_cli validate ${PROJECT_SOURCE_DIR}/rules/paper.yaml)
 
 # YAML rule tests (kbc test), and proof that they can fail.

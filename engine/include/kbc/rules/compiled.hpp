@@ -13,6 +13,9 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include "kbc/rules/expression.hpp"
 
 namespace kbc {
 
@@ -51,7 +54,16 @@ struct CompiledRuleBase {
 std::uint64_t rule_base_fingerprint(const RuleBase& rules);
 
 // The C++ source of `rules` compiled: one translation unit defining `extern const kbc::CompiledRuleBase
-// SYMBOL` at global scope (SYMBOL a C++ identifier). Deterministic.
+// SYMBOL` at global scope (SYMBOL a C++ identifier). Deterministic. Units for different symbols can be
+// concatenated into one file.
 std::string generate_compiled_rules(const RuleBase& rules, std::string_view symbol);
+
+// One expression compiled: what generate_compiled_rules() makes of each condition and value, on the
+// slots of the facts bound to the patterns, the parameters and the host functions. The same result as
+// evaluate(), bit for bit, and the same host calls.
+using CompiledExpression = double (*)(const double* const* slots, const double* parameters,
+                                      const HostFunction* host) noexcept;
+// A translation unit defining `extern const kbc::CompiledExpression SYMBOL[]`, expressions[i] at i.
+std::string generate_compiled_expressions(const std::vector<const Expression*>& expressions, std::string_view symbol);
 
 }  // namespace kbc

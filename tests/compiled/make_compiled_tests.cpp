@@ -1,0 +1,80 @@
+// Writes the compiled code that tests/unit/test_compiled.cpp holds to the interpreter, into OUT_DIR:
+//   expressions.cpp   4000 random expressions (random_expressions.hpp) compiled, with their texts;
+//   random_rules.cpp  the random rule bases of seeds 1..kbc_test_random_seeds (random_rule_base.hpp).
+// The test draws the same expressions and rule bases from the same seeds and finds these by fingerprint.
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "kbc/rules/compiled.hpp"
+#include "kbc/rules/rule_base.hpp"
+#include "random_expressions.hpp"
+#include "random_rule_base.hpp"
+#include "test_compiled_seeds.hpp"
+
+namespace {
+
+bool write(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.close();
+  if (!out) std::cerr << path << ": error: cannot write\n";
+  return static_cast<bool>(out);
+}
+
+std::string expressions() {
+  kbc_test::Generator generator(kbc_test::expression_seed);
+  kbc_test::Names names;
+  std::vector<kbc::Expression> compiled;
+  std::vector<std::string> texts;
+  for (int i = 0; i < kbc_test::expression_count; ++i) {
+    const std::string text = generator.expression(1 + i % 7);
+    kbc::CompileError error;
+    if (auto e = kbc::compile_expression(text, names, error)) {
+      compiled.push_back(std::move(*e));
+      texts.push_back(text);
+    }
+  }
+  std::vector<const kbc::Expression*> pointers;
+  for (const auto& e : compiled) pointers.push_back(&e);
+  std::string out = kbc::generate_compiled_expressions(pointers, "kbc_test_expressions");
+  out += "\nextern const char* const kbc_test_expression_texts[];\nconst char* const kbc_test_expression_texts[] = {\n";
+  for (const auto& t : texts) out += "    R\"kbc(" + t + ")kbc\",\n";
+  out += "};\nextern const int kbc_test_expression_compiled;\nconst int kbc_test_expression_compiled = " +
+         std::to_string(texts.size()) + ";\n";
+  return out;
+}
+
+std::string random_rules() {
+  std::string out = "// The random rule bases of tests/unit/random_rule_base.hpp, compiled.\n";
+  std::string table;
+  for (int seed = 1; seed <= kbc_test::random_seeds; ++seed) {
+    kbc_test::Rng rng(static_cast<unsigned>(seed));
+    kbc::Diagnostics diagnostics;
+    auto rules = kbc::RuleBase::load_string(kbc_test::seeded_rule_base(rng, seed), "random.yaml", diagnostics);
+    if (!rules) {
+      std::cerr << diagnostics.format();
+      return {};
+    }
+    const std::string symbol = "kbc_test_random_" + std::to_string(seed);
+    out += kbc::generate_compiled_rules(*rules, symbol) + "\n";
+    table += "    &" + symbol + ",\n";
+  }
+  out += "extern const kbc::CompiledRuleBase* const kbc_test_random_rules[];\n"
+         "const kbc::CompiledRuleBase* const kbc_test_random_rules[] = {\n" + table + "};\n";
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::cerr << "usage: make_compiled_tests OUT_DIR\n";
+    return 64;
+  }
+  const std::string dir = argv[1];
+  const std::string rules = random_rules();
+  if (rules.empty()) return 65;
+  return write(dir + "/expressions.cpp", expressions()) && write(dir + "/random_rules.cpp", rules) ? 0 : 73;
+}

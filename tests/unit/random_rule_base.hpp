@@ -1,0 +1,102 @@
+// Random rule bases for the tests that hold one way of running rules to another (test_direct_groups.cpp,
+// test_compiled.cpp and the generator of the compiled code it runs, tests/compiled/). Templates t {id a b c}
+// and u {id v}, parameters P and Q, a host function note(v); groups before (a join), direct (the rules under
+// test), after (a join reading what they wrote) and second (another direct group, often empty).
+#pragma once
+
+#include <random>
+#include <sstream>
+#include <string>
+
+namespace kbc_test {
+
+using Rng = std::mt19937;
+
+inline int pick(Rng& rng, int low, int high) { return std::uniform_int_distribution<int>(low, high)(rng); }
+
+// A condition on x (a fact of t: slots id a b c; of u: id v), some reading parameters P and Q.
+inline std::string condition(Rng& rng, bool on_t) {
+  if (!on_t) {
+    switch (pick(rng, 0, 2)) {
+      case 0: return "x.v < " + std::to_string(pick(rng, 0, 3));
+      case 1: return "x.v >= P";
+      default: return "Q == 0";
+    }
+  }
+  const char* slot[] = {"x.a", "x.b", "x.c"};
+  const std::string s = slot[pick(rng, 0, 2)], r = slot[pick(rng, 0, 2)];
+  switch (pick(rng, 0, 8)) {
+    case 0: return s + " < " + std::to_string(pick(rng, -2, 3));
+    case 1: return s + " >= " + r;
+    case 2: return "abs(" + s + " - " + r + ") <= 1";
+    case 3: return s + " + " + r + " > P";
+    case 4: return "P > " + std::to_string(pick(rng, 0, 3));       // a gate
+    case 5: return s + " == 1 || " + r + " == 2";
+    case 6: return s + " != " + r;
+    case 7: return "(" + s + " > 0 ? " + r + " : 1) < Q + 2";        // on the expression machine
+    default: return s + " > -1";
+  }
+}
+
+// An action's assignment; many of them stop changing anything after a while (refraction then matters).
+inline std::string assignment(Rng& rng, bool on_t) {
+  if (!on_t) {
+    switch (pick(rng, 0, 2)) {
+      case 0: return "x.v: \"min(x.v + 1, 3)\"";
+      case 1: return "x.v: 0";
+      default: return "Q: \"1 - Q\"";
+    }
+  }
+  switch (pick(rng, 0, 8)) {
+    case 0: return "x.a: \"min(x.a + 1, 3)\"";
+    case 1: return "x.b: \"max(x.b - 1, -2)\"";
+    case 2: return "x.c: x.a";
+    case 3: return "x.a: 0";
+    case 4: return "x.c: \"min(x.c + x.b, 2)\"";
+    case 5: return "P: \"min(P + 1, 4)\"";
+    case 6: return "Q: \"1 - Q\"";
+    case 7: return "x.b: \"x.a - x.c\"";
+    default: return "x.c: 1";
+  }
+}
+
+// Groups: before (a join, so not direct), the direct group under test, after (a join reading what it
+// wrote), and second (another direct group, often empty).
+inline std::string random_rule_base(Rng& rng, int rules) {
+  std::ostringstream out;
+  out << "kbc: 1\nname: random\ntemplates:\n  t: {id: 0, a: 0, b: 0, c: 0}\n  u: {id: 0, v: 0}\n"
+         "parameters:\n  P: {default: 1}\n  Q: {default: 0}\nfunctions:\n  note: {args: 1}\n"
+         "groups: [before, direct, after, second]\nrules:\n"
+         "  - name: before_join\n    group: before\n    match: {x: t, y: u}\n"
+         "    if: [x.id == y.id, y.v > x.b + Q, x.b < 3]\n    then:\n      - set: {x.b: \"x.b + 1\"}\n";
+  const int second = pick(rng, 0, 4);  // a second direct group, of fewer words than the first
+  for (int i = 0; i < rules + second; ++i) {
+    const bool on_t = pick(rng, 0, 4) != 0;
+    out << "  - name: r" << i << "\n    group: " << (i < rules ? "direct" : "second")
+        << "\n    salience: " << 5 * pick(rng, 0, 2) << "\n"
+        << "    match: {x: " << (on_t ? "t" : "u") << "}\n";
+    const int conditions = pick(rng, 0, 3);
+    if (conditions > 0) {
+      out << "    if:\n";
+      for (int c = 0; c < conditions; ++c) out << "      - \"" << condition(rng, on_t) << "\"\n";
+    }
+    out << "    then:\n";
+    const int sets = pick(rng, 1, 2);
+    for (int s = 0; s < sets; ++s) out << "      - set: {" << assignment(rng, on_t) << "}\n";
+    if (pick(rng, 0, 6) == 0) out << "      - call: note(" << (on_t ? "x.a" : "x.v") << ")\n";
+    if (pick(rng, 0, 40) == 0) out << "      - halt\n";
+  }
+  out << "  - name: after_join\n    group: after\n    match: {x: t, y: u}\n"
+         "    if: [x.id == y.id, x.a > y.v + P - 2]\n    then:\n      - set: {y.v: \"y.v + 1\"}\n"
+         "      - call: note(y.v)\n";
+  return out.str();
+}
+
+// The rule base of a seed as the tests draw it: 1 to 14 rules under test, 65 to 90 (several mask words)
+// for every tenth seed. `rng` is left where the drawing ends.
+inline std::string seeded_rule_base(Rng& rng, int seed) {
+  const int rules = seed % 10 == 0 ? pick(rng, 65, 90) : pick(rng, 1, 14);
+  return random_rule_base(rng, rules);
+}
+
+}  // namespace kbc_test

@@ -1,0 +1,243 @@
+// Compiled rule bases (kbc/rules/compiled.hpp) must compute what the interpreter computes. The code they
+// run was generated at build time by tests/compiled/make_compiled_tests.cpp from the same seeds this file
+// draws from: 4000 random expressions held to evaluate_reference() bit for bit, and 60 random rule bases
+// run side by side with the interpreter. Then the seam itself: a rule base is run compiled only when its
+// fingerprint matches, and the shipped rules/paper.yaml is.
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "engine_fixtures.hpp"
+#include "kbc/rules/compiled.hpp"
+#include "random_expressions.hpp"
+#include "random_rule_base.hpp"
+#include "scenario.hpp"
+#include "shipped_rules.hpp"
+#include "test_compiled_seeds.hpp"
+
+extern const kbc::CompiledExpression kbc_test_expressions[];
+extern const char* const kbc_test_expression_texts[];
+extern const int kbc_test_expression_compiled;
+extern const kbc::CompiledRuleBase* const kbc_test_random_rules[];
+
+namespace {
+
+using kbc_test::pick;
+using kbc_test::Rng;
+
+// Host functions that record every call; the value depends on the arguments, so a wrong one shows.
+struct Recorder {
+  std::vector<double> calls;
+  kbc::HostFunction function(int index) {
+    return [this, index](const double* args, int count) {
+      calls.push_back(index);
+      double sum = 0.5 * index;
+      for (int i = 0; i < count; ++i) {
+        calls.push_back(args[i]);
+        sum = sum * 1.5 - args[i];
+      }
+      return sum;
+    };
+  }
+};
+
+// `text` with its first `from` replaced by `to` (unchanged when there is none).
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+kbc::EngineOptions options(bool direct, bool compiled, int cap, const kbc::CompiledRuleBase* code) {
+  kbc::EngineOptions o;
+  o.direct_groups = direct;
+  o.max_firings_per_run = cap;
+  if (compiled) o.compiled = {code};
+  return o;
+}
+
+std::string firings(const kbc::Engine& engine) {
+  std::string out;
+  for (const auto& f : engine.trace().firings()) out += std::to_string(f.rule) + "@" + std::to_string(f.facts[0]) + " ";
+  return out;
+}
+std::vector<std::tuple<int, kbc::FactId, kbc::FactId>> agenda_of(const kbc::Engine& engine) {
+  std::vector<std::tuple<int, kbc::FactId, kbc::FactId>> out;
+  for (const auto& a : engine.agenda().items()) out.emplace_back(a.rule, a.facts[0], a.fact_count > 1 ? a.facts[1] : -1);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// `b` in the state `a` is in: firings and their order, host calls, slots, stamps, parameters, agenda.
+void require_same(const engine_test::Bench& a, const kbc::RunResult& ra, const engine_test::Bench& b,
+                  const kbc::RunResult& rb) {
+  REQUIRE(firings(b.engine) == firings(a.engine));
+  REQUIRE(b.notes == a.notes);
+  REQUIRE(rb.status == ra.status);
+  REQUIRE(rb.firings == ra.firings);
+  for (kbc::FactId f = 0; f < a.engine.memory().capacity(); ++f) {
+    REQUIRE(b.engine.memory().alive(f) == a.engine.memory().alive(f));
+    if (!a.engine.memory().alive(f)) continue;
+    for (int s = 0; s < a.engine.memory().slot_count(f); ++s) REQUIRE(b.engine.slot(f, s) == a.engine.slot(f, s));
+    REQUIRE(b.engine.memory().stamp(f) == a.engine.memory().stamp(f));
+  }
+  REQUIRE(b.engine.parameters() == a.engine.parameters());
+  REQUIRE(b.engine.rejected_parameter_writes() == a.engine.rejected_parameter_writes());
+  REQUIRE(agenda_of(b.engine) == agenda_of(a.engine));
+}
+
+}  // namespace
+
+TEST_CASE("compiled expressions give the reference machine's result bit for bit, with the same host calls",
+          "[compiled]") {
+  kbc_test::Generator generator(kbc_test::expression_seed);
+  kbc_test::Names names;
+  int index = 0;
+  for (int i = 0; i < kbc_test::expression_count; ++i) {
+    const std::string text = generator.expression(1 + i % 7);
+    kbc::CompileError error;
+    auto expression = kbc::compile_expression(text, names, error);
+    if (!expression) continue;
+    INFO(text);
+    REQUIRE(index < kbc_test_expression_compiled);
+    REQUIRE(text == kbc_test_expression_texts[index]);  // the generator drew the same expressions
+    for (const kbc_test::Inputs& inputs : kbc_test::input_sets()) {
+      const double* facts[2] = {inputs.slots[0], inputs.slots[1]};
+      Recorder reference_calls, compiled_calls;
+      const kbc::HostFunction reference_host[4] = {reference_calls.function(0), reference_calls.function(1),
+                                                   reference_calls.function(2), reference_calls.function(3)};
+      const kbc::HostFunction compiled_host[4] = {compiled_calls.function(0), compiled_calls.function(1),
+                                                  compiled_calls.function(2), compiled_calls.function(3)};
+      kbc::EvalContext context;
+      context.facts = facts;
+      context.parameters = inputs.parameters;
+      context.host = reference_host;
+      const double expected = kbc::evaluate_reference(*expression, context);
+      const double got = kbc_test_expressions[index](facts, inputs.parameters, compiled_host);
+      INFO("reference " << expected << ", compiled " << got);
+      REQUIRE(kbc_test::same_bits(got, expected));
+      REQUIRE(compiled_calls.calls.size() == reference_calls.calls.size());
+      for (std::size_t c = 0; c < compiled_calls.calls.size(); ++c)
+        REQUIRE(kbc_test::same_bits(compiled_calls.calls[c], reference_calls.calls[c]));
+    }
+    ++index;
+  }
+  CHECK(index == kbc_test_expression_compiled);
+  CHECK(index > 3900);
+}
+
+TEST_CASE("a compiled random rule base fires what the interpreter fires, with direct groups and through the agenda",
+          "[compiled][engine]") {
+  int multiword = 0, caps = 0, halts = 0, parameter_changes = 0;
+  for (int seed = 1; seed <= kbc_test::random_seeds; ++seed) {
+    Rng rng(static_cast<unsigned>(seed));
+    const std::string text = kbc_test::seeded_rule_base(rng, seed);
+    INFO("seed " << seed << "\n" << text);
+    const kbc::CompiledRuleBase* code = kbc_test_random_rules[seed - 1];
+    const int cap = pick(rng, 5, 120);
+    engine_test::Bench interpreted(text, options(true, false, cap, code));
+    engine_test::Bench compiled(text, options(true, true, cap, code));
+    engine_test::Bench compiled_agenda(text, options(false, true, cap, code));
+    REQUIRE(interpreted.engine.compiled() == nullptr);
+    REQUIRE(compiled.engine.compiled() == code);  // the fingerprint matched: this is the compiled code's rule base
+    REQUIRE(compiled_agenda.engine.compiled() == code);
+    engine_test::Bench* all[] = {&interpreted, &compiled, &compiled_agenda};
+    for (auto* b : all) b->engine.set_tracing(true);
+    const int t = interpreted.tpl("t"), u = interpreted.tpl("u");
+    const int facts = pick(rng, 1, 5), others = pick(rng, 0, 3);
+    std::vector<kbc::FactId> ids;
+    for (int i = 0; i < facts + others; ++i) {
+      const bool is_t = i < facts;
+      kbc::FactId id = kbc::no_fact;
+      for (auto* b : all) id = b->engine.assert_fact(is_t ? t : u);
+      ids.push_back(id);
+      for (int s = 0; s < (is_t ? 4 : 2); ++s) {
+        const double v = s == 0 ? pick(rng, 0, facts - 1) : pick(rng, -2, 3);
+        for (auto* b : all) b->engine.set_slot(id, s, v);
+      }
+    }
+    for (int run = 0; run < 5; ++run) {
+      INFO("run " << run);
+      for (auto* b : all) b->notes.clear();
+      const kbc::RunResult ri = interpreted.engine.run(), rc = compiled.engine.run(), ra = compiled_agenda.engine.run();
+      require_same(interpreted, ri, compiled, rc);
+      require_same(interpreted, ri, compiled_agenda, ra);
+      caps += ri.status == kbc::RunStatus::firing_cap;
+      halts += ri.status == kbc::RunStatus::halted;
+      const kbc::FactId f = ids[pick(rng, 0, facts + others - 1)];
+      const int slot = pick(rng, 1, interpreted.engine.memory().slot_count(f) - 1);
+      const double v = pick(rng, -2, 3);
+      for (auto* b : all) b->engine.set_slot(f, slot, v);
+      if (pick(rng, 0, 2) == 0) {
+        const double p = pick(rng, 0, 3);
+        for (auto* b : all) b->engine.set_parameter(0, p);
+      }
+    }
+    multiword += seed % 10 == 0;
+    parameter_changes += interpreted.engine.parameter(0) != 1 || interpreted.engine.parameter(1) != 0;
+  }
+  CHECK(multiword == 6);
+  CHECK(caps >= 3);
+  CHECK(halts >= 1);
+  CHECK(parameter_changes >= 10);
+}
+
+TEST_CASE("the engine runs compiled code only for a rule base with its fingerprint", "[compiled]") {
+  const std::string paper = read(std::string(KBC_SOURCE_DIR) + "/rules/paper.yaml");
+  REQUIRE_FALSE(paper.empty());
+  kbc::EngineOptions with_shipped;
+  with_shipped.compiled = kbc::shipped_compiled_rules();
+  REQUIRE_FALSE(with_shipped.compiled.empty());
+
+  SECTION("rules/paper.yaml as shipped, and with only its docs and comments changed") {
+    engine_test::Bench shipped(paper, with_shipped);
+    REQUIRE(shipped.engine.compiled() != nullptr);
+    CHECK(std::string(shipped.engine.compiled()->name) == "paper");
+    const std::string redocumented = replaced(replaced(paper, "doc: keep the augment", "doc: remember the augment"),
+                                              "# Written by the controller", "# Written, every sample, by the controller");
+    REQUIRE(redocumented != paper);
+    engine_test::Bench edited(redocumented, with_shipped);
+    CHECK(edited.engine.compiled() == shipped.engine.compiled());
+  }
+  SECTION("a condition, an action, a salience or a group changed: interpreted") {
+    for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+             {"abs(n.e) <= eps]", "abs(n.e) < eps]"},
+             {"n.c: n.b - (n.b - n.c) * K", "n.c: n.b - (n.b - n.c) * K * 1"},
+             {"salience: 40", "salience: 41"},
+             {"groups: [start, search, learn]", "groups: [start, search, learn, extra]"}}) {
+      INFO(from << " -> " << to);
+      const std::string text = replaced(paper, from, to);
+      REQUIRE(text != paper);
+      engine_test::Bench edited(text, with_shipped);
+      CHECK(edited.engine.compiled() == nullptr);
+    }
+  }
+  SECTION("no compiled rule bases offered") {
+    engine_test::Bench plain(paper);
+    CHECK(plain.engine.compiled() == nullptr);
+  }
+}
+
+TEST_CASE("a scenario runs the shipped compiled rules unless controller.compiled is false", "[compiled][scenario]") {
+  const std::string path = std::string(KBC_SOURCE_DIR) + "/scenarios/paper_linear_sine.yaml";
+  kbc::Diagnostics diagnostics;
+  auto on = kbc::load_scenario(path, {}, diagnostics);
+  auto off = kbc::load_scenario(path, {{"controller.compiled", "false"}}, diagnostics);
+  INFO(diagnostics.format());
+  REQUIRE(on);
+  REQUIRE(off);
+  kbc::Engine compiled(on->rules, on->controller.engine), interpreted(off->rules, off->controller.engine);
+  REQUIRE(compiled.compiled() != nullptr);
+  CHECK(interpreted.compiled() == nullptr);
+}
