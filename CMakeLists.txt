@@ -72,6 +72,7 @@ endif()
 if(KBC_INSTALL)
   set(KBC_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/kbc)
   set(KBC_INSTALL_RULESDIR ${CMAKE_INSTALL_DATADIR}/kbc/rules)
+  set(KBC_INSTALL_BINDIR ${CMAKE_INSTALL_BINDIR})
   install(TARGETS kbc_engine kbc_plants kbc_predictors kbc EXPORT kbcTargets
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
           RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -95,7 +96,7 @@ if(KBC_INSTALL)
   install(FILES rules/paper.yaml DESTINATION ${KBC_INSTALL_RULESDIR})
   # Only an installed package: the generated files sit in package/ and are usable once installed.
   configure_package_config_file(cmake/kbcConfig.cmake.in ${PROJECT_BINARY_DIR}/package/kbcConfig.cmake
-                                INSTALL_DESTINATION ${KBC_INSTALL_CMAKEDIR} PATH_VARS KBC_INSTALL_RULESDIR)
+                                INSTALL_DESTINATION ${KBC_INSTALL_CMAKEDIR} PATH_VARS KBC_INSTALL_RULESDIR KBC_INSTALL_BINDIR)
   write_basic_package_version_file(${PROJECT_BINARY_DIR}/package/kbcConfigVersion.cmake
                                    COMPATIBILITY SameMinorVersion)  # 0.x: a minor release may break the API
   install(FILES ${PROJECT_BINARY_DIR}/package/kbcConfig.cmake ${PROJECT_BINARY_DIR}/package/kbcConfigVersion.cmake

@@ -15,6 +15,8 @@ endif()
 message(STATUS "kbc ${kbc_VERSION} from ${kbc_DIR}; rule bases in ${kbc_RULES_DIR}")
 
 add_executable(kbc_host main.cpp)
+# The paper's rules compiled to C++ at build time (kbc compile): the engine runs them for paper.yaml.
+kbc_compile_rules(kbc_host ${kbc_RULES_DIR}/paper.yaml paper_rules)
 target_compile_features(kbc_host PRIVATE cxx_std_17)
 target_link_libraries(kbc_host PRIVATE kbc::kbc $<$<BOOL:${KBC_HOST_WITH_MUJOCO}>:kbc::mujoco>)
 target_compile_definitions(kbc_host PRIVATE KBC_HOST_DEFAULT_RULES="${kbc_RULES_DIR}/paper.yaml")

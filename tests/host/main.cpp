@@ -9,6 +9,7 @@
 // it did not, 2 when the rule base or the controller could not be built.
 #include <kbc/control/controller.hpp>
 #include <kbc/predictors/self_tuning.hpp>
+#include <kbc/rules/compiled.hpp>
 #include <kbc/rules/rule_base.hpp>
 
 #include <cmath>
@@ -16,6 +17,10 @@
 #include <memory>
 #include <string>
 #include <vector>
+
+// paper.yaml compiled to C++ when this host was built (CMakeLists.txt: kbc_compile_rules). The engine
+// runs it for the very rule base it came from, at compiled speed, and interprets any other (an edit).
+extern const kbc::CompiledRuleBase paper_rules;
 
 namespace {
 
@@ -67,6 +72,7 @@ std::unique_ptr<kbc::Controller> make_controller(const std::shared_ptr<const kbc
 
   kbc::ControllerOptions options;
   options.functions.emplace_back("ask_operator", ask_operator);
+  options.engine.compiled = {&paper_rules};  // used if `rules` is the paper.yaml it was compiled from
   kbc::Diagnostics diagnostics;
   auto controller = kbc::Controller::create(rules, predictor, kAxes, parameters, options, diagnostics);
   std::fputs(diagnostics.format().c_str(), stderr);  // errors (then nullptr) or warnings
@@ -157,6 +163,8 @@ int main(int argc, char** argv) {
 
   std::unique_ptr<kbc::Controller> controller = make_controller(rules, 0.01);
   if (!controller) return 2;
+  const kbc::CompiledRuleBase* compiled = controller->engine().compiled();
+  std::printf("compiled rules: %s\n", compiled ? compiled->name : "none, the rule base is interpreted");
 
   std::unique_ptr<kbc::Controller> none;
   const std::vector<double> baseline = run(none, rules_path);

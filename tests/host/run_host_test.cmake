@@ -104,6 +104,12 @@ endif()
 run_step("build the host" ${CMAKE_COMMAND} --build ${host_build} ${config_args})
 find_program(host_exe kbc_host PATHS ${host_build} ${host_build}/${BUILD_TYPE} NO_DEFAULT_PATH REQUIRED)
 run_step("run the host (its own loop and plant, the controller once per sample)" ${host_exe})
+# ... with paper.yaml compiled by kbc_compile_rules, which its engine must have taken (same fingerprint).
+execute_process(COMMAND ${host_exe} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "compiled rules: paper\n")
+  message(FATAL_ERROR "the host's engine did not run the compiled paper.yaml (${rc}):\n${out}${err}")
+endif()
+message("== the host ran paper.yaml compiled by kbc_compile_rules")
 
 # The optional component, when this kbc was built with MuJoCo: find_package(kbc COMPONENTS mujoco) links.
 if(EXISTS ${package_dir}/kbcMujocoTargets.cmake)

@@ -170,6 +170,7 @@ bool Engine::direct_before(int group, FactId a, FactId b) const {
 
 // Moves a fact whose best activation changed to its place in the heap.
 void Engine::direct_sift(int group, FactId fact) {
+  if (direct_heap_.size() == 1) return;  // one fact (one axis): already in its place
   int at = direct_fact_[fact].heap_at;
   auto place = [&](int i, FactId f) {
     direct_heap_[i] = f;
@@ -296,10 +297,11 @@ bool Engine::run_direct(int group, RunResult& result) {
     const int w = position / 64;
     if (memory_.stamp(fact) != activation.recency[0]) {  // changed: every rule may fire on it again
       const auto& readers = plan_->templates[memory_.template_of(fact)].slot_readers;
-      for (std::uint32_t left = written; left; left &= left - 1) {
-        const auto slot = static_cast<std::size_t>(__builtin_ctz(left));
-        if (slot < readers.size()) direct_fact_[fact].valid &= ~readers[slot];
-      }
+      if (!compiled_best_[group])  // the outcomes kept for direct_best (the compiled tests keep none)
+        for (std::uint32_t left = written; left; left &= left - 1) {
+          const auto slot = static_cast<std::size_t>(__builtin_ctz(left));
+          if (slot < readers.size()) direct_fact_[fact].valid &= ~readers[slot];
+        }
       std::uint64_t* masks = direct_mask(fact, active_mask);  // and the excluded and fired masks after it
       if (direct_words_ == 1) masks[0] = masks[1] = masks[2] = 0;
       else std::fill_n(masks, 3 * direct_words_, std::uint64_t{0});
