@@ -152,7 +152,10 @@ std::optional<BenchReport> run_bench(const Scenario& scenario_in, const BenchOpt
   if (!controller) return std::nullopt;
   auto& plain = loops.plain;  // the rule base without the irrelevant rules, side by side
   if (options.irrelevant > 0) {
-    plain = Controller::create(scenario_in.rules, predictor, axes, scenario.parameters, controller_options, diagnostics);
+    // Like with like: the rule base with the irrelevant rules has no compiled form, so neither runs one.
+    ControllerOptions plain_options = controller_options;
+    plain_options.engine.compiled.clear();
+    plain = Controller::create(scenario_in.rules, predictor, axes, scenario.parameters, plain_options, diagnostics);
     if (!plain) return std::nullopt;
     report.has_plain = true;
   }

@@ -56,6 +56,7 @@ struct BenchReport {
   std::string scenario, predictor, rule_file;
   int axes = 1;
   int rules = 0, irrelevant_rules = 0;
+  std::string compiled_rules;  // the compiled rule base the engine ran (kbc/rules/compiled.hpp); empty: interpreted
   long steps = 0, warmup = 0, measured = 0;
   LoopFigures engine;
   bool has_hand_written = false;

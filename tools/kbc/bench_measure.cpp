@@ -26,6 +26,7 @@ void measure(const Scenario& scenario, BenchLoops& loops, BenchReport& report) {
   const long steps = scenario.steps;
   auto state = plant->make_state();
   track(controller->predictor_state(), state.get());
+  if (const CompiledRuleBase* compiled = controller->engine().compiled()) report.compiled_rules = compiled->name;
   if (hand) track(hand->predictor_state(), state.get());
   if (plain) track(plain->predictor_state(), state.get());
 

@@ -73,6 +73,7 @@ std::string bench_json(const BenchReport& r) {
     << "  \"axes\": " << r.axes << ",\n"
     << "  \"rules\": " << r.rules << ",\n"
     << "  \"irrelevant_rules\": " << r.irrelevant_rules << ",\n"
+    << "  \"compiled_rules\": " << (r.compiled_rules.empty() ? std::string("null") : quoted(r.compiled_rules)) << ",\n"
     << "  \"steps\": " << r.steps << ",\n"
     << "  \"warmup\": " << r.warmup << ",\n"
     << "  \"measured_steps\": " << r.measured << ",\n"
@@ -124,7 +125,10 @@ void print_bench_table(std::ostream& out, const BenchReport& r) {
   out << "scenario " << r.scenario << " (" << r.predictor << " predictor, " << r.axes << " axis" << (r.axes > 1 ? "es" : "")
       << ", " << r.rules << " rules";
   if (r.irrelevant_rules) out << " of which " << r.irrelevant_rules << " irrelevant";
-  out << "), " << r.measured << " steps measured after " << r.warmup << " of warm-up\n\n";
+  out << "), " << r.measured << " steps measured after " << r.warmup << " of warm-up\n";
+  out << (r.compiled_rules.empty() ? std::string("rules interpreted")
+                                   : "rules compiled into kbc (" + r.compiled_rules + ")")
+      << "\n\n";
   out << std::fixed << std::setprecision(3);
   auto row = [&](const char* name, const LoopFigures& f) {
     out << std::left << std::setw(14) << name << std::right << std::setw(10) << f.us_per_step.median << std::setw(10)
