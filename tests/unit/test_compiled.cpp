@@ -80,9 +80,12 @@ std::vector<std::tuple<int, kbc::FactId, kbc::FactId>> agenda_of(const kbc::Engi
 }
 
 // `b` in the state `a` is in: firings and their order, host calls, slots, stamps, parameters, agenda.
+// (Without a trace in `b`, the firings are compared as counts per rule.)
 void require_same(const engine_test::Bench& a, const kbc::RunResult& ra, const engine_test::Bench& b,
                   const kbc::RunResult& rb) {
-  REQUIRE(firings(b.engine) == firings(a.engine));
+  if (b.engine.trace().enabled()) REQUIRE(firings(b.engine) == firings(a.engine));
+  for (std::size_t r = 0; r < a.rules->rules.size(); ++r)
+    REQUIRE(b.engine.firing_count(static_cast<int>(r)) == a.engine.firing_count(static_cast<int>(r)));
   REQUIRE(b.notes == a.notes);
   REQUIRE(rb.status == ra.status);
   REQUIRE(rb.firings == ra.firings);
@@ -149,11 +152,12 @@ TEST_CASE("a compiled random rule base fires what the interpreter fires, with di
     engine_test::Bench interpreted(text, options(true, false, cap, code));
     engine_test::Bench compiled(text, options(true, true, cap, code));
     engine_test::Bench compiled_agenda(text, options(false, true, cap, code));
+    engine_test::Bench untraced(text, options(true, true, cap, code));  // the direct groups' untraced fast path
     REQUIRE(interpreted.engine.compiled() == nullptr);
     REQUIRE(compiled.engine.compiled() == code);  // the fingerprint matched: this is the compiled code's rule base
     REQUIRE(compiled_agenda.engine.compiled() == code);
-    engine_test::Bench* all[] = {&interpreted, &compiled, &compiled_agenda};
-    for (auto* b : all) b->engine.set_tracing(true);
+    engine_test::Bench* all[] = {&interpreted, &compiled, &compiled_agenda, &untraced};
+    for (auto* b : all) b->engine.set_tracing(b != &untraced);
     const int t = interpreted.tpl("t"), u = interpreted.tpl("u");
     const int facts = pick(rng, 1, 5), others = pick(rng, 0, 3);
     std::vector<kbc::FactId> ids;
@@ -170,9 +174,11 @@ TEST_CASE("a compiled random rule base fires what the interpreter fires, with di
     for (int run = 0; run < 5; ++run) {
       INFO("run " << run);
       for (auto* b : all) b->notes.clear();
-      const kbc::RunResult ri = interpreted.engine.run(), rc = compiled.engine.run(), ra = compiled_agenda.engine.run();
+      const kbc::RunResult ri = interpreted.engine.run(), rc = compiled.engine.run(), ra = compiled_agenda.engine.run(),
+                           ru = untraced.engine.run();
       require_same(interpreted, ri, compiled, rc);
       require_same(interpreted, ri, compiled_agenda, ra);
+      require_same(interpreted, ri, untraced, ru);
       caps += ri.status == kbc::RunStatus::firing_cap;
       halts += ri.status == kbc::RunStatus::halted;
       const kbc::FactId f = ids[pick(rng, 0, facts + others - 1)];

@@ -21,6 +21,7 @@
 // activations it then removes, the firings one by one hold others, so the two may lose different ones.
 #include <algorithm>
 
+#include "kbc/rules/compiled_firing.hpp"
 #include "rules/engine_plan.hpp"
 
 namespace kbc {
@@ -278,24 +279,34 @@ bool Engine::run_direct(int group, RunResult& result) {
       return false;
     }
     if (!is_changed_[fact]) agenda_.remove(rule, &fact, 1);  // still the agenda's: take it
-    Activation activation;
-    activation.rule = rule;
-    activation.salience = g.salience[position];
-    activation.group = group;
-    activation.fact_count = 1;
-    activation.facts[0] = fact;
-    activation.recency[0] = memory_.stamp(fact);
+    const std::uint64_t stamp = memory_.stamp(fact);
     const std::uint32_t written_before = changed_slots_[fact];
     changed_slots_[fact] = 0;
     direct_firing_ = fact;
-    fire(activation);
+    const auto compiled_fire = compiled_rules_ ? compiled_rules_[rule].fire : nullptr;
+    if (compiled_fire && !trace_.enabled()) {  // fire() without a trace record: the compiled actions alone
+      ++rule_firings_[rule];
+      current_firing_ = -1;
+      const double* const slots[max_patterns_per_rule] = {memory_.slots(fact), nullptr, nullptr, nullptr};
+      CompiledFiring firing(*this, &fact, slots);
+      compiled_fire(firing);
+    } else {
+      Activation activation;
+      activation.rule = rule;
+      activation.salience = g.salience[position];
+      activation.group = group;
+      activation.fact_count = 1;
+      activation.facts[0] = fact;
+      activation.recency[0] = stamp;
+      fire(activation);
+    }
     direct_firing_ = no_fact;
     ++result.firings;
     const std::uint32_t written = changed_slots_[fact];
     changed_slots_[fact] |= written_before;
     const std::uint64_t m = bit_of(position);
     const int w = position / 64;
-    if (memory_.stamp(fact) != activation.recency[0]) {  // changed: every rule may fire on it again
+    if (memory_.stamp(fact) != stamp) {  // changed: every rule may fire on it again
       const auto& readers = plan_->templates[memory_.template_of(fact)].slot_readers;
       if (!compiled_best_[group])  // the outcomes kept for direct_best (the compiled tests keep none)
         for (std::uint32_t left = written; left; left &= left - 1) {
