@@ -171,7 +171,6 @@ bool Engine::direct_before(int group, FactId a, FactId b) const {
 
 // Moves a fact whose best activation changed to its place in the heap.
 void Engine::direct_sift(int group, FactId fact) {
-  if (direct_heap_.size() == 1) return;  // one fact (one axis): already in its place
   int at = direct_fact_[fact].heap_at;
   auto place = [&](int i, FactId f) {
     direct_heap_[i] = f;
@@ -235,7 +234,7 @@ void Engine::direct_enter(int group) {
     if (direct_fact_[fact].best < 0) continue;
     direct_fact_[fact].heap_at = static_cast<int>(direct_heap_.size());
     direct_heap_.push_back(fact);
-    direct_sift(group, fact);
+    if (direct_heap_.size() > 1) direct_sift(group, fact);
   }
 }
 
@@ -333,7 +332,7 @@ bool Engine::run_direct(int group, RunResult& result) {
     const int best = direct_best(group, fact);
     direct_fact_[fact].best = best;
     if (best < 0) direct_pop(group);
-    else direct_sift(group, fact);
+    else if (direct_heap_.size() > 1) direct_sift(group, fact);  // one fact (one axis) is in its place
   }
   direct_flush(group);
   return true;
