@@ -8,7 +8,7 @@ endif()
 
 foreach(name rules expression scenario)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
-  target_link_libraries(fuzz_${name} PRIVATE kbc::kbc kbc_warnings)
+  target_link_libraries(fuzz_${name} PRIVATE kbc::kbc kbc_shipped_rules kbc_warnings)
   if(KBC_BUILD_FUZZERS)
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   else()

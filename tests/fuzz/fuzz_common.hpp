@@ -14,6 +14,7 @@
 
 #include "kbc/rules/engine.hpp"
 #include "kbc/rules/rule_base.hpp"
+#include "shipped_rules.hpp"
 
 namespace kbc::fuzz {
 
@@ -32,8 +33,10 @@ inline constexpr std::size_t max_input_bytes = 64 * 1024;
 // in each fact and a changed parameter, and another run. Returns what happened (statuses, firings,
 // the rules and facts of every traced firing, every live fact's slots, the parameters), so that
 // two engines can be compared. Set KBC_FUZZ_NO_ENGINE=1 to skip it.
-inline std::vector<double> exercise_one_engine(const std::shared_ptr<const RuleBase>& rules, bool direct_groups) {
+inline std::vector<double> exercise_one_engine(const std::shared_ptr<const RuleBase>& rules, bool direct_groups,
+                                               bool compiled = false) {
   EngineOptions options;
+  if (compiled) options.compiled = shipped_compiled_rules();
   options.facts_per_template = 4;
   options.agenda_capacity = 64;
   options.max_firings_per_run = 16;
@@ -81,17 +84,30 @@ inline std::vector<double> exercise_one_engine(const std::shared_ptr<const RuleB
   return transcript;
 }
 
+inline bool same_transcript(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+}
+
 // The engine with its direct groups and with every group through the agenda must do the same
-// (compared bit for bit, NaN included): a difference is a finding.
+// (compared bit for bit, NaN included): a difference is a finding. So must a rule base that has the
+// fingerprint of a rule file compiled into kbc (a mutant of rules/paper.yaml whose names, docs or
+// parameter defaults changed) run compiled and interpreted.
 inline void exercise_engine(const std::shared_ptr<const RuleBase>& rules, const char* target) {
   static const bool skip = std::getenv("KBC_FUZZ_NO_ENGINE") != nullptr;
   if (!rules || skip) return;
   const std::vector<double> direct = exercise_one_engine(rules, true), agenda = exercise_one_engine(rules, false);
-  if (direct.size() == agenda.size() &&
-      (direct.empty() || std::memcmp(direct.data(), agenda.data(), direct.size() * sizeof(double)) == 0))
-    return;
-  std::fprintf(stderr, "%s: FINDING: direct groups and the agenda disagree\n", target);
-  std::abort();
+  if (!same_transcript(direct, agenda)) {
+    std::fprintf(stderr, "%s: FINDING: direct groups and the agenda disagree\n", target);
+    std::abort();
+  }
+  EngineOptions with_shipped;
+  with_shipped.compiled = shipped_compiled_rules();
+  if (!Engine(rules, with_shipped).compiled()) return;
+  if (!same_transcript(exercise_one_engine(rules, true, true), direct) ||
+      !same_transcript(exercise_one_engine(rules, false, true), direct)) {
+    std::fprintf(stderr, "%s: FINDING: the compiled rules and the interpreter disagree\n", target);
+    std::abort();
+  }
 }
 
 }  // namespace kbc::fuzz
