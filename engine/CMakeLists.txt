@@ -3,6 +3,7 @@ add_library(kbc_engine
   src/rules/expression_compiler.cpp
   src/rules/expression_fuse.cpp
   src/rules/expression_eval.cpp
+  src/rules/builtins.cpp
   src/rules/rule_base.cpp
   src/rules/rule_loader.cpp
   src/rules/rule_loader_declarations.cpp

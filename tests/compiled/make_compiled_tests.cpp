@@ -1,5 +1,5 @@
 // Writes the compiled code that tests/unit/test_compiled.cpp holds to the interpreter, into OUT_DIR:
-//   expressions.cpp   4000 random expressions (random_expressions.hpp) compiled, with their texts;
+//   expressions.cpp   4000 random expressions and the fixed ones (random_expressions.hpp) compiled, with their texts;
 //   random_rules.cpp  the random rule bases of seeds 1..kbc_test_random_seeds (random_rule_base.hpp).
 // The test draws the same expressions and rule bases from the same seeds and finds these by fingerprint.
 #include <fstream>
@@ -28,8 +28,10 @@ std::string expressions() {
   kbc_test::Names names;
   std::vector<kbc::Expression> compiled;
   std::vector<std::string> texts;
-  for (int i = 0; i < kbc_test::expression_count; ++i) {
-    const std::string text = generator.expression(1 + i % 7);
+  std::vector<std::string> drawn;
+  for (int i = 0; i < kbc_test::expression_count; ++i) drawn.push_back(generator.expression(1 + i % 7));
+  for (const auto& text : kbc_test::fixed_expressions()) drawn.push_back(text);
+  for (const auto& text : drawn) {
     kbc::CompileError error;
     if (auto e = kbc::compile_expression(text, names, error)) {
       compiled.push_back(std::move(*e));

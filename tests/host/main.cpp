@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <vector>
@@ -58,7 +59,8 @@ double ask_operator(const double* args, int /*count*/) {
 }
 
 // Builds a controller for kAxes axes from a loaded rule base; nullptr (diagnostics printed) on error.
-std::unique_ptr<kbc::Controller> make_controller(const std::shared_ptr<const kbc::RuleBase>& rules, double eps) {
+std::unique_ptr<kbc::Controller> make_controller(const std::shared_ptr<const kbc::RuleBase>& rules, double eps,
+                                                 bool use_compiled = true) {
   // Parameters start at the rule base's defaults; set the ones this host tunes, by name.
   std::vector<kbc::ParameterValue> parameters = rules->default_parameters();
   if (auto i = rules->find_parameter("eps")) parameters[*i].value = eps;
@@ -72,7 +74,7 @@ std::unique_ptr<kbc::Controller> make_controller(const std::shared_ptr<const kbc
 
   kbc::ControllerOptions options;
   options.functions.emplace_back("ask_operator", ask_operator);
-  options.engine.compiled = {&paper_rules};  // used if `rules` is the paper.yaml it was compiled from
+  if (use_compiled) options.engine.compiled = {&paper_rules};  // used if `rules` is the paper.yaml it came from
   kbc::Diagnostics diagnostics;
   auto controller = kbc::Controller::create(rules, predictor, kAxes, parameters, options, diagnostics);
   std::fputs(diagnostics.format().c_str(), stderr);  // errors (then nullptr) or warnings
@@ -84,7 +86,8 @@ std::unique_ptr<kbc::Controller> make_controller(const std::shared_ptr<const kbc
 
 // One run of kSteps samples; `controller` null for the baseline (Xr = Xd). Returns MS per axis over
 // k = 1..T, as DESIGN.md defines it. With a controller, reloads the rule base at k = T/2.
-std::vector<double> run(std::unique_ptr<kbc::Controller>& controller, const std::string& rules_path) {
+std::vector<double> run(std::unique_ptr<kbc::Controller>& controller, const std::string& rules_path,
+                        bool use_compiled = true) {
   std::vector<LagServo> plants = make_plants();
   double y[kAxes], xd[kAxes], target[kAxes], xr[kAxes], square_error[kAxes] = {};
   long iterations = 0, searched = 0;
@@ -111,7 +114,7 @@ std::vector<double> run(std::unique_ptr<kbc::Controller>& controller, const std:
                     broken ? "loaded?!" : "rejected", broken_diagnostics.items().size());
         kbc::Diagnostics diagnostics;
         if (auto rules = kbc::RuleBase::load_file(rules_path, diagnostics)) {
-          if (auto fresh = make_controller(rules, 0.005)) {
+          if (auto fresh = make_controller(rules, 0.005, use_compiled)) {
             controller = std::move(fresh);
             std::printf("reloaded %s at k = %ld with eps = 0.005\n", rules_path.c_str(), k);
           }
@@ -169,6 +172,14 @@ int main(int argc, char** argv) {
   std::unique_ptr<kbc::Controller> none;
   const std::vector<double> baseline = run(none, rules_path);
   const std::vector<double> controlled = run(controller, rules_path);
+
+  // The compiled rules compute what the interpreter computes, bit for bit, with this host's compiler too.
+  std::unique_ptr<kbc::Controller> interpreted = make_controller(rules, 0.01, false);
+  if (!interpreted) return 2;
+  const std::vector<double> interpreted_ms = run(interpreted, rules_path, false);
+  const bool agree = std::memcmp(controlled.data(), interpreted_ms.data(), sizeof(double) * kAxes) == 0;
+  std::printf("compiled and interpreted rules: %s\n", agree ? "the same MS, bit for bit" : "DIFFERENT MS");
+  if (!agree) return 1;
 
   bool improved = true;
   std::printf("%-6s %12s %12s %12s\n", "axis", "MS baseline", "MS kbc", "improvement");

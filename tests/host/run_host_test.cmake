@@ -106,7 +106,7 @@ find_program(host_exe kbc_host PATHS ${host_build} ${host_build}/${BUILD_TYPE} N
 run_step("run the host (its own loop and plant, the controller once per sample)" ${host_exe})
 # ... with paper.yaml compiled by kbc_compile_rules, which its engine must have taken (same fingerprint).
 execute_process(COMMAND ${host_exe} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 0 OR NOT out MATCHES "compiled rules: paper\n")
+if(NOT rc EQUAL 0 OR NOT out MATCHES "compiled rules: paper\n" OR NOT out MATCHES "compiled and interpreted rules: the same MS")
   message(FATAL_ERROR "the host's engine did not run the compiled paper.yaml (${rc}):\n${out}${err}")
 endif()
 message("== the host ran paper.yaml compiled by kbc_compile_rules")

@@ -34,14 +34,44 @@ struct Inputs {
   double parameters[3];
 };
 inline const std::vector<Inputs>& input_sets() {
-  static const std::vector<Inputs> sets{
+  static std::vector<Inputs> sets{
       {{{1.5, -2.0, 0.25}, {3.0, 0.0, -7.5}}, {0.6, 2.0, -1.0}},
       {{{0.0, -0.0, 1.0}, {-1.0, 1e308, -1e-308}}, {0.0, -0.0, 0.5}},
       {{{nan, 1.0, -1.0}, {2.0, nan, 0.0}}, {nan, 1.0, 3.0}},
       {{{inf, -inf, 0.0}, {1.0, inf, nan}}, {-inf, inf, 0.0}},
       {{{-3.0, 3.0, 2.0}, {-2.0, 2.0, 4.0}}, {1.0, 0.0, -0.5}},
+      // Full mantissas, where a last-bit difference shows (x * x and the library's pow(x, 2) differ
+      // for 0x1.6a99d363d9f8ap+0).
+      {{{0x1.6a99d363d9f8ap+0, 3.4596631506985247, 0.7390851332151607}, {-2.718281828459045, 1e-310, 12345.678901234567}},
+       {0.30000000000000004, 1.4142135623730951, -0.5772156649015329}},
   };
+  static const bool with_random = [] {  // and a few drawn at random, with 53-bit mantissas
+    std::mt19937_64 random(20261216u);
+    std::uniform_real_distribution<double> value(-8.0, 8.0);
+    for (int i = 0; i < 12; ++i) {
+      Inputs in{};
+      for (auto& pattern : in.slots)
+        for (double& slot : pattern) slot = value(random);
+      for (double& p : in.parameters) p = value(random);
+      sets.push_back(in);
+    }
+    return true;
+  }();
+  (void)with_random;
   return sets;
+}
+
+// Expressions that a compiler seeing a constant would be tempted to compute otherwise than the library
+// does (pow(x, 2) as x * x, exp and log of constants folded), with the sums and products of full
+// mantissas: the random ones are followed by these.
+inline const std::vector<std::string>& fixed_expressions() {
+  static const std::vector<std::string> list{
+      "a.x ^ 2", "a.x ^ -1", "a.y ^ 3", "a.x ^ 0.5", "pow(a.x, 2)", "pow(b.y, -1)", "pow(a.z, 2) - a.z * a.z",
+      "exp(3.4596631506985247)", "log(3.4596631506985247)", "pow(1.7, 3.3)", "exp(a.x)", "log(a.y) - 0.1",
+      "(a.x - b.x) ^ 2 - p", "a.x * 0.1 + b.y * 0.7", "a.x / 3", "sqrt(2) * a.x", "a.x % 0.3", "0.1 + 0.2 - p",
+      "a.x * a.y + a.z", "a.x * a.y - b.x * b.y", "(a.x + 1e-16) - a.x", "-(a.x - a.y)", "a.x * 1 + 0",
+      "clamp(a.x * q, r, p) ^ 2", "exp(log(a.y))", "p ^ q"};
+  return list;
 }
 
 // Patterns a and b with slots x, y, z; parameters p, q, r; host functions h0(), h1(v), h2(u, v), h3(u, v, w).

@@ -106,12 +106,15 @@ TEST_CASE("compiled expressions give the reference machine's result bit for bit,
           "[compiled]") {
   kbc_test::Generator generator(kbc_test::expression_seed);
   kbc_test::Names names;
-  int index = 0;
-  for (int i = 0; i < kbc_test::expression_count; ++i) {
-    const std::string text = generator.expression(1 + i % 7);
+  std::vector<std::string> drawn;
+  for (int i = 0; i < kbc_test::expression_count; ++i) drawn.push_back(generator.expression(1 + i % 7));
+  for (const auto& text : kbc_test::fixed_expressions()) drawn.push_back(text);
+  int index = 0, fixed = 0;
+  for (const std::string& text : drawn) {
     kbc::CompileError error;
     auto expression = kbc::compile_expression(text, names, error);
     if (!expression) continue;
+    fixed += &text >= &drawn[kbc_test::expression_count];
     INFO(text);
     REQUIRE(index < kbc_test_expression_compiled);
     REQUIRE(text == kbc_test_expression_texts[index]);  // the generator drew the same expressions
@@ -138,6 +141,7 @@ TEST_CASE("compiled expressions give the reference machine's result bit for bit,
   }
   CHECK(index == kbc_test_expression_compiled);
   CHECK(index > 3900);
+  CHECK(fixed == static_cast<int>(kbc_test::fixed_expressions().size()));
 }
 
 TEST_CASE("a compiled random rule base fires what the interpreter fires, with direct groups and through the agenda",
@@ -228,6 +232,17 @@ TEST_CASE("the engine runs compiled code only for a rule base with its fingerpri
       engine_test::Bench edited(text, with_shipped);
       CHECK(edited.engine.compiled() == nullptr);
     }
+  }
+  SECTION("two rules of the same salience swapped: interpreted (the agenda's order on a fact changed)") {
+    const auto upper = paper.find("  - name: widen_upper_bound"), lower = paper.find("  - name: widen_lower_bound"),
+               next = paper.find("  - name: ask_operator_upper");
+    REQUIRE(upper < lower);
+    REQUIRE(lower < next);
+    const std::string swapped = paper.substr(0, upper) + paper.substr(lower, next - lower) +
+                                paper.substr(upper, lower - upper) + paper.substr(next);
+    REQUIRE(swapped.size() == paper.size());
+    engine_test::Bench edited(swapped, with_shipped);
+    CHECK(edited.engine.compiled() == nullptr);
   }
   SECTION("no compiled rule bases offered") {
     engine_test::Bench plain(paper);

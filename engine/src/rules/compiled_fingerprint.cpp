@@ -37,7 +37,7 @@ class Fingerprint {
   std::uint64_t hash_ = 0xcbf29ce484222325ull;
 };
 
-constexpr int generator_version = 1;  // bump when generate_compiled_rules() changes what it emits
+constexpr int generator_version = 2;  // bump when generate_compiled_rules() changes what it emits
 }  // namespace
 
 std::uint64_t rule_base_fingerprint(const RuleBase& base) {
@@ -73,6 +73,7 @@ std::uint64_t rule_base_fingerprint(const RuleBase& base) {
         f.add(sv.second);
       }
       f.add(a.goal.goal);
+      f.add(static_cast<int>(a.goal.argument_patterns.size()));
       for (int p : a.goal.argument_patterns) f.add(p);
     }
   }

@@ -9,6 +9,14 @@
 
 namespace kbc {
 
+// pow, exp and log as the C library computes them at run time, out of line (builtins.cpp). The
+// compiler may not see their arguments: with a constant one it would fold the call, or turn pow(x, 2)
+// into x * x, results that differ in the last bit from the library's for some arguments. The
+// expression machines call the library with run-time values, so compiled code calls it through these.
+double runtime_pow(double x, double y) noexcept;
+double runtime_exp(double x) noexcept;
+double runtime_log(double x) noexcept;
+
 inline double call_builtin(Builtin id, const double* a, int n) noexcept {
   switch (id) {
     case Builtin::abs: return std::fabs(a[0]);
@@ -16,10 +24,10 @@ inline double call_builtin(Builtin id, const double* a, int n) noexcept {
     case Builtin::max: return *std::max_element(a, a + n);
     case Builtin::sign: return a[0] > 0 ? 1.0 : a[0] < 0 ? -1.0 : 0.0;
     case Builtin::sqrt: return std::sqrt(a[0]);
-    case Builtin::exp: return std::exp(a[0]);
-    case Builtin::log: return std::log(a[0]);
+    case Builtin::exp: return runtime_exp(a[0]);
+    case Builtin::log: return runtime_log(a[0]);
     case Builtin::clamp: return std::min(std::max(a[0], a[1]), a[2]);
-    case Builtin::pow: return std::pow(a[0], a[1]);
+    case Builtin::pow: return runtime_pow(a[0], a[1]);
     case Builtin::floor: return std::floor(a[0]);
     case Builtin::ceil: return std::ceil(a[0]);
   }
