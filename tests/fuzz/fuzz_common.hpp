@@ -30,7 +30,7 @@ inline constexpr std::size_t max_input_bytes = 64 * 1024;
 
 // Runs a loaded rule base for a few firings: one fact per template with its default slots, every
 // declared host function bound, then every goal proved once with those facts, then a changed slot
-// in each fact and a changed parameter, and another run. Returns what happened (statuses, firings,
+// in each fact and a changed parameter, and another run, then every slot set to 0, -1 or 1 and a third. Returns what happened (statuses, firings,
 // the rules and facts of every traced firing, every live fact's slots, the parameters), so that
 // two engines can be compared. Set KBC_FUZZ_NO_ENGINE=1 to skip it.
 inline std::vector<double> exercise_one_engine(const std::shared_ptr<const RuleBase>& rules, bool direct_groups,
@@ -80,6 +80,14 @@ inline std::vector<double> exercise_one_engine(const std::shared_ptr<const RuleB
     if (engine.memory().alive(facts[t]) && !rules->templates[t].slots.empty())
       engine.set_slot(facts[t], 0, engine.slot(facts[t], 0) + 1.0);
   if (!rules->parameters.empty()) engine.set_parameter(0, engine.parameter(0) * 0.5);
+  record(engine.run());
+  // Slot 0 of every live fact (often a key, as rules/paper.yaml's axis) to 0, the others to -1, 0 or 1 by
+  // slot and template, so that rules waiting on keys and flags (`n.k != s.k`, `n.done == 0`) fire too;
+  // and a third run.
+  for (FactId fact = 0; fact < engine.memory().capacity(); ++fact)
+    if (engine.memory().alive(fact))
+      for (int s = 0; s < engine.memory().slot_count(fact); ++s)
+        engine.set_slot(fact, s, s == 0 ? 0.0 : (s + engine.memory().template_of(fact)) % 3 - 1.0);
   record(engine.run());
   return transcript;
 }
