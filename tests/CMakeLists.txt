@@ -26,27 +26,18 @@ target_include_directories(kbc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/compile
 catch_discover_tests(kbc_tests TEST_PREFIX "unit: " PROPERTIES TIMEOUT 120)
 
 # Every scenario runs end to end through the CLI; and gives the same trace and summary with the direct
-# groups (engine_direct.cpp) as with every group through the agenda.
-set(direct_check [=[
-kbc=$1 scenario=$2 out=$3
+# groups (engine_direct.cpp) as with every group through the agenda, and with the shipped compiled rules
+# (kbc/rules/compiled.hpp) as with the interpreter: same_run KBC SCENARIO OUT OVERRIDE WHAT runs it as it
+# is and with --set OVERRIDE, and compares.
+set(same_run [=[
+kbc=$1 scenario=$2 out=$3 override=$4 what=$5
 rm -rf "$out"
-PATH=/nonexistent "$kbc" run "$scenario" --out "$out/direct" >/dev/null 2>&1 || { echo "kbc run failed"; exit 1; }
-PATH=/nonexistent "$kbc" run "$scenario" --out "$out/agenda" --set controller.direct_groups=false >/dev/null 2>&1 ||
-  { echo "kbc run --set controller.direct_groups=false failed"; exit 1; }
-cmp "$out/direct/trace.csv" "$out/agenda/trace.csv" && cmp "$out/direct/summary.json" "$out/agenda/summary.json" ||
-  { echo "direct groups change the run"; exit 1; }
-echo "same trace.csv ($(wc -l <"$out/direct/trace.csv") lines) and summary.json"
-]=])
-# ... and the same with the shipped compiled rules (kbc/rules/compiled.hpp) as with the interpreter.
-set(compiled_check [=[
-kbc=$1 scenario=$2 out=$3
-rm -rf "$out"
-PATH=/nonexistent "$kbc" run "$scenario" --out "$out/compiled" >/dev/null 2>&1 || { echo "kbc run failed"; exit 1; }
-PATH=/nonexistent "$kbc" run "$scenario" --out "$out/interpreted" --set controller.compiled=false >/dev/null 2>&1 ||
-  { echo "kbc run --set controller.compiled=false failed"; exit 1; }
-cmp "$out/compiled/trace.csv" "$out/interpreted/trace.csv" && cmp "$out/compiled/summary.json" "$out/interpreted/summary.json" ||
-  { echo "the compiled rules change the run"; exit 1; }
-echo "same trace.csv ($(wc -l <"$out/compiled/trace.csv") lines) and summary.json"
+PATH=/nonexistent "$kbc" run "$scenario" --out "$out/default" >/dev/null 2>&1 || { echo "kbc run failed"; exit 1; }
+PATH=/nonexistent "$kbc" run "$scenario" --out "$out/override" --set "$override" >/dev/null 2>&1 ||
+  { echo "kbc run --set $override failed"; exit 1; }
+cmp "$out/default/trace.csv" "$out/override/trace.csv" && cmp "$out/default/summary.json" "$out/override/summary.json" ||
+  { echo "$what change the run"; exit 1; }
+echo "same trace.csv ($(wc -l <"$out/default/trace.csv") lines) and summary.json"
 ]=])
 file(GLOB scenario_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
 foreach(scenario ${scenario_files})
@@ -54,11 +45,11 @@ foreach(scenario ${scenario_files})
   add_test(NAME "scenario: ${name}" COMMAND kbc_cli run ${scenario} --format json)
   add_test(NAME "validate: ${name}" COMMAND kbc_cli validate ${scenario})
   add_test(NAME "direct groups: ${name}"
-           COMMAND sh -c "${direct_check}" direct_check $<TARGET_FILE:kbc_cli> ${scenario}
-                   ${CMAKE_CURRENT_BINARY_DIR}/direct-groups/${name})
+           COMMAND sh -c "${same_run}" same_run $<TARGET_FILE:kbc_cli> ${scenario}
+                   ${CMAKE_CURRENT_BINARY_DIR}/direct-groups/${name} controller.direct_groups=false "direct groups")
   add_test(NAME "compiled rules: ${name}"
-           COMMAND sh -c "${compiled_check}" compiled_check $<TARGET_FILE:kbc_cli> ${scenario}
-                   ${CMAKE_CURRENT_BINARY_DIR}/compiled-rules/${name})
+           COMMAND sh -c "${same_run}" same_run $<TARGET_FILE:kbc_cli> ${scenario}
+                   ${CMAKE_CURRENT_BINARY_DIR}/compiled-rules/${name} controller.compiled=false "the compiled rules")
 endforeach()
 add_test(NAME "kbc compile: paper.yaml as the build compiles it, and bad input"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compiled/check_kbc_compile.sh $<TARGET_FILE:kbc_cli> ${PROJECT_SOURCE_DIR}

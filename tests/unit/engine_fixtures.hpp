@@ -3,10 +3,12 @@
 // its arguments so a test can see which rule fired on which facts, in order.
 #pragma once
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <initializer_list>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -88,6 +90,21 @@ inline std::vector<std::string> traced_rules(const Bench& bench) {
   std::vector<std::string> names;
   for (const auto& f : bench.engine.trace().firings()) names.push_back(bench.rules->rules[f.rule].name);
   return names;
+}
+
+// The last run's firings as "rule@fact ..." (rule indexes, first fact), so that a comparison of two
+// engines shows where they part.
+inline std::string firings(const kbc::Engine& engine) {
+  std::string out;
+  for (const auto& f : engine.trace().firings()) out += std::to_string(f.rule) + "@" + std::to_string(f.facts[0]) + " ";
+  return out;
+}
+// The agenda's activations as (rule, first fact, second fact or -1), sorted.
+inline std::vector<std::tuple<int, kbc::FactId, kbc::FactId>> agenda_of(const kbc::Engine& engine) {
+  std::vector<std::tuple<int, kbc::FactId, kbc::FactId>> out;
+  for (const auto& a : engine.agenda().items()) out.emplace_back(a.rule, a.facts[0], a.fact_count > 1 ? a.facts[1] : -1);
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 }  // namespace engine_test

@@ -26,6 +26,8 @@ extern const kbc::CompiledRuleBase* const kbc_test_random_rules[];
 
 namespace {
 
+using engine_test::agenda_of;
+using engine_test::firings;
 using kbc_test::pick;
 using kbc_test::Rng;
 
@@ -67,17 +69,6 @@ kbc::EngineOptions options(bool direct, bool compiled, int cap, const kbc::Compi
   return o;
 }
 
-std::string firings(const kbc::Engine& engine) {
-  std::string out;
-  for (const auto& f : engine.trace().firings()) out += std::to_string(f.rule) + "@" + std::to_string(f.facts[0]) + " ";
-  return out;
-}
-std::vector<std::tuple<int, kbc::FactId, kbc::FactId>> agenda_of(const kbc::Engine& engine) {
-  std::vector<std::tuple<int, kbc::FactId, kbc::FactId>> out;
-  for (const auto& a : engine.agenda().items()) out.emplace_back(a.rule, a.facts[0], a.fact_count > 1 ? a.facts[1] : -1);
-  std::sort(out.begin(), out.end());
-  return out;
-}
 
 // `b` in the state `a` is in: firings and their order, host calls, slots, stamps, parameters, agenda.
 // (Without a trace in `b`, the firings are compared as counts per rule.)

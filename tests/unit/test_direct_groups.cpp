@@ -14,6 +14,8 @@
 
 namespace {
 
+using engine_test::agenda_of;
+using engine_test::firings;
 using kbc_test::pick;
 using kbc_test::Rng;
 
@@ -32,18 +34,6 @@ struct Pair {
   }
 };
 
-// The run's firings as "rule@fact ..." (rule indexes), so that a failure shows where they part.
-std::string firings(const kbc::Engine& engine) {
-  std::string out;
-  for (const auto& f : engine.trace().firings()) out += std::to_string(f.rule) + "@" + std::to_string(f.facts[0]) + " ";
-  return out;
-}
-std::vector<std::tuple<int, kbc::FactId, kbc::FactId>> agenda_of(const kbc::Engine& engine) {
-  std::vector<std::tuple<int, kbc::FactId, kbc::FactId>> out;
-  for (const auto& a : engine.agenda().items()) out.emplace_back(a.rule, a.facts[0], a.fact_count > 1 ? a.facts[1] : -1);
-  std::sort(out.begin(), out.end());
-  return out;
-}
 
 }  // namespace
 

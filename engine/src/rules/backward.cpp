@@ -69,7 +69,7 @@ bool Engine::try_goal_rule(int rule, int position, FactId* binding, const double
       if (!prove_goal(call.goal, arguments.data(), count, depth + 1)) return false;
     }
     ++rule_firings_[rule];
-    execute(r, binding);
+    execute(rule, binding, static_cast<int>(r.patterns.size()));
     return true;
   }
   const auto& facts = memory_.facts_of(r.patterns[position].template_index);

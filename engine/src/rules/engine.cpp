@@ -41,7 +41,6 @@ const char* to_string(RunStatus status) {
 }
 
 using detail::holds;
-using detail::same_value;
 using detail::Test;
 using detail::Value;
 using detail::value_of;
@@ -170,13 +169,10 @@ void Engine::set_tracing(bool on) {
 
 // --- Firing ---------------------------------------------------------------------------------
 
-void Engine::fire(const Activation& activation) {
-  ++rule_firings_[activation.rule];
-  Firing* record = trace_.enabled() ? trace_.begin_firing(memory_, activation.rule, activation.facts.data(),
-                                                          activation.fact_count)
-                                    : nullptr;
+void Engine::fire_traced(int rule, const FactId* facts, int fact_count) {
+  Firing* record = trace_.begin_firing(memory_, rule, facts, fact_count);  // null past the trace's capacity
   current_firing_ = record ? static_cast<int>(trace_.firings().size()) - 1 : -1;
-  execute(rules_->rules[activation.rule], activation.facts.data());
+  execute(rule, facts, fact_count);
   if (record) trace_.end_firing(memory_, *record);
 }
 
@@ -185,18 +181,19 @@ void Engine::write_parameter(int parameter, double value) {
   else ++rejected_parameter_writes_;
 }
 
-// Runs a rule's actions with its patterns bound to `facts`.
-void Engine::execute(const Rule& r, const FactId* facts) {
-  const Plan::RulePlan& rp = plan_->rules[static_cast<std::size_t>(&r - rules_->rules.data())];
-  std::array<const double*, max_patterns_per_rule> slots{};
-  for (int i = 0; i < rp.patterns; ++i) slots[i] = memory_.slots(facts[i]);
+// Runs a rule's actions with its patterns bound to `facts` (one per pattern): compiled, if they are.
+void Engine::execute(int rule, const FactId* facts, int fact_count) {
+  std::array<const double*, max_patterns_per_rule> slots;  // only the first fact_count are read
+  for (int i = 0; i < fact_count; ++i) slots[i] = memory_.slots(facts[i]);
   if (compiled_rules_) {
-    if (const auto fire = compiled_rules_[&r - rules_->rules.data()].fire) {
+    if (const auto fire = compiled_rules_[rule].fire) {
       CompiledFiring firing(*this, facts, slots.data());
       fire(firing);
       return;
     }
   }
+  const Rule& r = rules_->rules[rule];
+  const Plan::RulePlan& rp = plan_->rules[rule];
   EvalContext context;
   context.facts = slots.data();
   context.parameters = parameters_.data();
@@ -208,16 +205,8 @@ void Engine::execute(const Rule& r, const FactId* facts) {
     if (step->kind == ActionKind::set_slot) {  // the common case, without touching the Action
       const double v = value_of(*value++, context);
       const FactId fact = facts[step->pattern];
-      if (step->indexed) {
-        set_slot(fact, step->slot, v);
-        continue;
-      }
-      double& current = memory_.slots(fact)[step->slot];  // set_slot without an index to keep
-      if (same_value(current, v)) continue;
-      current = v;
-      changed_slots_[fact] |= 1u << step->slot;
-      memory_.touch(fact);
-      mark_changed(fact);
+      if (step->indexed) set_slot(fact, step->slot, v);
+      else write_in_place(fact, step->slot, v);
       continue;
     }
     const Action& action = r.actions[static_cast<std::size_t>(step - rp.steps.data())];
@@ -274,7 +263,7 @@ RunResult Engine::run() noexcept {
         return result;
       }
       const Activation activation = agenda_.take(next);
-      fire(activation);
+      fire(activation.rule, activation.facts.data(), activation.fact_count);
       ++result.firings;
       settle();
       if (halted_) break;

@@ -21,7 +21,6 @@
 // activations it then removes, the firings one by one hold others, so the two may lose different ones.
 #include <algorithm>
 
-#include "kbc/rules/compiled_firing.hpp"
 #include "rules/engine_plan.hpp"
 
 namespace kbc {
@@ -282,23 +281,7 @@ bool Engine::run_direct(int group, RunResult& result) {
     const std::uint32_t written_before = changed_slots_[fact];
     changed_slots_[fact] = 0;
     direct_firing_ = fact;
-    const auto compiled_fire = compiled_rules_ ? compiled_rules_[rule].fire : nullptr;
-    if (compiled_fire && !trace_.enabled()) {  // fire() without a trace record: the compiled actions alone
-      ++rule_firings_[rule];
-      current_firing_ = -1;
-      const double* const slots[max_patterns_per_rule] = {memory_.slots(fact), nullptr, nullptr, nullptr};
-      CompiledFiring firing(*this, &fact, slots);
-      compiled_fire(firing);
-    } else {
-      Activation activation;
-      activation.rule = rule;
-      activation.salience = g.salience[position];
-      activation.group = group;
-      activation.fact_count = 1;
-      activation.facts[0] = fact;
-      activation.recency[0] = stamp;
-      fire(activation);
-    }
+    fire(rule, &fact, 1);
     direct_firing_ = no_fact;
     ++result.firings;
     const std::uint32_t written = changed_slots_[fact];

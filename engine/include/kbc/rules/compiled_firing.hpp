@@ -4,8 +4,6 @@
 // `kbc compile` generates; not meant for hand-written code.
 #pragma once
 
-#include <cstring>
-
 #include "kbc/rules/engine.hpp"
 
 namespace kbc {
@@ -19,19 +17,11 @@ class CompiledFiring {
   const double* parameters;
   const HostFunction* host;
 
-  // `pattern.slot: value` (Engine::execute's set_slot): a slot no index keeps is written in place.
+  // `pattern.slot: value`, as Engine::execute writes it: a slot no index keeps is written in place.
   void set_slot(int template_index, int pattern, int slot, double value) {
     const FactId fact = facts_[pattern];
-    if (engine_.indexed_slots_[template_index] >> slot & 1u) {
-      engine_.set_slot(fact, slot, value);
-      return;
-    }
-    double& current = engine_.memory_.slots(fact)[slot];
-    if (std::memcmp(&current, &value, sizeof value) == 0 || current == value) return;
-    current = value;
-    engine_.changed_slots_[fact] |= 1u << slot;
-    engine_.memory_.touch(fact);
-    engine_.mark_changed(fact);
+    if (engine_.indexed_slots_[template_index] >> slot & 1u) engine_.set_slot(fact, slot, value);
+    else engine_.write_in_place(fact, slot, value);
   }
   void set_parameter(int parameter, double value) { engine_.write_parameter(parameter, value); }
   void halt() { engine_.halted_ = true; }

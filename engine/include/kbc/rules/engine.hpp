@@ -16,6 +16,7 @@
 // Nothing in run() allocates, locks, logs or throws.
 #pragma once
 
+#include <cstring>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -116,8 +117,18 @@ class Engine {
     is_changed_[fact] = 1;
     changed_.push_back(fact);
   }
-  void write_parameter(int parameter, double value);
-  void use_compiled(const RuleBase& base);  // picks options_.compiled's match (engine_compiled_rules.cpp)  // an action's: rejected (and counted) outside its range
+  // An action's write of a slot that no equality index keeps (set_slot() does the others): in place,
+  // and only a real change (not the same bits, not an equal value) counts.
+  void write_in_place(FactId fact, int slot, double value) {
+    double& current = memory_.slots(fact)[slot];
+    if (std::memcmp(&current, &value, sizeof value) == 0 || current == value) return;
+    current = value;
+    changed_slots_[fact] |= 1u << slot;
+    memory_.touch(fact);
+    mark_changed(fact);
+  }
+  void write_parameter(int parameter, double value);  // an action's: rejected (and counted) outside its range
+  void use_compiled(const RuleBase& base);  // picks options_.compiled's match (engine_compiled_rules.cpp)
   void settle();
   void update_alpha(FactId fact);
   void refresh_alpha_for_parameter(int parameter);
@@ -134,8 +145,14 @@ class Engine {
   bool stage_holds(const Rule& r, int position, const double* const* slots, const double* parameters) const;
   bool alpha_holds(int template_index, int ref, int local, const double* slots);
   void add_activation(int rule);
-  void fire(const Activation& activation);
-  void execute(const Rule& rule, const FactId* facts);
+  void fire(int rule, const FactId* facts, int fact_count) {  // inline: every firing passes here
+    ++rule_firings_[rule];
+    if (trace_.enabled()) return fire_traced(rule, facts, fact_count);
+    current_firing_ = -1;
+    execute(rule, facts, fact_count);
+  }
+  void fire_traced(int rule, const FactId* facts, int fact_count);  // the same, recorded in the trace
+  void execute(int rule, const FactId* facts, int fact_count);
   void write_slot(FactId fact, int slot, double value);  // keeps the equality indexes
   void index_insert(int index, FactId fact);
   void index_erase(int index, FactId fact, double value);
