@@ -143,3 +143,48 @@ rules:
   CHECK_THAT(d.format(), Catch::Contains("goal 'lonely' has no rule that concludes it"));
   CHECK_THAT(d.format(), Catch::Contains("argument 1 of 'pick' must be a 'node'"));
 }
+
+// A goal rule whose conditions on parameters alone are false is not tried (prove_goal reads its gate);
+// the gate follows the parameters, so the rule proves the goal once they change, and stops again.
+TEST_CASE("a goal rule is tried only while its conditions on parameters hold, as they change", "[backward]") {
+  const char* text = R"yaml(
+templates:
+  node: {c: 0}
+parameters:
+  on: {default: 0}
+  level: {default: 1}
+goals:
+  start: {args: [node]}
+groups: [main]
+rules:
+  - name: when_on
+    concludes: start
+    salience: 10
+    match: {n: node}
+    if: [on == 1, level > 2, n.c >= 0]
+    then: [set: {n.c: 7}]
+  - name: otherwise
+    concludes: start
+    match: {n: node}
+    then: [set: {n.c: 1}]
+)yaml";
+  kbc::Diagnostics d;
+  auto rules = kbc::RuleBase::load_string(text, "gated.yaml", d);
+  INFO(d.format());
+  REQUIRE(rules);
+  kbc::Engine engine(rules, {});
+  const kbc::FactId node = engine.assert_fact(0);
+  const int goal = *rules->find_goal("start");
+  const int on = *rules->find_parameter("on"), level = *rules->find_parameter("level");
+  auto prove = [&] { return engine.prove(goal, &node, 1) ? engine.slot(node, 0) : -1.0; };
+  CHECK(prove() == 1);  // both parameter conditions false
+  engine.set_parameter(on, 1);
+  CHECK(prove() == 1);  // one still false
+  engine.set_parameter(level, 3);
+  CHECK(prove() == 7);
+  engine.set_parameter(on, 0);
+  CHECK(prove() == 1);
+  engine.set_parameter(on, 1);
+  engine.set_slot(node, 0, -5);  // the gate open, a condition on the fact false
+  CHECK(prove() == 1);
+}

@@ -20,7 +20,7 @@ bool Engine::prove_goal(int goal, const FactId* arguments, int count, int depth)
   step.depth = depth;
   step.firing = current_firing_;
   step.argument_count = count;
-  std::copy(arguments, arguments + count, step.arguments.begin());
+  for (int i = 0; i < count; ++i) step.arguments[i] = arguments[i];  // at most max_patterns_per_rule
   auto finish = [&](ProofStep::Outcome outcome, int rule) {
     step.outcome = outcome;
     step.rule = rule;
@@ -35,10 +35,11 @@ bool Engine::prove_goal(int goal, const FactId* arguments, int count, int depth)
     if (!memory_.alive(arguments[i])) return finish(ProofStep::Outcome::failed, -1);
 
   ProofFrame frame{goal, count, {}};
-  std::copy(arguments, arguments + count, frame.arguments.begin());
+  for (int i = 0; i < count; ++i) frame.arguments[i] = arguments[i];
   proof_stack_.push_back(frame);  // capacity reserved: depth is bounded
   int proved_by = -1;
   for (int rule : rules_by_goal_[goal]) {
+    if (!gate_[rule]) continue;  // a condition on parameters alone is false (its gate, kept up to date)
     std::array<FactId, max_patterns_per_rule> binding{};
     std::array<const double*, max_patterns_per_rule> slots{};
     for (int i = 0; i < count; ++i) {

@@ -183,15 +183,22 @@ void Engine::write_parameter(int parameter, double value) {
 
 // Runs a rule's actions with its patterns bound to `facts` (one per pattern): compiled, if they are.
 void Engine::execute(int rule, const FactId* facts, int fact_count) {
-  std::array<const double*, max_patterns_per_rule> slots;  // only the first fact_count are read
-  for (int i = 0; i < fact_count; ++i) slots[i] = memory_.slots(facts[i]);
   if (compiled_rules_) {
     if (const auto fire = compiled_rules_[rule].fire) {
+      std::array<const double*, max_patterns_per_rule> slots;  // only the first fact_count are read
+      for (int i = 0; i < fact_count; ++i) slots[i] = memory_.slots(facts[i]);
       CompiledFiring firing(*this, facts, slots.data());
       fire(firing);
       return;
     }
   }
+  interpret(rule, facts, fact_count);
+}
+
+// The same, by the rule's plan: each value evaluated on the expression machine.
+void Engine::interpret(int rule, const FactId* facts, int fact_count) {
+  std::array<const double*, max_patterns_per_rule> slots;  // only the first fact_count are read
+  for (int i = 0; i < fact_count; ++i) slots[i] = memory_.slots(facts[i]);
   const Rule& r = rules_->rules[rule];
   const Plan::RulePlan& rp = plan_->rules[rule];
   EvalContext context;

@@ -29,6 +29,16 @@ using detail::check;
 
 namespace {
 inline std::uint64_t bit_of(int position) { return std::uint64_t{1} << (position % 64); }
+
+// A one-word group's compiled test (CompiledGroup::best) on what is open of the fact's positions
+// (`open`); the position found becomes active in `active`.
+inline int compiled_group_best(CompiledBest best, const double* slots, const double* parameters, std::uint64_t open,
+                               std::uint64_t& active) {
+  const double* const all[max_patterns_per_rule] = {slots, slots, slots, slots};
+  const int position = best(all, parameters, open);
+  if (position >= 0) active |= bit_of(position);
+  return position;
+}
 }  // namespace
 
 // The fact's best activation in the group, as a position; -1 when it has none. The outcomes of the
@@ -142,11 +152,8 @@ int Engine::direct_best_compiled(int group, FactId fact) {
   std::uint64_t* active = direct_mask(fact, active_mask);
   std::uint64_t* excluded = direct_mask(fact, excluded_mask);
   const std::uint64_t* mine = g.of_template.data() + static_cast<std::size_t>(memory_.template_of(fact)) * g.words;
-  if (const CompiledBest best = compiled_group_best_[group]) {  // one word: the group's own test, in one call
-    const int position = best(all, parameters, mine[0] & ~excluded[0] & ~direct_closed_);
-    if (position >= 0) active[0] |= bit_of(position);
-    return position;
-  }
+  if (const CompiledBest best = compiled_group_best_[group])  // one word: the group's own test, in one call
+    return compiled_group_best(best, slots, parameters, mine[0] & ~excluded[0] & ~direct_closed_, active[0]);
   for (int w = 0; w < g.words; ++w)
     for (std::uint64_t open = mine[w] & ~excluded[w]; open; open &= open - 1) {
       const int position = w * 64 + __builtin_ctzll(open);
@@ -261,10 +268,14 @@ void Engine::direct_flush(int group) {
 // Fires the group until it has no activation left (true), or the run must stop (false, status set).
 bool Engine::run_direct(int group, RunResult& result) {
   const Plan::DirectGroup& g = plan_->direct_groups[group];
+  const bool keeps_outcomes = !compiled_best_[group];  // direct_best's kept outcomes (the compiled tests keep none)
+  const CompiledBest compiled_best = compiled_group_best_[group];
+  const int words = direct_words_;
   direct_enter(group);
   while (!direct_heap_.empty()) {
     const FactId fact = direct_heap_[0];
-    const int position = direct_fact_[fact].best;
+    DirectFact& state = direct_fact_[fact];
+    const int position = state.best;
     const int rule = g.rule[position];
     if (result.firings >= options_.max_firings_per_run) {
       direct_flush(group);
@@ -278,30 +289,37 @@ bool Engine::run_direct(int group, RunResult& result) {
     }
     if (!is_changed_[fact]) agenda_.remove(rule, &fact, 1);  // still the agenda's: take it
     const std::uint64_t stamp = memory_.stamp(fact);
-    const std::uint32_t written_before = changed_slots_[fact];
-    changed_slots_[fact] = 0;
+    std::uint32_t written_before = 0;
+    if (keeps_outcomes) {  // the slots this firing writes, apart from those written before
+      written_before = changed_slots_[fact];
+      changed_slots_[fact] = 0;
+    }
     direct_firing_ = fact;
     fire(rule, &fact, 1);
     direct_firing_ = no_fact;
     ++result.firings;
-    const std::uint32_t written = changed_slots_[fact];
-    changed_slots_[fact] |= written_before;
-    const std::uint64_t m = bit_of(position);
-    const int w = position / 64;
+    std::uint32_t written = 0;
+    if (keeps_outcomes) {
+      written = changed_slots_[fact];
+      changed_slots_[fact] |= written_before;
+    }
+    std::uint64_t* masks = direct_mask(fact, active_mask);  // active, excluded, fired: `words` each
     if (memory_.stamp(fact) != stamp) {  // changed: every rule may fire on it again
-      const auto& readers = plan_->templates[memory_.template_of(fact)].slot_readers;
-      if (!compiled_best_[group])  // the outcomes kept for direct_best (the compiled tests keep none)
+      if (keeps_outcomes) {
+        const auto& readers = plan_->templates[memory_.template_of(fact)].slot_readers;
         for (std::uint32_t left = written; left; left &= left - 1) {
           const auto slot = static_cast<std::size_t>(__builtin_ctz(left));
-          if (slot < readers.size()) direct_fact_[fact].valid &= ~readers[slot];
+          if (slot < readers.size()) state.valid &= ~readers[slot];
         }
-      std::uint64_t* masks = direct_mask(fact, active_mask);  // and the excluded and fired masks after it
-      if (direct_words_ == 1) masks[0] = masks[1] = masks[2] = 0;
-      else std::fill_n(masks, 3 * direct_words_, std::uint64_t{0});
+      }
+      if (words == 1) masks[0] = masks[1] = masks[2] = 0;
+      else std::fill_n(masks, 3 * words, std::uint64_t{0});
     } else {
-      direct_mask(fact, active_mask)[w] &= ~m;
-      direct_mask(fact, excluded_mask)[w] |= m;
-      direct_mask(fact, fired_mask)[w] |= m;
+      const std::uint64_t m = bit_of(position);
+      const int w = position / 64;
+      masks[w] &= ~m;
+      masks[words + w] |= m;
+      masks[2 * words + w] |= m;
     }
     // Anything beyond this fact's slots (a parameter, a halt, a host function writing another fact,
     // asserting or retracting): match it all now, then carry on from the agenda.
@@ -312,8 +330,15 @@ bool Engine::run_direct(int group, RunResult& result) {
       direct_enter(group);
       continue;
     }
-    const int best = direct_best(group, fact);
-    direct_fact_[fact].best = best;
+    int best;
+    if (compiled_best) {  // direct_best_compiled's one-word case, with what is known here
+      const std::uint64_t mine = g.of_template[static_cast<std::size_t>(memory_.template_of(fact))];
+      best = compiled_group_best(compiled_best, memory_.slots(fact), parameters_.data(),
+                                 mine & ~masks[1] & ~direct_closed_, masks[0]);
+    } else {
+      best = direct_best(group, fact);
+    }
+    state.best = best;
     if (best < 0) direct_pop(group);
     else if (direct_heap_.size() > 1) direct_sift(group, fact);  // one fact (one axis) is in its place
   }

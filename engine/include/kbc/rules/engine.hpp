@@ -153,6 +153,7 @@ class Engine {
   }
   void fire_traced(int rule, const FactId* facts, int fact_count);  // the same, recorded in the trace
   void execute(int rule, const FactId* facts, int fact_count);
+  void interpret(int rule, const FactId* facts, int fact_count);  // execute() for a rule without compiled actions
   void write_slot(FactId fact, int slot, double value);  // keeps the equality indexes
   void index_insert(int index, FactId fact);
   void index_erase(int index, FactId fact, double value);
