@@ -145,3 +145,30 @@ TEST_CASE("RLS windup: a forgetting factor of 0.8 under a mostly constant refere
   const auto wound_up = run(source("scenarios/paper_linear_noise.yaml"), unbounded);
   CHECK(wound_up.axes[0].ms_kbc > wound_up.axes[0].ms_baseline);  // without it, P winds up: worse than the servo
 }
+
+// The controller's predict(axis, augment) answers NaN for an axis that is not a whole number naming
+// one of the controller's axes, so a rule that computes the axis wrongly searches nothing (the node
+// keeps c = 0 and Xr = Xd) instead of predicting some other axis.
+TEST_CASE("predict with an axis that is no axis of the controller answers NaN, so nothing is searched", "[faults]") {
+  const std::string dir = "/tmp/kbc_test_predict_axis";
+  std::system(("rm -rf " + dir + " && mkdir -p " + dir).c_str());
+  std::ifstream in(source("rules/paper.yaml"));
+  std::stringstream original;
+  original << in.rdbuf();
+  const std::string root = "n.e: predict(n.axis, 0) - n.target";
+  for (const char* axis : {"n.axis", "n.axis + 0.5", "n.axis - 1", "n.axis + 1", "n.axis + 1e-9"}) {
+    std::string text = original.str();
+    const auto at = text.find(root);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, root.size(), std::string("n.e: predict(") + axis + ", 0) - n.target");
+    std::ofstream(dir + "/rules.yaml") << text;
+    const auto report = run(source("scenarios/paper_linear_sine.yaml"),
+                            {{"controller.rules", dir + "/rules.yaml"}, {"steps", "60"}});
+    const auto& a = report.axes[0];
+    int searched = 0;
+    for (long k = 0; k < report.steps; ++k) searched += a.reference[k] != a.desired[k];
+    INFO("predict(" << axis << ", 0)");
+    if (std::string(axis) == "n.axis") CHECK(searched > 30);  // the paper's search, once the predictor is ready
+    else CHECK(searched == 0);
+  }
+}

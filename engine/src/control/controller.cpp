@@ -250,8 +250,9 @@ Controller::Controller(std::shared_ptr<const RuleBase> rules, std::shared_ptr<co
 double Controller::predict(const double* args, int count) noexcept {
   if (count != 2) return std::nan("");
   const double axis_value = args[0];
-  if (!(axis_value >= 0 && axis_value < axes_) || std::floor(axis_value) != axis_value) return std::nan("");
-  const int axis = static_cast<int>(axis_value);
+  if (!(axis_value >= 0 && axis_value < axes_)) return std::nan("");
+  const int axis = static_cast<int>(axis_value);  // in range, so the conversion is exact for a whole number
+  if (axis != axis_value) return std::nan("");
   ++predictions_;
   const double predicted = predictor_->predict(*predictor_state_, axis, desired_[axis] + args[1]);
   if (!std::isfinite(predicted)) predictor_fault_[axis] = 1;
