@@ -185,7 +185,7 @@ void Engine::write_parameter(int parameter, double value) {
 void Engine::execute(int rule, const FactId* facts, int fact_count) {
   if (compiled_rules_) {
     if (const auto fire = compiled_rules_[rule].fire) {
-      std::array<const double*, max_patterns_per_rule> slots;  // only the first fact_count are read
+      std::array<double*, max_patterns_per_rule> slots;  // only the first fact_count are read
       for (int i = 0; i < fact_count; ++i) slots[i] = memory_.slots(facts[i]);
       CompiledFiring firing(*this, facts, slots.data());
       fire(firing);

@@ -10,18 +10,32 @@ namespace kbc {
 
 class CompiledFiring {
  public:
-  CompiledFiring(Engine& engine, const FactId* facts, const double* const* fact_slots)
-      : slots(fact_slots), parameters(engine.parameters_.data()), host(engine.host_.data()), engine_(engine), facts_(facts) {}
+  // `fact_slots`: per pattern, the fact's slots in working memory (written here, read by the actions).
+  CompiledFiring(Engine& engine, const FactId* facts, double* const* fact_slots)
+      : slots(fact_slots),
+        parameters(engine.parameters_.data()),
+        host(engine.host_.data()),
+        engine_(engine),
+        facts_(facts),
+        at_(fact_slots),
+        indexed_(engine.indexed_slots_.data()) {}
 
   const double* const* slots;  // per pattern: the fact's slots, as they are now
   const double* parameters;
   const HostFunction* host;
 
-  // `pattern.slot: value`, as Engine::execute writes it: a slot no index keeps is written in place.
+  // `pattern.slot: value`, as Engine::execute writes it: a slot an equality index keeps through
+  // Engine::set_slot, any other in place (Engine::write_in_place, with the fact's slots at hand).
   void set_slot(int template_index, int pattern, int slot, double value) {
     const FactId fact = facts_[pattern];
-    if (engine_.indexed_slots_[template_index] >> slot & 1u) engine_.set_slot(fact, slot, value);
-    else engine_.write_in_place(fact, slot, value);
+    if (indexed_[template_index] >> slot & 1u) {
+      engine_.set_slot(fact, slot, value);
+      return;
+    }
+    double& current = at_[pattern][slot];
+    if (std::memcmp(&current, &value, sizeof value) == 0 || current == value) return;
+    current = value;
+    engine_.changed_in_place(fact, slot);
   }
   void set_parameter(int parameter, double value) { engine_.write_parameter(parameter, value); }
   void halt() { engine_.halted_ = true; }
@@ -29,6 +43,8 @@ class CompiledFiring {
  private:
   Engine& engine_;
   const FactId* facts_;
+  double* const* at_;
+  const std::uint32_t* indexed_;  // per template: Engine::indexed_slots_
 };
 
 }  // namespace kbc

@@ -123,6 +123,9 @@ class Engine {
     double& current = memory_.slots(fact)[slot];
     if (std::memcmp(&current, &value, sizeof value) == 0 || current == value) return;
     current = value;
+    changed_in_place(fact, slot);
+  }
+  void changed_in_place(FactId fact, int slot) {  // what a real change written in place leaves to match
     changed_slots_[fact] |= 1u << slot;
     memory_.touch(fact);
     mark_changed(fact);
