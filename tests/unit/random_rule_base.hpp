@@ -1,7 +1,8 @@
 // Random rule bases for the tests that hold one way of running rules to another (test_direct_groups.cpp,
 // test_compiled.cpp and the generator of the compiled code it runs, tests/compiled/). Templates t {id a b c}
-// and u {id v}, parameters P and Q, a host function note(v); groups before (a join), direct (the rules under
-// test), after (a join reading what they wrote) and second (another direct group, often empty).
+// and u {id v}, parameters P and Q, a host function note(v), a goal mark(t) (two rules, one gated on P,
+// proved by the join in `after`); groups before (a join), direct (the rules under test), after (a join
+// reading what they wrote) and second (another direct group, often empty).
 #pragma once
 
 #include <random>
@@ -66,7 +67,12 @@ inline std::string random_rule_base(Rng& rng, int rules) {
   std::ostringstream out;
   out << "kbc: 1\nname: random\ntemplates:\n  t: {id: 0, a: 0, b: 0, c: 0}\n  u: {id: 0, v: 0}\n"
          "parameters:\n  P: {default: 1}\n  Q: {default: 0}\nfunctions:\n  note: {args: 1}\n"
+         "goals:\n  mark: {args: [t]}\n"
          "groups: [before, direct, after, second]\nrules:\n"
+         "  - name: mark_when_a\n    concludes: mark\n    salience: 5\n    match: {x: t}\n"
+         "    if: [x.a > 0, P > 1]\n    then:\n      - set: {x.c: \"min(x.c + 1, 2)\"}\n      - call: note(x.c)\n"
+         "  - name: mark_otherwise\n    concludes: mark\n    match: {x: t}\n    then:\n"
+         "      - set: {x.c: \"min(x.c, 0)\"}\n"
          "  - name: before_join\n    group: before\n    match: {x: t, y: u}\n"
          "    if: [x.id == y.id, y.v > x.b + Q, x.b < 3]\n    then:\n      - set: {x.b: \"x.b + 1\"}\n";
   const int second = pick(rng, 0, 4);  // a second direct group, of fewer words than the first
@@ -88,7 +94,7 @@ inline std::string random_rule_base(Rng& rng, int rules) {
   }
   out << "  - name: after_join\n    group: after\n    match: {x: t, y: u}\n"
          "    if: [x.id == y.id, x.a > y.v + P - 2]\n    then:\n      - set: {y.v: \"y.v + 1\"}\n"
-         "      - call: note(y.v)\n";
+         "      - call: note(y.v)\n      - prove: mark(x)\n";
   return out.str();
 }
 

@@ -185,7 +185,7 @@ void preamble(std::ostringstream& out, std::string_view symbol) {
 bool compiles_actions(const Rule& r) {
   for (const Action& a : r.actions)
     if (a.kind != ActionKind::set_slot && a.kind != ActionKind::set_parameter && a.kind != ActionKind::call &&
-        a.kind != ActionKind::halt)
+        a.kind != ActionKind::halt && a.kind != ActionKind::prove)
       return false;
   return true;
 }
@@ -234,7 +234,7 @@ std::string generate_compiled_rules(const RuleBase& base, std::string_view symbo
     }
     if (compiles_actions(r)) {
       for (std::size_t a = 0; a < r.actions.size(); ++a)
-        if (r.actions[a].kind != ActionKind::halt) emit_expression(out, r.actions[a].value, id + "_do" + std::to_string(a));
+        if (r.actions[a].kind != ActionKind::halt && r.actions[a].kind != ActionKind::prove) emit_expression(out, r.actions[a].value, id + "_do" + std::to_string(a));
       out << "void " << id << "_fire(kbc::CompiledFiring& f) noexcept {\n"
           << "  const double* const* S = f.slots;\n  const double* P = f.parameters;\n  const kbc::HostFunction* H = f.host;\n"
           << "  (void)S; (void)P; (void)H;\n";
@@ -249,6 +249,14 @@ std::string generate_compiled_rules(const RuleBase& base, std::string_view symbo
           case ActionKind::set_parameter: out << "  f.set_parameter(" << action.parameter << ", " << value << ");\n"; break;
           case ActionKind::call: out << "  (void)" << value << ";\n"; break;
           case ActionKind::halt: out << "  f.halt();\n"; break;
+          case ActionKind::prove: {  // the goal's arguments, as the rule's pattern numbers
+            const auto& patterns = action.goal.argument_patterns;
+            out << "  { const int arguments[] = {";
+            for (std::size_t i = 0; i < patterns.size(); ++i) out << (i ? ", " : "") << patterns[i];
+            if (patterns.empty()) out << "0";
+            out << "}; f.prove(" << action.goal.goal << ", arguments, " << patterns.size() << "); }\n";
+            break;
+          }
           default: break;
         }
       }

@@ -39,6 +39,12 @@ class CompiledFiring {
   }
   void set_parameter(int parameter, double value) { engine_.write_parameter(parameter, value); }
   void halt() { engine_.halted_ = true; }
+  // `prove: goal(...)`, its arguments the facts of these patterns, as Engine::execute proves it.
+  void prove(int goal, const int* patterns, int count) {
+    std::array<FactId, max_patterns_per_rule> arguments{};
+    for (int i = 0; i < count; ++i) arguments[i] = facts_[patterns[i]];
+    (void)engine_.prove_goal(goal, arguments.data(), count, 0);
+  }
 
  private:
   Engine& engine_;
