@@ -252,7 +252,7 @@ std::string generate_compiled_rules(const RuleBase& base, std::string_view symbo
           case ActionKind::prove: {  // the goal's arguments, as the rule's pattern numbers
             const auto& patterns = action.goal.argument_patterns;
             out << "  { const int arguments[] = {";
-            for (std::size_t i = 0; i < patterns.size(); ++i) out << (i ? ", " : "") << patterns[i];
+            for (std::size_t k = 0; k < patterns.size(); ++k) out << (k ? ", " : "") << patterns[k];
             if (patterns.empty()) out << "0";
             out << "}; f.prove(" << action.goal.goal << ", arguments, " << patterns.size() << "); }\n";
             break;
