@@ -126,10 +126,12 @@ Engine::Engine(std::shared_ptr<const RuleBase> rules, EngineOptions options)
   direct_heap_.reserve(memory_.capacity());
   gate_.assign(base.rules.size(), 1);
   inactive_.assign(base.rules.size(), 0);
+  direct_closed_of_.assign(base.groups.size(), 0);
   for (std::size_t r = 0; r < base.rules.size(); ++r) {
     bool gate = true;
     for (const Test& t : plan_->rules[r].gate) gate = gate && holds(t, nullptr, parameters_.data());
     gate_[r] = gate;
+    close_direct_position(static_cast<int>(r), !gate);
     if (base.rules[r].is_goal_rule()) continue;
     inactive_[r] = static_cast<int>(base.rules[r].patterns.size()) + (gate ? 0 : 1);
     if (gate) continue;

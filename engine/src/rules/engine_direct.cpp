@@ -213,10 +213,7 @@ void Engine::direct_enter(int group) {
   const Plan::DirectGroup& g = plan_->direct_groups[group];
   direct_facts_.clear();
   direct_heap_.clear();
-  direct_closed_ = 0;  // one word: the positions whose gate is shut (gates change only with parameters)
-  if (g.words == 1)
-    for (std::size_t position = 0; position < g.rule.size(); ++position)
-      if (!gate_[g.rule[position]]) direct_closed_ |= bit_of(static_cast<int>(position));
+  direct_closed_ = g.words == 1 ? direct_closed_of_[group] : 0;  // one word: the positions whose gate is shut
   for (int item : agenda_.heaps_[group]) {
     const Activation& a = agenda_.items_[item];
     const FactId fact = a.facts[0];

@@ -243,12 +243,22 @@ void Engine::refresh_alpha_for_parameter(int parameter) {
     if (gate_[plan_->templates[t].refs[ref].rule]) refresh_alpha(t, ref);
 }
 
+// A rule of a one-word direct group whose gate shut (or opened): its position is closed (open) there.
+void Engine::close_direct_position(int rule, bool closed) {
+  const int position = plan_->direct_position[rule];
+  const int group = plan_->rules[rule].group;
+  if (position < 0 || plan_->direct_groups[group].words != 1) return;
+  const std::uint64_t bit = std::uint64_t{1} << position;
+  direct_closed_of_[group] = closed ? direct_closed_of_[group] | bit : direct_closed_of_[group] & ~bit;
+}
+
 void Engine::update_gates(int parameter) {
   for (int rule : plan_->gates_by_parameter[parameter]) {
     bool gate = true;
     for (const Test& t : plan_->rules[rule].gate) gate = gate && holds(t, nullptr, parameters_.data());
     if (gate == static_cast<bool>(gate_[rule])) continue;
     gate_[rule] = gate;
+    close_direct_position(rule, !gate);
     const Rule& r = rules_->rules[rule];
     if (r.is_goal_rule()) continue;
     for (std::size_t p = 0; p < r.patterns.size(); ++p) {

@@ -141,6 +141,7 @@ class Engine {
   void activity_change(int rule, int delta);
   void live_change(int template_index, int delta);
   void update_gates(int parameter);
+  void close_direct_position(int rule, bool closed);
   void match_fact(FactId fact);
   bool reads_changed_parameter(int rule) const;  // a parameter its conditions read changed since the last match
   void match_rule_for_parameters(int rule);
@@ -262,6 +263,7 @@ class Engine {
   bool direct_disturbed_ = false;     // a host function wrote another fact, asserted or retracted meanwhile
   int direct_words_ = 0;              // the most words of a mask of any direct group
   std::uint64_t direct_closed_ = 0;   // one-word groups: the positions whose gate is shut in this run
+  std::vector<std::uint64_t> direct_closed_of_;  // per one-word direct group: the same, kept by update_gates()
   std::vector<FactId> direct_facts_;  // the facts with activations of the running group
   std::vector<FactId> direct_heap_;   // those with one, best first (direct_before())
 };
