@@ -125,11 +125,11 @@ void Engine::update_alpha(FactId fact) {
     std::uint64_t& valid_word = alpha_valid_[t][local];
     std::uint64_t& value_word = alpha_true_[t][local];
     std::uint64_t valid = valid_word, value = value_word, affected = 0;
-    for (std::uint32_t left = changed; left; left &= left - 1) {
-      const auto s = static_cast<std::size_t>(__builtin_ctz(left));
-      if (s >= tp.slot_readers.size()) break;
-      valid &= ~tp.slot_readers[s];
-      affected |= tp.slot_bits[s];
+    const auto* nibbles = tp.nibble_readers_bits.data();  // the changed slots' readers, four slots at a time
+    for (std::size_t at = 0, shift = 0; at < tp.nibble_readers_bits.size(); at += 16, shift += 4) {
+      const auto& union_of = nibbles[at + (changed >> shift & 15u)];
+      valid &= ~union_of[0];
+      affected |= union_of[1];
     }
     std::uint64_t candidates = tp.unindexed_bits;
     for (const Plan::Range& range : tp.ranges) {

@@ -315,6 +315,15 @@ Engine::Plan::Plan(const RuleBase& base) {
       for (int bit = 0; bit < static_cast<int>(tp.bit_ref.size()); ++bit)
         for (std::size_t slot = 0; slot < tp.slot_bits.size(); ++slot)
           if (tp.refs[tp.bit_ref[bit]].reads & (1u << slot)) tp.slot_bits[slot] |= std::uint64_t{1} << bit;
+      const std::size_t slots = std::min<std::size_t>(tp.slot_bits.size(), 32);  // changed_slots_ has 32 bits
+      tp.nibble_readers_bits.assign((slots + 3) / 4 * 16, {0, 0});
+      for (std::size_t entry = 0; entry < tp.nibble_readers_bits.size(); ++entry)
+        for (std::size_t k = 0; k < 4; ++k) {
+          const std::size_t slot = entry / 16 * 4 + k;
+          if (!(entry % 16 >> k & 1) || slot >= slots) continue;
+          tp.nibble_readers_bits[entry][0] |= tp.slot_readers[slot];
+          tp.nibble_readers_bits[entry][1] |= tp.slot_bits[slot];
+        }
       for (Range& range : tp.ranges) {
         range.cell_bits.assign(range.offsets.size() - 1, 0);
         for (std::size_t c = 0; c + 1 < range.offsets.size(); ++c)

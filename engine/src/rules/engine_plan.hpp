@@ -2,6 +2,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <utility>
@@ -69,6 +70,9 @@ struct Engine::Plan {
     std::uint64_t unindexed_bits = 0;
     std::uint64_t joined_bits = 0;  // the bits of rules with more than one pattern (their memories are counted)
     std::vector<std::uint64_t> bit_need, slot_bits;
+    // The same unions for any set of changed slots, four slots at a time: [nibble * 16 + its value] holds
+    // the own conditions reading those slots and the bits whose conditions do (nibbles of the slot count).
+    std::vector<std::array<std::uint64_t, 2>> nibble_readers_bits;
     std::vector<int> unindexed;   // references with own conditions but no constant band to index them by
     std::vector<int> open;        // references without own conditions
     std::vector<Range> ranges;
