@@ -59,10 +59,14 @@ void Engine::extend(int rule, int position, int fixed_position, FactId fixed_fac
       if (!check(test, bound_slots_.data(), parameters)) return false;
     return true;
   };
+  auto go_on = [&]() {  // the patterns after this one; after the last, the activation
+    if (position + 1 == rp.patterns) add_activation(rule);
+    else extend(rule, position + 1, fixed_position, fixed_fact);
+  };
   if (position == fixed_position) {
     for (int q = 0; q < position; ++q)
       if (binding_[q] == fixed_fact) return;  // facts in a tuple are distinct
-    if (joined()) extend(rule, position + 1, fixed_position, fixed_fact);
+    if (joined()) go_on();
     return;
   }
   const int t = rp.templates[position];
@@ -77,7 +81,7 @@ void Engine::extend(int rule, int position, int fixed_position, FactId fixed_fac
     if (bit >= 0 && !((pass[static_cast<std::size_t>(fact - first) * words + (bit >> 6)] >> (bit & 63)) & 1)) return;
     binding_[position] = fact;
     bound_slots_[position] = memory_.slots(fact);
-    if (joined()) extend(rule, position + 1, fixed_position, fixed_fact);
+    if (joined()) go_on();
   };
   const int j = rp.join_for[position * (max_patterns_per_rule + 1) + fixed_position + 1];
   if (j >= 0) {
