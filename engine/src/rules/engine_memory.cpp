@@ -295,14 +295,9 @@ void Engine::index_erase(int index, FactId fact, double value) {
   if (at != entries.end() && at->fact == fact) entries.erase(at);
 }
 
-void Engine::write_slot(FactId fact, int slot, double value) {
-  changed_slots_[fact] |= 1u << slot;
+void Engine::write_indexed_slot(FactId fact, int slot, double value) {
   double& current = memory_.slots(fact)[slot];
   const int index = plan_->templates[memory_.template_of(fact)].slot_index[slot];
-  if (index < 0) {
-    current = value;
-    return;
-  }
   index_erase(index, fact, current);
   current = value;
   index_insert(index, fact);

@@ -158,7 +158,12 @@ class Engine {
   void fire_traced(int rule, const FactId* facts, int fact_count);  // the same, recorded in the trace
   void execute(int rule, const FactId* facts, int fact_count);
   void interpret(int rule, const FactId* facts, int fact_count);  // execute() for a rule without compiled actions
-  void write_slot(FactId fact, int slot, double value);  // keeps the equality indexes
+  void write_slot(FactId fact, int slot, double value) {  // keeps the equality indexes
+    changed_slots_[fact] |= 1u << slot;
+    if (indexed_slots_[memory_.template_of(fact)] >> slot & 1u) write_indexed_slot(fact, slot, value);
+    else memory_.slots(fact)[slot] = value;
+  }
+  void write_indexed_slot(FactId fact, int slot, double value);
   void index_insert(int index, FactId fact);
   void index_erase(int index, FactId fact, double value);
   int local_of(FactId fact) const { return fact - template_first_[memory_.template_of(fact)]; }
