@@ -233,8 +233,9 @@ std::string generate_compiled_rules(const RuleBase& base, std::string_view symbo
       holds = id + "_holds";
     }
     if (compiles_actions(r)) {
-      for (std::size_t a = 0; a < r.actions.size(); ++a)
-        if (r.actions[a].kind != ActionKind::halt && r.actions[a].kind != ActionKind::prove) emit_expression(out, r.actions[a].value, id + "_do" + std::to_string(a));
+      for (std::size_t a = 0; a < r.actions.size(); ++a)  // halt and prove have no value
+        if (r.actions[a].kind != ActionKind::halt && r.actions[a].kind != ActionKind::prove)
+          emit_expression(out, r.actions[a].value, id + "_do" + std::to_string(a));
       out << "void " << id << "_fire(kbc::CompiledFiring& f) noexcept {\n"
           << "  const double* const* S = f.slots;\n  const double* P = f.parameters;\n  const kbc::HostFunction* H = f.host;\n"
           << "  (void)S; (void)P; (void)H;\n";
