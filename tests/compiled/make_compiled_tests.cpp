@@ -1,6 +1,6 @@
 // Writes the compiled code that tests/unit/test_compiled.cpp holds to the interpreter, into OUT_DIR:
 //   expressions.cpp   4000 random expressions and the fixed ones (random_expressions.hpp) compiled, with their texts;
-//   random_rules.cpp  the random rule bases of seeds 1..kbc_test_random_seeds (random_rule_base.hpp).
+//   random_rules.cpp  the random rule bases of seeds 1..kbc_test_random_seeds and the fixed ones (random_rule_base.hpp).
 // The test draws the same expressions and rule bases from the same seeds and finds these by fingerprint.
 #include <fstream>
 #include <iostream>
@@ -65,6 +65,21 @@ std::string random_rules() {
   }
   out += "extern const kbc::CompiledRuleBase* const kbc_test_random_rules[];\n"
          "const kbc::CompiledRuleBase* const kbc_test_random_rules[] = {\n" + table + "};\n";
+  table.clear();
+  const auto fixed = kbc_test::fixed_rule_bases();
+  for (std::size_t i = 0; i < fixed.size(); ++i) {
+    kbc::Diagnostics diagnostics;
+    auto rules = kbc::RuleBase::load_string(fixed[i], "fixed.yaml", diagnostics);
+    if (!rules) {
+      std::cerr << diagnostics.format();
+      return {};
+    }
+    const std::string symbol = "kbc_test_fixed_" + std::to_string(i);
+    out += kbc::generate_compiled_rules(*rules, symbol) + "\n";
+    table += "    &" + symbol + ",\n";
+  }
+  out += "extern const kbc::CompiledRuleBase* const kbc_test_fixed_rules[];\n"
+         "const kbc::CompiledRuleBase* const kbc_test_fixed_rules[] = {\n" + table + "};\n";
   return out;
 }
 

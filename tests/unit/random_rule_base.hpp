@@ -8,6 +8,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace kbc_test {
 
@@ -103,6 +104,21 @@ inline std::string random_rule_base(Rng& rng, int rules) {
 inline std::string seeded_rule_base(Rng& rng, int seed) {
   const int rules = seed % 10 == 0 ? pick(rng, 65, 90) : pick(rng, 1, 14);
   return random_rule_base(rng, rules);
+}
+
+// Fixed rule bases for cases the random ones reach too rarely, compiled by tests/compiled/ as well:
+// a one-word direct group beside one of more than 64 rules (so a fact's masks are two words apart), whose
+// rule fires without changing its fact: refraction, not a firing cap, must end the group.
+inline std::vector<std::string> fixed_rule_bases() {
+  std::ostringstream out;
+  out << "kbc: 1\nname: strides\ntemplates:\n  t: {a: 0, b: 0}\ngroups: [big, small]\nrules:\n";
+  for (int i = 0; i < 65; ++i)
+    out << "  - name: big" << i << "\n    group: big\n    match: {x: t}\n    if: [x.a > " << 100 + i
+        << "]\n    then: [set: {x.a: " << i << "}]\n";
+  out << "  - name: same\n    group: small\n    match: {x: t}\n    then: [set: {x.b: x.b}]\n"
+         "  - name: count\n    group: small\n    salience: -1\n    match: {x: t}\n    if: [x.b < 2]\n"
+         "    then: [set: {x.b: \"x.b + 1\"}]\n";
+  return {out.str()};
 }
 
 }  // namespace kbc_test

@@ -3,6 +3,7 @@
 // the servo alone over the same samples.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 

@@ -267,7 +267,7 @@ bool Engine::run_direct(int group, RunResult& result) {
   const Plan::DirectGroup& g = plan_->direct_groups[group];
   const bool keeps_outcomes = !compiled_best_[group];  // direct_best's kept outcomes (the compiled tests keep none)
   const CompiledBest compiled_best = compiled_group_best_[group];
-  const int words = direct_words_;
+  const int stride = direct_words_;  // of a fact's masks: the most words of any direct group, not g.words
   direct_enter(group);
   while (!direct_heap_.empty()) {
     const FactId fact = direct_heap_[0];
@@ -300,7 +300,7 @@ bool Engine::run_direct(int group, RunResult& result) {
       written = changed_slots_[fact];
       changed_slots_[fact] |= written_before;
     }
-    std::uint64_t* masks = direct_mask(fact, active_mask);  // active, excluded, fired: `words` each
+    std::uint64_t* masks = direct_mask(fact, active_mask);  // active, excluded, fired: `stride` words each
     if (memory_.stamp(fact) != stamp) {  // changed: every rule may fire on it again
       if (keeps_outcomes) {
         const auto& readers = plan_->templates[memory_.template_of(fact)].slot_readers;
@@ -309,14 +309,14 @@ bool Engine::run_direct(int group, RunResult& result) {
           if (slot < readers.size()) state.valid &= ~readers[slot];
         }
       }
-      if (words == 1) masks[0] = masks[1] = masks[2] = 0;
-      else std::fill_n(masks, 3 * words, std::uint64_t{0});
+      if (stride == 1) masks[0] = masks[1] = masks[2] = 0;
+      else std::fill_n(masks, 3 * stride, std::uint64_t{0});
     } else {
       const std::uint64_t m = bit_of(position);
       const int w = position / 64;
       masks[w] &= ~m;
-      masks[words + w] |= m;
-      masks[2 * words + w] |= m;
+      masks[stride + w] |= m;
+      masks[2 * stride + w] |= m;
     }
     // Anything beyond this fact's slots (a parameter, a halt, a host function writing another fact,
     // asserting or retracting): match it all now, then carry on from the agenda.
@@ -331,7 +331,7 @@ bool Engine::run_direct(int group, RunResult& result) {
     if (compiled_best) {  // direct_best_compiled's one-word case, with what is known here
       const std::uint64_t mine = g.of_template[static_cast<std::size_t>(memory_.template_of(fact))];
       best = compiled_group_best(compiled_best, memory_.slots(fact), parameters_.data(),
-                                 mine & ~masks[1] & ~direct_closed_, masks[0]);
+                                 mine & ~masks[stride] & ~direct_closed_, masks[0]);
     } else {
       best = direct_best(group, fact);
     }

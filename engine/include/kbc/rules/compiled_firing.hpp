@@ -24,7 +24,7 @@ class CompiledFiring {
   const double* parameters;
   const HostFunction* host;
 
-  // `pattern.slot: value`, as Engine::execute writes it: a slot an equality index keeps through
+  // `pattern.slot: value`, as Engine::interpret writes it: a slot an equality index keeps through
   // Engine::set_slot, any other in place (Engine::write_in_place, with the fact's slots at hand).
   void set_slot(int template_index, int pattern, int slot, double value) {
     const FactId fact = facts_[pattern];
@@ -39,7 +39,7 @@ class CompiledFiring {
   }
   void set_parameter(int parameter, double value) { engine_.write_parameter(parameter, value); }
   void halt() { engine_.halted_ = true; }
-  // `prove: goal(...)`, its arguments the facts of these patterns, as Engine::execute proves it.
+  // `prove: goal(...)`, its arguments the facts of these patterns, as Engine::interpret proves it.
   void prove(int goal, const int* patterns, int count) {
     std::array<FactId, max_patterns_per_rule> arguments{};
     for (int i = 0; i < count; ++i) arguments[i] = facts_[patterns[i]];
@@ -49,7 +49,7 @@ class CompiledFiring {
  private:
   Engine& engine_;
   const FactId* facts_;
-  double* const* at_;
+  double* const* at_;  // `slots`, writable
   const std::uint32_t* indexed_;  // per template: Engine::indexed_slots_
 };
 
