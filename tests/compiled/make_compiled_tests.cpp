@@ -48,39 +48,36 @@ std::string expressions() {
   return out;
 }
 
+// `texts` compiled as SYMBOL_PREFIX<first>, <first + 1>, ... and the table TABLE of pointers to them, in
+// order; empty (the loader's diagnostics printed) when a text does not load.
+std::string compiled_table(const std::vector<std::string>& texts, const std::string& symbol_prefix, int first,
+                           const std::string& table_name) {
+  std::string out, table;
+  for (std::size_t i = 0; i < texts.size(); ++i) {
+    kbc::Diagnostics diagnostics;
+    auto rules = kbc::RuleBase::load_string(texts[i], symbol_prefix + ".yaml", diagnostics);
+    if (!rules) {
+      std::cerr << diagnostics.format();
+      return {};
+    }
+    const std::string symbol = symbol_prefix + std::to_string(first + static_cast<int>(i));
+    out += kbc::generate_compiled_rules(*rules, symbol) + "\n";
+    table += "    &" + symbol + ",\n";
+  }
+  return out + "extern const kbc::CompiledRuleBase* const " + table_name + "[];\n" +
+         "const kbc::CompiledRuleBase* const " + table_name + "[] = {\n" + table + "};\n";
+}
+
 std::string random_rules() {
-  std::string out = "// The random rule bases of tests/unit/random_rule_base.hpp, compiled.\n";
-  std::string table;
+  std::vector<std::string> drawn;
   for (int seed = 1; seed <= kbc_test::random_seeds; ++seed) {
     kbc_test::Rng rng(static_cast<unsigned>(seed));
-    kbc::Diagnostics diagnostics;
-    auto rules = kbc::RuleBase::load_string(kbc_test::seeded_rule_base(rng, seed), "random.yaml", diagnostics);
-    if (!rules) {
-      std::cerr << diagnostics.format();
-      return {};
-    }
-    const std::string symbol = "kbc_test_random_" + std::to_string(seed);
-    out += kbc::generate_compiled_rules(*rules, symbol) + "\n";
-    table += "    &" + symbol + ",\n";
+    drawn.push_back(kbc_test::seeded_rule_base(rng, seed));
   }
-  out += "extern const kbc::CompiledRuleBase* const kbc_test_random_rules[];\n"
-         "const kbc::CompiledRuleBase* const kbc_test_random_rules[] = {\n" + table + "};\n";
-  table.clear();
-  const auto fixed = kbc_test::fixed_rule_bases();
-  for (std::size_t i = 0; i < fixed.size(); ++i) {
-    kbc::Diagnostics diagnostics;
-    auto rules = kbc::RuleBase::load_string(fixed[i], "fixed.yaml", diagnostics);
-    if (!rules) {
-      std::cerr << diagnostics.format();
-      return {};
-    }
-    const std::string symbol = "kbc_test_fixed_" + std::to_string(i);
-    out += kbc::generate_compiled_rules(*rules, symbol) + "\n";
-    table += "    &" + symbol + ",\n";
-  }
-  out += "extern const kbc::CompiledRuleBase* const kbc_test_fixed_rules[];\n"
-         "const kbc::CompiledRuleBase* const kbc_test_fixed_rules[] = {\n" + table + "};\n";
-  return out;
+  const std::string random = compiled_table(drawn, "kbc_test_random_", 1, "kbc_test_random_rules");
+  const std::string fixed = compiled_table(kbc_test::fixed_rule_bases(), "kbc_test_fixed_", 0, "kbc_test_fixed_rules");
+  if (random.empty() || fixed.empty()) return {};
+  return "// The random rule bases of tests/unit/random_rule_base.hpp, compiled.\n" + random + fixed;
 }
 
 }  // namespace

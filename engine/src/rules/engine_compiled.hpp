@@ -152,8 +152,6 @@ inline double value_of(const Value& v, const EvalContext& context) noexcept {
   return evaluate(*v.code, context);
 }
 
-inline bool same_value(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0 || a == b; }
-
 }  // namespace
 
 }  // namespace kbc::detail

@@ -29,17 +29,19 @@ using detail::check;
 
 namespace {
 inline std::uint64_t bit_of(int position) { return std::uint64_t{1} << (position % 64); }
+}  // namespace
 
-// A one-word group's compiled test (CompiledGroup::best) on what is open of the fact's positions
-// (`open`); the position found becomes active in `active`.
-inline int compiled_group_best(CompiledBest best, const double* slots, const double* parameters, std::uint64_t open,
-                               std::uint64_t& active) {
+// A one-word group's compiled test (CompiledGroup::best), in one call, on the fact's positions `mine`
+// (those of its template) that are neither excluded nor shut; the position found becomes active.
+// `active` and `excluded` are the fact's direct_mask()s.
+inline int Engine::direct_best_one_word(CompiledBest best, FactId fact, std::uint64_t mine, std::uint64_t* active,
+                                        const std::uint64_t* excluded) {
+  const double* slots = memory_.slots(fact);
   const double* const all[max_patterns_per_rule] = {slots, slots, slots, slots};
-  const int position = best(all, parameters, open);
-  if (position >= 0) active |= bit_of(position);
+  const int position = best(all, parameters_.data(), mine & ~excluded[0] & ~direct_closed_);
+  if (position >= 0) active[0] |= bit_of(position);
   return position;
 }
-}  // namespace
 
 // The fact's best activation in the group, as a position; -1 when it has none. The outcomes of the
 // fact's own conditions (ids below 64) are kept in its DirectFact until a slot they read changes.
@@ -146,14 +148,14 @@ int Engine::direct_best(int group, FactId fact) {
 // the fact changes (its conditions read only the fact and parameters, and a parameter's change re-enters).
 int Engine::direct_best_compiled(int group, FactId fact) {
   const Plan::DirectGroup& g = plan_->direct_groups[group];
+  const std::uint64_t* mine = g.of_template.data() + static_cast<std::size_t>(memory_.template_of(fact)) * g.words;
+  std::uint64_t* active = direct_mask(fact, active_mask);
+  std::uint64_t* excluded = direct_mask(fact, excluded_mask);
+  if (const CompiledBest best = compiled_group_best_[group])
+    return direct_best_one_word(best, fact, mine[0], active, excluded);
   const double* slots = memory_.slots(fact);
   const double* const all[max_patterns_per_rule] = {slots, slots, slots, slots};
   const double* parameters = parameters_.data();
-  std::uint64_t* active = direct_mask(fact, active_mask);
-  std::uint64_t* excluded = direct_mask(fact, excluded_mask);
-  const std::uint64_t* mine = g.of_template.data() + static_cast<std::size_t>(memory_.template_of(fact)) * g.words;
-  if (const CompiledBest best = compiled_group_best_[group])  // one word: the group's own test, in one call
-    return compiled_group_best(best, slots, parameters, mine[0] & ~excluded[0] & ~direct_closed_, active[0]);
   for (int w = 0; w < g.words; ++w)
     for (std::uint64_t open = mine[w] & ~excluded[w]; open; open &= open - 1) {
       const int position = w * 64 + __builtin_ctzll(open);
@@ -267,7 +269,6 @@ bool Engine::run_direct(int group, RunResult& result) {
   const Plan::DirectGroup& g = plan_->direct_groups[group];
   const bool keeps_outcomes = !compiled_best_[group];  // direct_best's kept outcomes (the compiled tests keep none)
   const CompiledBest compiled_best = compiled_group_best_[group];
-  const int stride = direct_words_;  // of a fact's masks: the most words of any direct group, not g.words
   direct_enter(group);
   while (!direct_heap_.empty()) {
     const FactId fact = direct_heap_[0];
@@ -300,7 +301,8 @@ bool Engine::run_direct(int group, RunResult& result) {
       written = changed_slots_[fact];
       changed_slots_[fact] |= written_before;
     }
-    std::uint64_t* masks = direct_mask(fact, active_mask);  // active, excluded, fired: `stride` words each
+    std::uint64_t* const active = direct_mask(fact, active_mask);
+    std::uint64_t* const excluded = direct_mask(fact, excluded_mask);
     if (memory_.stamp(fact) != stamp) {  // changed: every rule may fire on it again
       if (keeps_outcomes) {
         const auto& readers = plan_->templates[memory_.template_of(fact)].slot_readers;
@@ -309,14 +311,14 @@ bool Engine::run_direct(int group, RunResult& result) {
           if (slot < readers.size()) state.valid &= ~readers[slot];
         }
       }
-      if (stride == 1) masks[0] = masks[1] = masks[2] = 0;
-      else std::fill_n(masks, 3 * stride, std::uint64_t{0});
+      if (direct_words_ == 1) active[0] = active[1] = active[2] = 0;  // and the excluded and fired masks after it
+      else std::fill_n(active, 3 * direct_words_, std::uint64_t{0});
     } else {
       const std::uint64_t m = bit_of(position);
       const int w = position / 64;
-      masks[w] &= ~m;
-      masks[stride + w] |= m;
-      masks[2 * stride + w] |= m;
+      active[w] &= ~m;
+      excluded[w] |= m;
+      direct_mask(fact, fired_mask)[w] |= m;
     }
     // Anything beyond this fact's slots (a parameter, a halt, a host function writing another fact,
     // asserting or retracting): match it all now, then carry on from the agenda.
@@ -327,14 +329,11 @@ bool Engine::run_direct(int group, RunResult& result) {
       direct_enter(group);
       continue;
     }
-    int best;
-    if (compiled_best) {  // direct_best_compiled's one-word case, with what is known here
-      const std::uint64_t mine = g.of_template[static_cast<std::size_t>(memory_.template_of(fact))];
-      best = compiled_group_best(compiled_best, memory_.slots(fact), parameters_.data(),
-                                 mine & ~masks[stride] & ~direct_closed_, masks[0]);
-    } else {
-      best = direct_best(group, fact);
-    }
+    const int best = compiled_best  // a one-word compiled group: its test called here, without the dispatch
+                         ? direct_best_one_word(compiled_best, fact,
+                                                g.of_template[static_cast<std::size_t>(memory_.template_of(fact))],
+                                                active, excluded)
+                         : direct_best(group, fact);
     state.best = best;
     if (best < 0) direct_pop(group);
     else if (direct_heap_.size() > 1) direct_sift(group, fact);  // one fact (one axis) is in its place

@@ -8,7 +8,6 @@ namespace kbc {
 
 using detail::check;
 using detail::holds;
-using detail::same_value;
 using detail::Test;
 
 // --- Matching state -------------------------------------------------------------------------

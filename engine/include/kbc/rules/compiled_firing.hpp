@@ -25,17 +25,14 @@ class CompiledFiring {
   const HostFunction* host;
 
   // `pattern.slot: value`, as Engine::interpret writes it: a slot an equality index keeps through
-  // Engine::set_slot, any other in place (Engine::write_in_place, with the fact's slots at hand).
+  // Engine::set_slot, any other in place (Engine::write_at, with the fact's slots at hand).
   void set_slot(int template_index, int pattern, int slot, double value) {
     const FactId fact = facts_[pattern];
     if (indexed_[template_index] >> slot & 1u) {
       engine_.set_slot(fact, slot, value);
       return;
     }
-    double& current = at_[pattern][slot];
-    if (std::memcmp(&current, &value, sizeof value) == 0 || current == value) return;
-    current = value;
-    engine_.changed_in_place(fact, slot);
+    engine_.write_at(fact, at_[pattern][slot], slot, value);
   }
   void set_parameter(int parameter, double value) { engine_.write_parameter(parameter, value); }
   void halt() { engine_.halted_ = true; }

@@ -117,15 +117,13 @@ class Engine {
     is_changed_[fact] = 1;
     changed_.push_back(fact);
   }
-  // An action's write of a slot that no equality index keeps (set_slot() does the others): in place,
-  // and only a real change (not the same bits, not an equal value) counts.
-  void write_in_place(FactId fact, int slot, double value) {
-    double& current = memory_.slots(fact)[slot];
-    if (std::memcmp(&current, &value, sizeof value) == 0 || current == value) return;
+  // Only a real change counts as a write: not the same bits, not an equal value (-0 for 0).
+  static bool same_value(const double& a, const double& b) { return std::memcmp(&a, &b, sizeof a) == 0 || a == b; }
+  // An action's write of a slot that no equality index keeps (set_slot() does the others): in place.
+  void write_in_place(FactId fact, int slot, double value) { write_at(fact, memory_.slots(fact)[slot], slot, value); }
+  void write_at(FactId fact, double& current, int slot, double value) {  // `current`: that slot of the fact
+    if (same_value(current, value)) return;
     current = value;
-    changed_in_place(fact, slot);
-  }
-  void changed_in_place(FactId fact, int slot) {  // what a real change written in place leaves to match
     changed_slots_[fact] |= 1u << slot;
     memory_.touch(fact);
     mark_changed(fact);
@@ -174,6 +172,8 @@ class Engine {
   void direct_flush(int group);
   int direct_best(int group, FactId fact);
   int direct_best_compiled(int group, FactId fact);
+  int direct_best_one_word(CompiledBest best, FactId fact, std::uint64_t mine, std::uint64_t* active,
+                           const std::uint64_t* excluded);
   bool direct_before(int group, FactId a, FactId b) const;
   void direct_sift(int group, FactId fact);
   void direct_pop(int group);
