@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine_fixtures.hpp"
+#include "kbc/rules/builtins.hpp"
 #include "kbc/rules/expression.hpp"
 
 namespace {
@@ -90,6 +91,33 @@ std::string nested(const std::string& open, const std::string& inner, const std:
 }
 
 }  // namespace
+
+TEST_CASE("a square is x * x, correctly rounded, whether written x ^ 2, pow(x, 2) or with a parameter 2", "[expression]") {
+  // For this x glibc's pow(x, 2) is one unit in the last place off x * x (as for about 1 argument in
+  // 1200, uniform on (-100, 100)): the rules' learned mean squares would differ from C++'s
+  // std::pow(x, 2), which compilers turn into x * x.
+  const double x = 0x1.6a99d363d9f8ap+0;
+  Evaluator eval;
+  eval.slots[0] = x;
+  eval.parameters[0] = 2.0;  // gain
+  for (const char* text : {"n.x ^ 2", "pow(n.x, 2)", "n.x ^ gain", "pow(n.x, gain)"}) {
+    INFO(text);
+    CHECK(eval(text) == x * x);
+    kbc::CompileError error;
+    const auto expression = kbc::compile_expression(text, eval.names, error);
+    REQUIRE(expression);
+    const double* facts[1] = {eval.slots};
+    kbc::EvalContext context;
+    context.facts = facts;
+    context.parameters = eval.parameters;
+    CHECK(kbc::evaluate_reference(*expression, context) == x * x);
+  }
+  CHECK(eval("n.x ^ 3") == kbc::runtime_pow(x, 3));  // other powers: the library's
+  eval.slots[0] = std::numeric_limits<double>::quiet_NaN();
+  CHECK(std::isnan(eval("n.x ^ 2")));
+  eval.slots[0] = -std::numeric_limits<double>::infinity();
+  CHECK(eval("n.x ^ 2") == std::numeric_limits<double>::infinity());
+}
 
 TEST_CASE("multiplication, division and remainder bind tighter than addition and all associate left", "[expression]") {
   Evaluator eval;

@@ -117,7 +117,7 @@ void emit_expression(std::ostringstream& out, const Expression& e, const std::st
       case OpCode::multiply: binary("A * B"); break;
       case OpCode::divide: binary("A / B"); break;
       case OpCode::modulo: binary("std::fmod(A, B)"); break;
-      case OpCode::power: binary("kbc::runtime_pow(A, B)"); break;
+      case OpCode::power: binary("kbc::power(A, B)"); break;
       case OpCode::less: binary("A < B ? 1.0 : 0.0"); break;
       case OpCode::less_equal: binary("A <= B ? 1.0 : 0.0"); break;
       case OpCode::greater: binary("A > B ? 1.0 : 0.0"); break;

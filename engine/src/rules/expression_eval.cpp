@@ -35,7 +35,7 @@ double evaluate_reference(const Expression& expression, const EvalContext& conte
       case OpCode::multiply: --top; stack[top] *= stack[top + 1]; break;
       case OpCode::divide: --top; stack[top] /= stack[top + 1]; break;
       case OpCode::modulo: --top; stack[top] = std::fmod(stack[top], stack[top + 1]); break;
-      case OpCode::power: --top; stack[top] = std::pow(stack[top], stack[top + 1]); break;
+      case OpCode::power: --top; stack[top] = power(stack[top], stack[top + 1]); break;
       case OpCode::less: --top; stack[top] = stack[top] < stack[top + 1] ? 1.0 : 0.0; break;
       case OpCode::less_equal: --top; stack[top] = stack[top] <= stack[top + 1] ? 1.0 : 0.0; break;
       case OpCode::greater: --top; stack[top] = stack[top] > stack[top + 1] ? 1.0 : 0.0; break;
@@ -144,8 +144,8 @@ double evaluate(const Expression& expression, const EvalContext& context) noexce
   BINARY(divide, a / b)
   REVERSED(divide, a / b)
   OP(modulo) { const double a = POP; acc = std::fmod(a, acc); } NEXT;
-  OP(power) { const double a = POP; acc = std::pow(a, acc); } NEXT;
-  OP(power_constant) acc = std::pow(acc, CONSTANT); NEXT;
+  OP(power) { const double a = POP; acc = power(a, acc); } NEXT;
+  OP(power_constant) acc = power(acc, CONSTANT); NEXT;
   // A leaf on the left of a comparison is compiled as the mirrored comparison, so there are no r-forms.
   BINARY(less, as_value(a < b))
   BINARY(less_equal, as_value(a <= b))

@@ -67,7 +67,7 @@ FusedOp builtin_form(Builtin id, int count) {
     case Builtin::floor: return FusedOp::floor;
     case Builtin::ceil: return FusedOp::ceil;
     case Builtin::clamp: return FusedOp::clamp;
-    case Builtin::pow: return FusedOp::power;  // the same std::pow(a, b)
+    case Builtin::pow: return FusedOp::power;  // the same power(a, b)
     case Builtin::min: return count == 2 ? FusedOp::min2 : FusedOp::builtin;
     case Builtin::max: return count == 2 ? FusedOp::max2 : FusedOp::builtin;
   }

@@ -17,6 +17,11 @@ double runtime_pow(double x, double y) noexcept;
 double runtime_exp(double x) noexcept;
 double runtime_log(double x) noexcept;
 
+// x ^ y and pow(x, y): the square exactly as x * x (correctly rounded, as GCC computes std::pow(x, 2)
+// in C++, where the library's pow may differ in the last bit), any other power by the library. Inline,
+// so that compiled code with a constant 2 is one multiplication.
+inline double power(double x, double y) noexcept { return y == 2.0 ? x * x : runtime_pow(x, y); }
+
 inline double call_builtin(Builtin id, const double* a, int n) noexcept {
   switch (id) {
     case Builtin::abs: return std::fabs(a[0]);
@@ -27,7 +32,7 @@ inline double call_builtin(Builtin id, const double* a, int n) noexcept {
     case Builtin::exp: return runtime_exp(a[0]);
     case Builtin::log: return runtime_log(a[0]);
     case Builtin::clamp: return std::min(std::max(a[0], a[1]), a[2]);
-    case Builtin::pow: return runtime_pow(a[0], a[1]);
+    case Builtin::pow: return power(a[0], a[1]);
     case Builtin::floor: return std::floor(a[0]);
     case Builtin::ceil: return std::ceil(a[0]);
   }
