@@ -23,8 +23,9 @@ namespace {
 using Tuple = std::vector<double>;  // rule index, then the facts' ids
 
 // Rules over two templates: bands, abs, != (false with NaN), parameters in own conditions and in
-// gates, expressions the matcher cannot compile natively, equality joins and a join without own
-// conditions; `extra` more single-pattern rules with bands push the templates past 64 patterns.
+// gates, expressions the matcher cannot compile natively, equality joins with and without own
+// conditions (on two patterns and on three); `extra` more single-pattern rules with bands push the
+// templates past 64 patterns. note(rule, ids...) records the instantiation, -1 for no fact.
 std::string rule_base(int extra) {
   std::ostringstream r;
   r << R"yaml(kbc: 1
@@ -36,52 +37,62 @@ parameters:
   p: {default: 0}
   q: {default: 1}
 functions:
-  note: {args: 3}
+  note: {args: 4}
 rules:
   - name: band
     match: {n: a}
     if: [n.x > -1, n.x <= 2]
     then:
-      - call: note(0, n.id, -1)
+      - call: note(0, n.id, -1, -1)
   - name: abs_param
     match: {n: a}
     if: [abs(n.y) < p, n.x != 1]
     then:
-      - call: note(1, n.id, -1)
+      - call: note(1, n.id, -1, -1)
   - name: gated
     match: {n: a}
     if: [q > 0.5, n.k == 1]
     then:
-      - call: note(2, n.id, -1)
+      - call: note(2, n.id, -1, -1)
   - name: expression
     match: {n: a}
     if: ["n.x * n.y > 1 || (n.k >= 2 && n.y - p < 0)"]
     then:
-      - call: note(3, n.id, -1)
+      - call: note(3, n.id, -1, -1)
   - name: join
     match: {s: a, t: b}
     if: [s.k == t.k, t.x > s.x]
     then:
-      - call: note(4, s.id, t.id)
+      - call: note(4, s.id, t.id, -1)
   - name: open_join
     match: {s: b, t: a}
     if: [t.y == s.x]
     then:
-      - call: note(5, s.id, t.id)
+      - call: note(5, s.id, t.id, -1)
   - name: gated_join
     match: {s: a, t: b}
     if: [q < 0.5, s.k == t.k, s.y != t.x]
     then:
-      - call: note(6, s.id, t.id)
+      - call: note(6, s.id, t.id, -1)
   - name: same_template
     match: {s: a, t: a}
     if: [s.k == t.k, s.x < t.x]
     then:
-      - call: note(7, s.id, t.id)
+      - call: note(7, s.id, t.id, -1)
+  - name: join_own
+    match: {s: a, t: b}
+    if: [s.k == t.k, t.x > 0, s.y < 1]
+    then:
+      - call: note(8, s.id, t.id, -1)
+  - name: triple
+    match: {s: a, t: b, u: a}
+    if: [s.k == t.k, u.k == t.k, u.x > s.x, t.x < 2, u.y >= 0]
+    then:
+      - call: note(9, s.id, t.id, u.id)
 )yaml";
   for (int i = 0; i < extra; ++i)
     r << "  - name: extra" << i << "\n    match: {n: " << (i % 2 ? "a" : "b") << "}\n    if: [n.x > " << (i % 7) - 2
-      << ", n.x < " << (i % 7) - 1 << ".5]\n    then:\n      - call: note(" << 8 + i << ", n.id, -1)\n";
+      << ", n.x < " << (i % 7) - 1 << ".5]\n    then:\n      - call: note(" << 10 + i << ", n.id, -1, -1)\n";
   return r.str();
 }
 
@@ -105,7 +116,7 @@ std::set<Tuple> holding(const kbc::RuleBase& rules, const kbc::Engine& engine) {
         }
         Tuple t{static_cast<double>(ri)};
         for (int i = 0; i < n; ++i) t.push_back(memory.slots(tuple[i])[0]);  // slot 0 is the id
-        if (n == 1) t.push_back(-1);
+        while (t.size() < 4) t.push_back(-1);
         out.insert(t);
         return;
       }

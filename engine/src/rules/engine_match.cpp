@@ -97,6 +97,41 @@ void Engine::extend(int rule, int position, int fixed_position, FactId fixed_fac
   for (FactId fact : memory_.facts_of(t)) bind(fact);
 }
 
+// extend(rule, 0, fixed_position, fixed_fact) for a rule of two patterns, without the recursion: the
+// other pattern's partners in the same order. Its join conditions are all beta[1] (a condition that
+// reads one pattern is an own condition, so beta[0] is empty).
+void Engine::extend_pair(int rule, int fixed_position, FactId fixed_fact) {
+  const Plan::RulePlan& rp = plan_->rules[rule];
+  const int other = 1 - fixed_position;
+  const double* parameters = parameters_.data();
+  const int t = rp.templates[other];
+  const int bit = rp.bits[other];
+  const int words = plan_->templates[t].words;
+  const std::uint64_t* pass = pass_[t].data();
+  const int first = template_first_[t];
+  auto bind = [&](FactId fact) {
+    if (fact == fixed_fact) return;  // facts in a tuple are distinct
+    if (bit >= 0 && !((pass[static_cast<std::size_t>(fact - first) * words + (bit >> 6)] >> (bit & 63)) & 1)) return;
+    binding_[other] = fact;
+    bound_slots_[other] = memory_.slots(fact);
+    for (const Test& test : rp.beta[1])
+      if (!check(test, bound_slots_.data(), parameters)) return;
+    add_activation(rule);
+  };
+  const int j = rp.join_for[other * (max_patterns_per_rule + 1) + fixed_position + 1];
+  if (j >= 0) {
+    const Plan::Join& join = rp.joins[other][j];
+    const double value = bound_slots_[join.other][join.other_slot];
+    if (std::isnan(value)) return;
+    const auto& entries = equality_[join.index];
+    auto it = std::lower_bound(entries.begin(), entries.end(), value,
+                               [](const IndexEntry& e, double v) { return e.value < v; });
+    for (; it != entries.end() && it->value == value; ++it) bind(it->fact);
+    return;
+  }
+  for (FactId fact : memory_.facts_of(t)) bind(fact);
+}
+
 bool Engine::reads_changed_parameter(int rule) const {
   if (!any_parameter_changed_) return false;
   for (int p : rules_->rules[rule].parameters_read)
@@ -125,7 +160,8 @@ void Engine::match_fact(FactId fact) {
     if (nothing && (changed & rp.reads[rf.position]) == 0 && !reads_changed_parameter(rf.rule)) return;
     bound_slots_[rf.position] = memory_.slots(fact);
     const std::uint64_t before = instantiations_;
-    extend(rf.rule, 0, rf.position, fact);
+    if (rp.patterns == 2) extend_pair(rf.rule, rf.position, fact);
+    else extend(rf.rule, 0, rf.position, fact);
     nothing = instantiations_ == before;
   };
   // A single-pattern rule matches when its bit is set and its gate open; a join when it is active.

@@ -144,6 +144,7 @@ class Engine {
   bool reads_changed_parameter(int rule) const;  // a parameter its conditions read changed since the last match
   void match_rule_for_parameters(int rule);
   void extend(int rule, int position, int fixed_position, FactId fixed_fact);
+  void extend_pair(int rule, int fixed_position, FactId fixed_fact);
   bool stage_holds(const Rule& r, int position, const double* const* slots, const double* parameters) const;
   bool alpha_holds(int template_index, int ref, int local, const double* slots);
   void add_activation(int rule);
