@@ -21,6 +21,7 @@
 // activations it then removes, the firings one by one hold others, so the two may lose different ones.
 #include <algorithm>
 
+#include "kbc/rules/compiled_firing.hpp"
 #include "rules/engine_plan.hpp"
 
 namespace kbc {
@@ -264,13 +265,78 @@ void Engine::direct_flush(int group) {
   direct_heap_.clear();
 }
 
+// run_direct's loop for its commonest case, one fact in the heap (one axis) of a one-word compiled group,
+// with no trace and no deadline: the same steps, with what each firing looked up (the fact's masks,
+// slots and rules) found once. It returns before a firing the cap refuses (the caller's loop then
+// stops), when the fact has no activation left (the heap is empty), and after a firing that disturbed
+// the group: flushed and entered again as the caller's loop does, or, when it halted, flushed only.
+Engine::AloneExit Engine::run_direct_alone(int group, CompiledBest best, RunResult& result) {
+  const Plan::DirectGroup& g = plan_->direct_groups[group];
+  const FactId fact = direct_heap_[0];
+  DirectFact& state = direct_fact_[fact];
+  const std::uint64_t mine = g.of_template[static_cast<std::size_t>(memory_.template_of(fact))];
+  std::uint64_t* const active = direct_mask(fact, active_mask);
+  std::uint64_t* const excluded = direct_mask(fact, excluded_mask);
+  std::uint64_t* const fired = direct_mask(fact, fired_mask);
+  double* const slots = memory_.slots(fact);
+  const double* const all[max_patterns_per_rule] = {slots, slots, slots, slots};
+  const double* const parameters = parameters_.data();
+  CompiledFiring firing(*this, &fact, &slots);  // execute()'s, for every firing on this fact
+  for (;;) {
+    if (result.firings >= options_.max_firings_per_run) return AloneExit::cap;
+    const int position = state.best;
+    const int rule = g.rule[position];
+    if (!is_changed_[fact]) agenda_.remove(rule, &fact, 1);  // still the agenda's: take it
+    const std::uint64_t stamp = memory_.stamp(fact);
+    direct_firing_ = fact;
+    if (const auto compiled = compiled_rules_[rule].fire) {  // fire() without a trace
+      ++rule_firings_[rule];
+      current_firing_ = -1;
+      compiled(firing);
+    } else {
+      fire(rule, &fact, 1);
+    }
+    direct_firing_ = no_fact;
+    ++result.firings;
+    if (memory_.stamp(fact) != stamp) {  // changed: every rule may fire on it again
+      if (direct_words_ == 1) active[0] = excluded[0] = fired[0] = 0;
+      else std::fill_n(active, 3 * direct_words_, std::uint64_t{0});
+    } else {
+      const std::uint64_t m = bit_of(position);
+      active[0] &= ~m;
+      excluded[0] |= m;
+      fired[0] |= m;
+    }
+    if (any_parameter_changed_ || halted_ || direct_disturbed_) {
+      direct_disturbed_ = false;
+      direct_flush(group);
+      if (halted_) return AloneExit::halted;
+      direct_enter(group);
+      return AloneExit::again;
+    }
+    const int next = best(all, parameters, mine & ~excluded[0] & ~direct_closed_);
+    state.best = next;
+    if (next < 0) {
+      direct_pop(group);
+      return AloneExit::again;
+    }
+    active[0] |= bit_of(next);
+  }
+}
+
 // Fires the group until it has no activation left (true), or the run must stop (false, status set).
 bool Engine::run_direct(int group, RunResult& result) {
   const Plan::DirectGroup& g = plan_->direct_groups[group];
   const bool keeps_outcomes = !compiled_best_[group];  // direct_best's kept outcomes (the compiled tests keep none)
   const CompiledBest compiled_best = compiled_group_best_[group];
+  const bool alone = compiled_best && !trace_.enabled() && !deadline_expired_;
   direct_enter(group);
   while (!direct_heap_.empty()) {
+    if (alone && direct_heap_.size() == 1) {
+      const AloneExit exit = run_direct_alone(group, compiled_best, result);
+      if (exit == AloneExit::halted) return true;
+      if (exit == AloneExit::again) continue;
+    }
     const FactId fact = direct_heap_[0];
     DirectFact& state = direct_fact_[fact];
     const int position = state.best;

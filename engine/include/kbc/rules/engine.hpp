@@ -169,6 +169,8 @@ class Engine {
   // Direct groups (engine_direct.cpp): the group's activations as per-fact masks of its rules, the
   // facts in a heap by their best activation; the rest of the matching waits for direct_flush().
   bool run_direct(int group, RunResult& result);
+  enum class AloneExit { cap, again, halted };
+  AloneExit run_direct_alone(int group, CompiledBest best, RunResult& result);
   void direct_enter(int group);
   void direct_flush(int group);
   int direct_best(int group, FactId fact);
