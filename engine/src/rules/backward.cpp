@@ -15,28 +15,29 @@ bool Engine::prove(int goal, const FactId* arguments, int count) noexcept {
 }
 
 bool Engine::prove_goal(int goal, const FactId* arguments, int count, int depth) {
-  ProofStep step;
-  step.goal = goal;
-  step.depth = depth;
-  step.firing = current_firing_;
-  step.argument_count = count;
-  for (int i = 0; i < count; ++i) step.arguments[i] = arguments[i];  // at most max_patterns_per_rule
+  const int firing = current_firing_;
   auto finish = [&](ProofStep::Outcome outcome, int rule) {
-    step.outcome = outcome;
-    step.rule = rule;
-    if (trace_.enabled()) trace_.add_proof(step);
+    if (trace_.enabled()) {  // the step is built only for the trace
+      ProofStep step;
+      step.goal = goal;
+      step.depth = depth;
+      step.firing = firing;
+      step.argument_count = count;
+      for (int i = 0; i < count; ++i) step.arguments[i] = arguments[i];  // at most max_patterns_per_rule
+      step.outcome = outcome;
+      step.rule = rule;
+      trace_.add_proof(step);
+    }
     return outcome == ProofStep::Outcome::proved;
   };
   if (depth > options_.max_proof_depth) return finish(ProofStep::Outcome::too_deep, -1);
   for (const ProofFrame& frame : proof_stack_)
-    if (frame.goal == goal && frame.count == count && std::equal(arguments, arguments + count, frame.arguments.begin()))
+    if (frame.goal == goal && frame.count == count && std::equal(arguments, arguments + count, frame.arguments))
       return finish(ProofStep::Outcome::cycle, -1);
   for (int i = 0; i < count; ++i)
     if (!memory_.alive(arguments[i])) return finish(ProofStep::Outcome::failed, -1);
 
-  ProofFrame frame{goal, count, {}};
-  for (int i = 0; i < count; ++i) frame.arguments[i] = arguments[i];
-  proof_stack_.push_back(frame);  // capacity reserved: depth is bounded
+  proof_stack_.push_back({goal, count, arguments});  // capacity reserved: depth is bounded
   int proved_by = -1;
   for (int rule : rules_by_goal_[goal]) {
     if (!gate_[rule]) continue;  // a condition on parameters alone is false (its gate, kept up to date)

@@ -225,10 +225,16 @@ void Engine::direct_enter(int group) {
       state.member = true;
       state.valid = state.value = 0;
       direct_facts_.push_back(fact);
-      for (int w = 0; w < g.words; ++w) {
-        direct_mask(fact, active_mask)[w] = 0;
-        direct_mask(fact, excluded_mask)[w] = ~std::uint64_t{0};
-        direct_mask(fact, fired_mask)[w] = 0;
+      std::uint64_t* const active = direct_mask(fact, active_mask);
+      std::uint64_t* const excluded = direct_mask(fact, excluded_mask);
+      std::uint64_t* const fired = direct_mask(fact, fired_mask);
+      if (g.words == 1) {  // the common case, without the three memset calls the loop compiles to
+        active[0] = fired[0] = 0;
+        excluded[0] = ~std::uint64_t{0};
+      } else {
+        std::fill_n(active, g.words, std::uint64_t{0});
+        std::fill_n(excluded, g.words, ~std::uint64_t{0});
+        std::fill_n(fired, g.words, std::uint64_t{0});
       }
     }
     const int position = plan_->direct_position[a.rule];

@@ -213,7 +213,8 @@ class Engine {
   std::vector<char> is_changed_;
   std::vector<std::uint64_t> rule_firings_;
   std::vector<std::vector<int>> rules_by_goal_;  // in the order they are tried
-  struct ProofFrame { int goal; int count; std::array<FactId, max_patterns_per_rule> arguments; };
+  // `arguments`: the caller's, which outlive the frame (it is popped before prove_goal returns).
+  struct ProofFrame { int goal; int count; const FactId* arguments; };
   std::vector<ProofFrame> proof_stack_;          // goals being proved, for cycle detection
   int current_firing_ = -1;
   std::uint64_t rejected_parameter_writes_ = 0;
