@@ -271,11 +271,13 @@ void Engine::direct_flush(int group) {
   direct_heap_.clear();
 }
 
-// run_direct's loop for its commonest case, one fact in the heap (one axis) of a one-word compiled group,
-// with no trace and no deadline: the same steps, with what each firing looked up (the fact's masks,
-// slots and rules) found once. It returns before a firing the cap refuses (the caller's loop then
-// stops), when the fact has no activation left (the heap is empty), and after a firing that disturbed
-// the group: flushed and entered again as the caller's loop does, or, when it halted, flushed only.
+// run_direct's loop for a one-word compiled group with no trace and no deadline, while the same fact
+// stays first in the heap (a fact that just changed has the newest stamp, so it usually does until its
+// search ends; with one axis always): the same steps, with what each firing looked up (the fact's
+// masks, slots and rules) found once. It returns before a firing the cap refuses (the caller's loop
+// then stops), when another fact comes first or this one has no activation left, and after a firing
+// that disturbed the group: flushed and entered again as the caller's loop does, or, when it halted,
+// flushed only.
 Engine::AloneExit Engine::run_direct_alone(int group, CompiledBest best, RunResult& result) {
   const Plan::DirectGroup& g = plan_->direct_groups[group];
   const FactId fact = direct_heap_[0];
@@ -288,6 +290,7 @@ Engine::AloneExit Engine::run_direct_alone(int group, CompiledBest best, RunResu
   const double* const all[max_patterns_per_rule] = {slots, slots, slots, slots};
   const double* const parameters = parameters_.data();
   CompiledFiring firing(*this, &fact, &slots);  // execute()'s, for every firing on this fact
+  const bool others = direct_heap_.size() > 1;   // the heap changes only at a pop, a flush or an entry
   for (;;) {
     if (result.firings >= options_.max_firings_per_run) return AloneExit::cap;
     const int position = state.best;
@@ -327,6 +330,10 @@ Engine::AloneExit Engine::run_direct_alone(int group, CompiledBest best, RunResu
       return AloneExit::again;
     }
     active[0] |= bit_of(next);
+    if (others) {
+      direct_sift(group, fact);
+      if (direct_heap_[0] != fact) return AloneExit::again;
+    }
   }
 }
 
@@ -338,7 +345,7 @@ bool Engine::run_direct(int group, RunResult& result) {
   const bool alone = compiled_best && !trace_.enabled() && !deadline_expired_;
   direct_enter(group);
   while (!direct_heap_.empty()) {
-    if (alone && direct_heap_.size() == 1) {
+    if (alone) {
       const AloneExit exit = run_direct_alone(group, compiled_best, result);
       if (exit == AloneExit::halted) return true;
       if (exit == AloneExit::again) continue;
