@@ -118,7 +118,22 @@ inline std::vector<std::string> fixed_rule_bases() {
   out << "  - name: same\n    group: small\n    match: {x: t}\n    then: [set: {x.b: x.b}]\n"
          "  - name: count\n    group: small\n    salience: -1\n    match: {x: t}\n    if: [x.b < 2]\n"
          "    then: [set: {x.b: \"x.b + 1\"}]\n";
-  return {out.str()};
+  // A one-word group whose firings call a host function (which may turn the trace or a deadline check on).
+  const std::string switches = R"yaml(kbc: 1
+name: switches
+templates:
+  t: {a: 0, n: 0}
+functions:
+  flip: {args: 1}
+groups: [count]
+rules:
+  - name: step
+    group: count
+    match: {x: t}
+    if: [x.n < 6]
+    then: [set: {x.n: "x.n + 1", x.a: "flip(x.n)"}]
+)yaml";
+  return {out.str(), switches};
 }
 
 }  // namespace kbc_test

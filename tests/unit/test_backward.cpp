@@ -1,6 +1,7 @@
 // Backward chaining: goals proved by the rules that conclude them, sub-goals, cycles, depth.
 #include <catch2/catch.hpp>
 
+#include "engine_fixtures.hpp"
 #include "kbc/rules/engine.hpp"
 
 namespace {
@@ -187,4 +188,38 @@ rules:
   engine.set_parameter(on, 1);
   engine.set_slot(node, 0, -5);  // the gate open, a condition on the fact false
   CHECK(prove() == 1);
+}
+
+TEST_CASE("a proof asked by the host reads its arguments as they were asked, though the goal rules change them",
+          "[backward]") {
+  // The host passes the live facts of `node` as the argument array; the goal rule retracts the first,
+  // which moves the other into its place in that array.
+  engine_test::Bench b(R"yaml(
+kbc: 1
+templates:
+  node: {c: 0}
+goals:
+  g: {args: [node]}
+groups: [main]
+rules:
+  - name: drop
+    concludes: g
+    match: {n: node}
+    then: [retract: n]
+)yaml");
+  b.engine.set_tracing(true);
+  const kbc::FactId first = b.add("node");
+  const kbc::FactId second = b.add("node");
+  const kbc::FactId* live = b.engine.memory().facts_of(0).data();
+  REQUIRE(live[0] == first);
+  CHECK(b.engine.prove(0, live, 1));
+  CHECK_FALSE(b.engine.memory().alive(first));
+  CHECK(b.engine.memory().alive(second));
+  const auto& proofs = b.engine.trace().proofs();
+  REQUIRE(proofs.size() == 1);
+  CHECK(proofs[0].arguments[0] == first);
+  CHECK(proofs[0].outcome == kbc::ProofStep::Outcome::proved);
+  const kbc::FactId too_many[kbc::max_patterns_per_rule + 1] = {second, second, second, second, second};
+  CHECK_FALSE(b.engine.prove(0, too_many, kbc::max_patterns_per_rule + 1));  // more arguments than a rule binds
+  CHECK(b.engine.memory().alive(second));
 }

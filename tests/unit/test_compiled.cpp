@@ -198,7 +198,8 @@ TEST_CASE("a compiled random rule base fires what the interpreter fires, with di
 TEST_CASE("a compiled fixed rule base fires what the interpreter fires (a one-word group beside a two-word one)",
           "[compiled][engine]") {
   const auto texts = kbc_test::fixed_rule_bases();
-  for (std::size_t i = 0; i < texts.size(); ++i) {
+  {  // "strides": the first fixed rule base
+    const std::size_t i = 0;
     INFO(texts[i]);
     const kbc::CompiledRuleBase* code = kbc_test_fixed_rules[i];
     engine_test::Bench interpreted(texts[i], options(true, false, 50, code));
@@ -220,6 +221,37 @@ TEST_CASE("a compiled fixed rule base fires what the interpreter fires (a one-wo
       require_same(interpreted, ri, compiled_agenda, ra);
       for (auto* b : all) b->engine.set_slot(facts[run % 2], 0, 150.0 + run);  // the big group fires on it
     }
+  }
+}
+
+TEST_CASE("a host function that turns the trace or a deadline check on inside a compiled group is obeyed at the next firing",
+          "[compiled][engine]") {
+  const std::string text = kbc_test::fixed_rule_bases()[1];
+  const kbc::CompiledRuleBase* code = kbc_test_fixed_rules[1];
+  for (const bool deadline : {false, true}) {
+    INFO((deadline ? "deadline check" : "trace") << " turned on by the third firing");
+    engine_test::Bench interpreted(text, options(true, false, 50, code));
+    engine_test::Bench compiled(text, options(true, true, 50, code));
+    engine_test::Bench compiled_agenda(text, options(false, true, 50, code));
+    REQUIRE(compiled.engine.compiled() == code);
+    engine_test::Bench* all[] = {&interpreted, &compiled, &compiled_agenda};
+    for (auto* b : all) {
+      kbc::Engine& engine = b->engine;
+      engine.bind_function("flip", [&engine, deadline](const double* args, int) {
+        if (args[0] == 3) {
+          if (deadline) engine.set_deadline_check([](void*) { return true; }, nullptr);
+          else engine.set_tracing(true);
+        }
+        return args[0];
+      });
+      b->engine.assert_fact(b->tpl("t"));
+    }
+    const kbc::RunResult ri = interpreted.engine.run(), rc = compiled.engine.run(), ra = compiled_agenda.engine.run();
+    CHECK(ri.status == (deadline ? kbc::RunStatus::deadline : kbc::RunStatus::finished));
+    CHECK(ri.firings == (deadline ? 3 : 6));
+    if (!deadline) CHECK(interpreted.engine.trace().firings().size() == 3);  // the three after the switch
+    require_same(interpreted, ri, compiled, rc);
+    require_same(interpreted, ri, compiled_agenda, ra);
   }
 }
 

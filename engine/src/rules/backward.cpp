@@ -7,9 +7,14 @@ namespace kbc {
 
 bool Engine::prove(int goal, const FactId* arguments, int count) noexcept {
   if (goal < 0 || goal >= static_cast<int>(rules_->goals.size())) return false;
+  if (count < 0 || count > max_patterns_per_rule || (count > 0 && !arguments)) return false;
+  // The host's array may change while the goal rules act (a retraction reorders facts_of(), say): the
+  // proof, its frame and its trace read a copy.
+  std::array<FactId, max_patterns_per_rule> copy{};
+  std::copy_n(arguments, count, copy.begin());
   settle();
   current_firing_ = -1;
-  const bool proved = prove_goal(goal, arguments, count, 0);
+  const bool proved = prove_goal(goal, copy.data(), count, 0);
   settle();
   return proved;
 }

@@ -271,7 +271,8 @@ void Engine::direct_flush(int group) {
   direct_heap_.clear();
 }
 
-// run_direct's loop for a one-word compiled group with no trace and no deadline, while the same fact
+// run_direct's loop for a one-word compiled group with no trace and no deadline check (it returns when
+// a host function sets either), while the same fact
 // stays first in the heap (a fact that just changed has the newest stamp, so it usually does until its
 // search ends; with one axis always): the same steps, with what each firing looked up (the fact's
 // masks, slots and rules) found once. It returns before a firing the cap refuses (the caller's loop
@@ -293,6 +294,7 @@ Engine::AloneExit Engine::run_direct_alone(int group, CompiledBest best, RunResu
   const bool others = direct_heap_.size() > 1;   // the heap changes only at a pop, a flush or an entry
   for (;;) {
     if (result.firings >= options_.max_firings_per_run) return AloneExit::cap;
+    if (trace_.enabled() || deadline_expired_) return AloneExit::again;  // a host function turned one on
     const int position = state.best;
     const int rule = g.rule[position];
     if (!is_changed_[fact]) agenda_.remove(rule, &fact, 1);  // still the agenda's: take it
@@ -342,10 +344,9 @@ bool Engine::run_direct(int group, RunResult& result) {
   const Plan::DirectGroup& g = plan_->direct_groups[group];
   const bool keeps_outcomes = !compiled_best_[group];  // direct_best's kept outcomes (the compiled tests keep none)
   const CompiledBest compiled_best = compiled_group_best_[group];
-  const bool alone = compiled_best && !trace_.enabled() && !deadline_expired_;
   direct_enter(group);
   while (!direct_heap_.empty()) {
-    if (alone) {
+    if (compiled_best && !trace_.enabled() && !deadline_expired_) {
       const AloneExit exit = run_direct_alone(group, compiled_best, result);
       if (exit == AloneExit::halted) return true;
       if (exit == AloneExit::again) continue;

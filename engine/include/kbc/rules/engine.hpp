@@ -93,7 +93,8 @@ class Engine {
     deadline_expired_ = expired;
     deadline_context_ = context;
   }
-  // Proves a goal from the host (its facts then matched); false when no rule proves it.
+  // Proves a goal from the host (its facts then matched); false when no rule proves it, or when count is
+  // not 0 to max_patterns_per_rule.
   bool prove(int goal, const FactId* arguments, int count) noexcept;
 
   void set_tracing(bool on);
@@ -213,7 +214,8 @@ class Engine {
   std::vector<char> is_changed_;
   std::vector<std::uint64_t> rule_firings_;
   std::vector<std::vector<int>> rules_by_goal_;  // in the order they are tried
-  // `arguments`: the caller's, which outlive the frame (it is popped before prove_goal returns).
+  // `arguments`: the caller's, which outlive the frame (it is popped before prove_goal returns) and do
+  // not change while it is proved (prove() passes a copy of the host's).
   struct ProofFrame { int goal; int count; const FactId* arguments; };
   std::vector<ProofFrame> proof_stack_;          // goals being proved, for cycle detection
   int current_firing_ = -1;
