@@ -18,12 +18,7 @@ void Engine::activity_change(int rule, int delta) {
   const int before = inactive_[rule];
   inactive_[rule] += delta;
   if ((before == 0) == (inactive_[rule] == 0)) return;
-  const Rule& r = rules_->rules[rule];
-  const Plan::RulePlan& rp = plan_->rules[rule];
-  for (std::size_t p = 0; p < r.patterns.size(); ++p) {
-    const int t = r.patterns[p].template_index;
-    const int ref = rp.ref[p];
-    if (plan_->templates[t].refs[ref].bit >= 0) continue;
+  for (const auto& [t, ref] : plan_->rules[rule].open) {
     auto& open = open_refs_[t];
     auto& position = open_position_[t];
     if (inactive_[rule] == 0) {

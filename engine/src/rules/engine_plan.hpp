@@ -36,6 +36,7 @@ struct Engine::Plan {
     // [position * (max_patterns_per_rule + 1) + fixed position + 1]: the join that looks this
     // position up when `fixed position` (-1: none) is bound first, or -1.
     std::vector<int> join_for;
+    std::vector<std::pair<int, int>> open;          // (template, reference) of its patterns without own conditions
   };
   struct Ref {
     int rule = 0, position = 0;
