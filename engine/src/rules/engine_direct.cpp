@@ -271,12 +271,12 @@ void Engine::direct_flush(int group) {
   direct_heap_.clear();
 }
 
-// run_direct's loop for a one-word compiled group with no trace and no deadline check (it returns when
-// a host function sets either), while the same fact
-// stays first in the heap (a fact that just changed has the newest stamp, so it usually does until its
-// search ends; with one axis always): the same steps, with what each firing looked up (the fact's
+// run_direct's loop for a one-word compiled group with no trace and no deadline check, while the same
+// fact stays first in the heap (a fact that just changed has the newest stamp, so it usually does until
+// its search ends; with one axis always): the same steps, with what each firing looked up (the fact's
 // masks, slots and rules) found once. It returns before a firing the cap refuses (the caller's loop
-// then stops), when another fact comes first or this one has no activation left, and after a firing
+// then stops) or when a host function has turned the trace or a deadline check on (the caller's loop
+// takes over), when another fact comes first or this one has no activation left, and after a firing
 // that disturbed the group: flushed and entered again as the caller's loop does, or, when it halted,
 // flushed only.
 Engine::AloneExit Engine::run_direct_alone(int group, CompiledBest best, RunResult& result) {
