@@ -197,30 +197,27 @@ TEST_CASE("a compiled random rule base fires what the interpreter fires, with di
 
 TEST_CASE("a compiled fixed rule base fires what the interpreter fires (a one-word group beside a two-word one)",
           "[compiled][engine]") {
-  const auto texts = kbc_test::fixed_rule_bases();
-  {  // "strides": the first fixed rule base
-    const std::size_t i = 0;
-    INFO(texts[i]);
-    const kbc::CompiledRuleBase* code = kbc_test_fixed_rules[i];
-    engine_test::Bench interpreted(texts[i], options(true, false, 50, code));
-    engine_test::Bench compiled(texts[i], options(true, true, 50, code));
-    engine_test::Bench compiled_agenda(texts[i], options(false, true, 50, code));
-    REQUIRE(compiled.engine.compiled() == code);
-    engine_test::Bench* all[] = {&interpreted, &compiled, &compiled_agenda};
-    const int t = interpreted.tpl("t");
-    kbc::FactId facts[2] = {kbc::no_fact, kbc::no_fact};
-    for (auto* b : all) {
-      b->engine.set_tracing(true);
-      for (auto& f : facts) f = b->engine.assert_fact(t);
-    }
-    for (int run = 0; run < 4; ++run) {
-      INFO("run " << run);
-      const kbc::RunResult ri = interpreted.engine.run(), rc = compiled.engine.run(), ra = compiled_agenda.engine.run();
-      CHECK(ri.status == kbc::RunStatus::finished);  // refraction ends the group, not the cap
-      require_same(interpreted, ri, compiled, rc);
-      require_same(interpreted, ri, compiled_agenda, ra);
-      for (auto* b : all) b->engine.set_slot(facts[run % 2], 0, 150.0 + run);  // the big group fires on it
-    }
+  const std::string text = kbc_test::fixed_rule_bases()[0];  // "strides"
+  INFO(text);
+  const kbc::CompiledRuleBase* code = kbc_test_fixed_rules[0];
+  engine_test::Bench interpreted(text, options(true, false, 50, code));
+  engine_test::Bench compiled(text, options(true, true, 50, code));
+  engine_test::Bench compiled_agenda(text, options(false, true, 50, code));
+  REQUIRE(compiled.engine.compiled() == code);
+  engine_test::Bench* all[] = {&interpreted, &compiled, &compiled_agenda};
+  const int t = interpreted.tpl("t");
+  kbc::FactId facts[2] = {kbc::no_fact, kbc::no_fact};
+  for (auto* b : all) {
+    b->engine.set_tracing(true);
+    for (auto& f : facts) f = b->engine.assert_fact(t);
+  }
+  for (int run = 0; run < 4; ++run) {
+    INFO("run " << run);
+    const kbc::RunResult ri = interpreted.engine.run(), rc = compiled.engine.run(), ra = compiled_agenda.engine.run();
+    CHECK(ri.status == kbc::RunStatus::finished);  // refraction ends the group, not the cap
+    require_same(interpreted, ri, compiled, rc);
+    require_same(interpreted, ri, compiled_agenda, ra);
+    for (auto* b : all) b->engine.set_slot(facts[run % 2], 0, 150.0 + run);  // the big group fires on it
   }
 }
 

@@ -286,7 +286,6 @@ Engine::AloneExit Engine::run_direct_alone(int group, CompiledBest best, RunResu
   const std::uint64_t mine = g.of_template[static_cast<std::size_t>(memory_.template_of(fact))];
   std::uint64_t* const active = direct_mask(fact, active_mask);
   std::uint64_t* const excluded = direct_mask(fact, excluded_mask);
-  std::uint64_t* const fired = direct_mask(fact, fired_mask);
   double* const slots = memory_.slots(fact);
   const double* const all[max_patterns_per_rule] = {slots, slots, slots, slots};
   const double* const parameters = parameters_.data();
@@ -309,15 +308,7 @@ Engine::AloneExit Engine::run_direct_alone(int group, CompiledBest best, RunResu
     }
     direct_firing_ = no_fact;
     ++result.firings;
-    if (memory_.stamp(fact) != stamp) {  // changed: every rule may fire on it again
-      if (direct_words_ == 1) active[0] = excluded[0] = fired[0] = 0;
-      else std::fill_n(active, 3 * direct_words_, std::uint64_t{0});
-    } else {
-      const std::uint64_t m = bit_of(position);
-      active[0] &= ~m;
-      excluded[0] |= m;
-      fired[0] |= m;
-    }
+    direct_refract(active, position, memory_.stamp(fact) != stamp);
     if (any_parameter_changed_ || halted_ || direct_disturbed_) {
       direct_disturbed_ = false;
       direct_flush(group);
@@ -383,23 +374,15 @@ bool Engine::run_direct(int group, RunResult& result) {
     }
     std::uint64_t* const active = direct_mask(fact, active_mask);
     std::uint64_t* const excluded = direct_mask(fact, excluded_mask);
-    if (memory_.stamp(fact) != stamp) {  // changed: every rule may fire on it again
-      if (keeps_outcomes) {
-        const auto& readers = plan_->templates[memory_.template_of(fact)].slot_readers;
-        for (std::uint32_t left = written; left; left &= left - 1) {
-          const auto slot = static_cast<std::size_t>(__builtin_ctz(left));
-          if (slot < readers.size()) state.valid &= ~readers[slot];
-        }
+    const bool changed = memory_.stamp(fact) != stamp;  // then every rule may fire on it again
+    if (changed && keeps_outcomes) {
+      const auto& readers = plan_->templates[memory_.template_of(fact)].slot_readers;
+      for (std::uint32_t left = written; left; left &= left - 1) {
+        const auto slot = static_cast<std::size_t>(__builtin_ctz(left));
+        if (slot < readers.size()) state.valid &= ~readers[slot];
       }
-      if (direct_words_ == 1) active[0] = active[1] = active[2] = 0;  // and the excluded and fired masks after it
-      else std::fill_n(active, 3 * direct_words_, std::uint64_t{0});
-    } else {
-      const std::uint64_t m = bit_of(position);
-      const int w = position / 64;
-      active[w] &= ~m;
-      excluded[w] |= m;
-      direct_mask(fact, fired_mask)[w] |= m;
     }
+    direct_refract(active, position, changed);
     // Anything beyond this fact's slots (a parameter, a halt, a host function writing another fact,
     // asserting or retracting): match it all now, then carry on from the agenda.
     if (any_parameter_changed_ || halted_ || direct_disturbed_) {

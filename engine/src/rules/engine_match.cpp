@@ -44,6 +44,36 @@ void Engine::add_activation(int rule) {
   agenda_.end_add();
 }
 
+// The live facts that pattern `position` of `rule` can bind, given the patterns already bound (in
+// binding_ and bound_slots_): those whose own conditions hold (its pass bit), found through an equality
+// join on a bound pattern when it has one (`fixed_position` is bound first), otherwise every fact of its
+// template, in index or template order. `visit(fact)` is called for each; distinctness is the caller's.
+template <class Visit>
+void Engine::for_each_candidate(int rule, int position, int fixed_position, Visit&& visit) {
+  const Plan::RulePlan& rp = plan_->rules[rule];
+  const int t = rp.templates[position];
+  const int bit = rp.bits[position];
+  const int words = plan_->templates[t].words;
+  const std::uint64_t* pass = pass_[t].data();
+  const int first = template_first_[t];
+  auto passing = [&](FactId fact) {
+    if (bit >= 0 && !((pass[static_cast<std::size_t>(fact - first) * words + (bit >> 6)] >> (bit & 63)) & 1)) return;
+    visit(fact);
+  };
+  const int j = rp.join_for[position * (max_patterns_per_rule + 1) + fixed_position + 1];
+  if (j >= 0) {
+    const Plan::Join& join = rp.joins[position][j];
+    const double value = bound_slots_[join.other][join.other_slot];
+    if (std::isnan(value)) return;
+    const auto& entries = equality_[join.index];
+    auto it = std::lower_bound(entries.begin(), entries.end(), value,
+                               [](const IndexEntry& e, double v) { return e.value < v; });
+    for (; it != entries.end() && it->value == value; ++it) passing(it->fact);
+    return;
+  }
+  for (FactId fact : memory_.facts_of(t)) passing(fact);
+}
+
 // Binds patterns from `position` on; `fixed_position` is already bound to `fixed_fact` (in
 // binding_ and bound_slots_), whose own conditions hold. A pattern's own conditions are its pass
 // bit; the conditions that join it to earlier patterns are tested here.
@@ -69,32 +99,14 @@ void Engine::extend(int rule, int position, int fixed_position, FactId fixed_fac
     if (joined()) go_on();
     return;
   }
-  const int t = rp.templates[position];
-  const int bit = rp.bits[position];
-  const int words = plan_->templates[t].words;
-  const std::uint64_t* pass = pass_[t].data();
-  const int first = template_first_[t];
-  auto bind = [&](FactId fact) {
+  for_each_candidate(rule, position, fixed_position, [&](FactId fact) {
     for (int q = 0; q < position; ++q)
       if (binding_[q] == fact) return;  // facts in a tuple are distinct
     if (fixed_position > position && fact == fixed_fact) return;
-    if (bit >= 0 && !((pass[static_cast<std::size_t>(fact - first) * words + (bit >> 6)] >> (bit & 63)) & 1)) return;
     binding_[position] = fact;
     bound_slots_[position] = memory_.slots(fact);
     if (joined()) go_on();
-  };
-  const int j = rp.join_for[position * (max_patterns_per_rule + 1) + fixed_position + 1];
-  if (j >= 0) {
-    const Plan::Join& join = rp.joins[position][j];
-    const double value = bound_slots_[join.other][join.other_slot];
-    if (std::isnan(value)) return;
-    const auto& entries = equality_[join.index];
-    auto it = std::lower_bound(entries.begin(), entries.end(), value,
-                               [](const IndexEntry& e, double v) { return e.value < v; });
-    for (; it != entries.end() && it->value == value; ++it) bind(it->fact);
-    return;
-  }
-  for (FactId fact : memory_.facts_of(t)) bind(fact);
+  });
 }
 
 // extend(rule, 0, fixed_position, fixed_fact) for a rule of two patterns, without the recursion: the
@@ -104,32 +116,14 @@ void Engine::extend_pair(int rule, int fixed_position, FactId fixed_fact) {
   const Plan::RulePlan& rp = plan_->rules[rule];
   const int other = 1 - fixed_position;
   const double* parameters = parameters_.data();
-  const int t = rp.templates[other];
-  const int bit = rp.bits[other];
-  const int words = plan_->templates[t].words;
-  const std::uint64_t* pass = pass_[t].data();
-  const int first = template_first_[t];
-  auto bind = [&](FactId fact) {
+  for_each_candidate(rule, other, fixed_position, [&](FactId fact) {
     if (fact == fixed_fact) return;  // facts in a tuple are distinct
-    if (bit >= 0 && !((pass[static_cast<std::size_t>(fact - first) * words + (bit >> 6)] >> (bit & 63)) & 1)) return;
     binding_[other] = fact;
     bound_slots_[other] = memory_.slots(fact);
     for (const Test& test : rp.beta[1])
       if (!check(test, bound_slots_.data(), parameters)) return;
     add_activation(rule);
-  };
-  const int j = rp.join_for[other * (max_patterns_per_rule + 1) + fixed_position + 1];
-  if (j >= 0) {
-    const Plan::Join& join = rp.joins[other][j];
-    const double value = bound_slots_[join.other][join.other_slot];
-    if (std::isnan(value)) return;
-    const auto& entries = equality_[join.index];
-    auto it = std::lower_bound(entries.begin(), entries.end(), value,
-                               [](const IndexEntry& e, double v) { return e.value < v; });
-    for (; it != entries.end() && it->value == value; ++it) bind(it->fact);
-    return;
-  }
-  for (FactId fact : memory_.facts_of(t)) bind(fact);
+  });
 }
 
 bool Engine::reads_changed_parameter(int rule) const {

@@ -16,6 +16,7 @@
 // Nothing in run() allocates, locks, logs or throws.
 #pragma once
 
+#include <algorithm>
 #include <cstring>
 #include <memory>
 #include <string>
@@ -146,6 +147,8 @@ class Engine {
   void match_rule_for_parameters(int rule);
   void extend(int rule, int position, int fixed_position, FactId fixed_fact);
   void extend_pair(int rule, int fixed_position, FactId fixed_fact);
+  template <class Visit>
+  void for_each_candidate(int rule, int position, int fixed_position, Visit&& visit);
   bool stage_holds(const Rule& r, int position, const double* const* slots, const double* parameters) const;
   bool alpha_holds(int template_index, int ref, int local, const double* slots);
   void add_activation(int rule);
@@ -186,6 +189,20 @@ class Engine {
   enum DirectMask { active_mask = 0, excluded_mask = 1, fired_mask = 2 };
   std::uint64_t* direct_mask(FactId fact, DirectMask which) {
     return direct_masks_.data() + (static_cast<std::size_t>(fact) * 3 + which) * direct_words_;
+  }
+  // After a firing at `position` on a direct fact whose masks start at `active` (its active_mask):
+  // a fact that changed may fire every rule again; one that did not has that activation refracted.
+  void direct_refract(std::uint64_t* active, int position, bool changed) {
+    if (changed) {
+      if (direct_words_ == 1) active[0] = active[1] = active[2] = 0;  // and the excluded and fired masks after it
+      else std::fill_n(active, 3 * direct_words_, std::uint64_t{0});
+      return;
+    }
+    const std::uint64_t m = std::uint64_t{1} << (position % 64);
+    const int w = position / 64;
+    active[w] &= ~m;
+    active[direct_words_ + w] |= m;      // excluded
+    active[2 * direct_words_ + w] |= m;  // fired
   }
   // Backward chaining (backward.cpp).
   bool prove_goal(int goal, const FactId* arguments, int count, int depth);
