@@ -108,7 +108,8 @@ inline std::string seeded_rule_base(Rng& rng, int seed) {
 
 // Fixed rule bases for cases the random ones reach too rarely, compiled by tests/compiled/ as well:
 // a one-word direct group beside one of more than 64 rules (so a fact's masks are two words apart), whose
-// rule fires without changing its fact: refraction, not a firing cap, must end the group.
+// rule fires without changing its fact: refraction, not a firing cap, must end the group; a group whose
+// host function may turn the trace or a deadline check on; rules whose writes show how changes are dated.
 inline std::vector<std::string> fixed_rule_bases() {
   std::ostringstream out;
   out << "kbc: 1\nname: strides\ntemplates:\n  t: {a: 0, b: 0}\ngroups: [big, small]\nrules:\n";
@@ -133,7 +134,41 @@ rules:
     if: [x.n < 6]
     then: [set: {x.n: "x.n + 1", x.a: "flip(x.n)"}]
 )yaml";
-  return {out.str(), switches};
+  // Rules whose slot writes are dated once per run of writes, in pattern order (rules/README.md).
+  const std::string dating = R"yaml(kbc: 1
+name: dating
+templates:
+  t: {id: 0, x: 0, y: 0}
+parameters:
+  K: {default: 0}
+functions:
+  note: {args: 1}
+groups: [change, look]
+rules:
+  - name: together
+    group: change
+    doc: one run of writes, q first and p last
+    match: {p: t, q: t}
+    if: [p.id == 1, q.id == 2, p.x == 0]
+    then:
+      - set: {q.x: 1, p.x: 1, p.y: 5}
+  - name: apart
+    group: change
+    doc: two runs, ended by the parameter write between them
+    match: {p: t, q: t}
+    if: [p.id == 3, q.id == 4, p.x == 0]
+    then:
+      - set: {q.x: 1}
+      - set: {K: 1}
+      - set: {p.x: 1}
+  - name: look
+    group: look
+    match: {f: t}
+    if: [f.x == 1]
+    then:
+      - call: note(f.id)
+)yaml";
+  return {out.str(), switches, dating};
 }
 
 }  // namespace kbc_test

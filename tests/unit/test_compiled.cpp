@@ -252,6 +252,34 @@ TEST_CASE("a host function that turns the trace or a deadline check on inside a 
   }
 }
 
+TEST_CASE("an action's run of slot writes dates each fact it changed once, at its end, in pattern order",
+          "[compiled][engine][agenda]") {
+  const std::string text = kbc_test::fixed_rule_bases()[2];  // "dating"
+  const kbc::CompiledRuleBase* code = kbc_test_fixed_rules[2];
+  engine_test::Bench interpreted(text, options(true, false, 50, code));
+  engine_test::Bench compiled(text, options(true, true, 50, code));
+  engine_test::Bench compiled_agenda(text, options(false, true, 50, code));
+  REQUIRE(compiled.engine.compiled() == code);
+  engine_test::Bench* all[] = {&interpreted, &compiled, &compiled_agenda};
+  for (auto* b : all) {
+    INFO((b == &interpreted ? "interpreted" : b == &compiled ? "compiled" : "compiled, agenda only"));
+    kbc::FactId f[5];
+    for (int id = 1; id <= 4; ++id) f[id] = b->add("t", {{"id", id}});
+    const kbc::RunResult result = b->engine.run();
+    CHECK(result.firings == 6);
+    // `apart` fires first (its facts are newer): 4 dated, then (after K) 3; then `together`: 1, then 2,
+    // one stamp each although 1 was written twice and after 2. `look` (which writes nothing) takes the
+    // newest first.
+    const auto& memory = b->engine.memory();
+    CHECK(memory.stamp(f[2]) == memory.stamp(f[1]) + 1);
+    CHECK(memory.stamp(f[1]) > memory.stamp(f[3]));
+    CHECK(memory.stamp(f[3]) > memory.stamp(f[4]));
+    CHECK(b->notes == std::vector<std::vector<double>>{{2}, {1}, {3}, {4}});
+  }
+  require_same(interpreted, {}, compiled, {});
+  require_same(interpreted, {}, compiled_agenda, {});
+}
+
 TEST_CASE("the engine runs compiled code only for a rule base with its fingerprint", "[compiled]") {
   const std::string paper = read(std::string(KBC_SOURCE_DIR) + "/rules/paper.yaml");
   REQUIRE_FALSE(paper.empty());

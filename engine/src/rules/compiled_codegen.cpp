@@ -239,13 +239,26 @@ std::string generate_compiled_rules(const RuleBase& base, std::string_view symbo
       out << "void " << id << "_fire(kbc::CompiledFiring& f) noexcept {\n"
           << "  const double* const* S = f.slots;\n  const double* P = f.parameters;\n  const kbc::HostFunction* H = f.host;\n"
           << "  (void)S; (void)P; (void)H;\n";
+      // Per pattern the slots its fact's run of writes changed (W[p]), dated when the run ends.
+      std::vector<bool> writes(r.patterns.size(), false), pending(r.patterns.size(), false);
+      for (const Action& action : r.actions)
+        if (action.kind == ActionKind::set_slot) writes[action.pattern] = true;
+      for (std::size_t p = 0; p < writes.size(); ++p)
+        if (writes[p]) out << "  std::uint32_t W" << p << " = 0;\n";
+      auto date = [&]() {
+        for (std::size_t p = 0; p < pending.size(); ++p)
+          if (pending[p]) out << "  f.date(" << p << ", W" << p << ");\n";
+        std::fill(pending.begin(), pending.end(), false);
+      };
       for (std::size_t a = 0; a < r.actions.size(); ++a) {
         const Action& action = r.actions[a];
         const std::string value = id + "_do" + std::to_string(a) + "(S, P, H)";
+        if (action.kind != ActionKind::set_slot) date();
         switch (action.kind) {
           case ActionKind::set_slot:
             out << "  f.set_slot(" << r.patterns[action.pattern].template_index << ", " << action.pattern << ", "
-                << action.slot << ", " << value << ");\n";
+                << action.slot << ", " << value << ", W" << action.pattern << ");\n";
+            pending[action.pattern] = true;
             break;
           case ActionKind::set_parameter: out << "  f.set_parameter(" << action.parameter << ", " << value << ");\n"; break;
           case ActionKind::call: out << "  (void)" << value << ";\n"; break;
@@ -261,6 +274,7 @@ std::string generate_compiled_rules(const RuleBase& base, std::string_view symbo
           default: break;
         }
       }
+      date();
       out << "}\n\n";
       fire = id + "_fire";
     }

@@ -210,14 +210,22 @@ void Engine::interpret(int rule, const FactId* facts, int fact_count) {
   const Value* value = rp.values.data();
   const Plan::Step* step = rp.steps.data();
   const Plan::Step* const last = step + rp.steps.size();
+  std::array<std::uint32_t, max_patterns_per_rule> written{};  // per pattern, in the current run of writes
+  auto date = [&]() {
+    for (int i = 0; i < fact_count; ++i) {
+      date_writes(facts[i], written[i]);
+      written[i] = 0;
+    }
+  };
   for (; step != last; ++step) {
     if (step->kind == ActionKind::set_slot) {  // the common case, without touching the Action
       const double v = value_of(*value++, context);
       const FactId fact = facts[step->pattern];
-      if (step->indexed) set_slot(fact, step->slot, v);
-      else write_in_place(fact, step->slot, v);
+      written[step->pattern] |= step->indexed ? write_indexed(fact, step->slot, v)
+                                              : write_at(memory_.slots(fact)[step->slot], step->slot, v);
       continue;
     }
+    date();
     const Action& action = r.actions[static_cast<std::size_t>(step - rp.steps.data())];
     switch (action.kind) {
       case ActionKind::set_slot: break;
@@ -246,6 +254,7 @@ void Engine::interpret(int rule, const FactId* facts, int fact_count) {
       }
     }
   }
+  date();
 }
 
 RunResult Engine::run() noexcept {

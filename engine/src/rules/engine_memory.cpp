@@ -353,6 +353,13 @@ void Engine::set_slot(FactId fact, int slot, double value) {
   mark_changed(fact);
 }
 
+std::uint32_t Engine::write_indexed(FactId fact, int slot, double value) {
+  if (!memory_.alive(fact)) return 0;  // retracted by a host function during the firing
+  if (same_value(memory_.slots(fact)[slot], value)) return 0;
+  write_indexed_slot(fact, slot, value);
+  return 1u << slot;
+}
+
 void Engine::set_parameter(int index, double value) {
   if (same_value(parameters_[index], value)) return;
   parameters_[index] = value;

@@ -24,15 +24,20 @@ class CompiledFiring {
   const double* parameters;
   const HostFunction* host;
 
-  // `pattern.slot: value`, as Engine::interpret writes it: a slot an equality index keeps through
-  // Engine::set_slot, any other in place (Engine::write_at, with the fact's slots at hand).
-  void set_slot(int template_index, int pattern, int slot, double value) {
-    const FactId fact = facts_[pattern];
+  // `pattern.slot: value`, as Engine::interpret writes it: in place, a slot an equality index keeps
+  // through the index; `written` (the pattern's, in this run of writes) gains the slot when it changed.
+  void set_slot(int template_index, int pattern, int slot, double value, std::uint32_t& written) {
     if (indexed_[template_index] >> slot & 1u) {
-      engine_.set_slot(fact, slot, value);
+      written |= engine_.write_indexed(facts_[pattern], slot, value);
       return;
     }
-    engine_.write_at(fact, at_[pattern][slot], slot, value);
+    written |= Engine::write_at(at_[pattern][slot], slot, value);
+  }
+  // The end of a run of writes (before any other action, and after the last; the patterns in order),
+  // as Engine::interpret ends it: the fact's changes dated, `written` cleared for the next run.
+  void date(int pattern, std::uint32_t& written) {
+    engine_.date_writes(facts_[pattern], written);
+    written = 0;
   }
   void set_parameter(int parameter, double value) { engine_.write_parameter(parameter, value); }
   void halt() { engine_.halted_ = true; }

@@ -121,12 +121,21 @@ class Engine {
   }
   // Only a real change counts as a write: not the same bits, not an equal value (-0 for 0).
   static bool same_value(const double& a, const double& b) { return std::memcmp(&a, &b, sizeof a) == 0 || a == b; }
-  // An action's write of a slot that no equality index keeps (set_slot() does the others): in place.
-  void write_in_place(FactId fact, int slot, double value) { write_at(fact, memory_.slots(fact)[slot], slot, value); }
-  void write_at(FactId fact, double& current, int slot, double value) {  // `current`: that slot of the fact
-    if (same_value(current, value)) return;
+  // An action's slot writes: the value in place at once (`current` is that slot of the fact), the
+  // change dated later. The bit of the slot when it really changed, else 0; the caller gathers them
+  // per fact and gives them to date_writes() when the run of writes ends.
+  static std::uint32_t write_at(double& current, int slot, double value) {
+    if (same_value(current, value)) return 0;
     current = value;
-    changed_slots_[fact] |= 1u << slot;
+    return 1u << slot;
+  }
+  std::uint32_t write_indexed(FactId fact, int slot, double value);  // the same for a slot an equality index keeps
+  // The end of a run of an action's slot writes to `fact` (`written`: the slots that changed): the
+  // fact gets one new stamp and waits for matching. Engine::interpret and the compiled actions end a
+  // run before any action that is not a slot write, and after the last; the facts in pattern order.
+  void date_writes(FactId fact, std::uint32_t written) {
+    if (!written) return;
+    changed_slots_[fact] |= written;
     memory_.touch(fact);
     mark_changed(fact);
   }

@@ -29,7 +29,8 @@ class WorkingMemory {
   const std::vector<FactId>& facts_of(int template_index) const { return live_[template_index]; }
   int capacity() const { return static_cast<int>(alive_.size()); }
 
-  // Recency: every assertion and every real change of a slot gets a new, larger stamp.
+  // Recency: every assertion and every real change gets a new, larger stamp (a rule's run of slot
+  // writes one per fact it changed: Engine::date_writes).
   std::uint64_t stamp(FactId fact) const { return stamp_[fact]; }
   void touch(FactId fact) { stamp_[fact] = ++clock_; }
 
