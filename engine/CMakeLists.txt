@@ -22,6 +22,7 @@ add_library(kbc_engine
   src/rules/engine_plan.cpp
   src/rules/engine_plan_direct.cpp
   src/rules/engine_direct.cpp
+  src/rules/engine_defer.cpp
   src/rules/engine_memory.cpp
   src/rules/engine_match.cpp
   src/rules/backward.cpp

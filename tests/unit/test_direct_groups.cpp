@@ -235,3 +235,57 @@ rules:
     CHECK(std::count(runs[0][0].begin(), runs[0][0].end(), '@') >= 4);  // it fired, the host meddling
   }
 }
+
+TEST_CASE("activations kept for the next direct group meet a parameter change as the agenda's would", "[engine][direct]") {
+  // `mark` makes `later` hold on the fact while the first group runs, so the engine keeps that
+  // activation for the second group (a one-word direct group); `shut` then changes P, under which
+  // `later` no longer holds, and halts before the second group: the agenda must not keep it.
+  Pair pair(R"yaml(
+kbc: 1
+name: deferred
+templates:
+  t: {x: 0}
+parameters:
+  P: {default: 0}
+groups: [first, second]
+rules:
+  - name: mark
+    group: first
+    salience: 10
+    match: {f: t}
+    if: [f.x == 0]
+    then: [set: {f.x: 1}]
+  - name: shut
+    group: first
+    match: {f: t}
+    if: [f.x == 1, P == 0]
+    then: [set: {P: 1}, halt]
+  - name: pairs
+    group: first
+    doc: two patterns, so that the first group runs on the agenda
+    match: {f: t, g: t}
+    if: [f.x < 0]
+    then: [set: {f.x: 0}]
+  - name: later
+    group: second
+    match: {f: t}
+    if: [f.x > P]
+    then: [set: {f.x: 3}]
+)yaml",
+            50);
+  for (auto* b : {&pair.agenda, &pair.direct}) b->add("t");
+  for (int run = 0; run < 3; ++run) {
+    INFO("run " << run);
+    const kbc::RunResult a = pair.agenda.engine.run(), d = pair.direct.engine.run();
+    REQUIRE(d.status == a.status);
+    REQUIRE(firings(pair.direct.engine) == firings(pair.agenda.engine));
+    REQUIRE(agenda_of(pair.direct.engine) == agenda_of(pair.agenda.engine));
+    if (run == 0) {
+      CHECK(a.status == kbc::RunStatus::halted);
+      CHECK(pair.agenda.engine.agenda().items().empty());  // `later` held before P changed, not after
+    }
+    for (auto* b : {&pair.agenda, &pair.direct}) b->set_param("P", run == 0 ? 0.5 : 0);  // `later` holds again
+  }
+  CHECK(pair.agenda.fired("later") == 2);  // run 1: on x = 1, then on x = 3 (its firing changed the fact)
+  CHECK(pair.direct.fired("later") == 2);
+}

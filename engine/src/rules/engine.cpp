@@ -123,6 +123,11 @@ Engine::Engine(std::shared_ptr<const RuleBase> rules, EngineOptions options)
   direct_fact_.assign(memory_.capacity(), {});
   direct_masks_.assign(static_cast<std::size_t>(memory_.capacity()) * 3 * direct_words_, 0);
   direct_facts_.reserve(memory_.capacity());
+  deferred_.reserve(memory_.capacity());
+  deferring_at_.assign(base.groups.size() + 1, -1);  // [g]: g, when it is a one-word direct group
+  for (std::size_t g = 0; g < base.groups.size(); ++g)
+    if (options_.direct_groups && plan_->direct_groups[g].direct && plan_->direct_groups[g].words == 1)
+      deferring_at_[g] = static_cast<int>(g);
   direct_heap_.reserve(memory_.capacity());
   gate_.assign(base.rules.size(), 1);
   inactive_.assign(base.rules.size(), 0);
@@ -262,11 +267,25 @@ RunResult Engine::run() noexcept {
   halted_ = false;
   capacity_exceeded_ = false;
   if (trace_.enabled()) trace_.clear();
+  run_at(-1);
   settle();
+  run_groups(result);
+  undefer();  // activations kept for a group the run did not reach go onto the agenda
+  running_group_ = not_running;
+  deferring_ = -1;
+  if (result.status == RunStatus::finished) {
+    if (capacity_exceeded_) result.status = RunStatus::capacity_exceeded;
+    else if (halted_) result.status = RunStatus::halted;
+  }
+  return result;
+}
+
+void Engine::run_groups(RunResult& result) {
   const int groups = static_cast<int>(rules_->groups.size());
   for (int group = 0; group < groups && !halted_; ++group) {
+    run_at(group);
     if (options_.direct_groups && plan_->direct_groups[group].direct) {
-      if (!run_direct(group, result)) return result;
+      if (!run_direct(group, result)) return;
       continue;
     }
     for (;;) {
@@ -274,11 +293,11 @@ RunResult Engine::run() noexcept {
       if (next < 0) break;
       if (result.firings >= options_.max_firings_per_run) {  // only a firing left undone hits the cap
         result.status = RunStatus::firing_cap;
-        return result;
+        return;
       }
       if (deadline_expired_ && deadline_expired_(deadline_context_)) {  // the host's clock says time is up
         result.status = RunStatus::deadline;
-        return result;
+        return;
       }
       const Activation activation = agenda_.take(next);
       fire(activation.rule, activation.facts.data(), activation.fact_count);
@@ -287,9 +306,6 @@ RunResult Engine::run() noexcept {
       if (halted_) break;
     }
   }
-  if (capacity_exceeded_) result.status = RunStatus::capacity_exceeded;
-  else if (halted_) result.status = RunStatus::halted;
-  return result;
 }
 
 }  // namespace kbc

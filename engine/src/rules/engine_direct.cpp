@@ -211,7 +211,8 @@ void Engine::direct_pop(int group) {
   direct_sift(group, last);
 }
 
-// The group's activations, from the agenda (where they stay until they fire or settle() replaces them).
+// The group's activations, from the agenda (where they stay until they fire or settle() replaces them)
+// and those deferred for it.
 void Engine::direct_enter(int group) {
   const Plan::DirectGroup& g = plan_->direct_groups[group];
   direct_facts_.clear();
@@ -241,6 +242,7 @@ void Engine::direct_enter(int group) {
     direct_mask(fact, active_mask)[position / 64] |= bit_of(position);
     direct_mask(fact, excluded_mask)[position / 64] &= ~bit_of(position);
   }
+  take_deferred(group);
   for (FactId fact : direct_facts_) {
     direct_fact_[fact].best = direct_best(group, fact);  // >= 0: it has an activation
     if (direct_fact_[fact].best < 0) continue;
@@ -253,9 +255,21 @@ void Engine::direct_enter(int group) {
 // The matching the group's firings left waiting, and refraction for the facts it changed.
 void Engine::direct_flush(int group) {
   const Plan::DirectGroup& g = plan_->direct_groups[group];
-  for (FactId fact : direct_facts_)  // an unchanged fact's firings were taken off the agenda as they fired
-    if (!is_changed_[fact])
+  for (FactId fact : direct_facts_) {  // an unchanged fact's firings were taken off the agenda as they fired
+    DirectFact& state = direct_fact_[fact];
+    if (!is_changed_[fact]) {
+      if (state.virtual_active && memory_.alive(fact)) {  // its activations that have not fired go there now
+        const FactId bound = binding_[0];
+        for (std::uint64_t left = state.virtual_active & ~direct_mask(fact, fired_mask)[0]; left; left &= left - 1) {
+          binding_[0] = fact;
+          add_activation(g.rule[__builtin_ctzll(left)]);
+        }
+        binding_[0] = bound;
+      }
       for (int w = 0; w < g.words; ++w) direct_mask(fact, fired_mask)[w] = 0;
+    }
+    state.virtual_active = 0;
+  }
   settle();
   for (FactId fact : direct_facts_) {
     direct_fact_[fact].member = false;
@@ -296,7 +310,7 @@ Engine::AloneExit Engine::run_direct_alone(int group, CompiledBest best, RunResu
     if (trace_.enabled() || deadline_expired_) return AloneExit::again;  // a host function turned one on
     const int position = state.best;
     const int rule = g.rule[position];
-    if (!is_changed_[fact]) agenda_.remove(rule, &fact, 1);  // still the agenda's: take it
+    if (!is_changed_[fact] && !state.virtual_active) agenda_.remove(rule, &fact, 1);  // still the agenda's: take it
     const std::uint64_t stamp = memory_.stamp(fact);
     direct_firing_ = fact;
     if (const auto compiled = compiled_rules_[rule].fire) {  // fire() without a trace
@@ -356,7 +370,7 @@ bool Engine::run_direct(int group, RunResult& result) {
       result.status = RunStatus::deadline;
       return false;
     }
-    if (!is_changed_[fact]) agenda_.remove(rule, &fact, 1);  // still the agenda's: take it
+    if (!is_changed_[fact] && !state.virtual_active) agenda_.remove(rule, &fact, 1);  // still the agenda's: take it
     const std::uint64_t stamp = memory_.stamp(fact);
     std::uint32_t written_before = 0;
     if (keeps_outcomes) {  // the slots this firing writes, apart from those written before

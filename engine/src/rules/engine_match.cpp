@@ -135,6 +135,7 @@ bool Engine::reads_changed_parameter(int rule) const {
 
 void Engine::match_fact(FactId fact) {
   agenda_.remove_with_fact(fact);
+  direct_fact_[fact].deferred = 0;  // as the agenda's activations of it, those kept for the next group go
   const int t = memory_.template_of(fact);
   const Plan::TemplatePlan& tp = plan_->templates[t];
   const int local = local_of(fact);
@@ -145,7 +146,8 @@ void Engine::match_fact(FactId fact) {
     binding_[rf.position] = fact;
     const Plan::RulePlan& rp = plan_->rules[rf.rule];
     if (rp.patterns == 1) {  // its conditions are its own and its gate: they hold
-      add_activation(rf.rule);
+      if (rp.group == deferring_) defer(fact, plan_->direct_position[rf.rule]);
+      else add_activation(rf.rule);
       return;
     }
     char& nothing = nothing_[t][static_cast<std::size_t>(ref) * facts_per_template_ + local];

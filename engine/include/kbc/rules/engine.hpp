@@ -100,6 +100,8 @@ class Engine {
 
   void set_tracing(bool on);
   const Trace& trace() const { return trace_; }  // the firings of the last run
+  // The activations waiting to fire. Exact between runs; read by a host function during a run, it may
+  // lack those kept for the direct group the run enters next (engine_defer.cpp).
   const Agenda& agenda() const { return agenda_; }
   std::uint64_t firing_count(int rule) const { return rule_firings_[rule]; }
   std::uint64_t rejected_parameter_writes() const { return rejected_parameter_writes_; }
@@ -168,6 +170,7 @@ class Engine {
     execute(rule, facts, fact_count);
   }
   void fire_traced(int rule, const FactId* facts, int fact_count);  // the same, recorded in the trace
+  void run_groups(RunResult& result);  // run()'s groups in order; the status set where one stops it early
   void execute(int rule, const FactId* facts, int fact_count);
   void interpret(int rule, const FactId* facts, int fact_count);  // execute() for a rule without compiled actions
   void write_slot(FactId fact, int slot, double value) {  // keeps the equality indexes
@@ -289,12 +292,34 @@ class Engine {
   // Direct groups: per fact whether the running group has activations of it, its best position
   // (-1: none), its place in the heap and the outcomes of its own conditions (ids below 64) until a
   // slot they read changes; and its masks (direct_mask()).
+  // `deferred`: the positions of the next group's activations on it, when that group is a one-word
+  // direct group the run enters next, kept here instead of on the agenda (match_fact(); direct_enter()
+  // takes them, undefer() puts them on the agenda when the run will not get there); `virtual_active`:
+  // the positions direct_enter() took so, none of which is on the agenda while the fact is unchanged.
   struct DirectFact {
-    bool member = false;
+    bool member = false, listed = false;  // listed: in deferred_
     int best = -1, heap_at = -1;
     std::uint64_t valid = 0, value = 0;
+    std::uint64_t deferred = 0, virtual_active = 0;
   };
   std::vector<DirectFact> direct_fact_;
+  int running_group_ = not_running;  // the group run() is at (-1: before the first), else not_running
+  static constexpr int not_running = -2;
+  int deferring_ = -1;               // the group whose activations match_fact() defers now, or -1
+  std::vector<FactId> deferred_;     // the facts with deferred activations (DirectFact::listed)
+  int deferred_group_ = -1;          // the group they are of (deferring_ when they were deferred)
+  std::vector<int> deferring_at_;    // per group g + 1 (g from -1): the group deferred while run() is at g, or -1
+  void defer(FactId fact, int position);
+  void undefer() {                   // the deferred activations onto the agenda
+    if (!deferred_.empty()) undefer_all();
+  }
+  void undefer_all();
+  void take_deferred(int group);     // direct_enter(): the deferred activations as the group's
+  void run_at(int group) {           // run() moves to `group` (-1: before the first)
+    if (deferred_group_ != group) undefer();  // kept only for the group run() enters
+    running_group_ = group;
+    deferring_ = deferring_at_[static_cast<std::size_t>(group + 1)];
+  }
   std::vector<std::uint64_t> direct_masks_;
   FactId direct_firing_ = no_fact;    // the fact a direct group is firing on, while its actions run
   bool direct_disturbed_ = false;     // a host function wrote another fact, asserted or retracted meanwhile
