@@ -289,3 +289,97 @@ rules:
   CHECK(pair.agenda.fired("later") == 2);  // run 1: on x = 1, then on x = 3 (its firing changed the fact)
   CHECK(pair.direct.fired("later") == 2);
 }
+
+namespace {
+
+// Runs `text` with direct groups off and on; the host function pr(v) proves the goal `ok` on the fact
+// `on(bench)` gives when v >= 0, from inside the firing. Returns per engine the firings and status of each
+// run and the agenda after the first.
+struct ProofMidFiring {
+  std::string firings[2];
+  std::vector<std::tuple<int, kbc::FactId, kbc::FactId>> agenda[2];
+};
+template <class Setup>
+ProofMidFiring prove_mid_firing(const std::string& text, Setup setup, int runs) {
+  ProofMidFiring out;
+  for (const bool direct : {false, true}) {
+    engine_test::Bench b(text, Pair::options(direct, 50));
+    b.engine.set_tracing(true);
+    const kbc::FactId target = setup(b);
+    b.engine.bind_function("pr", [&b, target](const double* args, int) {
+      if (args[0] >= 0) b.engine.prove(0, &target, 1);
+      return 0.0;
+    });
+    for (int run = 0; run < runs; ++run) {
+      const kbc::RunResult r = b.engine.run();
+      out.firings[direct] += firings(b.engine) + kbc::to_string(r.status) + " | ";
+      if (run == 0) out.agenda[direct] = agenda_of(b.engine);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+// Found by a review: a host function that proves a goal settles in the middle of a direct group's firing.
+TEST_CASE("a host function that proves a goal during a direct group's firing leaves what the agenda would",
+          "[engine][direct]") {
+  const std::string head = "kbc: 1\nname: proof\ntemplates:\n  t: {x: 0, y: 0}\nfunctions:\n  pr: {args: 1}\n"
+                           "goals:\n  ok: {args: [t]}\ngroups: [d]\nrules:\n";
+  SECTION("the fact's activations, which the group took from those kept for it, are the agenda's after the proof") {
+    const auto out = prove_mid_firing(head + R"yaml(
+  - name: yes
+    concludes: ok
+    match: {n: t}
+    then: [call: pr(-1)]
+  - name: step
+    group: d
+    salience: 5
+    match: {f: t}
+    if: [f.x < 1]
+    then: [set: {f.y: 1}, call: pr(1)]
+  - name: other
+    group: d
+    match: {f: t}
+    if: [f.x < 1]
+    then: [call: pr(-1)]
+)yaml", [](engine_test::Bench& b) { return b.add("t"); }, 2);
+    CHECK(out.firings[1] == out.firings[0]);
+    CHECK(out.agenda[1] == out.agenda[0]);
+  }
+  SECTION("the outcomes of conditions on a slot written before the proof are not kept") {
+    const auto out = prove_mid_firing(head + R"yaml(
+  - name: yes
+    concludes: ok
+    match: {n: t}
+    then: [call: pr(-1)]
+  - name: step
+    group: d
+    salience: 5
+    match: {f: t}
+    if: [f.x < 2]
+    then: [set: {f.x: "f.x + 1"}, call: pr(f.x)]
+  - name: low
+    group: d
+    match: {f: t}
+    if: [f.x >= 2]
+    then: [call: pr(-1)]
+)yaml", [](engine_test::Bench& b) { return b.add("t"); }, 2);
+    CHECK(out.firings[1] == out.firings[0]);
+    CHECK(out.agenda[1] == out.agenda[0]);
+  }
+  SECTION("a goal rule that writes another fact of the group is matched before that fact fires") {
+    const auto out = prove_mid_firing(head + R"yaml(
+  - name: yes
+    concludes: ok
+    match: {n: t}
+    then: [set: {n.x: 5}]
+  - name: step
+    group: d
+    match: {f: t}
+    if: [f.x < 1]
+    then: [set: {f.y: 1}, call: pr(f.y)]
+)yaml", [](engine_test::Bench& b) { const kbc::FactId h = b.add("t"); b.add("t"); return h; }, 1);
+    CHECK(out.firings[1] == out.firings[0]);
+  }
+}

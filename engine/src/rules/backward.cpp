@@ -12,6 +12,7 @@ bool Engine::prove(int goal, const FactId* arguments, int count) noexcept {
   // proof, its frame and its trace read a copy.
   std::array<FactId, max_patterns_per_rule> copy{};
   std::copy_n(arguments, count, copy.begin());
+  if (direct_firing_ != no_fact) direct_disturbed_ = true;  // matched mid-firing: engine_direct.cpp re-matches
   settle();
   current_firing_ = -1;
   const bool proved = prove_goal(goal, copy.data(), count, 0);

@@ -271,8 +271,7 @@ RunResult Engine::run() noexcept {
   settle();
   run_groups(result);
   undefer();  // activations kept for a group the run did not reach go onto the agenda
-  running_group_ = not_running;
-  deferring_ = -1;
+  deferring_ = -1;  // nothing is deferred outside a run
   if (result.status == RunStatus::finished) {
     if (capacity_exceeded_) result.status = RunStatus::capacity_exceeded;
     else if (halted_) result.status = RunStatus::halted;

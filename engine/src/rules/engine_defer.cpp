@@ -5,7 +5,10 @@
 // from there: the same activations, without adding each to the agenda only to take it off at its
 // firing. They go onto the agenda, as they stand, wherever the agenda would be read or changed in
 // another way first: a parameter's change (set_parameter(); its matching reads the agenda), and the end
-// of a run that stops before g + 1. A host function that reads the agenda during a run may miss them.
+// of a run that stops before g + 1; a fact matched again (a host's prove() during a firing settles)
+// drops them, as the agenda's. A host function that reads the agenda during a run may miss them, and
+// those the running group took (DirectFact::virtual_active). They take no room on the agenda, so an
+// agenda that overflows may lose other activations than without them (EngineOptions).
 #include "rules/engine_plan.hpp"
 
 namespace kbc {

@@ -135,7 +135,9 @@ bool Engine::reads_changed_parameter(int rule) const {
 
 void Engine::match_fact(FactId fact) {
   agenda_.remove_with_fact(fact);
-  direct_fact_[fact].deferred = 0;  // as the agenda's activations of it, those kept for the next group go
+  // As the agenda's activations of it, those kept for the next group go, and those a direct group took
+  // from there are the agenda's from now on (a host's prove() may settle during the group's firing).
+  direct_fact_[fact].deferred = direct_fact_[fact].virtual_active = 0;
   const int t = memory_.template_of(fact);
   const Plan::TemplatePlan& tp = plan_->templates[t];
   const int local = local_of(fact);

@@ -101,7 +101,7 @@ class Engine {
   void set_tracing(bool on);
   const Trace& trace() const { return trace_; }  // the firings of the last run
   // The activations waiting to fire. Exact between runs; read by a host function during a run, it may
-  // lack those kept for the direct group the run enters next (engine_defer.cpp).
+  // lack those kept for the direct group the run enters next or taken by the one running (engine_defer.cpp).
   const Agenda& agenda() const { return agenda_; }
   std::uint64_t firing_count(int rule) const { return rule_firings_[rule]; }
   std::uint64_t rejected_parameter_writes() const { return rejected_parameter_writes_; }
@@ -303,8 +303,6 @@ class Engine {
     std::uint64_t deferred = 0, virtual_active = 0;
   };
   std::vector<DirectFact> direct_fact_;
-  int running_group_ = not_running;  // the group run() is at (-1: before the first), else not_running
-  static constexpr int not_running = -2;
   int deferring_ = -1;               // the group whose activations match_fact() defers now, or -1
   std::vector<FactId> deferred_;     // the facts with deferred activations (DirectFact::listed)
   int deferred_group_ = -1;          // the group they are of (deferring_ when they were deferred)
@@ -317,7 +315,6 @@ class Engine {
   void take_deferred(int group);     // direct_enter(): the deferred activations as the group's
   void run_at(int group) {           // run() moves to `group` (-1: before the first)
     if (deferred_group_ != group) undefer();  // kept only for the group run() enters
-    running_group_ = group;
     deferring_ = deferring_at_[static_cast<std::size_t>(group + 1)];
   }
   std::vector<std::uint64_t> direct_masks_;
