@@ -92,6 +92,24 @@ void require_same(const engine_test::Bench& a, const kbc::RunResult& ra, const e
   REQUIRE(agenda_of(b.engine) == agenda_of(a.engine));
 }
 
+// A fixed rule base (kbc_test::fixed_rule_bases()[index], compiled at build time) on three engines:
+// interpreted, compiled, and compiled with every group through the agenda.
+struct ThreeWays {
+  std::string text;
+  const kbc::CompiledRuleBase* code;
+  engine_test::Bench interpreted, compiled, compiled_agenda;
+  engine_test::Bench* all[3];
+  explicit ThreeWays(int index)
+      : text(kbc_test::fixed_rule_bases()[static_cast<std::size_t>(index)]),
+        code(kbc_test_fixed_rules[index]),
+        interpreted(text, options(true, false, 50, code)),
+        compiled(text, options(true, true, 50, code)),
+        compiled_agenda(text, options(false, true, 50, code)),
+        all{&interpreted, &compiled, &compiled_agenda} {
+    REQUIRE(compiled.engine.compiled() == code);
+  }
+};
+
 }  // namespace
 
 TEST_CASE("compiled expressions give the reference machine's result bit for bit, with the same host calls",
@@ -197,42 +215,32 @@ TEST_CASE("a compiled random rule base fires what the interpreter fires, with di
 
 TEST_CASE("a compiled fixed rule base fires what the interpreter fires (a one-word group beside a two-word one)",
           "[compiled][engine]") {
-  const std::string text = kbc_test::fixed_rule_bases()[0];  // "strides"
-  INFO(text);
-  const kbc::CompiledRuleBase* code = kbc_test_fixed_rules[0];
-  engine_test::Bench interpreted(text, options(true, false, 50, code));
-  engine_test::Bench compiled(text, options(true, true, 50, code));
-  engine_test::Bench compiled_agenda(text, options(false, true, 50, code));
-  REQUIRE(compiled.engine.compiled() == code);
-  engine_test::Bench* all[] = {&interpreted, &compiled, &compiled_agenda};
-  const int t = interpreted.tpl("t");
+  ThreeWays w(0);  // "strides"
+  INFO(w.text);
+  auto& [interpreted, compiled, compiled_agenda] = w.all;
+  const int t = interpreted->tpl("t");
   kbc::FactId facts[2] = {kbc::no_fact, kbc::no_fact};
-  for (auto* b : all) {
+  for (auto* b : w.all) {
     b->engine.set_tracing(true);
     for (auto& f : facts) f = b->engine.assert_fact(t);
   }
   for (int run = 0; run < 4; ++run) {
     INFO("run " << run);
-    const kbc::RunResult ri = interpreted.engine.run(), rc = compiled.engine.run(), ra = compiled_agenda.engine.run();
+    const kbc::RunResult ri = interpreted->engine.run(), rc = compiled->engine.run(), ra = compiled_agenda->engine.run();
     CHECK(ri.status == kbc::RunStatus::finished);  // refraction ends the group, not the cap
-    require_same(interpreted, ri, compiled, rc);
-    require_same(interpreted, ri, compiled_agenda, ra);
-    for (auto* b : all) b->engine.set_slot(facts[run % 2], 0, 150.0 + run);  // the big group fires on it
+    require_same(*interpreted, ri, *compiled, rc);
+    require_same(*interpreted, ri, *compiled_agenda, ra);
+    for (auto* b : w.all) b->engine.set_slot(facts[run % 2], 0, 150.0 + run);  // the big group fires on it
   }
 }
 
 TEST_CASE("a host function that turns the trace or a deadline check on inside a compiled group is obeyed at the next firing",
           "[compiled][engine]") {
-  const std::string text = kbc_test::fixed_rule_bases()[1];
-  const kbc::CompiledRuleBase* code = kbc_test_fixed_rules[1];
   for (const bool deadline : {false, true}) {
     INFO((deadline ? "deadline check" : "trace") << " turned on by the third firing");
-    engine_test::Bench interpreted(text, options(true, false, 50, code));
-    engine_test::Bench compiled(text, options(true, true, 50, code));
-    engine_test::Bench compiled_agenda(text, options(false, true, 50, code));
-    REQUIRE(compiled.engine.compiled() == code);
-    engine_test::Bench* all[] = {&interpreted, &compiled, &compiled_agenda};
-    for (auto* b : all) {
+    ThreeWays w(1);  // "switches"
+    auto& [interpreted, compiled, compiled_agenda] = w.all;
+    for (auto* b : w.all) {
       kbc::Engine& engine = b->engine;
       engine.bind_function("flip", [&engine, deadline](const double* args, int) {
         if (args[0] == 3) {
@@ -243,26 +251,21 @@ TEST_CASE("a host function that turns the trace or a deadline check on inside a 
       });
       b->engine.assert_fact(b->tpl("t"));
     }
-    const kbc::RunResult ri = interpreted.engine.run(), rc = compiled.engine.run(), ra = compiled_agenda.engine.run();
+    const kbc::RunResult ri = interpreted->engine.run(), rc = compiled->engine.run(), ra = compiled_agenda->engine.run();
     CHECK(ri.status == (deadline ? kbc::RunStatus::deadline : kbc::RunStatus::finished));
     CHECK(ri.firings == (deadline ? 3 : 6));
-    if (!deadline) CHECK(interpreted.engine.trace().firings().size() == 3);  // the three after the switch
-    require_same(interpreted, ri, compiled, rc);
-    require_same(interpreted, ri, compiled_agenda, ra);
+    if (!deadline) CHECK(interpreted->engine.trace().firings().size() == 3);  // the three after the switch
+    require_same(*interpreted, ri, *compiled, rc);
+    require_same(*interpreted, ri, *compiled_agenda, ra);
   }
 }
 
 TEST_CASE("an action's run of slot writes dates each fact it changed once, at its end, in pattern order",
           "[compiled][engine][agenda]") {
-  const std::string text = kbc_test::fixed_rule_bases()[2];  // "dating"
-  const kbc::CompiledRuleBase* code = kbc_test_fixed_rules[2];
-  engine_test::Bench interpreted(text, options(true, false, 50, code));
-  engine_test::Bench compiled(text, options(true, true, 50, code));
-  engine_test::Bench compiled_agenda(text, options(false, true, 50, code));
-  REQUIRE(compiled.engine.compiled() == code);
-  engine_test::Bench* all[] = {&interpreted, &compiled, &compiled_agenda};
-  for (auto* b : all) {
-    INFO((b == &interpreted ? "interpreted" : b == &compiled ? "compiled" : "compiled, agenda only"));
+  ThreeWays w(2);  // "dating"
+  auto& [interpreted, compiled, compiled_agenda] = w.all;
+  for (auto* b : w.all) {
+    INFO((b == interpreted ? "interpreted" : b == compiled ? "compiled" : "compiled, agenda only"));
     kbc::FactId f[5];
     for (int id = 1; id <= 4; ++id) f[id] = b->add("t", {{"id", id}});
     const kbc::RunResult result = b->engine.run();
@@ -276,8 +279,8 @@ TEST_CASE("an action's run of slot writes dates each fact it changed once, at it
     CHECK(memory.stamp(f[3]) > memory.stamp(f[4]));
     CHECK(b->notes == std::vector<std::vector<double>>{{2}, {1}, {3}, {4}});
   }
-  require_same(interpreted, {}, compiled, {});
-  require_same(interpreted, {}, compiled_agenda, {});
+  require_same(*interpreted, {}, *compiled, {});
+  require_same(*interpreted, {}, *compiled_agenda, {});
 }
 
 TEST_CASE("the engine runs compiled code only for a rule base with its fingerprint", "[compiled]") {

@@ -326,12 +326,10 @@ TEST_CASE("a host function that proves a goal during a direct group's firing lea
           "[engine][direct]") {
   const std::string head = "kbc: 1\nname: proof\ntemplates:\n  t: {x: 0, y: 0}\nfunctions:\n  pr: {args: 1}\n"
                            "goals:\n  ok: {args: [t]}\ngroups: [d]\nrules:\n";
+  const std::string quiet_goal = "  - name: yes\n    concludes: ok\n    match: {n: t}\n    then: [call: pr(-1)]\n";
+  const auto one_fact = [](engine_test::Bench& b) { return b.add("t"); };
   SECTION("the fact's activations, which the group took from those kept for it, are the agenda's after the proof") {
-    const auto out = prove_mid_firing(head + R"yaml(
-  - name: yes
-    concludes: ok
-    match: {n: t}
-    then: [call: pr(-1)]
+    const auto out = prove_mid_firing(head + quiet_goal + R"yaml(
   - name: step
     group: d
     salience: 5
@@ -343,16 +341,12 @@ TEST_CASE("a host function that proves a goal during a direct group's firing lea
     match: {f: t}
     if: [f.x < 1]
     then: [call: pr(-1)]
-)yaml", [](engine_test::Bench& b) { return b.add("t"); }, 2);
+)yaml", one_fact, 2);
     CHECK(out.firings[1] == out.firings[0]);
     CHECK(out.agenda[1] == out.agenda[0]);
   }
   SECTION("the outcomes of conditions on a slot written before the proof are not kept") {
-    const auto out = prove_mid_firing(head + R"yaml(
-  - name: yes
-    concludes: ok
-    match: {n: t}
-    then: [call: pr(-1)]
+    const auto out = prove_mid_firing(head + quiet_goal + R"yaml(
   - name: step
     group: d
     salience: 5
@@ -364,7 +358,7 @@ TEST_CASE("a host function that proves a goal during a direct group's firing lea
     match: {f: t}
     if: [f.x >= 2]
     then: [call: pr(-1)]
-)yaml", [](engine_test::Bench& b) { return b.add("t"); }, 2);
+)yaml", one_fact, 2);
     CHECK(out.firings[1] == out.firings[0]);
     CHECK(out.agenda[1] == out.agenda[0]);
   }

@@ -226,8 +226,7 @@ void Engine::interpret(int rule, const FactId* facts, int fact_count) {
     if (step->kind == ActionKind::set_slot) {  // the common case, without touching the Action
       const double v = value_of(*value++, context);
       const FactId fact = facts[step->pattern];
-      written[step->pattern] |= step->indexed ? write_indexed(fact, step->slot, v)
-                                              : write_at(memory_.slots(fact)[step->slot], step->slot, v);
+      written[step->pattern] |= write_value(fact, memory_.slots(fact)[step->slot], step->slot, step->indexed, v);
       continue;
     }
     date();

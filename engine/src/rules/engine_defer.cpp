@@ -23,20 +23,22 @@ void Engine::defer(FactId fact, int position) {
   }
 }
 
-void Engine::undefer_all() {
-  const Plan::DirectGroup& g = plan_->direct_groups[deferred_group_];
+void Engine::add_direct_activations(int group, FactId fact, std::uint64_t positions) {
+  if (!memory_.alive(fact)) return;  // retracted meanwhile
+  const Plan::DirectGroup& g = plan_->direct_groups[group];
   const FactId bound = binding_[0];  // (a host function may change a parameter in the middle of a match)
+  binding_[0] = fact;
+  for (; positions; positions &= positions - 1) add_activation(g.rule[__builtin_ctzll(positions)]);
+  binding_[0] = bound;
+}
+
+void Engine::undefer_all() {
   for (FactId fact : deferred_) {
     DirectFact& state = direct_fact_[fact];
     state.listed = false;
-    if (memory_.alive(fact))
-      for (std::uint64_t left = state.deferred; left; left &= left - 1) {
-        binding_[0] = fact;
-        add_activation(g.rule[__builtin_ctzll(left)]);
-      }
+    add_direct_activations(deferred_group_, fact, state.deferred);
     state.deferred = 0;
   }
-  binding_[0] = bound;
   deferred_.clear();
   deferred_group_ = -1;
 }
@@ -49,13 +51,7 @@ void Engine::take_deferred(int group) {
     const std::uint64_t positions = state.deferred;
     state.deferred = 0;
     if (!positions || !memory_.alive(fact)) continue;
-    if (!state.member) {  // none of the agenda's activations is of it (match_fact() removed them)
-      state.member = true;
-      state.valid = state.value = 0;
-      direct_facts_.push_back(fact);
-      direct_mask(fact, active_mask)[0] = direct_mask(fact, fired_mask)[0] = 0;
-      direct_mask(fact, excluded_mask)[0] = ~std::uint64_t{0};
-    }
+    direct_admit(fact, 1);  // none of the agenda's activations is of it (match_fact() removed them)
     direct_mask(fact, active_mask)[0] |= positions;
     direct_mask(fact, excluded_mask)[0] &= ~positions;
     state.virtual_active = positions;

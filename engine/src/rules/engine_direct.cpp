@@ -211,6 +211,25 @@ void Engine::direct_pop(int group) {
   direct_sift(group, last);
 }
 
+void Engine::direct_admit(FactId fact, int words) {
+  DirectFact& state = direct_fact_[fact];
+  if (state.member) return;
+  state.member = true;
+  state.valid = state.value = 0;
+  direct_facts_.push_back(fact);
+  std::uint64_t* const active = direct_mask(fact, active_mask);
+  std::uint64_t* const excluded = direct_mask(fact, excluded_mask);
+  std::uint64_t* const fired = direct_mask(fact, fired_mask);
+  if (words == 1) {  // the common case, without the three memset calls the loop compiles to
+    active[0] = fired[0] = 0;
+    excluded[0] = ~std::uint64_t{0};
+  } else {
+    std::fill_n(active, words, std::uint64_t{0});
+    std::fill_n(excluded, words, ~std::uint64_t{0});
+    std::fill_n(fired, words, std::uint64_t{0});
+  }
+}
+
 // The group's activations, from the agenda (where they stay until they fire or settle() replaces them)
 // and those deferred for it.
 void Engine::direct_enter(int group) {
@@ -221,23 +240,7 @@ void Engine::direct_enter(int group) {
   for (int item : agenda_.heaps_[group]) {
     const Activation& a = agenda_.items_[item];
     const FactId fact = a.facts[0];
-    DirectFact& state = direct_fact_[fact];
-    if (!state.member) {  // its first activation: nothing else known to be active
-      state.member = true;
-      state.valid = state.value = 0;
-      direct_facts_.push_back(fact);
-      std::uint64_t* const active = direct_mask(fact, active_mask);
-      std::uint64_t* const excluded = direct_mask(fact, excluded_mask);
-      std::uint64_t* const fired = direct_mask(fact, fired_mask);
-      if (g.words == 1) {  // the common case, without the three memset calls the loop compiles to
-        active[0] = fired[0] = 0;
-        excluded[0] = ~std::uint64_t{0};
-      } else {
-        std::fill_n(active, g.words, std::uint64_t{0});
-        std::fill_n(excluded, g.words, ~std::uint64_t{0});
-        std::fill_n(fired, g.words, std::uint64_t{0});
-      }
-    }
+    direct_admit(fact, g.words);  // at its first activation
     const int position = plan_->direct_position[a.rule];
     direct_mask(fact, active_mask)[position / 64] |= bit_of(position);
     direct_mask(fact, excluded_mask)[position / 64] &= ~bit_of(position);
@@ -258,14 +261,8 @@ void Engine::direct_flush(int group) {
   for (FactId fact : direct_facts_) {  // an unchanged fact's firings were taken off the agenda as they fired
     DirectFact& state = direct_fact_[fact];
     if (!is_changed_[fact]) {
-      if (state.virtual_active && memory_.alive(fact)) {  // its activations that have not fired go there now
-        const FactId bound = binding_[0];
-        for (std::uint64_t left = state.virtual_active & ~direct_mask(fact, fired_mask)[0]; left; left &= left - 1) {
-          binding_[0] = fact;
-          add_activation(g.rule[__builtin_ctzll(left)]);
-        }
-        binding_[0] = bound;
-      }
+      if (state.virtual_active)  // its activations that have not fired go there now
+        add_direct_activations(group, fact, state.virtual_active & ~direct_mask(fact, fired_mask)[0]);
       for (int w = 0; w < g.words; ++w) direct_mask(fact, fired_mask)[w] = 0;
     }
     state.virtual_active = 0;
@@ -310,7 +307,7 @@ Engine::AloneExit Engine::run_direct_alone(int group, CompiledBest best, RunResu
     if (trace_.enabled() || deadline_expired_) return AloneExit::again;  // a host function turned one on
     const int position = state.best;
     const int rule = g.rule[position];
-    if (!is_changed_[fact] && !state.virtual_active) agenda_.remove(rule, &fact, 1);  // still the agenda's: take it
+    direct_take(fact, state, rule);
     const std::uint64_t stamp = memory_.stamp(fact);
     direct_firing_ = fact;
     if (const auto compiled = compiled_rules_[rule].fire) {  // fire() without a trace
@@ -370,7 +367,7 @@ bool Engine::run_direct(int group, RunResult& result) {
       result.status = RunStatus::deadline;
       return false;
     }
-    if (!is_changed_[fact] && !state.virtual_active) agenda_.remove(rule, &fact, 1);  // still the agenda's: take it
+    direct_take(fact, state, rule);
     const std::uint64_t stamp = memory_.stamp(fact);
     std::uint32_t written_before = 0;
     if (keeps_outcomes) {  // the slots this firing writes, apart from those written before

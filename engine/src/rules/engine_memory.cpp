@@ -346,11 +346,8 @@ void Engine::retract(FactId fact) {
 void Engine::set_slot(FactId fact, int slot, double value) {
   if (!memory_.alive(fact)) return;  // a retracted (or never asserted) fact: nothing to write or match
   if (direct_firing_ != no_fact && fact != direct_firing_) direct_disturbed_ = true;
-  const double current = memory_.slots(fact)[slot];
-  if (same_value(current, value)) return;
-  write_slot(fact, slot, value);
-  memory_.touch(fact);  // recency is the time of the latest change, not of the first in a batch
-  mark_changed(fact);
+  const bool indexed = indexed_slots_[memory_.template_of(fact)] >> slot & 1u;
+  date_writes(fact, write_value(fact, memory_.slots(fact)[slot], slot, indexed, value));  // a host's write: dated at once
 }
 
 std::uint32_t Engine::write_indexed(FactId fact, int slot, double value) {

@@ -27,11 +27,7 @@ class CompiledFiring {
   // `pattern.slot: value`, as Engine::interpret writes it: in place, a slot an equality index keeps
   // through the index; `written` (the pattern's, in this run of writes) gains the slot when it changed.
   void set_slot(int template_index, int pattern, int slot, double value, std::uint32_t& written) {
-    if (indexed_[template_index] >> slot & 1u) {
-      written |= engine_.write_indexed(facts_[pattern], slot, value);
-      return;
-    }
-    written |= Engine::write_at(at_[pattern][slot], slot, value);
+    written |= engine_.write_value(facts_[pattern], at_[pattern][slot], slot, indexed_[template_index] >> slot & 1u, value);
   }
   // The end of a run of writes (before any other action, and after the last; the patterns in order),
   // as Engine::interpret ends it: the fact's changes dated, `written` cleared for the next run.

@@ -132,6 +132,9 @@ class Engine {
     return 1u << slot;
   }
   std::uint32_t write_indexed(FactId fact, int slot, double value);  // the same for a slot an equality index keeps
+  std::uint32_t write_value(FactId fact, double& current, int slot, bool indexed, double value) {
+    return indexed ? write_indexed(fact, slot, value) : write_at(current, slot, value);
+  }
   // The end of a run of an action's slot writes to `fact` (`written`: the slots that changed): the
   // fact gets one new stamp and waits for matching. Engine::interpret and the compiled actions end a
   // run before any action that is not a slot write, and after the last; the facts in pattern order.
@@ -303,6 +306,14 @@ class Engine {
     std::uint64_t deferred = 0, virtual_active = 0;
   };
   std::vector<DirectFact> direct_fact_;
+  void direct_admit(FactId fact, int words);  // the fact joins the running group, nothing known active
+  // The activation the fact fires at `rule` leaves the agenda, where it is there: not when the fact
+  // changed since it was matched (the flush matches it again), nor when the group took it from those
+  // kept off the agenda.
+  void direct_take(FactId fact, const DirectFact& state, int rule) {
+    if (!is_changed_[fact] && !state.virtual_active) agenda_.remove(rule, &fact, 1);
+  }
+  void add_direct_activations(int group, FactId fact, std::uint64_t positions);  // onto the agenda
   int deferring_ = -1;               // the group whose activations match_fact() defers now, or -1
   std::vector<FactId> deferred_;     // the facts with deferred activations (DirectFact::listed)
   int deferred_group_ = -1;          // the group they are of (deferring_ when they were deferred)
