@@ -13,6 +13,15 @@ void ArxServoState::assign(const SubsystemState& other) {
   noise = o.noise;
 }
 
+namespace {
+// history[0] is the newest value: every value moves one older, the oldest drops out. A plain loop: the
+// histories hold a few values, and this runs once per sample and d times per oracle prediction.
+void shift_in(std::vector<double>& history, double newest) {
+  for (std::size_t i = history.size() - 1; i > 0; --i) history[i] = history[i - 1];
+  history[0] = newest;
+}
+}  // namespace
+
 ArxServo::ArxServo(ArxServoModel model) : model_(std::move(model)) {}
 
 std::unique_ptr<SubsystemState> ArxServo::make_state() const {
@@ -30,8 +39,7 @@ void ArxServo::output(const SubsystemState& state, double* outputs) const {
 void ArxServo::step(SubsystemState& state, const double* references) const {
   auto& s = static_cast<ArxServoState&>(state);
   const double u_now = model_.kp * (references[0] - s.y[0]);  // u(k)
-  std::rotate(s.u.rbegin(), s.u.rbegin() + 1, s.u.rend());     // shift: u(k) becomes newest
-  s.u[0] = u_now;
+  shift_in(s.u, u_now);  // u(k) becomes the newest
   double next = 0.0;
   for (std::size_t i = 0; i < model_.a.size(); ++i) next += model_.a[i] * s.y[i];
   for (std::size_t j = 0; j < model_.b.size(); ++j) next += model_.b[j] * s.u[j];
@@ -41,8 +49,7 @@ void ArxServo::step(SubsystemState& state, const double* references) const {
     const double u1 = 1.0 - uniform(s.noise), u2 = uniform(s.noise);
     next += model_.noise_std * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
   }
-  std::rotate(s.y.rbegin(), s.y.rbegin() + 1, s.y.rend());
-  s.y[0] = next;
+  shift_in(s.y, next);
 }
 
 }  // namespace kbc

@@ -251,14 +251,23 @@ class ScenarioLoader {
     }
     auto type = type_of(node, what, {"step", "ramp", "parabola", "sine", "csv"});
     if (!type) return std::nullopt;
+    if (*type == "csv") { in_.error(node, what + ": a CSV trajectory covers all axes (one column each)"); return std::nullopt; }
+    using Shape = FormulaSpec::Shape;
     FormulaSpec s;
-    s.type = *type;
     bool ok = true;
-    if (s.type == "csv") { in_.error(node, what + ": a CSV trajectory covers all axes (one column each)"); return std::nullopt; }
-    if (s.type == "sine") ok = in_.check_map(node, what, {"type", "amplitude", "period"}, {"offset", "phase"});
-    if (s.type == "step") ok = in_.check_map(node, what, {"type", "amplitude"}, {"period", "offset", "start"});
-    if (s.type == "ramp") ok = in_.check_map(node, what, {"type", "slope"}, {"offset", "start"});
-    if (s.type == "parabola") ok = in_.check_map(node, what, {"type", "coefficient"}, {"offset", "start"});
+    if (*type == "sine") {
+      s.type = Shape::sine;
+      ok = in_.check_map(node, what, {"type", "amplitude", "period"}, {"offset", "phase"});
+    } else if (*type == "step") {
+      s.type = Shape::step;
+      ok = in_.check_map(node, what, {"type", "amplitude"}, {"period", "offset", "start"});
+    } else if (*type == "ramp") {
+      s.type = Shape::ramp;
+      ok = in_.check_map(node, what, {"type", "slope"}, {"offset", "start"});
+    } else {
+      s.type = Shape::parabola;
+      ok = in_.check_map(node, what, {"type", "coefficient"}, {"offset", "start"});
+    }
     s.amplitude = number_or(node, "amplitude", 0, what);
     s.period = number_or(node, "period", 0, what);
     s.offset = number_or(node, "offset", 0, what);

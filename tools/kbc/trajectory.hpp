@@ -16,7 +16,8 @@ class Trajectory {
 };
 
 struct FormulaSpec {
-  std::string type;  // step | ramp | parabola | sine
+  enum class Shape { step, ramp, parabola, sine };
+  Shape type = Shape::step;  // chosen once when the scenario is read: value() runs every sample
   double amplitude = 0, period = 0, offset = 0, slope = 0, coefficient = 0, start = 0, phase = 0;
 };
 
