@@ -109,7 +109,8 @@ inline std::string seeded_rule_base(Rng& rng, int seed) {
 // Fixed rule bases for cases the random ones reach too rarely, compiled by tests/compiled/ as well:
 // a one-word direct group beside one of more than 64 rules (so a fact's masks are two words apart), whose
 // rule fires without changing its fact: refraction, not a firing cap, must end the group; a group whose
-// host function may turn the trace or a deadline check on; rules whose writes show how changes are dated.
+// host function may turn the trace or a deadline check on; rules whose writes show how changes are dated;
+// a join whose pass bit a parameter change retests.
 inline std::vector<std::string> fixed_rule_bases() {
   std::ostringstream out;
   out << "kbc: 1\nname: strides\ntemplates:\n  t: {a: 0, b: 0}\ngroups: [big, small]\nrules:\n";
@@ -168,7 +169,27 @@ rules:
     then:
       - call: note(f.id)
 )yaml";
-  return {out.str(), switches, dating};
+  // A join whose pattern x has own conditions on a slot and on a parameter: a change of P retests x's
+  // pass bit, with the outcome of x.b < 1 as it is after x.b changed (compiled code keeps no outcomes).
+  const std::string passes = R"yaml(kbc: 1
+name: passes
+templates:
+  t: {id: 0, a: 0, b: 0}
+  u: {id: 0, v: 0}
+parameters:
+  P: {default: 0}
+functions:
+  note: {args: 1}
+groups: [look]
+rules:
+  - name: pair
+    group: look
+    match: {x: t, y: u}
+    if: [x.a > P, x.b < 1, x.id == y.id]
+    then:
+      - call: note(x.b)
+)yaml";
+  return {out.str(), switches, dating, passes};
 }
 
 }  // namespace kbc_test

@@ -283,6 +283,32 @@ TEST_CASE("an action's run of slot writes dates each fact it changed once, at it
   require_same(*interpreted, {}, *compiled_agenda, {});
 }
 
+TEST_CASE("a pass bit retested after a parameter change reads the slots as they are then",
+          "[compiled][engine][agenda]") {
+  ThreeWays w(3);  // "passes"
+  auto& [interpreted, compiled, compiled_agenda] = w.all;
+  REQUIRE(compiled->engine.compiled() == w.code);
+  for (auto* b : w.all) {
+    INFO((b == interpreted ? "interpreted" : b == compiled ? "compiled" : "compiled, agenda only"));
+    b->engine.set_tracing(true);
+    const kbc::FactId x = b->add("t", {{"id", 1}, {"a", 5}});
+    const kbc::FactId y = b->add("u", {{"id", 1}});
+    const int P = b->param("P");
+    b->engine.run();  // pair fires: note(0)
+    b->engine.set_parameter(P, 1);  // x's pass bit retested: both own conditions hold
+    b->engine.run();
+    b->engine.set_slot(x, b->slot_of(x, "b"), 5);  // x no longer passes
+    b->engine.run();
+    b->engine.set_parameter(P, 2);  // retested again: x.b < 1 is false now
+    b->engine.run();
+    b->engine.set_slot(y, b->slot_of(y, "v"), 1);  // y changed: its join finds no x that passes
+    b->engine.run();
+    CHECK(b->notes == std::vector<std::vector<double>>{{0}});
+  }
+  require_same(*interpreted, {}, *compiled, {});
+  require_same(*interpreted, {}, *compiled_agenda, {});
+}
+
 TEST_CASE("the engine runs compiled code only for a rule base with its fingerprint", "[compiled]") {
   const std::string paper = read(std::string(KBC_SOURCE_DIR) + "/rules/paper.yaml");
   REQUIRE_FALSE(paper.empty());
@@ -294,6 +320,13 @@ TEST_CASE("the engine runs compiled code only for a rule base with its fingerpri
     engine_test::Bench shipped(paper, with_shipped);
     REQUIRE(shipped.engine.compiled() != nullptr);
     CHECK(std::string(shipped.engine.compiled()->name) == "paper");
+    // Which of its patterns a node passes, compiled: the search's 13 rules and learn_from_sample's n.
+    const kbc::CompiledRuleBase& code = *shipped.engine.compiled();
+    REQUIRE(code.template_count == 3);
+    const int node = shipped.tpl("node");
+    CHECK(code.templates[node].patterns == 14);
+    CHECK(code.templates[node].alpha != nullptr);
+    CHECK(code.templates[shipped.tpl("sample")].alpha == nullptr);  // no own conditions
     const std::string redocumented = replaced(replaced(paper, "doc: keep the augment", "doc: remember the augment"),
                                               "# Written by the controller", "# Written, every sample, by the controller");
     REQUIRE(redocumented != paper);

@@ -182,6 +182,54 @@ void preamble(std::ostringstream& out, std::string_view symbol) {
       << "inline bool truthy(double v) { return v != 0.0 && !std::isnan(v); }\n\n";
 }
 
+// The conditions of pattern `p` of a forward rule that read that pattern's fact and no other: its own
+// conditions (engine_plan.cpp sorts conditions the same way), in file order.
+std::vector<std::size_t> own_conditions(const Rule& r, std::size_t p) {
+  std::vector<std::size_t> own;
+  for (std::size_t c = 0; c < r.conditions.size(); ++c)
+    if (r.conditions[c].test.patterns_used == (1u << p)) own.push_back(c);
+  return own;
+}
+
+bool calls_host(const Expression& e) {
+  return std::any_of(e.code.begin(), e.code.end(), [](const Instruction& in) { return in.op == OpCode::host; });
+}
+
+// Per template the function computing its patterns' own conditions (CompiledAlpha), with the table
+// entry `{patterns, function}`; `{count, nullptr}` when there are more than 64 or one calls the host.
+std::string emit_template_alpha(std::ostringstream& out, const RuleBase& base, std::size_t t) {
+  struct Own { std::size_t rule, pattern; std::vector<std::size_t> conditions; };
+  std::vector<Own> patterns;
+  bool host = false;
+  for (std::size_t r = 0; r < base.rules.size(); ++r) {
+    const Rule& rule = base.rules[r];
+    if (rule.is_goal_rule()) continue;
+    for (std::size_t p = 0; p < rule.patterns.size(); ++p) {
+      if (rule.patterns[p].template_index != static_cast<int>(t)) continue;
+      std::vector<std::size_t> own = own_conditions(rule, p);
+      if (own.empty()) continue;
+      for (std::size_t c : own) host = host || calls_host(rule.conditions[c].test);
+      patterns.push_back({r, p, std::move(own)});
+    }
+  }
+  const std::string count = std::to_string(patterns.size());
+  if (patterns.empty() || patterns.size() > 64 || host) return "{" + count + ", nullptr}";
+  const std::string id = "t" + std::to_string(t) + "_alpha";
+  out << "// ---- template " << comment(base.templates[t].name) << ": which of its patterns a fact passes\n\n";
+  out << "std::uint64_t " << id << "(const double* const* S, const double* P, std::uint64_t candidates) noexcept {\n"
+      << "  std::uint64_t passes = 0;\n";
+  for (std::size_t i = 0; i < patterns.size(); ++i) {
+    const std::uint64_t bit = std::uint64_t{1} << i;
+    out << "  if ((candidates & 0x" << std::hex << bit << std::dec << "ull)";
+    for (std::size_t c : patterns[i].conditions)
+      out << "\n      && truthy(r" << patterns[i].rule << "_if" << c << "(S, P, nullptr))";
+    out << ")\n    passes |= 0x" << std::hex << bit << std::dec << "ull;  // " << comment(base.rules[patterns[i].rule].name)
+        << ", pattern " << patterns[i].pattern << "\n";
+  }
+  out << "  (void)S; (void)P;\n  return passes;\n}\n\n";
+  return "{" + count + ", " + id + "}";
+}
+
 bool compiles_actions(const Rule& r) {
   for (const Action& a : r.actions)
     if (a.kind != ActionKind::set_slot && a.kind != ActionKind::set_parameter && a.kind != ActionKind::call &&
@@ -223,6 +271,9 @@ std::string generate_compiled_rules(const RuleBase& base, std::string_view symbo
     const std::string id = "r" + std::to_string(i);
     out << "// ---- rule " << comment(r.name) << "\n\n";
     std::string holds = "nullptr", fire = "nullptr";
+    if (r.patterns.size() > 1 && !r.is_goal_rule())  // its own conditions, for its templates' passes
+      for (std::size_t p = 0; p < r.patterns.size(); ++p)
+        for (std::size_t c : own_conditions(r, p)) emit_expression(out, r.conditions[c].test, id + "_if" + std::to_string(c));
     if (r.patterns.size() == 1 && !r.is_goal_rule()) {
       for (std::size_t c = 0; c < r.conditions.size(); ++c)
         emit_expression(out, r.conditions[c].test, id + "_if" + std::to_string(c));
@@ -303,6 +354,12 @@ std::string generate_compiled_rules(const RuleBase& base, std::string_view symbo
     out << "  (void)S; (void)P;\n  return -1;\n}\n\n";
     groups.push_back("{" + std::to_string(order.size()) + ", " + id + "_rules, " + id + "_best}");
   }
+  std::vector<std::string> templates;
+  for (std::size_t t = 0; t < base.templates.size(); ++t) templates.push_back(emit_template_alpha(out, base, t));
+  out << "const kbc::CompiledTemplate templates[] = {\n";
+  for (const auto& t : templates) out << "    " << t << ",\n";
+  if (templates.empty()) out << "    {0, nullptr},\n";
+  out << "};\n\n";
   out << "const kbc::CompiledGroup groups[] = {\n";
   for (const auto& g : groups) out << "    " << g << ",\n";
   if (groups.empty()) out << "    {0, nullptr, nullptr},\n";
@@ -316,7 +373,7 @@ std::string generate_compiled_rules(const RuleBase& base, std::string_view symbo
   out << "extern const kbc::CompiledRuleBase " << symbol << ";\n"
       << "const kbc::CompiledRuleBase " << symbol << "{\"" << name << "\", " << fingerprint << ", "
       << base.rules.size() << ", " << symbol << "_code::rules, " << base.groups.size() << ", " << symbol
-      << "_code::groups};\n";
+      << "_code::groups, " << base.templates.size() << ", " << symbol << "_code::templates};\n";
   return out.str();
 }
 

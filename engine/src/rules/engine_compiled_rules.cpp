@@ -14,6 +14,7 @@ void Engine::use_compiled(const RuleBase& base) {
       if (plan_->templates[t].slot_index[slot] >= 0) indexed_slots_[t] |= 1u << slot;
   compiled_best_.assign(base.groups.size(), 0);
   compiled_group_best_.assign(base.groups.size(), nullptr);
+  compiled_alpha_.assign(base.templates.size(), nullptr);
   if (options_.compiled.empty()) return;
   const std::uint64_t fingerprint = rule_base_fingerprint(base);
   for (const CompiledRuleBase* c : options_.compiled)
@@ -23,6 +24,15 @@ void Engine::use_compiled(const RuleBase& base) {
       break;
     }
   if (!compiled_) return;
+  // A template of one word of pass bits whose patterns with own conditions are the plan's, bit by bit: the
+  // compiled code numbers them as the plan does (forward rules in order, a rule's patterns in order).
+  if (compiled_->template_count == static_cast<int>(base.templates.size()))
+    for (std::size_t t = 0; t < base.templates.size(); ++t) {
+      const Plan::TemplatePlan& tp = plan_->templates[t];
+      const CompiledTemplate& ct = compiled_->templates[t];
+      if (ct.alpha && tp.small && tp.words == 1 && ct.patterns == static_cast<int>(tp.bit_ref.size()))
+        compiled_alpha_[t] = ct.alpha;
+    }
   for (std::size_t g = 0; g < base.groups.size(); ++g) {  // a direct group whose every rule has its test compiled
     const Plan::DirectGroup& dg = plan_->direct_groups[g];
     bool all = dg.direct;

@@ -98,6 +98,16 @@ bool Engine::alpha_holds(int template_index, int ref, int local, const double* s
   return true;
 }
 
+// A small template's fact passes `fresh` now, `old` before (row[0]): the joins' memories count the change.
+inline void Engine::finish_update_alpha(int template_index, std::uint64_t* row, std::uint64_t old, std::uint64_t fresh) {
+  row[0] = fresh;
+  const Plan::TemplatePlan& tp = plan_->templates[template_index];
+  for (std::uint64_t diff = (old ^ fresh) & tp.joined_bits; diff; diff &= diff - 1) {
+    const int b = __builtin_ctzll(diff);
+    count_change(template_index, tp.bit_ref[b], (fresh >> b) & 1 ? +1 : -1);
+  }
+}
+
 // Recomputes which patterns a changed fact passes: only the candidates the range indexes give, and
 // of those only the ones whose own conditions read a slot that changed.
 void Engine::update_alpha(FactId fact) {
@@ -116,15 +126,6 @@ void Engine::update_alpha(FactId fact) {
   const char* gate = gate_.data();
 
   if (tp.small) {  // one word of bits: candidates, conditions and passes all in registers
-    std::uint64_t& valid_word = alpha_valid_[t][local];
-    std::uint64_t& value_word = alpha_true_[t][local];
-    std::uint64_t valid = valid_word, value = value_word, affected = 0;
-    const auto* nibbles = tp.nibble_readers_bits.data();  // the changed slots' readers, four slots at a time
-    for (std::size_t at = 0, shift = 0; at < tp.nibble_readers_bits.size(); at += 16, shift += 4) {
-      const auto& union_of = nibbles[at + (changed >> shift & 15u)];
-      valid &= ~union_of[0];
-      affected |= union_of[1];
-    }
     std::uint64_t candidates = tp.unindexed_bits;
     for (const Plan::Range& range : tp.ranges) {
       const int cell = range.cell(slots[range.slot]);
@@ -133,6 +134,23 @@ void Engine::update_alpha(FactId fact) {
     const std::uint64_t frozen = frozen_[t][0];  // a gated-off rule's bits wait until its gate opens
     const std::uint64_t old = row[0];
     candidates &= ~frozen;
+    std::uint64_t& valid_word = alpha_valid_[t][local];
+    if (const CompiledAlpha passes = compiled_alpha_[t]) {
+      // Every candidate's own conditions at once, natively (they call no host function, so testing the
+      // ones whose slots did not change gives their bits as they are). This path keeps no outcomes: those
+      // kept are forgotten, and alpha_holds() tests afresh.
+      valid_word = 0;
+      finish_update_alpha(t, row, old, passes(all, parameters, candidates) | (old & frozen));
+      return;
+    }
+    std::uint64_t& value_word = alpha_true_[t][local];
+    std::uint64_t valid = valid_word, value = value_word, affected = 0;
+    const auto* nibbles = tp.nibble_readers_bits.data();  // the changed slots' readers, four slots at a time
+    for (std::size_t at = 0, shift = 0; at < tp.nibble_readers_bits.size(); at += 16, shift += 4) {
+      const auto& union_of = nibbles[at + (changed >> shift & 15u)];
+      valid &= ~union_of[0];
+      affected |= union_of[1];
+    }
     std::uint64_t fresh = (old & candidates & ~affected) | (old & frozen);  // nothing they read changed
     const std::uint64_t* need_of = tp.bit_need.data();
     const Test* conditions = tp.alpha.data();
@@ -157,11 +175,7 @@ void Engine::update_alpha(FactId fact) {
     }
     valid_word = valid;
     value_word = value;
-    row[0] = fresh;
-    for (std::uint64_t diff = (old ^ fresh) & tp.joined_bits; diff; diff &= diff - 1) {
-      const int b = __builtin_ctzll(diff);
-      count_change(t, tp.bit_ref[b], (fresh >> b) & 1 ? +1 : -1);
-    }
+    finish_update_alpha(t, row, old, fresh);
     return;
   }
 

@@ -2,7 +2,8 @@
 // into a program and used by the engine in place of its evaluators, with the same results bit for bit.
 //
 // The engine's matching, agenda, direct groups, refraction and backward chaining stay as they are; what
-// is compiled is what each rule computes: whether a one-pattern rule's conditions hold on a fact, and its
+// is compiled is what each rule computes: whether a one-pattern rule's conditions hold on a fact, which of
+// a template's patterns a fact passes (their own conditions, for the pass bits matching keeps), and its
 // actions when they are only slot and parameter writes, function calls and halts. A compiled rule base is
 // keyed by the fingerprint of the rule base it came from (its templates, parameters, functions, groups and
 // every rule's patterns, conditions and actions, not its names or docs): the engine uses it only for a rule
@@ -41,6 +42,19 @@ struct CompiledGroup {
   CompiledBest best = nullptr;
 };
 
+// A template's own conditions on one fact, all at once: those of each forward rule's pattern on the
+// template that read that pattern's fact alone (not only parameters: those are the rule's gate). Its
+// patterns with own conditions are numbered in rule-base order (a rule's patterns in order); bit i of the
+// result is set when pattern i is among `candidates` and each of its own conditions holds on `slots`
+// (every entry the fact's slots). Null when there are more than 64 such patterns, or when one of their
+// own conditions calls a host function (the engine calls those only when a slot they read changes).
+using CompiledAlpha = std::uint64_t (*)(const double* const* slots, const double* parameters,
+                                        std::uint64_t candidates) noexcept;
+struct CompiledTemplate {
+  int patterns = 0;  // its patterns with own conditions
+  CompiledAlpha alpha = nullptr;
+};
+
 struct CompiledRuleBase {
   const char* name = "";          // the rule base's name
   std::uint64_t fingerprint = 0;  // rule_base_fingerprint() of the rule base it was generated from
@@ -48,6 +62,8 @@ struct CompiledRuleBase {
   const CompiledRule* rules = nullptr;  // rule_count of them, in the rule base's order
   int group_count = 0;
   const CompiledGroup* groups = nullptr;  // group_count of them, in the rule base's order
+  int template_count = 0;
+  const CompiledTemplate* templates = nullptr;  // template_count of them, in the rule base's order
 };
 
 // What the compiled form depends on, hashed (64-bit FNV-1a). Names, docs and locations are left out.

@@ -148,6 +148,7 @@ class Engine {
   void use_compiled(const RuleBase& base);  // picks options_.compiled's match (engine_compiled_rules.cpp)
   void settle();
   void update_alpha(FactId fact);
+  void finish_update_alpha(int template_index, std::uint64_t* row, std::uint64_t old, std::uint64_t fresh);
   void refresh_alpha_for_parameter(int parameter);
   void refresh_alpha(int template_index, int ref);
   void set_pass(int template_index, int local, int ref, bool pass);
@@ -235,6 +236,7 @@ class Engine {
   const CompiledRule* compiled_rules_ = nullptr;  // compiled_->rules
   std::vector<char> compiled_best_;               // per group: direct_best_compiled() serves it
   std::vector<CompiledBest> compiled_group_best_; // per group: ... with this, the whole group's test compiled
+  std::vector<CompiledAlpha> compiled_alpha_;     // per template: its pass bits computed by compiled code, or null
   std::vector<std::uint32_t> indexed_slots_;      // per template: bit s set when an equality index keeps slot s
   std::vector<double> parameters_;
   std::vector<double> settled_parameters_;  // values at the last match
