@@ -115,9 +115,10 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
     plant.output(*state, y.data());
     for (int a = 0; a < axes; ++a) report.axes[a].output[k] = y[a];
     if (k == steps) break;
-    for (int a = 0; a < axes; ++a) {
-      desired[a] = xd.value(a, k);
-      target[a] = xd.value(a, k + horizon);
+    for (int a = 0; a < axes; ++a) {  // Xd as the baseline read it (the same values: a trajectory is a function of k)
+      const std::vector<double>& xd_of = report.axes[a].desired;
+      desired[a] = xd_of[k];
+      target[a] = k + horizon <= steps ? xd_of[k + horizon] : xd.value(a, k + horizon);
     }
     if (run_options.before_step) run_options.before_step(k, *controller);
     current_sample = k;
