@@ -60,6 +60,25 @@ TEST_CASE("a single-pattern rule fires once on each fact for which all its condi
   CHECK(bench.last.firings == 2);
 }
 
+TEST_CASE("a host function bound as a plain function (HostCall) is called as a HostFunction is", "[engine][host]") {
+  Bench bench(single_pattern);
+  std::vector<double> seen;
+  auto record = [](void* context, const double* args, int count) {
+    static_cast<std::vector<double>*>(context)->insert(static_cast<std::vector<double>*>(context)->end(), args, args + count);
+    return 0.0;
+  };
+  std::string why;
+  CHECK_FALSE(bench.engine.bind_function("note", kbc::HostCall{}, &why));  // nothing to call: refused
+  CHECK(why == "function 'note' bound to nothing");
+  CHECK_FALSE(bench.engine.bind_function("nope", kbc::HostCall{record, &seen}, &why));
+  CHECK(why == "the rule base declares no function 'nope'");
+  REQUIRE(bench.engine.bind_function("note", kbc::HostCall{record, &seen}));  // in place of the fixture's
+  bench.add("item", {{"id", 7}, {"x", 5}});
+  bench.add("item", {{"id", 8}, {"x", 1}});
+  CHECK(bench.run_notes().empty());  // the HostFunction the fixture bound is no longer called
+  CHECK(seen == std::vector<double>{7});
+}
+
 TEST_CASE("a two-pattern join creates exactly the tuples whose conditions hold", "[engine][matching]") {
   Bench bench(join);
   bench.add("sample", {{"id", 1}, {"axis", 0}});

@@ -55,6 +55,7 @@ struct Evaluator {
       },
       [](const double*, int) { return 0.0; },
   };
+  kbc::HostCall calls_of[2] = {kbc::HostCall::of(host[0]), kbc::HostCall::of(host[1])};
 
   double operator()(const std::string& text) {
     kbc::CompileError error;
@@ -65,7 +66,7 @@ struct Evaluator {
     kbc::EvalContext context;
     context.facts = facts;
     context.parameters = parameters;
-    context.host = host;
+    context.host = calls_of;
     return kbc::evaluate(*expression, context);
   }
 };

@@ -49,10 +49,12 @@ Run run(const kbc::Expression& expression, const Inputs& inputs, bool fused) {
     });
   };
   const kbc::HostFunction host[4] = {recorder(0), recorder(1), recorder(2), recorder(3)};
+  const kbc::HostCall calls_of[4] = {kbc::HostCall::of(host[0]), kbc::HostCall::of(host[1]), kbc::HostCall::of(host[2]),
+                                     kbc::HostCall::of(host[3])};
   kbc::EvalContext context;
   context.facts = facts;
   context.parameters = inputs.parameters;
-  context.host = host;
+  context.host = calls_of;
   out.value = fused ? kbc::evaluate(expression, context) : kbc::evaluate_reference(expression, context);
   return out;
 }

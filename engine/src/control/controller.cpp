@@ -98,7 +98,7 @@ std::optional<Controller::Slots> Controller::resolve(const RuleBase& rules, Diag
 
 // Binds predict and the host's functions into `engine`; false (with diagnostics) if one is missing.
 bool Controller::bind_functions(Engine& engine, Diagnostics& diagnostics) {
-  engine.bind_function(slots_.predict_name, [this](const double* args, int count) { return predict(args, count); });
+  engine.bind_function(slots_.predict_name, HostCall{&Controller::predict_call, this});  // the hot call: no std::function
   for (const auto& [name, function] : functions_) {
     std::string why;
     // Whatever the host's function throws stops here, inside the step, and becomes a fault.
@@ -257,6 +257,10 @@ double Controller::predict(const double* args, int count) noexcept {
   const double predicted = predictor_->predict(*predictor_state_, axis, desired_[axis] + args[1]);
   if (!std::isfinite(predicted)) predictor_fault_[axis] = 1;
   return predicted;
+}
+
+double Controller::predict_call(void* self, const double* args, int count) {
+  return static_cast<Controller*>(self)->predict(args, count);
 }
 
 bool Controller::deadline_passed(void* self) {

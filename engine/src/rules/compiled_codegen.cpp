@@ -85,7 +85,7 @@ void emit_expression(std::ostringstream& out, const Expression& e, const std::st
   }
   if (depth[size] < 0) depth[size] = d;
   out << "// " << comment(e.source) << "\n";
-  out << "inline double " << name << "(const double* const* S, const double* P, const kbc::HostFunction* H) noexcept {\n";
+  out << "inline double " << name << "(const double* const* S, const double* P, const kbc::HostCall* H) noexcept {\n";
   out << "  (void)S; (void)P; (void)H;\n";
   if (deepest > 0) {
     out << "  double";
@@ -288,7 +288,7 @@ std::string generate_compiled_rules(const RuleBase& base, std::string_view symbo
         if (r.actions[a].kind != ActionKind::halt && r.actions[a].kind != ActionKind::prove)
           emit_expression(out, r.actions[a].value, id + "_do" + std::to_string(a));
       out << "void " << id << "_fire(kbc::CompiledFiring& f) noexcept {\n"
-          << "  const double* const* S = f.slots;\n  const double* P = f.parameters;\n  const kbc::HostFunction* H = f.host;\n"
+          << "  const double* const* S = f.slots;\n  const double* P = f.parameters;\n  const kbc::HostCall* H = f.host;\n"
           << "  (void)S; (void)P; (void)H;\n";
       // Per pattern the slots its fact's run of writes changed (W[p]), dated when the run ends.
       std::vector<bool> writes(r.patterns.size(), false), pending(r.patterns.size(), false);

@@ -59,6 +59,7 @@ Engine::Engine(std::shared_ptr<const RuleBase> rules, EngineOptions options)
   // Until the host binds them, host functions return NaN (conditions on NaN are false): calling
   // an empty std::function would throw inside run().
   host_.assign(base.functions.size(), [](const double*, int) { return std::nan(""); });
+  for (const HostFunction& f : host_) host_calls_.push_back(HostCall::of(f));  // host_ is never resized
   host_bound_.assign(base.functions.size(), 0);
   rules_by_goal_.resize(base.goals.size());
   for (std::size_t r = 0; r < base.rules.size(); ++r)
@@ -159,6 +160,22 @@ bool Engine::bind_function(std::string_view name, HostFunction function, std::st
     return false;
   }
   host_[*index] = std::move(function);
+  host_calls_[*index] = HostCall::of(host_[*index]);
+  host_bound_[*index] = 1;
+  return true;
+}
+
+bool Engine::bind_function(std::string_view name, HostCall call, std::string* error) {
+  auto index = rules_->find_function(name);
+  if (!index) {
+    if (error) *error = "the rule base declares no function '" + std::string(name) + "'";
+    return false;
+  }
+  if (!call.function) {
+    if (error) *error = "function '" + std::string(name) + "' bound to nothing";
+    return false;
+  }
+  host_calls_[*index] = call;
   host_bound_[*index] = 1;
   return true;
 }
@@ -211,7 +228,7 @@ void Engine::interpret(int rule, const FactId* facts, int fact_count) {
   EvalContext context;
   context.facts = slots.data();
   context.parameters = parameters_.data();
-  context.host = host_.data();
+  context.host = host_calls_.data();
   const Value* value = rp.values.data();
   const Plan::Step* step = rp.steps.data();
   const Plan::Step* const last = step + rp.steps.size();

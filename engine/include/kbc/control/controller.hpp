@@ -128,6 +128,7 @@ class Controller {
   Controller(std::shared_ptr<const RuleBase> rules, std::shared_ptr<const Predictor> predictor, int axes,
              const ControllerOptions& options, const Slots& slots);
   double predict(const double* args, int count) noexcept;
+  static double predict_call(void* self, const double* args, int count);  // predict() as a HostCall
   bool measurement_ok(double value) const;
   static bool deadline_passed(void* self);
   void arm_deadline(Engine& engine);

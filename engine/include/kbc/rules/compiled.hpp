@@ -78,7 +78,7 @@ std::string generate_compiled_rules(const RuleBase& rules, std::string_view symb
 // slots of the facts bound to the patterns, the parameters and the host functions. The same result as
 // evaluate(), bit for bit, and the same host calls.
 using CompiledExpression = double (*)(const double* const* slots, const double* parameters,
-                                      const HostFunction* host) noexcept;
+                                      const HostCall* host) noexcept;
 // A translation unit defining `extern const kbc::CompiledExpression SYMBOL[]`, expressions[i] at i.
 std::string generate_compiled_expressions(const std::vector<const Expression*>& expressions, std::string_view symbol);
 

@@ -14,7 +14,7 @@ class CompiledFiring {
   CompiledFiring(Engine& engine, const FactId* facts, double* const* fact_slots)
       : slots(fact_slots),
         parameters(engine.parameters_.data()),
-        host(engine.host_.data()),
+        host(engine.host_calls_.data()),
         engine_(engine),
         facts_(facts),
         at_(fact_slots),
@@ -22,7 +22,7 @@ class CompiledFiring {
 
   const double* const* slots;  // per pattern: the fact's slots, as they are now
   const double* parameters;
-  const HostFunction* host;
+  const HostCall* host;
 
   // `pattern.slot: value`, as Engine::interpret writes it: in place, a slot an equality index keeps
   // through the index; `written` (the pattern's, in this run of writes) gains the slot when it changed.

@@ -64,6 +64,11 @@ struct RunResult {
 class Engine {
  public:
   explicit Engine(std::shared_ptr<const RuleBase> rules, EngineOptions options = {});
+  // Movable, not copyable: host_calls_ points into host_'s storage, which a move takes along.
+  Engine(Engine&&) = default;
+  Engine& operator=(Engine&&) = default;
+  Engine(const Engine&) = delete;
+  Engine& operator=(const Engine&) = delete;
 
   const RuleBase& rules() const { return *rules_; }
   const std::shared_ptr<const RuleBase>& rule_base() const { return rules_; }
@@ -73,6 +78,9 @@ class Engine {
   // Binds a function the rule base declares under `functions:`. Returns false (and says why) when
   // the name is not declared. Every declared function must be bound before run().
   bool bind_function(std::string_view name, HostFunction function, std::string* error = nullptr);
+  // The same with a plain function of `call.context` (HostCall): one indirect call per use, no
+  // std::function; `call.context` must outlive the engine's runs.
+  bool bind_function(std::string_view name, HostCall call, std::string* error = nullptr);
   std::vector<std::string> unbound_functions() const;
 
   // Facts. Host-side changes are matched at the start of the next run().
@@ -242,7 +250,8 @@ class Engine {
   std::vector<double> settled_parameters_;  // values at the last match
   std::vector<char> parameter_changed_;
   bool any_parameter_changed_ = false;
-  std::vector<HostFunction> host_;
+  std::vector<HostFunction> host_;    // the functions bound as HostFunction (their storage: never resized)
+  std::vector<HostCall> host_calls_;  // what evaluation calls: HostCall::of(host_[i]), or a plain binding
   std::vector<char> host_bound_;
   std::vector<FactId> changed_;
   std::vector<char> is_changed_;

@@ -85,10 +85,26 @@ struct Expression {
 // allocation, locks and blocking I/O.
 using HostFunction = std::function<double(const double* args, int count)>;
 
+// A host function as the engine and compiled rules call it: a plain function of the host's pointer, one
+// indirect call and no std::function in between. HostCall::of(f) calls a HostFunction, which must
+// outlive it; Engine::bind_function(name, HostCall) binds a plain function directly.
+struct HostCall {
+  using Function = double (*)(void* context, const double* args, int count);
+  Function function = nullptr;
+  void* context = nullptr;
+  double operator()(const double* args, int count) const { return function(context, args, count); }
+  static HostCall of(const HostFunction& f) { return {&call_function, const_cast<HostFunction*>(&f)}; }
+
+ private:
+  static double call_function(void* f, const double* args, int count) {
+    return (*static_cast<const HostFunction*>(f))(args, count);
+  }
+};
+
 struct EvalContext {
   const double* const* facts = nullptr;  // slot array of the fact bound to each pattern
   const double* parameters = nullptr;
-  const HostFunction* host = nullptr;    // indexed by host function index
+  const HostCall* host = nullptr;        // indexed by host function index
 };
 
 inline constexpr int max_expression_stack = 64;
