@@ -10,7 +10,10 @@ void ArxServoState::assign(const SubsystemState& other) {
   const auto& o = static_cast<const ArxServoState&>(other);
   std::copy(o.y.begin(), o.y.end(), y.begin());  // same subsystem: same sizes, no allocation
   std::copy(o.u.begin(), o.u.end(), u.begin());
-  noise = o.noise;
+  // The generator's 2.5 KB only where step() draws from it: the oracle predictor assigns a state
+  // before each prediction, and copying an unused generator was most of its cost.
+  if (o.noisy) noise = o.noise;
+  noisy = o.noisy;
 }
 
 namespace {
@@ -29,6 +32,7 @@ std::unique_ptr<SubsystemState> ArxServo::make_state() const {
   state->y.assign(std::max<std::size_t>(model_.a.size(), 1), model_.initial_output);
   state->u.assign(std::max<std::size_t>(model_.b.size(), 1), 0.0);
   state->noise.seed(model_.noise_seed);
+  state->noisy = model_.noise_std > 0.0;
   return state;
 }
 

@@ -73,3 +73,25 @@ TEST_CASE("output noise is seeded: the same seed gives the same run, a clone con
   loop.output(*copy, &b);
   CHECK(a == b);
 }
+
+TEST_CASE("an assigned state continues as its source does, with the source's noise when the model adds noise",
+          "[plant]") {
+  for (const double noise : {0.0, 0.1}) {
+    INFO("noise_std " << noise);
+    kbc::ArxServoModel m = paper_loop();
+    m.noise_std = noise;
+    kbc::ArxServo loop(m);
+    auto source = loop.make_state(), target = loop.make_state();
+    const double r = 1.0;
+    for (int k = 0; k < 5; ++k) loop.step(*source, &r);  // the target's generator falls behind
+    target->assign(*source);
+    for (int k = 0; k < 5; ++k) {
+      loop.step(*source, &r);
+      loop.step(*target, &r);
+      double a = 0, b = 0;
+      loop.output(*source, &a);
+      loop.output(*target, &b);
+      REQUIRE(a == b);
+    }
+  }
+}

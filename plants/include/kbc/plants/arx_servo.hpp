@@ -28,7 +28,8 @@ class ArxServoState final : public SubsystemState {
 
   std::vector<double> y;  // y(k), y(k-1), ... (newest first)
   std::vector<double> u;  // u(k-1), u(k-2), ... (newest first)
-  std::mt19937_64 noise;
+  std::mt19937_64 noise;  // drawn from only when the model adds noise (noisy)
+  bool noisy = false;
 };
 
 class ArxServo final : public Subsystem {
