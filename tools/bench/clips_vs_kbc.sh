@@ -51,7 +51,7 @@ cp "$HERE/clips/paper_search.clp" "$OUT/"
 (cd "$OUT" && clips -f2 run.bat < /dev/null > clips.log 2>&1) || { cat "$OUT/clips.log" >&2; exit 70; }
 grep -q "^clips:" "$OUT/clips.log" || { cat "$OUT/clips.log" >&2; exit 70; }
 
-KBC_MEAN=$(sed -n 's/.*"us_per_step": {"median": [^,]*, "p99": [^,]*, "max": [^,]*, "mean": \([^,}]*\).*/\1/p' "$OUT/kbc.json" | head -1)
+KBC_MEAN=$(sed -n 's/.*"us_per_step": {[^}]*"mean": \([^,}]*\).*/\1/p' "$OUT/kbc.json" | head -1)
 KBC_MEDIAN=$(sed -n 's/.*"us_per_step": {"median": \([^,]*\),.*/\1/p' "$OUT/kbc.json" | head -1)
 KBC_FIRINGS=$(sed -n 's/.*"firings_per_step": \([^,]*\),.*/\1/p' "$OUT/kbc.json" | head -1)
 CLIPS_LINE=$(grep "^clips:" "$OUT/clips.log")
