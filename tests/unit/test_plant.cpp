@@ -1,9 +1,23 @@
 // The ARX plant under P control against steps computed by hand.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <utility>
 
 #include "kbc/plants/arx_servo.hpp"
 #include "paper_loop.hpp"
+
+namespace {
+// Steps two states of one loop with the same reference: their outputs after the step.
+std::pair<double, double> step_both(const kbc::ArxServo& loop, kbc::SubsystemState& a, kbc::SubsystemState& b,
+                                    double reference) {
+  loop.step(a, &reference);
+  loop.step(b, &reference);
+  double ya = 0, yb = 0;
+  loop.output(a, &ya);
+  loop.output(b, &yb);
+  return {ya, yb};
+}
+}  // namespace
 
 TEST_CASE("the ARX plant with a P servo follows its difference equation step by step", "[plant]") {
   kbc::ArxServoModel m = paper_loop();
@@ -55,22 +69,14 @@ TEST_CASE("output noise is seeded: the same seed gives the same run, a clone con
   const double r = 0.0;
   double sum_sq = 0;
   for (int k = 0; k < 20000; ++k) {
-    loop.step(*s1, &r);
-    loop.step(*s2, &r);
-    double y1 = 0, y2 = 0;
-    loop.output(*s1, &y1);
-    loop.output(*s2, &y2);
+    const auto [y1, y2] = step_both(loop, *s1, *s2, r);
     REQUIRE(y1 == y2);
     sum_sq += y1 * y1;
   }
   // y = 0.5 y - 0.5 y + xi ... here y(k+1) = 0.5 y(k) + 0.5 u(k) + xi with u = -y: y(k+1) = xi(k+1).
   CHECK(std::sqrt(sum_sq / 20000) == Approx(0.1).epsilon(0.03));
   auto copy = s1->clone();
-  loop.step(*s1, &r);
-  loop.step(*copy, &r);
-  double a = 0, b = 0;
-  loop.output(*s1, &a);
-  loop.output(*copy, &b);
+  const auto [a, b] = step_both(loop, *s1, *copy, r);
   CHECK(a == b);
 }
 
@@ -86,11 +92,7 @@ TEST_CASE("an assigned state continues as its source does, with the source's noi
     for (int k = 0; k < 5; ++k) loop.step(*source, &r);  // the target's generator falls behind
     target->assign(*source);
     for (int k = 0; k < 5; ++k) {
-      loop.step(*source, &r);
-      loop.step(*target, &r);
-      double a = 0, b = 0;
-      loop.output(*source, &a);
-      loop.output(*target, &b);
+      const auto [a, b] = step_both(loop, *source, *target, r);
       REQUIRE(a == b);
     }
   }
