@@ -191,16 +191,11 @@ std::vector<std::size_t> own_conditions(const Rule& r, std::size_t p) {
   return own;
 }
 
-bool calls_host(const Expression& e) {
-  return std::any_of(e.code.begin(), e.code.end(), [](const Instruction& in) { return in.op == OpCode::host; });
-}
-
 // Per template the function computing its patterns' own conditions (CompiledAlpha), with the table
-// entry `{patterns, function}`; `{count, nullptr}` when there are more than 64 or one calls the host.
+// entry `{patterns, function}`; `{count, nullptr}` when there are more than 64.
 std::string emit_template_alpha(std::ostringstream& out, const RuleBase& base, std::size_t t) {
   struct Own { std::size_t rule, pattern; std::vector<std::size_t> conditions; };
   std::vector<Own> patterns;
-  bool host = false;
   for (std::size_t r = 0; r < base.rules.size(); ++r) {
     const Rule& rule = base.rules[r];
     if (rule.is_goal_rule()) continue;
@@ -208,12 +203,11 @@ std::string emit_template_alpha(std::ostringstream& out, const RuleBase& base, s
       if (rule.patterns[p].template_index != static_cast<int>(t)) continue;
       std::vector<std::size_t> own = own_conditions(rule, p);
       if (own.empty()) continue;
-      for (std::size_t c : own) host = host || calls_host(rule.conditions[c].test);
       patterns.push_back({r, p, std::move(own)});
     }
   }
   const std::string count = std::to_string(patterns.size());
-  if (patterns.empty() || patterns.size() > 64 || host) return "{" + count + ", nullptr}";
+  if (patterns.empty() || patterns.size() > 64) return "{" + count + ", nullptr}";
   const std::string id = "t" + std::to_string(t) + "_alpha";
   out << "// ---- template " << comment(base.templates[t].name) << ": which of its patterns a fact passes\n\n";
   out << "std::uint64_t " << id << "(const double* const* S, const double* P, std::uint64_t candidates) noexcept {\n"

@@ -136,9 +136,9 @@ void Engine::update_alpha(FactId fact) {
     candidates &= ~frozen;
     std::uint64_t& valid_word = alpha_valid_[t][local];
     if (const CompiledAlpha passes = compiled_alpha_[t]) {
-      // Every candidate's own conditions at once, natively (they call no host function, so testing the
-      // ones whose slots did not change gives their bits as they are). This path keeps no outcomes: those
-      // kept are forgotten, and alpha_holds() tests afresh.
+      // Every candidate's own conditions at once, natively (conditions call no host function, so testing
+      // the ones whose slots did not change gives their bits as they are). This path keeps no outcomes:
+      // those kept are forgotten, and alpha_holds() tests afresh.
       valid_word = 0;
       finish_update_alpha(t, row, old, passes(all, parameters, candidates) | (old & frozen));
       return;

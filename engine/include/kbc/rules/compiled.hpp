@@ -46,8 +46,8 @@ struct CompiledGroup {
 // template that read that pattern's fact alone (not only parameters: those are the rule's gate). Its
 // patterns with own conditions are numbered in rule-base order (a rule's patterns in order); bit i of the
 // result is set when pattern i is among `candidates` and each of its own conditions holds on `slots`
-// (every entry the fact's slots). Null when there are more than 64 such patterns, or when one of their
-// own conditions calls a host function (the engine calls those only when a slot they read changes).
+// (every entry the fact's slots). Null when there are more than 64 such patterns. (Conditions call no
+// host function, the loader sees to it, so testing one more often than the interpreter does is unseen.)
 using CompiledAlpha = std::uint64_t (*)(const double* const* slots, const double* parameters,
                                         std::uint64_t candidates) noexcept;
 struct CompiledTemplate {
