@@ -182,12 +182,12 @@ void preamble(std::ostringstream& out, std::string_view symbol) {
       << "inline bool truthy(double v) { return v != 0.0 && !std::isnan(v); }\n\n";
 }
 
-// The conditions of pattern `p` of a forward rule that read that pattern's fact and no other: its own
-// conditions (engine_plan.cpp sorts conditions the same way), in file order.
+// The own conditions of pattern `p` of a forward rule (Expression::sole_pattern(), as the plan sorts
+// them), in file order.
 std::vector<std::size_t> own_conditions(const Rule& r, std::size_t p) {
   std::vector<std::size_t> own;
   for (std::size_t c = 0; c < r.conditions.size(); ++c)
-    if (r.conditions[c].test.patterns_used == (1u << p)) own.push_back(c);
+    if (r.conditions[c].test.sole_pattern() == static_cast<int>(p)) own.push_back(c);
   return own;
 }
 

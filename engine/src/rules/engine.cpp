@@ -149,16 +149,23 @@ Engine::Engine(std::shared_ptr<const RuleBase> rules, EngineOptions options)
   }
 }
 
-bool Engine::bind_function(std::string_view name, HostFunction function, std::string* error) {
+// The index of the declared function `name` that `something` (false: nothing) is to be bound to, or none.
+std::optional<std::size_t> Engine::function_to_bind(std::string_view name, bool something, std::string* error) const {
   auto index = rules_->find_function(name);
   if (!index) {
     if (error) *error = "the rule base declares no function '" + std::string(name) + "'";
-    return false;
+    return std::nullopt;
   }
-  if (!function) {
+  if (!something) {
     if (error) *error = "function '" + std::string(name) + "' bound to nothing";
-    return false;
+    return std::nullopt;
   }
+  return static_cast<std::size_t>(*index);
+}
+
+bool Engine::bind_function(std::string_view name, HostFunction function, std::string* error) {
+  const auto index = function_to_bind(name, static_cast<bool>(function), error);
+  if (!index) return false;
   host_[*index] = std::move(function);
   host_calls_[*index] = HostCall::of(host_[*index]);
   host_bound_[*index] = 1;
@@ -166,15 +173,8 @@ bool Engine::bind_function(std::string_view name, HostFunction function, std::st
 }
 
 bool Engine::bind_function(std::string_view name, HostCall call, std::string* error) {
-  auto index = rules_->find_function(name);
-  if (!index) {
-    if (error) *error = "the rule base declares no function '" + std::string(name) + "'";
-    return false;
-  }
-  if (!call.function) {
-    if (error) *error = "function '" + std::string(name) + "' bound to nothing";
-    return false;
-  }
+  const auto index = function_to_bind(name, call.function != nullptr, error);
+  if (!index) return false;
   host_calls_[*index] = call;
   host_bound_[*index] = 1;
   return true;

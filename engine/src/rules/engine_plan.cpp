@@ -78,13 +78,6 @@ bool band_of(const Test& t, int& slot, Band& band) {
   return true;
 }
 
-bool reads_one_pattern(std::uint32_t patterns) { return patterns != 0 && (patterns & (patterns - 1)) == 0; }
-int pattern_of(std::uint32_t patterns) {
-  int p = 0;
-  while (!(patterns & 1u)) { patterns >>= 1; ++p; }
-  return p;
-}
-
 constexpr std::size_t max_range_entries = std::size_t{1} << 22;  // memory guard for pathological bands
 
 }  // namespace
@@ -146,8 +139,7 @@ Engine::Plan::Plan(const RuleBase& base) {
         continue;
       }
       if (!forward) continue;
-      if (reads_one_pattern(used)) {
-        const int p = pattern_of(used);
+      if (const int p = c.test.sole_pattern(); p >= 0) {
         TemplatePlan& tp = templates[r.patterns[p].template_index];
         int id = 0;
         while (id < static_cast<int>(tp.alpha.size()) && !same_test(tp.alpha[id], t)) ++id;

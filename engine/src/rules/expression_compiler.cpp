@@ -351,6 +351,11 @@ class Compiler {
 
 }  // namespace
 
+int Expression::sole_pattern() const {
+  const bool one = patterns_used != 0 && (patterns_used & (patterns_used - 1)) == 0;
+  return one ? last_pattern() : -1;
+}
+
 int Expression::last_pattern() const {
   int last = -1;
   for (int i = 0; i < 32; ++i) if (patterns_used & (1u << i)) last = i;

@@ -78,6 +78,9 @@ struct Expression {
   std::vector<int> parameters_used;  // sorted, unique
   bool calls_host = false;
   int last_pattern() const;          // highest pattern read, -1 if none
+  // The one pattern whose fact it reads, -1 if it reads none or several: a condition with one is an own
+  // condition of that pattern (matching keeps it as a pass bit; compiled rule bases compute them so).
+  int sole_pattern() const;
 };
 
 // Host functions receive their arguments in a contiguous array (`count` of them, the declared arity).
