@@ -10,7 +10,7 @@
 
 namespace kbc {
 
-double mean_square_error(const std::vector<double>& output, const std::vector<double>& desired, std::size_t first) {
+double mean_square_error(const Series<double>& output, const Series<double>& desired, std::size_t first) {
   const std::size_t n = std::min(output.size(), desired.size());
   if (n <= first) return 0.0;
   double sum = 0.0;
@@ -116,7 +116,7 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
     for (int a = 0; a < axes; ++a) report.axes[a].output[k] = y[a];
     if (k == steps) break;
     for (int a = 0; a < axes; ++a) {  // Xd as the baseline read it (the same values: a trajectory is a function of k)
-      const std::vector<double>& xd_of = report.axes[a].desired;
+      const Series<double>& xd_of = report.axes[a].desired;
       desired[a] = xd_of[k];
       target[a] = k + horizon <= steps ? xd_of[k + horizon] : xd.value(a, k + horizon);
     }

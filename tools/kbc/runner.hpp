@@ -10,15 +10,16 @@
 
 #include "faults.hpp"
 #include "scenario.hpp"
+#include "series_memory.hpp"
 
 namespace kbc {
 
 struct AxisSeries {
   std::string name;
-  std::vector<double> desired, reference, output, baseline_output, augment, predicted_error, predicted_output;
-  std::vector<int> iterations;
-  std::vector<char> passed_through;
-  std::vector<Fault> faults;  // per sample, when any fault occurred (else empty)
+  Series<double> desired, reference, output, baseline_output, augment, predicted_error, predicted_output;
+  Series<int> iterations;
+  Series<char> passed_through;
+  Series<Fault> faults;  // per sample, when any fault occurred (else empty)
   double ms_baseline = 0, ms_kbc = 0;
   long warmup_samples = 0;         // samples before the predictor was first trusted on this axis
   double ms_kbc_after_warmup = 0;  // MS over the samples whose output the searched references decided
@@ -64,7 +65,7 @@ struct RunReport {
   std::map<std::string, long> fault_counts;  // axis-samples per kind of fault (controller-detected)
   std::vector<FaultOutcome> fault_outcomes;
   double predictions_mean = 0;   // predictor evaluations per sample
-  std::vector<int> firings;      // per sample
+  Series<int> firings;           // per sample
 };
 
 struct RunOptions {
@@ -82,6 +83,6 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
 void check_error_bound(RunReport& report, int horizon, double eps);
 
 // MS over k = first..T of (X(k) − Xd(k))²; first = 1 is the DESIGN.md definition.
-double mean_square_error(const std::vector<double>& output, const std::vector<double>& desired, std::size_t first = 1);
+double mean_square_error(const Series<double>& output, const Series<double>& desired, std::size_t first = 1);
 
 }  // namespace kbc
