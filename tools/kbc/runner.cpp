@@ -122,12 +122,17 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
     }
     if (run_options.before_step) run_options.before_step(k, *controller);
     current_sample = k;
-    seen = y;  // what the controller reads: the true output, unless a measurement fault is injected
-    for (const auto& f : scenario.faults)
-      for (int a = 0; a < axes; ++a)
-        if (f.active(k, a) && f.kind == "measurement_nan") seen[a] = std::nan("");
-        else if (f.active(k, a) && f.kind == "measurement_spike") seen[a] = f.value;
-    const StepStatus status = controller->step({k, seen.data(), desired.data(), target.data()}, r.data());
+    // What the controller reads: the true output, unless a measurement fault is injected.
+    const double* measured = y.data();
+    if (!scenario.faults.empty()) {
+      seen = y;
+      for (const auto& f : scenario.faults)
+        for (int a = 0; a < axes; ++a)
+          if (f.active(k, a) && f.kind == "measurement_nan") seen[a] = std::nan("");
+          else if (f.active(k, a) && f.kind == "measurement_spike") seen[a] = f.value;
+      measured = seen.data();
+    }
+    const StepStatus status = controller->step({k, measured, desired.data(), target.data()}, r.data());
     if (run_options.after_step) run_options.after_step(k, *controller);
     if (status == StepStatus::firing_cap) ++report.firing_cap_samples;
     if (status == StepStatus::fault) ++report.fault_samples;
