@@ -34,6 +34,22 @@ add_library(kbc_warnings INTERFACE)
 target_compile_options(kbc_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   $<$<BOOL:${KBC_WARNINGS_AS_ERRORS}>:-Werror>)
 
+# Profile-guided optimisation (GCC), for tools/build_pgo: "generate" instruments every target, writing
+# profiles into KBC_PGO_DIR when a program runs; "use" compiles with them. The two builds must share one
+# build directory: a profile is named after its object file.
+set(KBC_PGO "" CACHE STRING "Profile-guided optimisation phase: empty (off), generate or use (see tools/build_pgo)")
+set_property(CACHE KBC_PGO PROPERTY STRINGS "" generate use)
+set(KBC_PGO_DIR "${CMAKE_BINARY_DIR}/pgo-profile" CACHE PATH "Where the PGO profiles are written and read")
+if(KBC_PGO STREQUAL "generate")
+  add_compile_options(-fprofile-generate -fprofile-update=prefer-atomic "-fprofile-dir=${KBC_PGO_DIR}")
+  add_link_options(-fprofile-generate)
+elseif(KBC_PGO STREQUAL "use")
+  # Code the training never ran has no profile (-Wmissing-profile); it is compiled as without one.
+  add_compile_options(-fprofile-use -fprofile-correction -Wno-missing-profile "-fprofile-dir=${KBC_PGO_DIR}")
+elseif(NOT KBC_PGO STREQUAL "")
+  message(FATAL_ERROR "KBC_PGO must be empty, generate or use, not '${KBC_PGO}'")
+endif()
+
 # libFuzzer's coverage instrumentation for all of kbc; tests/fuzz links its targets with -fsanitize=fuzzer.
 if(KBC_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
