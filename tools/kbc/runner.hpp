@@ -69,7 +69,6 @@ struct RunReport {
 };
 
 struct RunOptions {
-  bool keep_series = true;
   // Called around the controller's step of every sample (e.g. to trace one sample and explain it).
   std::function<void(long k, Controller& controller)> before_step, after_step;
   std::function<void(Controller& controller)> after_run;

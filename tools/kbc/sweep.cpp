@@ -60,9 +60,7 @@ void run_point(const std::string& scenario_path, const std::vector<GridAxis>& gr
   std::optional<RunReport> report;
   if (scenario) {
     scenario_name = scenario->name;
-    RunOptions run_options;
-    run_options.keep_series = false;
-    report = run_scenario(*scenario, run_options, diagnostics);
+    report = run_scenario(*scenario, {}, diagnostics);
   }
   point.diagnostics = diagnostics.format();
   if (!report) {
