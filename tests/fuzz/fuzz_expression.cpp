@@ -92,8 +92,7 @@ void compile_and_run(std::string_view text, bool host_calls) {
       [](const double* a, int n) { return n == 2 ? a[0] + a[1] : 0.0; },
       [](const double* a, int n) { return n == 3 ? a[2] * 2 : 0.0; },
       [](const double*, int n) { return n == 0 ? 1.0 : 0.0; }};
-  const std::array<kbc::HostCall, hosts.size()> calls{kbc::HostCall::of(host[0]), kbc::HostCall::of(host[1]),
-                                                     kbc::HostCall::of(host[2])};
+  const auto calls = kbc::host_calls_of(host.data(), host.size());
   kbc::EvalContext context;
   context.facts = fact_ptrs.data();
   context.parameters = values.data();

@@ -135,16 +135,14 @@ TEST_CASE("compiled expressions give the reference machine's result bit for bit,
                                                    reference_calls.function(2), reference_calls.function(3)};
       const kbc::HostFunction compiled_host[4] = {compiled_calls.function(0), compiled_calls.function(1),
                                                   compiled_calls.function(2), compiled_calls.function(3)};
-      const kbc::HostCall reference_calls_of[4] = {kbc::HostCall::of(reference_host[0]), kbc::HostCall::of(reference_host[1]),
-                                                   kbc::HostCall::of(reference_host[2]), kbc::HostCall::of(reference_host[3])};
-      const kbc::HostCall compiled_calls_of[4] = {kbc::HostCall::of(compiled_host[0]), kbc::HostCall::of(compiled_host[1]),
-                                                  kbc::HostCall::of(compiled_host[2]), kbc::HostCall::of(compiled_host[3])};
+      const auto reference_calls_of = kbc::host_calls_of(reference_host, 4);
+      const auto compiled_calls_of = kbc::host_calls_of(compiled_host, 4);
       kbc::EvalContext context;
       context.facts = facts;
       context.parameters = inputs.parameters;
-      context.host = reference_calls_of;
+      context.host = reference_calls_of.data();
       const double expected = kbc::evaluate_reference(*expression, context);
-      const double got = kbc_test_expressions[index](facts, inputs.parameters, compiled_calls_of);
+      const double got = kbc_test_expressions[index](facts, inputs.parameters, compiled_calls_of.data());
       INFO("reference " << expected << ", compiled " << got);
       REQUIRE(kbc_test::same_bits(got, expected));
       REQUIRE(compiled_calls.calls.size() == reference_calls.calls.size());

@@ -55,7 +55,7 @@ struct Evaluator {
       },
       [](const double*, int) { return 0.0; },
   };
-  kbc::HostCall calls_of[2] = {kbc::HostCall::of(host[0]), kbc::HostCall::of(host[1])};
+  std::vector<kbc::HostCall> calls_of = kbc::host_calls_of(host, 2);
 
   double operator()(const std::string& text) {
     kbc::CompileError error;
@@ -66,7 +66,7 @@ struct Evaluator {
     kbc::EvalContext context;
     context.facts = facts;
     context.parameters = parameters;
-    context.host = calls_of;
+    context.host = calls_of.data();
     return kbc::evaluate(*expression, context);
   }
 };

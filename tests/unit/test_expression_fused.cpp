@@ -49,12 +49,11 @@ Run run(const kbc::Expression& expression, const Inputs& inputs, bool fused) {
     });
   };
   const kbc::HostFunction host[4] = {recorder(0), recorder(1), recorder(2), recorder(3)};
-  const kbc::HostCall calls_of[4] = {kbc::HostCall::of(host[0]), kbc::HostCall::of(host[1]), kbc::HostCall::of(host[2]),
-                                     kbc::HostCall::of(host[3])};
+  const auto calls_of = kbc::host_calls_of(host, 4);
   kbc::EvalContext context;
   context.facts = facts;
   context.parameters = inputs.parameters;
-  context.host = calls_of;
+  context.host = calls_of.data();
   out.value = fused ? kbc::evaluate(expression, context) : kbc::evaluate_reference(expression, context);
   return out;
 }

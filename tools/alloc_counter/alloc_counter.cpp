@@ -3,6 +3,7 @@
 // allocation, then forward to glibc's allocator. One source for the kbc executable (kbc bench) and
 // the test binary; never linked into the libraries a host links.
 #include "alloc_counter.hpp"
+#include "../kbc/address_sanitizer.hpp"
 
 #include <cstdlib>
 #include <new>
@@ -16,16 +17,7 @@ void __libc_free(void* p);
 
 // AddressSanitizer owns malloc and friends (replacing them crashes at start-up): under it only
 // operator new/delete are replaced, and operator new counts.
-#if defined(__SANITIZE_ADDRESS__)
-#define KBC_REPLACE_MALLOC 0
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define KBC_REPLACE_MALLOC 0
-#endif
-#endif
-#ifndef KBC_REPLACE_MALLOC
-#define KBC_REPLACE_MALLOC 1
-#endif
+#define KBC_REPLACE_MALLOC (!KBC_ADDRESS_SANITIZER)
 
 namespace {
 thread_local bool armed = false;

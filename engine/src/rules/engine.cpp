@@ -59,7 +59,7 @@ Engine::Engine(std::shared_ptr<const RuleBase> rules, EngineOptions options)
   // Until the host binds them, host functions return NaN (conditions on NaN are false): calling
   // an empty std::function would throw inside run().
   host_.assign(base.functions.size(), [](const double*, int) { return std::nan(""); });
-  for (const HostFunction& f : host_) host_calls_.push_back(HostCall::of(f));  // host_ is never resized
+  host_calls_ = host_calls_of(host_.data(), host_.size());  // host_ is never resized
   host_bound_.assign(base.functions.size(), 0);
   rules_by_goal_.resize(base.goals.size());
   for (std::size_t r = 0; r < base.rules.size(); ++r)
@@ -149,14 +149,14 @@ Engine::Engine(std::shared_ptr<const RuleBase> rules, EngineOptions options)
   }
 }
 
-// The index of the declared function `name` that `something` (false: nothing) is to be bound to, or none.
-std::optional<std::size_t> Engine::function_to_bind(std::string_view name, bool something, std::string* error) const {
+// The index of the declared function `name`, to be bound to something `callable` (false: to nothing), or none.
+std::optional<std::size_t> Engine::function_to_bind(std::string_view name, bool callable, std::string* error) const {
   auto index = rules_->find_function(name);
   if (!index) {
     if (error) *error = "the rule base declares no function '" + std::string(name) + "'";
     return std::nullopt;
   }
-  if (!something) {
+  if (!callable) {
     if (error) *error = "function '" + std::string(name) + "' bound to nothing";
     return std::nullopt;
   }

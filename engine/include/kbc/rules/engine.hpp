@@ -154,7 +154,7 @@ class Engine {
   }
   void write_parameter(int parameter, double value);  // an action's: rejected (and counted) outside its range
   void use_compiled(const RuleBase& base);  // picks options_.compiled's match (engine_compiled_rules.cpp)
-  std::optional<std::size_t> function_to_bind(std::string_view name, bool something, std::string* error) const;
+  std::optional<std::size_t> function_to_bind(std::string_view name, bool callable, std::string* error) const;
   void settle();
   void update_alpha(FactId fact);
   void finish_update_alpha(int template_index, std::uint64_t* row, std::uint64_t old, std::uint64_t fresh);

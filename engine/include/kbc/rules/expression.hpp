@@ -103,6 +103,13 @@ struct HostCall {
     return (*static_cast<const HostFunction*>(f))(args, count);
   }
 };
+// HostCall::of each of `count` functions, in order (for an EvalContext's `host`); they must outlive the calls.
+inline std::vector<HostCall> host_calls_of(const HostFunction* functions, std::size_t count) {
+  std::vector<HostCall> calls;
+  calls.reserve(count);
+  for (std::size_t i = 0; i < count; ++i) calls.push_back(HostCall::of(functions[i]));
+  return calls;
+}
 
 struct EvalContext {
   const double* const* facts = nullptr;  // slot array of the fact bound to each pattern
