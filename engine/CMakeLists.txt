@@ -19,6 +19,7 @@ add_library(kbc_engine
   src/rules/engine_compiled_rules.cpp
   src/rules/compiled_fingerprint.cpp
   src/rules/compiled_codegen.cpp
+  src/rules/compiled_decision.cpp
   src/rules/engine_plan.cpp
   src/rules/engine_plan_direct.cpp
   src/rules/engine_direct.cpp

@@ -1,6 +1,6 @@
 // Writes the compiled code that tests/unit/test_compiled.cpp holds to the interpreter, into OUT_DIR:
 //   expressions.cpp   4000 random expressions and the fixed ones (random_expressions.hpp) compiled, with their texts;
-//   random_rules.cpp  the random rule bases of seeds 1..kbc_test_random_seeds and the fixed ones (random_rule_base.hpp).
+//   random_rules.cpp  the random rule bases of seeds 1..random_seeds + shared_seeds and the fixed ones (random_rule_base.hpp).
 // The test draws the same expressions and rule bases from the same seeds and finds these by fingerprint.
 #include <fstream>
 #include <iostream>
@@ -70,9 +70,10 @@ std::string compiled_table(const std::vector<std::string>& texts, const std::str
 
 std::string random_rules() {
   std::vector<std::string> drawn;
-  for (int seed = 1; seed <= kbc_test::random_seeds; ++seed) {
+  for (int seed = 1; seed <= kbc_test::random_seeds + kbc_test::shared_seeds; ++seed) {
     kbc_test::Rng rng(static_cast<unsigned>(seed));
-    drawn.push_back(kbc_test::seeded_rule_base(rng, seed));
+    drawn.push_back(seed <= kbc_test::random_seeds ? kbc_test::seeded_rule_base(rng, seed)
+                                                   : kbc_test::shared_conditions_rule_base(rng));
   }
   const std::string random = compiled_table(drawn, "kbc_test_random_", 1, "kbc_test_random_rules");
   const std::string fixed = compiled_table(kbc_test::fixed_rule_bases(), "kbc_test_fixed_", 0, "kbc_test_fixed_rules");

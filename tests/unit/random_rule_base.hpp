@@ -62,9 +62,21 @@ inline std::string assignment(Rng& rng, bool on_t) {
   }
 }
 
+// A few conditions per template that every rule of a base draws its own from, so that the rules share
+// many of them (what the compiled decision trees of engine/src/rules/compiled_decision.hpp are for).
+struct ConditionPool {
+  std::vector<std::string> t, u;
+};
+inline ConditionPool draw_condition_pool(Rng& rng) {
+  ConditionPool pool;
+  for (int i = pick(rng, 3, 5); i > 0; --i) pool.t.push_back(condition(rng, true));
+  for (int i = pick(rng, 1, 2); i > 0; --i) pool.u.push_back(condition(rng, false));
+  return pool;
+}
+
 // Groups: before (a join, so not direct), the direct group under test, after (a join reading what it
-// wrote), and second (another direct group, often empty).
-inline std::string random_rule_base(Rng& rng, int rules) {
+// wrote), and second (another direct group, often empty). Conditions from `pool` when there is one.
+inline std::string random_rule_base(Rng& rng, int rules, const ConditionPool* pool = nullptr) {
   std::ostringstream out;
   out << "kbc: 1\nname: random\ntemplates:\n  t: {id: 0, a: 0, b: 0, c: 0}\n  u: {id: 0, v: 0}\n"
          "parameters:\n  P: {default: 1}\n  Q: {default: 0}\nfunctions:\n  note: {args: 1}\n"
@@ -85,7 +97,12 @@ inline std::string random_rule_base(Rng& rng, int rules) {
     const int conditions = pick(rng, 0, 3);
     if (conditions > 0) {
       out << "    if:\n";
-      for (int c = 0; c < conditions; ++c) out << "      - \"" << condition(rng, on_t) << "\"\n";
+      for (int c = 0; c < conditions; ++c) {
+        const std::vector<std::string>* from = pool ? (on_t ? &pool->t : &pool->u) : nullptr;
+        const std::string text = from ? (*from)[static_cast<std::size_t>(pick(rng, 0, static_cast<int>(from->size()) - 1))]
+                                      : condition(rng, on_t);
+        out << "      - \"" << text << "\"\n";
+      }
     }
     out << "    then:\n";
     const int sets = pick(rng, 1, 2);
@@ -104,6 +121,12 @@ inline std::string random_rule_base(Rng& rng, int rules) {
 inline std::string seeded_rule_base(Rng& rng, int seed) {
   const int rules = seed % 10 == 0 ? pick(rng, 65, 90) : pick(rng, 1, 14);
   return random_rule_base(rng, rules);
+}
+
+// A rule base whose rules share their conditions (draw_condition_pool): 4 to 14 rules under test.
+inline std::string shared_conditions_rule_base(Rng& rng) {
+  const ConditionPool pool = draw_condition_pool(rng);
+  return random_rule_base(rng, pick(rng, 4, 14), &pool);
 }
 
 // Fixed rule bases for cases the random ones reach too rarely, compiled by tests/compiled/ as well:

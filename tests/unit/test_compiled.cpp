@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -53,6 +54,16 @@ std::string replaced(std::string text, const std::string& from, const std::strin
   const auto at = text.find(from);
   if (at != std::string::npos) text.replace(at, from.size(), to);
   return text;
+}
+
+// The decision trees in generated code (engine/src/rules/compiled_decision.cpp heads each with
+// "// C conditions, D distinct: ...") that test fewer distinct conditions than their entries have.
+int trees_with_shared_conditions(const std::string& code) {
+  static const std::regex head(R"(// (\d+) conditions, (\d+) distinct: a decision tree)");
+  int count = 0;
+  for (auto it = std::sregex_iterator(code.begin(), code.end(), head); it != std::sregex_iterator(); ++it)
+    count += std::stoi((*it)[2]) < std::stoi((*it)[1]);
+  return count;
 }
 
 std::string read(const std::string& path) {
@@ -158,10 +169,11 @@ TEST_CASE("compiled expressions give the reference machine's result bit for bit,
 
 TEST_CASE("a compiled random rule base fires what the interpreter fires, with direct groups and through the agenda",
           "[compiled][engine]") {
-  int multiword = 0, caps = 0, halts = 0, parameter_changes = 0;
-  for (int seed = 1; seed <= kbc_test::random_seeds; ++seed) {
+  int multiword = 0, caps = 0, halts = 0, parameter_changes = 0, shared_outcomes = 0;
+  for (int seed = 1; seed <= kbc_test::random_seeds + kbc_test::shared_seeds; ++seed) {
     Rng rng(static_cast<unsigned>(seed));
-    const std::string text = kbc_test::seeded_rule_base(rng, seed);
+    const bool plain = seed <= kbc_test::random_seeds;
+    const std::string text = plain ? kbc_test::seeded_rule_base(rng, seed) : kbc_test::shared_conditions_rule_base(rng);
     INFO("seed " << seed << "\n" << text);
     const kbc::CompiledRuleBase* code = kbc_test_random_rules[seed - 1];
     const int cap = pick(rng, 5, 120);
@@ -206,10 +218,14 @@ TEST_CASE("a compiled random rule base fires what the interpreter fires, with di
         for (auto* b : all) b->engine.set_parameter(0, p);
       }
     }
-    multiword += seed % 10 == 0;
+    multiword += plain && seed % 10 == 0;
     parameter_changes += interpreted.engine.parameter(0) != 1 || interpreted.engine.parameter(1) != 0;
+    // A group's or template's decision tree over fewer distinct conditions than its rules test (each
+    // tested once on a path): what the shared-condition bases are for.
+    shared_outcomes += trees_with_shared_conditions(kbc::generate_compiled_rules(interpreted.engine.rules(), "x")) > 0;
   }
   CHECK(multiword == 6);
+  CHECK(shared_outcomes >= kbc_test::shared_seeds * 2 / 3);
   CHECK(caps >= 3);
   CHECK(halts >= 1);
   CHECK(parameter_changes >= 10);

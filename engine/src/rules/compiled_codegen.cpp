@@ -12,11 +12,13 @@
 #include <filesystem>
 #include <iomanip>
 #include <locale>
+#include <map>
 #include <sstream>
 #include <vector>
 
 #include "kbc/rules/compiled.hpp"
 #include "kbc/rules/rule_base.hpp"
+#include "rules/compiled_decision.hpp"
 
 namespace kbc {
 
@@ -191,6 +193,31 @@ std::vector<std::size_t> own_conditions(const Rule& r, std::size_t p) {
   return own;
 }
 
+// A decision tree (compiled_decision.hpp) is given up for the plain tests past this many nodes.
+constexpr int max_decision_nodes = 1024;
+
+// The conditions of a group's rules or a template's patterns, each distinct one once: two are the same
+// when their code is (whatever their source text says), and the first rule's function tests both.
+struct SharedConditions {
+  detail::DecisionList list;
+  std::map<std::string, int> ids;  // per distinct condition's code: its index in list.tests
+
+  void add_entry(const Rule& r, std::size_t rule, const std::vector<std::size_t>& conditions) {
+    std::vector<int> entry;
+    for (std::size_t c : conditions) {
+      std::ostringstream code;
+      code.imbue(std::locale::classic());
+      emit_expression(code, r.conditions[c].test, "f");
+      std::string key = code.str();
+      key.erase(0, key.find('\n') + 1);  // the comment: its source text
+      const auto [at, added] = ids.emplace(std::move(key), static_cast<int>(list.tests.size()));
+      if (added) list.tests.push_back("truthy(r" + std::to_string(rule) + "_if" + std::to_string(c) + "(S, P, nullptr))");
+      entry.push_back(at->second);
+    }
+    list.entries.push_back(std::move(entry));
+  }
+};
+
 // Per template the function computing its patterns' own conditions (CompiledAlpha), with the table
 // entry `{patterns, function}`; `{count, nullptr}` when there are more than 64.
 std::string emit_template_alpha(std::ostringstream& out, const RuleBase& base, std::size_t t) {
@@ -211,16 +238,27 @@ std::string emit_template_alpha(std::ostringstream& out, const RuleBase& base, s
   const std::string id = "t" + std::to_string(t) + "_alpha";
   out << "// ---- template " << comment(base.templates[t].name) << ": which of its patterns a fact passes\n\n";
   out << "std::uint64_t " << id << "(const double* const* S, const double* P, std::uint64_t candidates) noexcept {\n"
-      << "  std::uint64_t passes = 0;\n";
+      << "  (void)S; (void)P;\n  std::uint64_t passes = 0;\n";
+  SharedConditions shared;
   for (std::size_t i = 0; i < patterns.size(); ++i) {
+    out << "  // pattern " << i << ": " << comment(base.rules[patterns[i].rule].name) << ", pattern " << patterns[i].pattern
+        << "\n";
+    shared.add_entry(base.rules[patterns[i].rule], patterns[i].rule, patterns[i].conditions);
+  }
+  // The candidates first: they are the patterns whose bands the fact is in (and not a gated-off rule's).
+  if (auto tree = detail::emit_decision_tree(shared.list, detail::DecisionResult::every, detail::CandidateTest::before,
+                                             max_decision_nodes)) {
+    out << *tree << "}\n\n";
+    return "{" + count + ", " + id + "}";
+  }
+  for (std::size_t i = 0; i < patterns.size(); ++i) {  // too many shared outcomes for a tree: one test after another
     const std::uint64_t bit = std::uint64_t{1} << i;
     out << "  if ((candidates & 0x" << std::hex << bit << std::dec << "ull)";
     for (std::size_t c : patterns[i].conditions)
       out << "\n      && truthy(r" << patterns[i].rule << "_if" << c << "(S, P, nullptr))";
-    out << ")\n    passes |= 0x" << std::hex << bit << std::dec << "ull;  // " << comment(base.rules[patterns[i].rule].name)
-        << ", pattern " << patterns[i].pattern << "\n";
+    out << ")\n    passes |= 0x" << std::hex << bit << std::dec << "ull;\n";
   }
-  out << "  (void)S; (void)P;\n  return passes;\n}\n\n";
+  out << "  return passes;\n}\n\n";
   return "{" + count + ", " + id + "}";
 }
 
@@ -337,15 +375,35 @@ std::string generate_compiled_rules(const RuleBase& base, std::string_view symbo
     out << "const int " << id << "_rules[] = {";
     for (std::size_t i = 0; i < order.size(); ++i) out << (i ? ", " : "") << order[i];
     out << "};\n";
-    out << "int " << id << "_best(const double* const* S, const double* P, std::uint64_t candidates) noexcept {\n";
+    out << "int " << id << "_best(const double* const* S, const double* P, std::uint64_t candidates) noexcept {\n"
+        << "  (void)S; (void)P;\n";
+    SharedConditions shared;
+    bool one_template = true;  // then a fact with a candidate is of it, and every rule's conditions read it
     for (std::size_t i = 0; i < order.size(); ++i) {
       const Rule& r = base.rules[order[i]];
-      out << "  if ((candidates & 0x" << std::hex << (std::uint64_t{1} << i) << std::dec << "ull)";
-      for (std::size_t c = 0; c < r.conditions.size(); ++c)
-        out << "\n      && truthy(r" << order[i] << "_if" << c << "(S, P, nullptr))";
-      out << ")\n    return " << i << ";  // " << comment(r.name) << "\n";
+      one_template = one_template && r.patterns[0].template_index == base.rules[order[0]].patterns[0].template_index;
+      out << "  // " << i << ": " << comment(r.name) << "\n";
+      std::vector<std::size_t> all(r.conditions.size());
+      for (std::size_t c = 0; c < all.size(); ++c) all[c] = c;
+      shared.add_entry(r, static_cast<std::size_t>(order[i]), all);
     }
-    out << "  (void)S; (void)P;\n  return -1;\n}\n\n";
+    // Nearly every rule is a candidate (those that fired on the fact since it last changed and those
+    // whose gate is shut are not), so with one template its bit is tested once its conditions hold.
+    const auto candidate = one_template ? detail::CandidateTest::after : detail::CandidateTest::before;
+    if (one_template) out << "  if (!candidates) return -1;\n";
+    if (auto tree = detail::emit_decision_tree(shared.list, detail::DecisionResult::first, candidate, max_decision_nodes)) {
+      out << *tree;
+    } else {  // too many shared outcomes for a tree: one rule after another
+      for (std::size_t i = 0; i < order.size(); ++i) {
+        const Rule& r = base.rules[order[i]];
+        out << "  if ((candidates & 0x" << std::hex << (std::uint64_t{1} << i) << std::dec << "ull)";
+        for (std::size_t c = 0; c < r.conditions.size(); ++c)
+          out << "\n      && truthy(r" << order[i] << "_if" << c << "(S, P, nullptr))";
+        out << ")\n    return " << i << ";\n";
+      }
+      out << "  return -1;\n";
+    }
+    out << "}\n\n";
     groups.push_back("{" + std::to_string(order.size()) + ", " + id + "_rules, " + id + "_best}");
   }
   std::vector<std::string> templates;

@@ -1,0 +1,120 @@
+// emit_decision_tree() (compiled_decision.hpp): a node per (entry, known outcomes), written once with a
+// label, reached by goto.
+#include "rules/compiled_decision.hpp"
+
+#include <cstdint>
+#include <map>
+#include <sstream>
+
+namespace kbc::detail {
+
+namespace {
+
+enum Known : char { unknown = '.', holds = 'T', fails = 'F' };  // per condition, in a node's `known`
+
+class TreeWriter {
+ public:
+  TreeWriter(const DecisionList& list, DecisionResult result, CandidateTest candidate, int max_nodes)
+      : list_(list), result_(result), candidate_(candidate), max_nodes_(max_nodes), last_use_(list.tests.size(), -1) {
+    for (std::size_t e = 0; e < list.entries.size(); ++e)
+      for (int c : list.entries[e]) last_use_[static_cast<std::size_t>(c)] = static_cast<int>(e);
+  }
+
+  std::optional<std::string> write() {
+    std::size_t conditions = 0;
+    for (const auto& entry : list_.entries) conditions += entry.size();
+    out_ << "  // " << conditions << " conditions, " << list_.tests.size() << " distinct: ";
+    const std::size_t header = out_.tellp();
+    if (node(0, std::string(list_.tests.size(), unknown)) == end) out_ << "  " << jump(end) << "\n";
+    for (std::size_t n = 0; n < nodes_.size() && !too_many_; ++n) write_node(static_cast<int>(n));
+    if (too_many_) return std::nullopt;
+    std::string text = out_.str();
+    return text.insert(header, "a decision tree of " + std::to_string(nodes_.size()) + " nodes\n");
+  }
+
+ private:
+  struct Node {
+    int entry;
+    std::string known;
+  };
+  static constexpr int end = -1;  // past the last entry
+
+  // The node for testing from entry `i` on with `known`: the entries a known failure rules out skipped,
+  // the outcomes no entry from there on tests forgotten (so that nodes that agree are one).
+  int node(int i, std::string known) {
+    const int n = static_cast<int>(list_.entries.size());
+    while (i < n && ruled_out(i, known)) ++i;
+    if (i == n) return end;
+    for (std::size_t c = 0; c < known.size(); ++c)
+      if (last_use_[c] < i) known[c] = unknown;
+    const auto [at, added] = ids_.emplace(std::to_string(i) + ":" + known, static_cast<int>(nodes_.size()));
+    if (added) {
+      nodes_.push_back({i, std::move(known)});
+      too_many_ = too_many_ || static_cast<int>(nodes_.size()) > max_nodes_;
+    }
+    return at->second;
+  }
+
+  bool ruled_out(int i, const std::string& known) const {
+    for (int c : list_.entries[static_cast<std::size_t>(i)])
+      if (known[static_cast<std::size_t>(c)] == fails) return true;
+    return false;
+  }
+
+  std::string jump(int to) const {
+    if (to != end) return "goto N" + std::to_string(to) + ";";
+    return result_ == DecisionResult::first ? "return -1;" : "return passes;";
+  }
+
+  void write_node(int n) {
+    const int i = nodes_[static_cast<std::size_t>(n)].entry;
+    std::string known = nodes_[static_cast<std::size_t>(n)].known;  // a copy: node() may grow nodes_
+    const std::string bit = "0x" + hex(std::uint64_t{1} << i) + "ull";
+    if (n > 0) out_ << "N" << n << ":;\n";  // the first node is where the function starts; nothing jumps to it
+    if (candidate_ == CandidateTest::before)
+      out_ << "  if (!(candidates & " << bit << ")) " << jump(node(i + 1, known)) << "\n";
+    for (int c : list_.entries[static_cast<std::size_t>(i)]) {
+      char& k = known[static_cast<std::size_t>(c)];
+      if (k == holds) continue;  // tested on the way here, or earlier in this entry
+      k = fails;
+      out_ << "  if (!(" << list_.tests[static_cast<std::size_t>(c)] << ")) " << jump(node(i + 1, known)) << "\n";
+      k = holds;
+    }
+    const bool tested = candidate_ == CandidateTest::before;
+    if (result_ == DecisionResult::first) {
+      if (tested) {
+        out_ << "  return " << i << ";\n";
+        return;
+      }
+      out_ << "  if (candidates & " << bit << ") return " << i << ";\n";
+    } else {
+      out_ << "  " << (tested ? "" : "if (candidates & " + bit + ") ") << "passes |= " << bit << ";\n";
+    }
+    out_ << "  " << jump(node(i + 1, known)) << "\n";
+  }
+
+  static std::string hex(std::uint64_t v) {
+    std::ostringstream s;
+    s << std::hex << v;
+    return s.str();
+  }
+
+  const DecisionList& list_;
+  const DecisionResult result_;
+  const CandidateTest candidate_;
+  const int max_nodes_;
+  std::vector<int> last_use_;  // per condition: the last entry that tests it
+  std::vector<Node> nodes_;
+  std::map<std::string, int> ids_;
+  bool too_many_ = false;
+  std::ostringstream out_;
+};
+
+}  // namespace
+
+std::optional<std::string> emit_decision_tree(const DecisionList& list, DecisionResult result, CandidateTest candidate,
+                                              int max_nodes) {
+  return TreeWriter(list, result, candidate, max_nodes).write();
+}
+
+}  // namespace kbc::detail
