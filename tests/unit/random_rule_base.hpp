@@ -133,7 +133,7 @@ inline std::string shared_conditions_rule_base(Rng& rng) {
 // a one-word direct group beside one of more than 64 rules (so a fact's masks are two words apart), whose
 // rule fires without changing its fact: refraction, not a firing cap, must end the group; a group whose
 // host function may turn the trace or a deadline check on; rules whose writes show how changes are dated;
-// a join whose pass bit a parameter change retests.
+// a join whose pass bit a parameter change retests; a group too wide for a decision tree.
 inline std::vector<std::string> fixed_rule_bases() {
   std::ostringstream out;
   out << "kbc: 1\nname: strides\ntemplates:\n  t: {a: 0, b: 0}\ngroups: [big, small]\nrules:\n";
@@ -212,7 +212,20 @@ rules:
     then:
       - call: note(x.b)
 )yaml";
-  return {out.str(), switches, dating, passes};
+  // Sixty rules in one group drawing three conditions each from twelve: too many distinct outcomes for
+  // a decision tree (compiled_decision.hpp; over 10 000 nodes), so the group's test and the template's
+  // pass bits are compiled as plain tests one rule after another. Each rule that holds fires once after
+  // a change (the first sets x.d, the others change nothing), so a group's run ends with none left.
+  std::ostringstream wide;
+  wide << "kbc: 1\nname: wide\ntemplates:\n  t: {a: 0, b: 0, c: 0, d: 0}\ngroups: [many]\nrules:\n";
+  auto pooled = [](int k) {
+    const char* form[] = {"x.a > ", "x.b < ", "x.c != "};
+    return form[k / 4] + std::to_string(k % 4);
+  };
+  for (int i = 0; i < 60; ++i)
+    wide << "  - name: w" << i << "\n    group: many\n    match: {x: t}\n    if: [" << pooled(i * 5 % 12) << ", "
+         << pooled((i * 7 + 3) % 12) << ", " << pooled((i * 11 + 8) % 12) << "]\n    then: [set: {x.d: 1}]\n";
+  return {out.str(), switches, dating, passes, wide.str()};
 }
 
 }  // namespace kbc_test

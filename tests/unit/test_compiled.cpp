@@ -327,6 +327,38 @@ TEST_CASE("a pass bit retested after a parameter change reads the slots as they 
   require_same(*interpreted, {}, *compiled_agenda, {});
 }
 
+TEST_CASE("a group too wide for a decision tree is compiled as plain tests and fires what the interpreter fires",
+          "[compiled][engine]") {
+  ThreeWays w(4);  // "wide"
+  auto& [interpreted, compiled, compiled_agenda] = w.all;
+  const std::string code = kbc::generate_compiled_rules(interpreted->engine.rules(), "wide");
+  CHECK(code.find("int g0_best(") != std::string::npos);  // the group is compiled...
+  CHECK(code.find("a decision tree of") == std::string::npos);  // ...and the template too, without trees
+  const int t = interpreted->tpl("t");
+  kbc::FactId facts[3] = {kbc::no_fact, kbc::no_fact, kbc::no_fact};
+  for (auto* b : w.all) {
+    b->engine.set_tracing(true);
+    for (auto& f : facts) f = b->engine.assert_fact(t);
+  }
+  int firings = 0, finished = 0;
+  for (int run = 0; run < 120; ++run) {  // a, b, c of one fact through -1..4, -1..4, 0..3
+    INFO("run " << run);
+    const kbc::FactId f = facts[run % 3];
+    for (auto* b : w.all) {
+      b->engine.set_slot(f, 0, run % 6 - 1);
+      b->engine.set_slot(f, 1, run / 6 % 6 - 1);
+      b->engine.set_slot(f, 2, run / 36 % 4);
+    }
+    const kbc::RunResult ri = interpreted->engine.run(), rc = compiled->engine.run(), ra = compiled_agenda->engine.run();
+    require_same(*interpreted, ri, *compiled, rc);
+    require_same(*interpreted, ri, *compiled_agenda, ra);
+    firings += ri.firings;
+    finished += ri.status == kbc::RunStatus::finished;  // ended with no rule left to fire, not at the cap
+  }
+  CHECK(firings > 120);
+  CHECK(finished == 120);
+}
+
 TEST_CASE("the engine runs compiled code only for a rule base with its fingerprint", "[compiled]") {
   const std::string paper = read(std::string(KBC_SOURCE_DIR) + "/rules/paper.yaml");
   REQUIRE_FALSE(paper.empty());
