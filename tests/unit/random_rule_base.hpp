@@ -97,8 +97,8 @@ inline std::string random_rule_base(Rng& rng, int rules, const ConditionPool* po
     const int conditions = pick(rng, 0, 3);
     if (conditions > 0) {
       out << "    if:\n";
+      const std::vector<std::string>* from = pool ? (on_t ? &pool->t : &pool->u) : nullptr;
       for (int c = 0; c < conditions; ++c) {
-        const std::vector<std::string>* from = pool ? (on_t ? &pool->t : &pool->u) : nullptr;
         const std::string text = from ? (*from)[static_cast<std::size_t>(pick(rng, 0, static_cast<int>(from->size()) - 1))]
                                       : condition(rng, on_t);
         out << "      - \"" << text << "\"\n";

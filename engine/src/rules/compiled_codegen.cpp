@@ -13,6 +13,7 @@
 #include <iomanip>
 #include <locale>
 #include <map>
+#include <numeric>
 #include <sstream>
 #include <vector>
 
@@ -246,19 +247,9 @@ std::string emit_template_alpha(std::ostringstream& out, const RuleBase& base, s
     shared.add_entry(base.rules[patterns[i].rule], patterns[i].rule, patterns[i].conditions);
   }
   // The candidates first: they are the patterns whose bands the fact is in (and not a gated-off rule's).
-  if (auto tree = detail::emit_decision_tree(shared.list, detail::DecisionResult::every, detail::CandidateTest::before,
-                                             max_decision_nodes)) {
-    out << *tree << "}\n\n";
-    return "{" + count + ", " + id + "}";
-  }
-  for (std::size_t i = 0; i < patterns.size(); ++i) {  // too many shared outcomes for a tree: one test after another
-    const std::uint64_t bit = std::uint64_t{1} << i;
-    out << "  if ((candidates & 0x" << std::hex << bit << std::dec << "ull)";
-    for (std::size_t c : patterns[i].conditions)
-      out << "\n      && truthy(r" << patterns[i].rule << "_if" << c << "(S, P, nullptr))";
-    out << ")\n    passes |= 0x" << std::hex << bit << std::dec << "ull;\n";
-  }
-  out << "  return passes;\n}\n\n";
+  out << detail::emit_decision_tests(shared.list, detail::DecisionResult::every, detail::CandidateTest::before,
+                                     max_decision_nodes)
+      << "}\n\n";
   return "{" + count + ", " + id + "}";
 }
 
@@ -384,25 +375,14 @@ std::string generate_compiled_rules(const RuleBase& base, std::string_view symbo
       one_template = one_template && r.patterns[0].template_index == base.rules[order[0]].patterns[0].template_index;
       out << "  // " << i << ": " << comment(r.name) << "\n";
       std::vector<std::size_t> all(r.conditions.size());
-      for (std::size_t c = 0; c < all.size(); ++c) all[c] = c;
+      std::iota(all.begin(), all.end(), std::size_t{0});
       shared.add_entry(r, static_cast<std::size_t>(order[i]), all);
     }
     // Nearly every rule is a candidate (those that fired on the fact since it last changed and those
     // whose gate is shut are not), so with one template its bit is tested once its conditions hold.
-    const auto candidate = one_template ? detail::CandidateTest::after : detail::CandidateTest::before;
-    if (one_template) out << "  if (!candidates) return -1;\n";
-    if (auto tree = detail::emit_decision_tree(shared.list, detail::DecisionResult::first, candidate, max_decision_nodes)) {
-      out << *tree;
-    } else {  // too many shared outcomes for a tree: one rule after another
-      for (std::size_t i = 0; i < order.size(); ++i) {
-        const Rule& r = base.rules[order[i]];
-        out << "  if ((candidates & 0x" << std::hex << (std::uint64_t{1} << i) << std::dec << "ull)";
-        for (std::size_t c = 0; c < r.conditions.size(); ++c)
-          out << "\n      && truthy(r" << order[i] << "_if" << c << "(S, P, nullptr))";
-        out << ")\n    return " << i << ";\n";
-      }
-      out << "  return -1;\n";
-    }
+    out << detail::emit_decision_tests(shared.list, detail::DecisionResult::first,
+                                       one_template ? detail::CandidateTest::after : detail::CandidateTest::before,
+                                       max_decision_nodes);
     out << "}\n\n";
     groups.push_back("{" + std::to_string(order.size()) + ", " + id + "_rules, " + id + "_best}");
   }

@@ -1,14 +1,21 @@
-// emit_decision_tree() (compiled_decision.hpp): a node per (entry, known outcomes), written once with a
-// label, reached by goto.
+// emit_decision_tests() (compiled_decision.hpp): a node per (entry, known outcomes), written once with a
+// label, reached by goto; the plain tests when there would be too many.
 #include "rules/compiled_decision.hpp"
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <sstream>
 
 namespace kbc::detail {
 
 namespace {
+
+std::string hex(std::uint64_t v) {
+  std::ostringstream s;
+  s << std::hex << v;
+  return s.str();
+}
 
 enum Known : char { unknown = '.', holds = 'T', fails = 'F' };  // per condition, in a node's `known`
 
@@ -20,17 +27,15 @@ class TreeWriter {
       for (int c : list.entries[e]) last_use_[static_cast<std::size_t>(c)] = static_cast<int>(e);
   }
 
+  // The tree's statements, or nothing past max_nodes nodes.
   std::optional<std::string> write() {
-    std::size_t conditions = 0;
-    for (const auto& entry : list_.entries) conditions += entry.size();
-    out_ << "  // " << conditions << " conditions, " << list_.tests.size() << " distinct: ";
-    const std::size_t header = out_.tellp();
+    if (candidate_ == CandidateTest::after) out_ << "  if (!candidates) " << jump(end) << "\n";
     if (node(0, std::string(list_.tests.size(), unknown)) == end) out_ << "  " << jump(end) << "\n";
     for (std::size_t n = 0; n < nodes_.size() && !too_many_; ++n) write_node(static_cast<int>(n));
     if (too_many_) return std::nullopt;
-    std::string text = out_.str();
-    return text.insert(header, "a decision tree of " + std::to_string(nodes_.size()) + " nodes\n");
+    return out_.str();
   }
+  int nodes() const { return static_cast<int>(nodes_.size()); }
 
  private:
   struct Node {
@@ -93,12 +98,6 @@ class TreeWriter {
     out_ << "  " << jump(node(i + 1, known)) << "\n";
   }
 
-  static std::string hex(std::uint64_t v) {
-    std::ostringstream s;
-    s << std::hex << v;
-    return s.str();
-  }
-
   const DecisionList& list_;
   const DecisionResult result_;
   const CandidateTest candidate_;
@@ -110,11 +109,31 @@ class TreeWriter {
   std::ostringstream out_;
 };
 
+// Each entry's bit, then its conditions, one entry after another.
+std::string plain_tests(const DecisionList& list, DecisionResult result) {
+  std::ostringstream out;
+  for (std::size_t i = 0; i < list.entries.size(); ++i) {
+    const std::string bit = "0x" + hex(std::uint64_t{1} << i) + "ull";
+    out << "  if ((candidates & " << bit << ")";
+    for (int c : list.entries[i]) out << "\n      && " << list.tests[static_cast<std::size_t>(c)];
+    out << ")\n    " << (result == DecisionResult::first ? "return " + std::to_string(i) : "passes |= " + bit) << ";\n";
+  }
+  out << (result == DecisionResult::first ? "  return -1;\n" : "  return passes;\n");
+  return out.str();
+}
+
 }  // namespace
 
-std::optional<std::string> emit_decision_tree(const DecisionList& list, DecisionResult result, CandidateTest candidate,
-                                              int max_nodes) {
-  return TreeWriter(list, result, candidate, max_nodes).write();
+std::string emit_decision_tests(const DecisionList& list, DecisionResult result, CandidateTest candidate, int max_nodes) {
+  std::size_t conditions = 0;
+  for (const auto& entry : list.entries) conditions += entry.size();
+  const std::string head = "  // " + std::to_string(conditions) + " conditions, " + std::to_string(list.tests.size()) +
+                           " distinct: ";
+  TreeWriter tree(list, result, candidate, max_nodes);
+  if (auto statements = tree.write())
+    return head + "a decision tree of " + std::to_string(tree.nodes()) + " nodes\n" + *statements;
+  return head + "plain tests (a decision tree would have more than " + std::to_string(max_nodes) + " nodes)\n" +
+         plain_tests(list, result);
 }
 
 }  // namespace kbc::detail

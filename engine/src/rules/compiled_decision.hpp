@@ -8,10 +8,10 @@
 // ones, so a condition known to be false rules out every later entry that has it, and one known to be
 // true is not tested again. The tree's nodes are (next entry, what is known about the conditions the
 // entries from there on test); nodes that agree are shared, so it grows with the number of distinct
-// outcomes that matter, not exponentially, and emit_decision_tree() gives up past `max_nodes`.
+// outcomes that matter, not exponentially; past `max_nodes` nodes emit_decision_tests() writes the plain
+// tests instead, one entry after another.
 #pragma once
 
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,10 +35,11 @@ enum class CandidateTest {
   before,  // an entry's bit in `candidates` is tested before its conditions: no entry outside it is tested
   after,   // only once its conditions hold: fewer tests when nearly every entry is a candidate, but every
            // entry's conditions may be tested, so they must all be valid on any input that has a candidate
+           // (with no candidate at all, nothing is tested)
 };
 
-// The statements, indented by two spaces, or nothing when the tree would have more than max_nodes nodes.
-std::optional<std::string> emit_decision_tree(const DecisionList& list, DecisionResult result, CandidateTest candidate,
-                                              int max_nodes);
+// The statements, indented by two spaces, headed by a comment "// C conditions, D distinct: a decision
+// tree of N nodes" (or ": plain tests" past max_nodes nodes, where each entry's bit comes first).
+std::string emit_decision_tests(const DecisionList& list, DecisionResult result, CandidateTest candidate, int max_nodes);
 
 }  // namespace kbc::detail
