@@ -168,6 +168,31 @@ TEST_CASE("without --realtime the JSON says so", "[counts]") {
   CHECK(kbc::bench::bench_json(report).find("\"realtime\": null") != std::string::npos);
 }
 
+TEST_CASE("the machine floor is timed in the same loop, allocates nothing, and can be left out", "[counts]") {
+  const kbc::Scenario s = scenario("paper_linear_sine", "oracle");
+  const auto with = bench(s, 300);
+  CHECK(with.has_machine_floor);
+  CHECK(with.machine_floor_allocations == 0);
+  CHECK(with.machine_floor.median > 0);  // a time was taken for it (not a bound on one)
+  CHECK(kbc::bench::bench_json(with).find("\"machine_floor\": {\"us_per_step\": {\"median\": ") != std::string::npos);
+  kbc::bench::BenchReport bad = with;
+  bad.machine_floor_allocations = 1;
+  CHECK(kbc::bench::check_counts(bad).size() == kbc::bench::check_counts(with).size() + 1);
+
+  kbc::bench::BenchOptions options;
+  options.steps = 300;
+  options.warmup = 50;
+  options.runner = false;
+  options.load_repeats = 1;
+  options.machine_floor = false;
+  kbc::Diagnostics d;
+  const auto without = kbc::bench::run_bench(s, options, d);
+  REQUIRE(without);
+  CHECK_FALSE(without->has_machine_floor);
+  CHECK(kbc::bench::bench_json(*without).find("\"machine_floor\": null") != std::string::npos);
+  CHECK(without->reference_mismatches == 0);  // the other loops decide as before
+}
+
 TEST_CASE("the count check fails when it must", "[counts]") {
   SECTION("a rule that decides differently from the hand-written search is caught") {
     kbc::Scenario s = scenario("paper_linear_sine", "oracle");

@@ -3,7 +3,8 @@
 # a plain loop of about 1 µs of arithmetic per iteration (writing PAGES pages of a buffer in each, 0 by
 # default), timed like kbc bench times a step. Prints the median iteration, the iterations over 10 µs,
 # and that count per µs of measured time, the figure to compare with kbc bench's over_10us / (steps ×
-# median) of the same minute.
+# median) of the same minute; then the longest iteration and those over 50 µs, to hold kbc bench's max
+# against (a loop that allocates, locks and calls nothing: what this machine does to any 1 µs step).
 #   tools/bench/stall_probe.sh [PAGES] [ITERATIONS]      (defaults 0 and 400000; needs g++)
 set -eu
 PAGES=${1:-0}
@@ -31,12 +32,13 @@ int main(int argc, char** argv) {
     const auto t1 = Clock::now();
     t.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
   }
-  long over = 0;
+  long over = 0, over50 = 0;
   double total = 0;
-  for (double v : t) { over += v > 10; total += v; }
+  for (double v : t) { over += v > 10; over50 += v > 50; total += v; }
   std::sort(t.begin(), t.end());
-  std::printf("stall_probe: %d written pages, %ld iterations: median %.3f us, %ld over 10 us, %.4f %% per us of measured time\n",
-              pages, iterations, t[t.size() / 2], over, 100.0 * static_cast<double>(over) / total);
+  std::printf("stall_probe: %d written pages, %ld iterations: median %.3f us, %ld over 10 us, %.4f %% per us of measured time; "
+              "max %.1f us, %ld over 50 us\n",
+              pages, iterations, t[t.size() / 2], over, 100.0 * static_cast<double>(over) / total, t.back(), over50);
 }
 CPP
 g++ -O2 -o "$DIR/probe" "$DIR/probe.cpp"

@@ -200,6 +200,7 @@ std::optional<BenchReport> run_bench(const Scenario& scenario_in, const BenchOpt
 
   loops.plant = plant;
   loops.base_axes = base_axes;
+  loops.machine_floor = options.machine_floor;
   report.realtime.requested = options.realtime;
   measure(scenario, loops, report);
   return report;

@@ -50,6 +50,7 @@ struct BenchOptions {
   int load_repeats = 21;
   std::string dump_path;  // write every sample (plant state, desired, target, reference) for CLIPS
   bool realtime = false;  // measure under mlockall, one pinned CPU and SCHED_FIFO (bench_realtime.hpp)
+  bool machine_floor = true;  // also time the machine floor (bench_measure.hpp) in the same loop
 };
 
 struct BenchReport {
@@ -67,6 +68,12 @@ struct BenchReport {
   bool has_plain = false;
   LoopFigures plain;
   double ratio_to_plain = 0;       // medians
+  // The machine floor (bench_measure.hpp), timed in the same loop: what this machine does to a step of
+  // about a microsecond that allocates, locks and calls nothing. Its max and its steps over 10 and 50 us
+  // bound from below what any loop's can be in this run.
+  bool has_machine_floor = false;
+  Percentiles machine_floor;
+  std::size_t machine_floor_allocations = 0;
   long plain_mismatches = 0;       // samples where the two engines chose different references
   // Agreement of the two loops on every sample (warm-up included).
   double max_reference_difference = 0;

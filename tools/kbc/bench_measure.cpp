@@ -13,6 +13,11 @@
 
 namespace kbc::bench {
 
+void machine_floor_work() noexcept {
+  volatile double x = 1;
+  for (int i = 0; i < 200; ++i) x = x * 1.0000001 + 1e-9;
+}
+
 void measure(const Scenario& scenario, BenchLoops& loops, BenchReport& report) {
   const Subsystem* plant = loops.plant.get();
   Controller* controller = loops.controller.get();
@@ -31,11 +36,12 @@ void measure(const Scenario& scenario, BenchLoops& loops, BenchReport& report) {
   if (plain) track(plain->predictor_state(), state.get());
 
   std::vector<double> y(axes), r_engine(axes), r_hand(axes), r_plain(axes), desired(axes), target(axes);
-  std::vector<double> t_engine, t_hand, t_plain;
+  std::vector<double> t_engine, t_hand, t_plain, t_floor;
   t_engine.reserve(steps);
   t_hand.reserve(steps);
   if (plain) t_plain.reserve(steps);
-  std::size_t alloc_plain = 0;
+  if (loops.machine_floor) t_floor.reserve(steps);
+  std::size_t alloc_plain = 0, alloc_floor = 0;
   long iterations_engine = 0, iterations_hand = 0, firings_engine = 0, firings_hand = 0;
   long predictions_engine = 0, predictions_hand = 0;
   std::size_t alloc_engine = 0, alloc_hand = 0;
@@ -49,7 +55,7 @@ void measure(const Scenario& scenario, BenchLoops& loops, BenchReport& report) {
     }
     const SampleInput input{k, y.data(), desired.data(), target.data()};
     const bool measured = k >= report.warmup;
-    double us_engine = 0, us_hand = 0, us_plain = 0;
+    double us_engine = 0, us_hand = 0, us_plain = 0, us_floor = 0;
     StepStatus status = StepStatus::ok;
     // One loop's step, timed, with its heap allocations counted after warm-up.
     auto timed = [measured](auto&& step, double& us, std::size_t& allocations) {
@@ -63,16 +69,20 @@ void measure(const Scenario& scenario, BenchLoops& loops, BenchReport& report) {
     auto engine_step = [&] { timed([&] { status = controller->step(input, r_engine.data()); }, us_engine, alloc_engine); };
     auto hand_step = [&] { timed([&] { hand->step(input, r_hand.data()); }, us_hand, alloc_hand); };
     auto plain_step = [&] { timed([&] { plain->step(input, r_plain.data()); }, us_plain, alloc_plain); };
+    auto floor_step = [&] { timed([] { machine_floor_work(); }, us_floor, alloc_floor); };
     // Alternate which loop runs first, so that none always finds the caches warmed by another.
     if (k % 2 == 0) {
       engine_step();
       if (plain) plain_step();
       if (hand) hand_step();
+      if (loops.machine_floor) floor_step();
     } else {
+      if (loops.machine_floor) floor_step();
       if (hand) hand_step();
       if (plain) plain_step();
       engine_step();
     }
+    if (measured && loops.machine_floor) t_floor.push_back(us_floor);
     if (plain) {
       for (int a = 0; a < axes; ++a)
         if (!(std::fabs(r_engine[a] - r_plain[a]) <= 1e-9 * (1 + std::fabs(r_engine[a])))) ++report.plain_mismatches;
@@ -136,6 +146,11 @@ void measure(const Scenario& scenario, BenchLoops& loops, BenchReport& report) {
     report.plain.allocations = alloc_plain;
     report.plain.allocations_per_step = static_cast<double>(alloc_plain) / n;
     report.ratio_to_plain = report.engine.us_per_step.median / report.plain.us_per_step.median;
+  }
+  if (loops.machine_floor) {
+    report.has_machine_floor = true;
+    report.machine_floor = percentiles(t_floor);
+    report.machine_floor_allocations = alloc_floor;
   }
   if (hand) {
     fill(report.hand_written, t_hand, alloc_hand, iterations_hand, firings_hand, predictions_hand);

@@ -18,7 +18,13 @@ struct BenchLoops {
   std::unique_ptr<Controller> plain;            // the rule base without the irrelevant rules, or null
   std::unique_ptr<HandWrittenController> hand;  // the hand-written search, or null
   std::ofstream dump;                           // every sample, when open (--dump)
+  bool machine_floor = false;                   // time machine_floor_work() too
 };
+
+// The machine floor's step: 200 dependent multiply-adds on a volatile (about 0.9 us here), allocating,
+// locking and calling nothing, the work of tools/bench/stall_probe.sh's loop. Timed in the same loop as
+// the control steps, its max is what this machine does to any step of that length in the same run.
+void machine_floor_work() noexcept;
 
 // Runs scenario.steps samples; the first report.warmup are not measured.
 void measure(const Scenario& scenario, BenchLoops& loops, BenchReport& report);

@@ -109,6 +109,12 @@ std::string bench_json(const BenchReport& r) {
       << ", \"mean\": " << num(r.plain.us_per_step.mean) << "}, \"allocations\": " << r.plain.allocations
       << ", \"reference_mismatches\": " << r.plain_mismatches << "},\n"
       << "  \"ratio_to_without_irrelevant_rules\": " << num(r.ratio_to_plain) << ",\n";
+  if (r.has_machine_floor)
+    o << "  \"machine_floor\": {\"us_per_step\": " << percentiles_json(r.machine_floor)
+      << ", \"allocations\": " << r.machine_floor_allocations
+      << ", \"work\": \"200 dependent multiply-adds on a volatile, timed in the same loop\"},\n";
+  else
+    o << "  \"machine_floor\": null,\n";
   realtime_json(o, r.realtime);
   o << "  \"load_ms\": " << num(r.load_ms) << ",\n"
     << "  \"load_cpu_ms\": " << num(r.load_cpu_ms) << ",\n";
@@ -150,6 +156,13 @@ void print_bench_table(std::ostream& out, const BenchReport& r) {
   } else {
     out << "\nno hand-written comparison: " << r.hand_written_absent << "\n";
   }
+  if (r.has_machine_floor) {
+    const Percentiles& f = r.machine_floor;
+    out << std::fixed << std::setprecision(3) << "machine floor (200 multiply-adds, timed in the same loop): median "
+        << f.median << ", p99 " << f.p99 << ", max " << f.max << " us; " << f.over_10us << " steps over 10 us, "
+        << f.over_50us << " over 50 us (engine: " << r.engine.us_per_step.over_10us << " and "
+        << r.engine.us_per_step.over_50us << ")\n";
+  }
   if (r.has_plain)
     out << std::fixed << std::setprecision(3) << "without the irrelevant rules, side by side: " << r.plain.us_per_step.median
         << " us per step (median); ratio " << std::setprecision(2) << r.ratio_to_plain << ", " << r.plain_mismatches
@@ -187,6 +200,9 @@ std::vector<std::string> check_counts(const BenchReport& r) {
         " faulted");
   if (r.has_plain && r.plain_mismatches)
     say(std::to_string(r.plain_mismatches) + " references differ from those of the rule base without the irrelevant rules");
+  if (r.has_machine_floor && r.machine_floor_allocations)
+    say(std::to_string(r.machine_floor_allocations) + " heap allocations counted around the machine floor's steps "
+        "(the counting itself allocates?)");
   if (r.has_plain && r.plain.allocations)
     say(std::to_string(r.plain.allocations) + " heap allocations in the rule base without the irrelevant rules");
   if (r.has_hand_written) {

@@ -14,7 +14,7 @@ struct BenchArgs {
   std::vector<std::string> sets;
   long steps = 0, warmup = -1;
   int axes = 0, irrelevant = 0;
-  bool check = false, no_hand = false, no_runner = false, realtime = false;
+  bool check = false, no_hand = false, no_runner = false, realtime = false, no_floor = false;
 };
 
 int bench(const BenchArgs& args) {
@@ -33,6 +33,7 @@ int bench(const BenchArgs& args) {
   options.runner = !args.no_runner;
   options.dump_path = args.dump;
   options.realtime = args.realtime;
+  options.machine_floor = !args.no_floor;
   Diagnostics run_diagnostics;
   auto report = bench::run_bench(*scenario, options, run_diagnostics);
   if (!report) return exit_for(run_diagnostics);
@@ -53,7 +54,9 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->footer(
       "Per control step (predictor update + the whole rule-based search + the reference): median, p99 and max\n"
       "time in us, search iterations, rule firings and heap allocations after warm-up; the same for a\n"
-      "hand-written C++ search run in the same process on the same samples, and the ratio engine / hand-written.\n"
+      "hand-written C++ search run in the same process on the same samples, and the ratio engine / hand-written;\n"
+      "and the machine floor, about 1 us of plain arithmetic timed in the same loop: what this machine does to\n"
+      "any step of that length (its max and its steps over 10 and 50 us bound every loop's from below).\n"
       "Times are for reading; --check checks counts only (exit 1 on allocations, counts out of bounds or a\n"
       "disagreement with the hand-written search).\n"
       "Examples:\n"
@@ -76,6 +79,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--dump", args->dump, "Write every sample (plant state, desired, target, reference) to this file");
   cmd->add_flag("--no-hand-written", args->no_hand, "Do not run the hand-written search");
   cmd->add_flag("--no-runner", args->no_runner, "Do not time the scenario runner end to end");
+  cmd->add_flag("--no-machine-floor", args->no_floor,
+                "Do not time the machine floor (about 1 us of arithmetic per step, timed in the same loop)");
   cmd->add_flag("--realtime", args->realtime,
                 "Measure locked in memory (mlockall), pinned to one CPU, under SCHED_FIFO; needs root or CAP_SYS_NICE");
   cmd->add_flag("--check", args->check, "Exit 1 unless the counts hold (0 allocations, bounds, agreement)");
