@@ -5,7 +5,9 @@
 #   tools/bench/clips_vs_kbc.sh [KBC] [STEPS]        (defaults: build/release/tools/kbc 20000)
 # kbc runs the closed loop and dumps every sample (plant state, Xd(k), Xd(k+1), its reference);
 # CLIPS replays the samples and decides each one. Prints the time per sample of both, the ratio,
-# and whether every chosen reference and iteration count agrees; exits 1 when one does not.
+# and whether every chosen reference and iteration count agrees; exits 1 when one does not. kbc's
+# hand-written search runs in the same kbc process on the same samples, so the ratio CLIPS / hand-
+# written, printed too, is the most any engine doing that search with that predictor could reach.
 # Times: kbc's are wall clock per control step (predictor included); CLIPS's (time) is the process's
 # CPU time (it does not advance while the process is descheduled), summed around assert + run (the
 # prediction, a CLIPS function, included). So the ratio uses kbc's median, which excludes the
@@ -21,7 +23,7 @@ OUT=$(mktemp -d)
 trap 'rm -rf "$OUT"' EXIT
 
 "$KBC" bench "$ROOT/scenarios/paper_linear_sine.yaml" --set predictor.type=oracle --set trajectory.amplitude=10 \
-  --set trajectory.period=100 --steps "$STEPS" --warmup 0 --no-runner --no-hand-written \
+  --set trajectory.period=100 --steps "$STEPS" --warmup 0 --no-runner \
   --dump "$OUT/dump.txt" --format json > "$OUT/kbc.json"
 
 # The dump's header: plant coefficients, then the rule base's parameter names and values.
@@ -54,6 +56,8 @@ grep -q "^clips:" "$OUT/clips.log" || { cat "$OUT/clips.log" >&2; exit 70; }
 KBC_MEAN=$(sed -n 's/.*"us_per_step": {[^}]*"mean": \([^,}]*\).*/\1/p' "$OUT/kbc.json" | head -1)
 KBC_MEDIAN=$(sed -n 's/.*"us_per_step": {"median": \([^,]*\),.*/\1/p' "$OUT/kbc.json" | head -1)
 KBC_FIRINGS=$(sed -n 's/.*"firings_per_step": \([^,]*\),.*/\1/p' "$OUT/kbc.json" | head -1)
+# The hand-written loop's median: the first "median" after "hand_written" (its us_per_step).
+HAND_MEDIAN=$(awk '/"hand_written": \{/ { on = 1 } on && /"median"/ { sub(/.*"median": /, ""); sub(/,.*/, ""); print; exit }' "$OUT/kbc.json")
 CLIPS_LINE=$(grep "^clips:" "$OUT/clips.log")
 CLIPS_US=$(echo "$CLIPS_LINE" | sed 's/.* s in assert+run, \([^ ]*\) us\/sample.*/\1/')
 CLIPS_FIRED=$(echo "$CLIPS_LINE" | sed 's/clips: \([0-9]*\) samples, \([0-9]*\) firings.*/\2/')
@@ -72,5 +76,6 @@ echo "samples:                    $1 (linear example, sine amplitude 10 period 1
 echo "kbc:                        $KBC_MEAN us per step (mean), $KBC_MEDIAN (median), $KBC_FIRINGS firings per step"
 echo "clips 6.30:                 $CLIPS_US us per sample (mean), $(awk -v f="$CLIPS_FIRED" -v n="$CLIPS_SAMPLES" 'BEGIN {printf "%.2f", f / n}') firings per sample"
 echo "ratio clips / kbc:          $(awk -v c="$CLIPS_US" -v k="$KBC_MEDIAN" 'BEGIN {printf "%.1f", c / k}') (CLIPS mean CPU time / kbc median), $(awk -v c="$CLIPS_US" -v k="$KBC_MEAN" 'BEGIN {printf "%.1f", c / k}') (means)"
+[ -n "$HAND_MEDIAN" ] && echo "ratio clips / hand-written:  $(awk -v c="$CLIPS_US" -v h="$HAND_MEDIAN" 'BEGIN {printf "%.1f", c / h}') (the hand-written search in the same kbc run, median $HAND_MEDIAN us: the ceiling for any engine)"
 echo "references that disagree:   $2 of $1 (largest difference $4); iteration counts that disagree: $3"
 [ "$2" -eq 0 ] && [ "$3" -eq 0 ] && [ "$1" -eq "$STEPS" ]
