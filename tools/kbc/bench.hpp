@@ -69,8 +69,8 @@ struct BenchReport {
   LoopFigures plain;
   double ratio_to_plain = 0;       // medians
   // The machine floor (bench_measure.hpp), timed in the same loop: what this machine does to a step of
-  // about a microsecond that allocates, locks and calls nothing. Its max and its steps over 10 and 50 us
-  // bound from below what any loop's can be in this run.
+  // about a microsecond that allocates, locks and calls nothing. A max or a count of steps over 10 or
+  // 50 us that it shows too is the machine's, not the step's.
   bool has_machine_floor = false;
   Percentiles machine_floor;
   std::size_t machine_floor_allocations = 0;

@@ -56,7 +56,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
       "time in us, search iterations, rule firings and heap allocations after warm-up; the same for a\n"
       "hand-written C++ search run in the same process on the same samples, and the ratio engine / hand-written;\n"
       "and the machine floor, about 1 us of plain arithmetic timed in the same loop: what this machine does to\n"
-      "any step of that length (its max and its steps over 10 and 50 us bound every loop's from below).\n"
+      "any step of that length (a max or a count of steps over 50 us that the floor shows too is the machine's).\n"
       "Times are for reading; --check checks counts only (exit 1 on allocations, counts out of bounds or a\n"
       "disagreement with the hand-written search).\n"
       "Examples:\n"
