@@ -27,19 +27,29 @@ kbc::Scenario scenario(const std::string& name, const std::string& predictor) {
   return *s;
 }
 
-kbc::bench::BenchReport bench(const kbc::Scenario& s, long steps, int axes = 0, int irrelevant = 0) {
+// What these tests run kbc bench with: 50 steps of warm-up, no runner, the rule file loaded once.
+kbc::bench::BenchOptions options_for(long steps) {
   kbc::bench::BenchOptions options;
   options.steps = steps;
   options.warmup = 50;
-  options.axes = axes;
-  options.irrelevant = irrelevant;
   options.runner = false;
   options.load_repeats = 1;
+  return options;
+}
+
+kbc::bench::BenchReport bench(const kbc::Scenario& s, const kbc::bench::BenchOptions& options) {
   kbc::Diagnostics d;
   auto report = kbc::bench::run_bench(s, options, d);
   INFO(d.format());
   REQUIRE(report);
   return *report;
+}
+
+kbc::bench::BenchReport bench(const kbc::Scenario& s, long steps, int axes = 0, int irrelevant = 0) {
+  kbc::bench::BenchOptions options = options_for(steps);
+  options.axes = axes;
+  options.irrelevant = irrelevant;
+  return bench(s, options);
 }
 
 // What every paper scenario must show.
@@ -130,17 +140,11 @@ TEST_CASE("kbc bench --realtime measures the same counts, says what took effect 
   const int policy_before = sched_getscheduler(0);
   cpu_set_t cpus_before;
   REQUIRE(sched_getaffinity(0, sizeof cpus_before, &cpus_before) == 0);
-  kbc::bench::BenchOptions options;
-  options.steps = 3000;
-  options.warmup = 50;
-  options.runner = false;
-  options.load_repeats = 1;
+  kbc::bench::BenchOptions options = options_for(3000);
   options.realtime = true;
-  kbc::Diagnostics d;
-  auto report = kbc::bench::run_bench(scenario("paper_linear_sine", "oracle"), options, d);
-  REQUIRE(report);
-  check_paper_counts(*report);
-  const auto& rt = report->realtime;
+  const auto report = bench(scenario("paper_linear_sine", "oracle"), options);
+  check_paper_counts(report);
+  const auto& rt = report.realtime;
   CHECK(rt.requested);
   // Each measure either took effect or is reported as not having done so.
   const auto warned = [&](const std::string& call) {
@@ -153,7 +157,7 @@ TEST_CASE("kbc bench --realtime measures the same counts, says what took effect 
   CHECK((rt.cpu >= 0 || warned("sched_")));
   CHECK(rt.involuntary_switches >= 0);  // measured
   CHECK(rt.pauses >= 0);
-  CHECK(kbc::bench::bench_json(*report).find("\"realtime\": {\"mlockall\"") != std::string::npos);
+  CHECK(kbc::bench::bench_json(report).find("\"realtime\": {\"mlockall\"") != std::string::npos);
   // back as it was
   CHECK(sched_getscheduler(0) == policy_before);
   cpu_set_t cpus_after;
@@ -179,18 +183,12 @@ TEST_CASE("the machine floor is timed in the same loop, allocates nothing, and c
   bad.machine_floor_allocations = 1;
   CHECK(kbc::bench::check_counts(bad).size() == kbc::bench::check_counts(with).size() + 1);
 
-  kbc::bench::BenchOptions options;
-  options.steps = 300;
-  options.warmup = 50;
-  options.runner = false;
-  options.load_repeats = 1;
+  kbc::bench::BenchOptions options = options_for(300);
   options.machine_floor = false;
-  kbc::Diagnostics d;
-  const auto without = kbc::bench::run_bench(s, options, d);
-  REQUIRE(without);
-  CHECK_FALSE(without->has_machine_floor);
-  CHECK(kbc::bench::bench_json(*without).find("\"machine_floor\": null") != std::string::npos);
-  CHECK(without->reference_mismatches == 0);  // the other loops decide as before
+  const auto without = bench(s, options);
+  CHECK_FALSE(without.has_machine_floor);
+  CHECK(kbc::bench::bench_json(without).find("\"machine_floor\": null") != std::string::npos);
+  CHECK(without.reference_mismatches == 0);  // the other loops decide as before
 }
 
 TEST_CASE("the count check fails when it must", "[counts]") {
