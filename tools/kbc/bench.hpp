@@ -68,13 +68,13 @@ struct BenchReport {
   bool has_plain = false;
   LoopFigures plain;
   double ratio_to_plain = 0;       // medians
+  long plain_mismatches = 0;       // samples where the two engines chose different references
   // The machine floor (bench_measure.hpp), timed in the same loop: what this machine does to a step of
   // about a microsecond that allocates, locks and calls nothing. A max or a count of steps over 10 or
   // 50 us that it shows too is the machine's, not the step's.
   bool has_machine_floor = false;
   Percentiles machine_floor;
   std::size_t machine_floor_allocations = 0;
-  long plain_mismatches = 0;       // samples where the two engines chose different references
   // Agreement of the two loops on every sample (warm-up included).
   double max_reference_difference = 0;
   long reference_mismatches = 0;   // samples with |r_engine - r_hand| > 1e-9 (1 + |r|)

@@ -23,7 +23,7 @@ struct BenchLoops {
 
 // The machine floor's step: 200 dependent multiply-adds on a volatile (about 0.9 us here), allocating,
 // locking and calling nothing, the work of tools/bench/stall_probe.sh's loop. Timed in the same loop as
-// the control steps, its max is what this machine does to any step of that length in the same run.
+// the control steps, its tails are what this machine does to a step of that length in the same run.
 void machine_floor_work() noexcept;
 
 // Runs scenario.steps samples; the first report.warmup are not measured.

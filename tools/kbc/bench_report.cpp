@@ -201,8 +201,8 @@ std::vector<std::string> check_counts(const BenchReport& r) {
   if (r.has_plain && r.plain_mismatches)
     say(std::to_string(r.plain_mismatches) + " references differ from those of the rule base without the irrelevant rules");
   if (r.has_machine_floor && r.machine_floor_allocations)
-    say(std::to_string(r.machine_floor_allocations) + " heap allocations counted around the machine floor's steps "
-        "(the counting itself allocates?)");
+    say(std::to_string(r.machine_floor_allocations) + " heap allocations counted in the machine floor's steps, "
+        "which call nothing (expected 0: the counting is at fault)");
   if (r.has_plain && r.plain.allocations)
     say(std::to_string(r.plain.allocations) + " heap allocations in the rule base without the irrelevant rules");
   if (r.has_hand_written) {
