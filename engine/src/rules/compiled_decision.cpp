@@ -11,10 +11,16 @@ namespace kbc::detail {
 
 namespace {
 
-std::string hex(std::uint64_t v) {
+// Entry i's bit in `candidates` and `passes`, as a C++ literal.
+std::string bit_literal(int i) {
   std::ostringstream s;
-  s << std::hex << v;
+  s << "0x" << std::hex << (std::uint64_t{1} << i) << "ull";
   return s.str();
+}
+
+// What the statements return after the last entry.
+const char* past_the_end(DecisionResult result) {
+  return result == DecisionResult::first ? "return -1;" : "return passes;";
 }
 
 enum Known : char { unknown = '.', holds = 'T', fails = 'F' };  // per condition, in a node's `known`
@@ -67,14 +73,13 @@ class TreeWriter {
   }
 
   std::string jump(int to) const {
-    if (to != end) return "goto N" + std::to_string(to) + ";";
-    return result_ == DecisionResult::first ? "return -1;" : "return passes;";
+    return to != end ? "goto N" + std::to_string(to) + ";" : past_the_end(result_);
   }
 
   void write_node(int n) {
     const int i = nodes_[static_cast<std::size_t>(n)].entry;
     std::string known = nodes_[static_cast<std::size_t>(n)].known;  // a copy: node() may grow nodes_
-    const std::string bit = "0x" + hex(std::uint64_t{1} << i) + "ull";
+    const std::string bit = bit_literal(i);
     if (n > 0) out_ << "N" << n << ":;\n";  // the first node is where the function starts; nothing jumps to it
     if (candidate_ == CandidateTest::before)
       out_ << "  if (!(candidates & " << bit << ")) " << jump(node(i + 1, known)) << "\n";
@@ -85,16 +90,11 @@ class TreeWriter {
       out_ << "  if (!(" << list_.tests[static_cast<std::size_t>(c)] << ")) " << jump(node(i + 1, known)) << "\n";
       k = holds;
     }
+    // The entry holds: with its bit tested before, it is the result; tested after, only if it is set.
     const bool tested = candidate_ == CandidateTest::before;
-    if (result_ == DecisionResult::first) {
-      if (tested) {
-        out_ << "  return " << i << ";\n";
-        return;
-      }
-      out_ << "  if (candidates & " << bit << ") return " << i << ";\n";
-    } else {
-      out_ << "  " << (tested ? "" : "if (candidates & " + bit + ") ") << "passes |= " << bit << ";\n";
-    }
+    const std::string result = result_ == DecisionResult::first ? "return " + std::to_string(i) + ";" : "passes |= " + bit + ";";
+    out_ << "  " << (tested ? "" : "if (candidates & " + bit + ") ") << result << "\n";
+    if (tested && result_ == DecisionResult::first) return;  // nothing after a return
     out_ << "  " << jump(node(i + 1, known)) << "\n";
   }
 
@@ -113,12 +113,12 @@ class TreeWriter {
 std::string plain_tests(const DecisionList& list, DecisionResult result) {
   std::ostringstream out;
   for (std::size_t i = 0; i < list.entries.size(); ++i) {
-    const std::string bit = "0x" + hex(std::uint64_t{1} << i) + "ull";
+    const std::string bit = bit_literal(static_cast<int>(i));
     out << "  if ((candidates & " << bit << ")";
     for (int c : list.entries[i]) out << "\n      && " << list.tests[static_cast<std::size_t>(c)];
     out << ")\n    " << (result == DecisionResult::first ? "return " + std::to_string(i) : "passes |= " + bit) << ";\n";
   }
-  out << (result == DecisionResult::first ? "  return -1;\n" : "  return passes;\n");
+  out << "  " << past_the_end(result) << "\n";
   return out.str();
 }
 
