@@ -225,7 +225,30 @@ rules:
   for (int i = 0; i < 60; ++i)
     wide << "  - name: w" << i << "\n    group: many\n    match: {x: t}\n    if: [" << pooled(i * 5 % 12) << ", "
          << pooled((i * 7 + 3) % 12) << ", " << pooled((i * 11 + 8) % 12) << "]\n    then: [set: {x.d: 1}]\n";
-  return {out.str(), switches, dating, passes, wide.str()};
+  // A direct group whose compiled actions write a slot an equality join keeps in its index (x.id: through
+  // the index) beside one it does not (x.x: in place), and a join that finds its partner by that slot.
+  const std::string rekey = R"yaml(kbc: 1
+name: rekey
+templates:
+  t: {id: 0, x: 0}
+  u: {id: 0, v: 0}
+functions:
+  note: {args: 2}
+groups: [move, look]
+rules:
+  - name: move
+    group: move
+    match: {x: t}
+    if: [x.x < 3]
+    then: [set: {x.id: "x.id + 1", x.x: "x.x + 1"}]
+  - name: pair
+    group: look
+    match: {x: t, y: u}
+    if: [x.id == y.id]
+    then:
+      - call: note(x.id, y.v)
+)yaml";
+  return {out.str(), switches, dating, passes, wide.str(), rekey};
 }
 
 }  // namespace kbc_test

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "kbc/rules/compiled.hpp"
+#include "kbc/rules/engine.hpp"
 #include "kbc/rules/rule_base.hpp"
 #include "rules/compiled_decision.hpp"
 
@@ -288,6 +289,7 @@ std::string generate_compiled_rules(const RuleBase& base, std::string_view symbo
       << comment(std::filesystem::path(base.source_file).filename().string()) << "). Do not edit: regenerate it.\n"
       << "// Fingerprint " << fingerprint << "; the engine uses this code only for a rule base with the same one.\n";
   preamble(out, symbol);
+  const std::vector<std::uint32_t> indexed = Engine::indexed_slots(base);
   std::vector<std::pair<std::string, std::string>> table;
   for (std::size_t i = 0; i < base.rules.size(); ++i) {
     const Rule& r = base.rules[i];
@@ -329,11 +331,16 @@ std::string generate_compiled_rules(const RuleBase& base, std::string_view symbo
         const std::string value = id + "_do" + std::to_string(a) + "(S, P, H)";
         if (action.kind != ActionKind::set_slot) date();
         switch (action.kind) {
-          case ActionKind::set_slot:
-            out << "  f.set_slot(" << r.patterns[action.pattern].template_index << ", " << action.pattern << ", "
-                << action.slot << ", " << value << ", W" << action.pattern << ");\n";
+          case ActionKind::set_slot: {
+            const int t = r.patterns[action.pattern].template_index;
+            if (indexed[static_cast<std::size_t>(t)] >> action.slot & 1u)
+              out << "  f.set_slot(" << t << ", " << action.pattern << ", ";
+            else
+              out << "  f.set_unindexed(" << action.pattern << ", ";
+            out << action.slot << ", " << value << ", W" << action.pattern << ");\n";
             pending[action.pattern] = true;
             break;
+          }
           case ActionKind::set_parameter: out << "  f.set_parameter(" << action.parameter << ", " << value << ");\n"; break;
           case ActionKind::call: out << "  (void)" << value << ";\n"; break;
           case ActionKind::halt: out << "  f.halt();\n"; break;
@@ -396,6 +403,10 @@ std::string generate_compiled_rules(const RuleBase& base, std::string_view symbo
   for (const auto& g : groups) out << "    " << g << ",\n";
   if (groups.empty()) out << "    {0, nullptr, nullptr},\n";
   out << "};\n\n";
+  out << "const std::uint32_t indexed_slots[] = {";
+  for (std::size_t t = 0; t < indexed.size(); ++t) out << (t ? ", " : "") << indexed[t] << "u";
+  if (indexed.empty()) out << "0u";
+  out << "};\n\n";
   out << "const kbc::CompiledRule rules[] = {\n";
   for (const auto& [holds, fire] : table) out << "    {" << holds << ", " << fire << "},\n";
   if (table.empty()) out << "    {nullptr, nullptr},\n";
@@ -405,7 +416,8 @@ std::string generate_compiled_rules(const RuleBase& base, std::string_view symbo
   out << "extern const kbc::CompiledRuleBase " << symbol << ";\n"
       << "const kbc::CompiledRuleBase " << symbol << "{\"" << name << "\", " << fingerprint << ", "
       << base.rules.size() << ", " << symbol << "_code::rules, " << base.groups.size() << ", " << symbol
-      << "_code::groups, " << base.templates.size() << ", " << symbol << "_code::templates};\n";
+      << "_code::groups, " << base.templates.size() << ", " << symbol << "_code::templates, " << symbol
+      << "_code::indexed_slots};\n";
   return out.str();
 }
 

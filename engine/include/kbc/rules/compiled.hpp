@@ -64,6 +64,10 @@ struct CompiledRuleBase {
   const CompiledGroup* groups = nullptr;  // group_count of them, in the rule base's order
   int template_count = 0;
   const CompiledTemplate* templates = nullptr;  // template_count of them, in the rule base's order
+  // template_count of them: Engine::indexed_slots() of the rule base, as the actions were compiled for it
+  // (a write to an indexed slot goes through the index, any other in place). An engine that indexes
+  // other slots (another version's matching) runs the rule base interpreted; null: never run.
+  const std::uint32_t* indexed_slots = nullptr;
 };
 
 // What the compiled form depends on, hashed (64-bit FNV-1a). Names, docs and locations are left out.

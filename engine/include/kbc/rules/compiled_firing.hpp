@@ -29,6 +29,11 @@ class CompiledFiring {
   void set_slot(int template_index, int pattern, int slot, double value, std::uint32_t& written) {
     written |= engine_.write_value(facts_[pattern], at_[pattern][slot], slot, indexed_[template_index] >> slot & 1u, value);
   }
+  // The same for a slot no equality index keeps (CompiledRuleBase::indexed_slots says which the code
+  // was generated for; the engine runs it only when they are its own): in place, with nothing to look up.
+  void set_unindexed(int pattern, int slot, double value, std::uint32_t& written) {
+    written |= Engine::write_at(at_[pattern][slot], slot, value);
+  }
   // The end of a run of writes (before any other action, and after the last; the patterns in order),
   // as Engine::interpret ends it: the fact's changes dated, `written` cleared for the next run.
   void date(int pattern, std::uint32_t& written) {

@@ -115,6 +115,10 @@ class Engine {
   std::uint64_t rejected_parameter_writes() const { return rejected_parameter_writes_; }
   // The compiled form of the rule base the engine runs, or null: it interprets every rule.
   const CompiledRuleBase* compiled() const { return compiled_; }
+  // Per template of `rules`: bit s set when matching keeps slot s in an equality index (a join
+  // `p.s == q.s` looks its partners up there), so that a write to it goes through the index. What
+  // generate_compiled_rules() compiles writes by, and what an engine checks a compiled rule base against.
+  static std::vector<std::uint32_t> indexed_slots(const RuleBase& rules);
 
  private:
   // The rule base compiled for matching (engine_plan.hpp): conditions as native comparisons where they
@@ -154,6 +158,7 @@ class Engine {
   }
   void write_parameter(int parameter, double value);  // an action's: rejected (and counted) outside its range
   void use_compiled(const RuleBase& base);  // picks options_.compiled's match (engine_compiled_rules.cpp)
+  static std::vector<std::uint32_t> indexed_slots_of(const Plan& plan);  // indexed_slots(), of a plan
   std::optional<std::size_t> function_to_bind(std::string_view name, bool callable, std::string* error) const;
   void settle();
   void update_alpha(FactId fact);
