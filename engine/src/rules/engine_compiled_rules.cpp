@@ -24,7 +24,8 @@ void Engine::use_compiled(const RuleBase& base) {
   compiled_alpha_.assign(base.templates.size(), nullptr);
   if (options_.compiled.empty()) return;
   const std::uint64_t fingerprint = rule_base_fingerprint(base);
-  // Its actions write a slot past the equality index, or through it, as this engine indexes them.
+  // Its actions write in place the slots this engine keeps in no equality index, through it the others
+  // (and it has the rule base's templates, which the pass bits below rely on too).
   auto writes_as_indexed = [&](const CompiledRuleBase& c) {
     return c.indexed_slots && c.template_count == static_cast<int>(base.templates.size()) &&
            std::equal(indexed_slots_.begin(), indexed_slots_.end(), c.indexed_slots);
@@ -39,13 +40,12 @@ void Engine::use_compiled(const RuleBase& base) {
   if (!compiled_) return;
   // A template of one word of pass bits whose patterns with own conditions are the plan's, bit by bit: the
   // compiled code numbers them as the plan does (forward rules in order, a rule's patterns in order).
-  if (compiled_->template_count == static_cast<int>(base.templates.size()))
-    for (std::size_t t = 0; t < base.templates.size(); ++t) {
-      const Plan::TemplatePlan& tp = plan_->templates[t];
-      const CompiledTemplate& ct = compiled_->templates[t];
-      if (ct.alpha && tp.small && tp.words == 1 && ct.patterns == static_cast<int>(tp.bit_ref.size()))
-        compiled_alpha_[t] = ct.alpha;
-    }
+  for (std::size_t t = 0; t < base.templates.size(); ++t) {
+    const Plan::TemplatePlan& tp = plan_->templates[t];
+    const CompiledTemplate& ct = compiled_->templates[t];
+    if (ct.alpha && tp.small && tp.words == 1 && ct.patterns == static_cast<int>(tp.bit_ref.size()))
+      compiled_alpha_[t] = ct.alpha;
+  }
   for (std::size_t g = 0; g < base.groups.size(); ++g) {  // a direct group whose every rule has its test compiled
     const Plan::DirectGroup& dg = plan_->direct_groups[g];
     bool all = dg.direct;

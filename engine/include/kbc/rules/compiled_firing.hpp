@@ -26,11 +26,12 @@ class CompiledFiring {
 
   // `pattern.slot: value`, as Engine::interpret writes it: in place, a slot an equality index keeps
   // through the index; `written` (the pattern's, in this run of writes) gains the slot when it changed.
+  // The generator writes it for the indexed slots; it tests the template's mask, so it is right for any.
   void set_slot(int template_index, int pattern, int slot, double value, std::uint32_t& written) {
     written |= engine_.write_value(facts_[pattern], at_[pattern][slot], slot, indexed_[template_index] >> slot & 1u, value);
   }
-  // The same for a slot no equality index keeps (CompiledRuleBase::indexed_slots says which the code
-  // was generated for; the engine runs it only when they are its own): in place, with nothing to look up.
+  // The same for a slot no equality index keeps (CompiledRuleBase::indexed_slots says which those were
+  // when the code was generated; the engine runs it only when they are still): in place, nothing tested.
   void set_unindexed(int pattern, int slot, double value, std::uint32_t& written) {
     written |= Engine::write_at(at_[pattern][slot], slot, value);
   }
