@@ -100,6 +100,14 @@ if(KBC_GNUPLOT)
            COMMAND sh -c "${plot_check}" plot_check $<TARGET_FILE:kbc_cli> ${PROJECT_SOURCE_DIR}/scenarios/paper_linear_sine.yaml
                    ${CMAKE_CURRENT_BINARY_DIR}/plots-with-gnuplot svg+png)
 endif()
+# No text that reaches a gnuplot script (the scenario's name, MuJoCo joint names, the --out path) runs a
+# command: each of a set of payloads would leave a marker file if gnuplot executed it.
+if(KBC_GNUPLOT)
+  add_test(NAME "plots: no name or path in the script runs a command in gnuplot"
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/plot_injection.sh $<TARGET_FILE:kbc_cli> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/plot-injection ${KBC_HAVE_MUJOCO})
+  set_tests_properties("plots: no name or path in the script runs a command in gnuplot" PROPERTIES TIMEOUT 300)
+endif()
 
 # Fuzz targets; in normal builds they replay their committed corpus (tests/fuzz/README.md).
 add_subdirectory(fuzz)

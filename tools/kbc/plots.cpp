@@ -20,13 +20,6 @@ namespace kbc {
 
 namespace {
 
-// A gnuplot single-quoted string: no escapes inside, a quote is doubled.
-std::string quoted(const std::string& text) {
-  std::string out = "'";
-  for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
-
 std::string number(double v, const char* format = "%.6g") {
   char buf[64];
   std::snprintf(buf, sizeof buf, format, v);
@@ -62,6 +55,17 @@ std::vector<std::string> axis_stems(const RunReport& report) {
 
 }  // namespace
 
+std::string gnuplot_string(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x20 || byte == 0x7f) out += ' ';  // a newline or carriage return would end the command
+    else if (c == '\'') out += "''";
+    else out += c;
+  }
+  return out + "'";
+}
+
 std::string file_stem(const std::string& axis_name) {
   std::string out;
   for (char c : axis_name) {
@@ -77,7 +81,8 @@ std::string gnuplot_script(const RunReport& report) {
   const std::vector<std::string> stems = axis_stems(report);
   const std::size_t axes = report.axes.size();
   std::ostringstream gp;
-  gp << "# Figures of scenario " << report.scenario << ", written by `kbc run --out`. Edit freely and rerun:\n"
+  gp << "# Figures of scenario " << gnuplot_string(report.scenario)
+     << ", written by `kbc run --out`. Edit freely and rerun:\n"
         "#   gnuplot DIR/plot.gp      (from any directory; it reads trace.csv next to itself)\n"
         "# Per axis: <axis>.svg and <axis>.png: the baseline (Xr = Xd) and the knowledge-based controller side by\n"
         "# side, desired trajectory dashed and actual output solid, then the reference input and the iterations\n"
@@ -113,16 +118,16 @@ std::string gnuplot_script(const RunReport& report) {
     const std::string title = report.scenario + ", axis " + s.name + ": MS baseline " + number(s.ms_baseline) +
                               ", MS kbc " + number(s.ms_kbc) +
                               (std::isfinite(improvement) ? " (improvement " + number(improvement, "%.3g") + "x)" : "");
-    gp << "\n# axis " << s.name << "\n"
+    gp << "\n# axis " << gnuplot_string(s.name) << "\n"
        << "do for [ext in 'svg png'] {\n"
           "  if (ext eq 'svg') {\n"
           "    set terminal svg size 1200,800 dynamic enhanced font 'Helvetica,13' background rgb 'white'\n"
           "  } else {\n"
           "    set terminal pngcairo size 1200,800 enhanced font 'Helvetica,11' background rgb 'white'\n"
           "  }\n"
-       << "  set output dir . '/' . " << quoted(stems[a]) << " . '.' . ext\n"
-       << "  set multiplot layout 2,2 title " << quoted(title) << " noenhanced\n"
-       << "  set ylabel " << quoted(s.name) << " noenhanced\n"
+       << "  set output dir . '/' . " << gnuplot_string(stems[a]) << " . '.' . ext\n"
+       << "  set multiplot layout 2,2 title " << gnuplot_string(title) << " noenhanced\n"
+       << "  set ylabel " << gnuplot_string(s.name) << " noenhanced\n"
        << "  set yrange [" << number(low, "%.10g") << ":" << number(high, "%.10g") << "]\n"
        << "  set title 'baseline: X_r = X_d'\n"
        << "  plot " << rows << " using 1:3 with lines ls 1 title 'desired X_d', \\\n"

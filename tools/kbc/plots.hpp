@@ -13,6 +13,12 @@
 
 namespace kbc {
 
+// `text` as a gnuplot single-quoted string literal, the one way any text reaches a script kbc writes (titles,
+// labels, comments, file names): control characters become spaces, so the text cannot end the line and
+// start a command; a quote is doubled; backslashes, backquotes and `@` stay literal, since gnuplot
+// interprets none of them inside single quotes (no escapes, no command substitution, no macros).
+std::string gnuplot_string(const std::string& text);
+
 // The gnuplot script for a run whose trace.csv lies next to the script: one figure per axis, written as
 // <axis>.svg and <axis>.png (file_stem(axis name)) beside it.
 std::string gnuplot_script(const RunReport& report);

@@ -96,12 +96,28 @@ std::string summary_json(const RunReport& report) {
   return j.dump(2);
 }
 
+namespace {
+// An axis name as one CSV field of one row: control characters (a newline would start a row) become spaces,
+// and a name with a comma or a quote is quoted, its quotes doubled (RFC 4180, which gnuplot reads).
+std::string csv_field(const std::string& text) {
+  std::string field;
+  bool quote = false;
+  for (char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x20 || byte == 0x7f) c = ' ';
+    quote = quote || c == ',' || c == '"';
+    field += c == '"' ? std::string("\"\"") : std::string(1, c);
+  }
+  return quote ? '"' + field + '"' : field;
+}
+}  // namespace
+
 void write_trace_csv(std::ostream& out, const RunReport& report) {
   out << "k,axis,desired,reference,output,baseline_output,iterations,augment,predicted_error,passed_through,firings,fault\n";
   for (long k = 0; k <= report.steps; ++k) {
     for (const auto& s : report.axes) {
       const bool last = k == report.steps;
-      out << k << ',' << s.name << ',' << fixed(s.desired[k], "%.17g") << ','
+      out << k << ',' << csv_field(s.name) << ',' << fixed(s.desired[k], "%.17g") << ','
           << (last ? "" : fixed(s.reference[k], "%.17g")) << ',' << fixed(s.output[k], "%.17g") << ','
           << fixed(s.baseline_output[k], "%.17g") << ',' << (last ? "" : std::to_string(s.iterations[k])) << ','
           << (last ? "" : fixed(s.augment[k], "%.17g")) << ',' << (last ? "" : fixed(s.predicted_error[k], "%.17g"))

@@ -1,0 +1,157 @@
+// Text from a scenario or a plant (names) reaches the gnuplot script of `kbc run --out` only as an inert
+// single-quoted literal: it can neither end the line nor leave the literal. (tests/cli/plot_injection.sh
+// runs the same payloads through kbc and the real gnuplot.)
+#include <catch2/catch.hpp>
+#include <algorithm>
+#include <optional>
+#include <sstream>
+
+#include "plots.hpp"
+#include "report.hpp"
+
+namespace {
+
+const std::vector<std::string> payloads = {
+    "x\nsystem \"touch /tmp/kbc_pwned\"\n",
+    "x\rsystem \"touch /tmp/kbc_pwned\"\r",
+    "`touch /tmp/kbc_pwned`",
+    "x' . system('touch /tmp/kbc_pwned') . '",
+    "x\" . system(\"touch /tmp/kbc_pwned\") . \"",
+    "x'; system 'touch /tmp/kbc_pwned'; print '",
+    "system(\"touch /tmp/kbc_pwned\")",
+    "x\\",
+    "x\\\nsystem \"touch /tmp/kbc_pwned\"",
+    "x\\'; system 'touch /tmp/kbc_pwned' #",
+    "$(touch /tmp/kbc_pwned) @x",
+    std::string("nul\0system 'touch /tmp/kbc_pwned'", 33),
+    "del\x7f tab\t vt\v ff\f esc\x1b[0m",
+};
+
+bool control(char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }
+
+// Reads the gnuplot single-quoted literal that starts at line[at] == '\'' ('' is a quote inside it): its
+// value, and `at` moved past it; nullopt when the line ends inside it.
+std::optional<std::string> read_literal(const std::string& line, std::size_t& at) {
+  std::string value;
+  for (++at; at < line.size(); ++at) {
+    if (line[at] != '\'') value += line[at];
+    else if (at + 1 < line.size() && line[at + 1] == '\'') value += line[++at];
+    else return ++at, value;
+  }
+  return std::nullopt;
+}
+
+// The script's text outside single-quoted literals (double-quoted strings dropped too), line by line.
+std::string outside_literals(const std::string& script) {
+  std::istringstream lines(script);
+  std::string line, out;
+  while (std::getline(lines, line)) {
+    for (std::size_t at = 0; at < line.size();) {
+      if (line[at] == '\'') {
+        REQUIRE(read_literal(line, at));
+      } else if (line[at] == '"') {
+        const auto close = line.find('"', at + 1);
+        REQUIRE(close != std::string::npos);
+        at = close + 1;
+      } else {
+        out += line[at++];
+      }
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+kbc::RunReport report_named(const std::string& scenario, const std::vector<std::string>& axes) {
+  kbc::RunReport report;
+  report.scenario = scenario;
+  report.steps = 2;
+  for (const auto& name : axes) {
+    kbc::AxisSeries s;
+    s.name = name;
+    for (double v : {0.0, 1.0, 2.0}) {
+      s.desired.push_back(v);
+      s.output.push_back(v);
+      s.baseline_output.push_back(v);
+      s.reference.push_back(v);
+      s.augment.push_back(0);
+      s.predicted_error.push_back(0);
+      s.iterations.push_back(1);
+      s.passed_through.push_back(0);
+    }
+    s.ms_baseline = 1;
+    s.ms_kbc = 0.5;
+    report.axes.push_back(s);
+  }
+  report.firings = {1, 1, 1};
+  return report;
+}
+
+}  // namespace
+
+TEST_CASE("gnuplot_string makes any text one single-quoted literal of the same text, controls as spaces", "[plots]") {
+  for (const auto& text : payloads) {
+    INFO(text);
+    const std::string literal = kbc::gnuplot_string(text);
+    std::size_t at = 0;
+    REQUIRE(literal.front() == '\'');
+    const auto value = read_literal(literal, at);
+    REQUIRE(value);
+    CHECK(at == literal.size());  // the whole string is the one literal: nothing after it
+    std::string expected = text;
+    for (char& c : expected) c = control(c) ? ' ' : c;
+    CHECK(*value == expected);
+    CHECK(std::none_of(literal.begin(), literal.end(), control));
+  }
+  CHECK(kbc::gnuplot_string("it's") == "'it''s'");
+  CHECK(kbc::gnuplot_string("a\\b`c`\"d\"") == "'a\\b`c`\"d\"'");  // literal inside single quotes
+  CHECK(kbc::gnuplot_string("") == "''");
+}
+
+TEST_CASE("the names in a gnuplot script stay inside literals: no payload adds a line or a command", "[plots]") {
+  const std::string plain = kbc::gnuplot_script(report_named("scenario", {"axis", "other"}));
+  const auto lines = std::count(plain.begin(), plain.end(), '\n');
+  for (const auto& payload : payloads) {
+    INFO(payload);
+    const std::string script = kbc::gnuplot_script(report_named(payload, {payload, "q2" + payload}));
+    CHECK(std::count(script.begin(), script.end(), '\n') == lines);
+    CHECK(std::none_of(script.begin(), script.end(), [](char c) { return c != '\n' && control(c); }));
+    const std::string outside = outside_literals(script);
+    CHECK(outside.find("touch") == std::string::npos);
+    CHECK(outside.find("system") == std::string::npos);
+    // Every place a name appears: the comments, the multiplot title, the y label.
+    CHECK(script.find("# Figures of scenario " + kbc::gnuplot_string(payload) + ", written") != std::string::npos);
+    CHECK(script.find("\n# axis " + kbc::gnuplot_string(payload) + "\n") != std::string::npos);
+    CHECK(script.find("set ylabel " + kbc::gnuplot_string("q2" + payload) + " noenhanced\n") != std::string::npos);
+    const std::string title = kbc::gnuplot_string(payload + ", axis " + payload + ": MS baseline 1, MS kbc 0.5");
+    CHECK(script.find("title " + title.substr(0, title.size() - 1)) != std::string::npos);  // open: the text goes on
+  }
+}
+
+TEST_CASE("an axis name is one field of trace.csv, whatever it holds: the rows gnuplot counts stay rows", "[plots]") {
+  for (const auto& payload : payloads) {
+    INFO(payload);
+    std::ostringstream csv;
+    kbc::write_trace_csv(csv, report_named("s", {payload, "plain"}));
+    const std::string text = csv.str();
+    CHECK(std::count(text.begin(), text.end(), '\n') == 1 + 3 * 2);  // header, then steps + 1 rows per axis
+    CHECK(std::none_of(text.begin(), text.end(), [](char c) { return c != '\n' && control(c); }));
+    std::istringstream rows(text);
+    std::string row;
+    std::getline(rows, row);
+    const auto columns = std::count(row.begin(), row.end(), ',');
+    while (std::getline(rows, row)) {  // commas outside quoted fields: the same number of columns in every row
+      long commas = 0;
+      bool quoted = false;
+      for (char c : row) {
+        if (c == '"') quoted = !quoted;
+        else if (c == ',' && !quoted) ++commas;
+      }
+      CHECK_FALSE(quoted);
+      CHECK(commas == columns);
+    }
+  }
+  std::ostringstream csv;
+  kbc::write_trace_csv(csv, report_named("s", {"a,b \"c\""}));
+  CHECK(csv.str().find("\n0,\"a,b \"\"c\"\"\",0,") != std::string::npos);  // RFC 4180: quoted, quotes doubled
+}
