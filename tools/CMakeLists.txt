@@ -4,7 +4,7 @@ find_package(nlohmann_json 3.10 CONFIG REQUIRED)
 # Compiled rule bases (kbc/rules/compiled.hpp): every rules/*.yaml generated as C++ at build time by
 # kbc_compile_rules and linked into the scenario layer, which offers them to each engine it creates (the
 # engine runs one only for a rule base with the same fingerprint; an edited file is interpreted).
-add_executable(kbc_compile_rules kbc/compile_main.cpp kbc/compile_rules.cpp)
+add_executable(kbc_compile_rules kbc/compile_main.cpp kbc/compile_rules.cpp kbc/atomic_write.cpp)
 target_link_libraries(kbc_compile_rules PRIVATE kbc_engine kbc_warnings)
 file(GLOB KBC_SHIPPED_RULES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/rules/*.yaml)
 set(KBC_COMPILED_DIR ${CMAKE_CURRENT_BINARY_DIR}/compiled_rules)
@@ -47,6 +47,7 @@ target_link_libraries(kbc_cli PRIVATE kbc_scenario kbc_yaml_internal CLI11::CLI1
 # kbc run --out's figures (gnuplot) and kbc sweep's parameter grid (threads).
 find_package(Threads REQUIRED)
 target_sources(kbc_scenario PRIVATE kbc/plots.cpp kbc/sweep.cpp)
+target_sources(kbc_scenario PRIVATE kbc/atomic_write.cpp)  # every output file, whole or not at all
 target_link_libraries(kbc_scenario PRIVATE Threads::Threads)
 target_sources(kbc_cli PRIVATE kbc/cmd_sweep.cpp)
 target_compile_definitions(kbc_cli PRIVATE KBC_VERSION="${PROJECT_VERSION}")  # kbc --version
