@@ -108,6 +108,11 @@ if(KBC_GNUPLOT)
                    ${CMAKE_CURRENT_BINARY_DIR}/plot-injection ${KBC_HAVE_MUJOCO})
   set_tests_properties("plots: no name or path in the script runs a command in gnuplot" PROPERTIES TIMEOUT 300)
 endif()
+# Outputs that cannot be written: 73 or 74 with PATH: error:, never exit 0, a half file, a followed link or a hang.
+add_test(NAME "outputs: a write that fails exits 73 or 74, never 0, a half file or a hang"
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/failed_writes.sh $<TARGET_FILE:kbc_cli> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/failed-writes)
+set_tests_properties("outputs: a write that fails exits 73 or 74, never 0, a half file or a hang" PROPERTIES TIMEOUT 300)
 
 # Fuzz targets; in normal builds they replay their committed corpus (tests/fuzz/README.md).
 add_subdirectory(fuzz)

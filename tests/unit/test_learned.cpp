@@ -29,9 +29,8 @@ TEST_CASE("what the rules learned in one run is saved and, loaded, starts the ne
   const std::string path = "/tmp/kbc_test_learned.yaml";
   std::vector<double> saved_values;
   kbc::RunOptions save;
-  std::string error;
   save.after_run = [&](kbc::Controller& c) {
-    REQUIRE(kbc::save_learned(path, c, scenario.parameters, error));
+    REQUIRE(kbc::save_learned(path, c, scenario.parameters));
     for (int s = 0; s < 7; ++s) saved_values.push_back(c.engine().slot(c.learned_facts()[0], s));
   };
   kbc::Diagnostics d;
@@ -63,9 +62,8 @@ TEST_CASE("parameters the rules changed are saved with the learned facts", "[lea
   const std::string path = "/tmp/kbc_test_learned_K.yaml";
   double final_K = 0;
   kbc::RunOptions save;
-  std::string error;
   save.after_run = [&](kbc::Controller& c) {
-    REQUIRE(kbc::save_learned(path, c, scenario->parameters, error));
+    REQUIRE(kbc::save_learned(path, c, scenario->parameters));
     final_K = c.engine().parameter(*c.engine().rules().find_parameter("K"));
   };
   REQUIRE(kbc::run_scenario(*scenario, save, d));

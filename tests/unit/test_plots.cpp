@@ -3,6 +3,7 @@
 // runs the same payloads through kbc and the real gnuplot.)
 #include <catch2/catch.hpp>
 #include <algorithm>
+#include <filesystem>
 #include <optional>
 #include <sstream>
 
@@ -154,4 +155,25 @@ TEST_CASE("an axis name is one field of trace.csv, whatever it holds: the rows g
   std::ostringstream csv;
   kbc::write_trace_csv(csv, report_named("s", {"a,b \"c\""}));
   CHECK(csv.str().find("\n0,\"a,b \"\"c\"\"\",0,") != std::string::npos);  // RFC 4180: quoted, quotes doubled
+}
+
+TEST_CASE("gnuplot is run only on the trace.csv kbc wrote: a file swapped in after the write is refused", "[plots]") {
+  if (kbc::find_on_path("gnuplot").empty()) return;  // without gnuplot nothing is run anyway
+  const std::string dir = "/tmp/kbc_test_plots_swapped";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const kbc::RunReport report = report_named("s", {"y"});
+  std::ostringstream csv;
+  kbc::write_trace_csv(csv, report);
+  const kbc::WriteStatus trace = kbc::write_file_atomically(dir + "/trace.csv", csv.str());
+  REQUIRE(trace);
+  std::filesystem::remove(dir + "/trace.csv");
+  std::filesystem::create_symlink("/dev/zero", dir + "/trace.csv");  // gnuplot would read it for ever
+  std::ostringstream warnings;
+  const kbc::PlotOutcome outcome = kbc::write_plots(dir, report, trace.file, warnings);
+  CHECK_FALSE(outcome.rendered);
+  CHECK(outcome.error.code == 0);
+  CHECK(outcome.script == dir + "/plot.gp");
+  CHECK(warnings.str() == "kbc: warning: " + dir + "/trace.csv is no longer the file kbc wrote: gnuplot not run; " +
+                              "the data and the script are in " + dir + "\n");
 }

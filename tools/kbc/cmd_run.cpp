@@ -2,10 +2,11 @@
 #include <spdlog/spdlog.h>
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
+#include "atomic_write.hpp"
 #include "commands.hpp"
 #include "learned.hpp"
 #include "watch.hpp"
@@ -52,34 +53,47 @@ int run(const RunArgs& args) {
       if (watcher) watcher->poll(c, k, std::cerr);
     };
   }
-  std::string save_error;
-  bool saved = true;
+  WriteStatus saved;
   if (!args.save_learned.empty())
-    options.after_run = [&](Controller& c) { saved = save_learned(args.save_learned, c, scenario->parameters, save_error); };
+    options.after_run = [&](Controller& c) { saved = save_learned(args.save_learned, c, scenario->parameters); };
   auto report = run_scenario(*scenario, options, diagnostics);
   if (!report) return exit_for(diagnostics);
   if (watcher)
     std::cerr << "kbc run --watch: " << report->steps << " samples run, " << watcher->accepted() << " reloads accepted, "
               << watcher->rejected() << " rejected\n";
   if (!saved) {
-    std::cerr << args.save_learned << ": error: " << save_error << "\n";
-    return exit_cannot_create;
+    std::cerr << saved.message << "\n";
+    return saved.code;
   }
   if (args.format == "json") std::cout << summary_json(*report) << "\n";
   else print_summary_table(std::cout, *report);
   if (!args.out_dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(args.out_dir, ec);
-    std::ofstream summary(args.out_dir + "/summary.json"), trace(args.out_dir + "/trace.csv");
-    if (ec || !summary || !trace) {
-      std::cerr << args.out_dir << ": error: cannot write the output directory\n";
+    if (ec) {
+      std::cerr << args.out_dir << ": error: cannot create the output directory: " << ec.message() << "\n";
       return exit_cannot_create;
     }
-    summary << summary_json(*report) << "\n";
-    write_trace_csv(trace, *report);
+    // Each file whole or not at all (atomic_write.hpp): a full disk is an error, never a half file.
+    const WriteStatus summary = write_file_atomically(args.out_dir + "/summary.json", summary_json(*report) + "\n");
+    if (!summary) {
+      std::cerr << summary.message << "\n";
+      return summary.code;
+    }
+    std::ostringstream csv;
+    write_trace_csv(csv, *report);
+    const WriteStatus trace = write_file_atomically(args.out_dir + "/trace.csv", csv.str());
+    if (!trace) {
+      std::cerr << trace.message << "\n";
+      return trace.code;
+    }
     spdlog::info("wrote {}/summary.json and {}/trace.csv", args.out_dir, args.out_dir);
-    trace.close();  // complete on disk before gnuplot reads it
-    write_plots(args.out_dir, *report, std::cerr);  // DIR/plot.gp and, with gnuplot, the figures; never fails
+    // DIR/plot.gp and, with gnuplot, the figures; only the script's write can fail the run
+    const PlotOutcome plots = write_plots(args.out_dir, *report, trace.file, std::cerr);
+    if (plots.error.code != 0) {
+      std::cerr << plots.error.message << "\n";
+      return plots.error.code;
+    }
   }
   return exit_ok;
 }
@@ -93,7 +107,9 @@ void add_run_command(CLI::App& app, int& exit_code) {
               "  kbc run scenarios/paper_linear_sine_learned.yaml --save-learned out/sine.learned.yaml\n"
               "  kbc run scenarios/paper_linear_sine_learned.yaml --load-learned out/sine.learned.yaml\n"
               "  kbc run scenarios/paper_linear_noise.yaml --out out/noise --format json\n"
-              "  kbc run scenarios/paper_linear_ramp.yaml --set controller.parameters.eps=0.001 --steps 2000");
+              "  kbc run scenarios/paper_linear_ramp.yaml --set controller.parameters.eps=0.001 --steps 2000\n"
+              "Exit codes: 0 ok, 64 usage, 65 invalid file, 66 missing file, 73 an output (--out, --save-learned)\n"
+              "cannot be created, 74 an I/O error writing it. Each output is written whole or not at all.");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
   cmd->add_option("--out", args->out_dir, "Write summary.json, trace.csv and the plots (plot.gp, <axis>.svg/.png) into this directory");
   cmd->add_option("--set", args->sets, "Override a scenario key: KEY.PATH=VALUE (repeatable)");

@@ -4,12 +4,13 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 #include <iostream>
 #include <memory>
 #include <set>
 #include <thread>
 
+#include "atomic_write.hpp"
 #include "commands.hpp"
 #include "sweep.hpp"
 
@@ -131,16 +132,17 @@ int sweep(const SweepArgs& args) {
   if (!args.out_dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(args.out_dir, ec);
-    std::ofstream csv(args.out_dir + "/sweep.csv"), json(args.out_dir + "/sweep.json");
-    if (ec || !csv || !json) {
-      std::cerr << args.out_dir << ": error: cannot write the output directory\n";
+    if (ec) {
+      std::cerr << args.out_dir << ": error: cannot create the output directory: " << ec.message() << "\n";
       return exit_cannot_create;
     }
+    std::ostringstream csv;
     write_sweep_csv(csv, table);
-    json << sweep_json(table) << "\n";
-    if (!csv || !json) {
-      std::cerr << args.out_dir << ": error: cannot write sweep.csv or sweep.json\n";
-      return exit_cannot_create;
+    WriteStatus written = write_file_atomically(args.out_dir + "/sweep.csv", csv.str());
+    if (written) written = write_file_atomically(args.out_dir + "/sweep.json", sweep_json(table) + "\n");
+    if (!written) {
+      std::cerr << written.message << "\n";
+      return written.code;
     }
   }
   return code;
@@ -161,7 +163,8 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
       "A NAME that is a parameter of the rule base sets controller.parameters.NAME; any other NAME is a scenario\n"
       "KEY.PATH. Points run in parallel, the table is in grid order (the first --grid varies slowest) and is the\n"
       "same whatever --jobs. Best by MS: the smallest sum over the axes of MS kbc; by iterations: the fewest\n"
-      "iterations per sample. Exit codes: 0 ok, 64 usage, 65 a point's scenario is invalid, 66 a file is missing");
+      "iterations per sample. Exit codes: 0 ok, 64 usage, 65 a point's scenario is invalid, 66 a file is missing,\n"
+      "73 an output cannot be created, 74 an I/O error writing it");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
   cmd->add_option("--grid", args->grids, "NAME=start:stop:step or NAME=v1,v2,... (repeatable; the cartesian product)")
       ->required()

@@ -13,7 +13,7 @@
 namespace kbc::cli {
 
 inline constexpr int exit_ok = 0, exit_failed = 1, exit_usage = 64, exit_invalid = 65, exit_missing = 66,
-                     exit_internal = 70, exit_cannot_create = 73;
+                     exit_internal = 70, exit_cannot_create = 73, exit_io_error = 74;
 
 // Prints the diagnostics and maps them to 0, 65 (invalid) or 66 (missing input).
 int exit_for(const Diagnostics& diagnostics);

@@ -1,9 +1,8 @@
 #include "compile_rules.hpp"
 
 #include <cctype>
-#include <cstdio>
-#include <fstream>
 
+#include "atomic_write.hpp"
 #include "kbc/rules/compiled.hpp"
 #include "kbc/rules/rule_base.hpp"
 
@@ -28,21 +27,10 @@ int compile_rule_file(const std::string& rules_path, const std::string& out, con
   auto rules = RuleBase::load_file(rules_path, diagnostics);
   errors << diagnostics.format();
   if (!rules) return diagnostics.failure() == LoadFailure::missing ? 66 : 65;
-  const std::string temporary = out + ".tmp";
-  {
-    std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
-    file << generate_compiled_rules(*rules, symbol);
-    file.close();
-    if (!file) {
-      std::remove(temporary.c_str());
-      errors << out << ": error: cannot write the compiled rules\n";
-      return 73;
-    }
-  }
-  if (std::rename(temporary.c_str(), out.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    errors << out << ": error: cannot write the compiled rules\n";
-    return 73;
+  const WriteStatus written = write_file_atomically(out, generate_compiled_rules(*rules, symbol));
+  if (!written) {
+    errors << written.message << "\n";
+    return written.code;
   }
   return 0;
 }

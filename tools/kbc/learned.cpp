@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 
 #include "yaml/yaml_reader.hpp"
 
@@ -17,15 +18,10 @@ std::string exact(double v) {
 }
 }  // namespace
 
-bool save_learned(const std::string& path, const Controller& controller, const std::vector<ParameterValue>& initial,
-                  std::string& error) {
+WriteStatus save_learned(const std::string& path, const Controller& controller, const std::vector<ParameterValue>& initial) {
   const Engine& engine = controller.engine();
   const RuleBase& rules = engine.rules();
-  std::ofstream out(path);
-  if (!out) {
-    error = "cannot write " + path;
-    return false;
-  }
+  std::ostringstream out;
   out << "# What the rules of " << rules.source_file << " learned; load it with kbc run --load-learned.\n";
   out << "kbc_learned: 1\n";
   out << "rule_base: " << rules.name << "\n";
@@ -39,7 +35,7 @@ bool save_learned(const std::string& path, const Controller& controller, const s
   if (!any) out << " {}\n";
   if (controller.learned_template() < 0) {
     out << "facts: []\n";
-    return static_cast<bool>(out);
+    return write_file_atomically(path, out.str());
   }
   const Template& t = rules.templates[controller.learned_template()];
   out << "template: " << t.name << "\n";
@@ -51,7 +47,7 @@ bool save_learned(const std::string& path, const Controller& controller, const s
     for (std::size_t s = 0; s < t.slots.size(); ++s) out << (s ? ", " : "") << exact(engine.slot(f, static_cast<int>(s)));
     out << "]\n";
   }
-  return static_cast<bool>(out);
+  return write_file_atomically(path, out.str());
 }
 
 std::optional<LearnedKnowledge> load_learned(const std::string& path, const RuleBase& rules, int axes,

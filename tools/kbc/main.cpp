@@ -2,6 +2,7 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -31,6 +32,7 @@ class ExamplesFirst : public CLI::Formatter {
 
 int main(int argc, char** argv) {
   using namespace kbc::cli;
+  std::signal(SIGXFSZ, SIG_IGN);  // a file over the size limit: the write fails (EFBIG, exit 74), kbc is not killed
   CLI::App app{"kbc: hierarchical knowledge-based control (a rule engine that modifies a servo's reference)"};
   app.formatter(std::make_shared<ExamplesFirst>());  // before the subcommands, which inherit it
   app.set_version_flag("--version", std::string("kbc ") + KBC_VERSION);
@@ -44,7 +46,8 @@ int main(int argc, char** argv) {
       "  kbc test tests/rules/*.yaml\n"
       "  kbc explain scenarios/paper_linear_sine.yaml --step 150 --why-not increase\n"
       "  kbc sweep scenarios/paper_linear_sine.yaml --grid K=0.3:0.9:0.1 --grid eps=0.001,0.01 --out out/sweep\n"
-      "Exit codes: 0 ok, 1 check failed, 64 usage, 65 invalid file, 66 missing file, 70 internal error");
+      "Exit codes: 0 ok, 1 check failed, 64 usage, 65 invalid file, 66 missing file, 70 internal error,\n"
+      "73 an output cannot be created, 74 an I/O error writing an output");
   std::string log_level = "warn";
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}))
@@ -71,6 +74,10 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::cerr << "kbc: internal error: " << e.what() << "\n";
     return exit_internal;
+  }
+  if (!(std::cout << std::flush)) {
+    std::cerr << "kbc: error: cannot write the standard output\n";
+    return exit_code == exit_ok ? exit_io_error : exit_code;
   }
   return exit_code;
 }

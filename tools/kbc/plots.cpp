@@ -1,7 +1,9 @@
 // The paper-style figures of a run, drawn by gnuplot (see plots.hpp).
 #include "plots.hpp"
 
+#include <fcntl.h>
 #include <spawn.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -10,7 +12,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -169,11 +170,12 @@ std::string find_on_path(const std::string& program) {
 }
 
 namespace {
-// Runs `program script` with its stdout sent to stderr (stdout carries kbc's results); the exit status,
-// or -1 if it could not be started.
+// Runs `program script` with its stdout sent to stderr (stdout carries kbc's results) and its stdin from
+// /dev/null; the exit status, or -1 if it could not be started.
 int run_gnuplot(const std::string& program, const std::string& script) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_adddup2(&actions, STDERR_FILENO, STDOUT_FILENO);
   std::string arg0 = program, arg1 = script;
   char* argv[] = {arg0.data(), arg1.data(), nullptr};
@@ -188,25 +190,42 @@ int run_gnuplot(const std::string& program, const std::string& script) {
     if (errno != EINTR) return -1;
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
 }
+
+// Why gnuplot must not open `image` for writing (it would follow a link, block on a FIFO or write into a
+// device), or "" when it is absent or a regular file.
+std::string not_writable_image(const std::string& image) {
+  struct stat st {};
+  if (::lstat(image.c_str(), &st) != 0 || S_ISREG(st.st_mode)) return "";
+  return image + (S_ISLNK(st.st_mode) ? " is a symbolic link" : " is not a regular file");
+}
 }  // namespace
 
-PlotOutcome write_plots(const std::string& dir, const RunReport& report, std::ostream& warnings) {
+PlotOutcome write_plots(const std::string& dir, const RunReport& report, const WrittenFile& trace,
+                        std::ostream& warnings) {
   PlotOutcome outcome;
-  const std::string script = dir + "/plot.gp";
+  const std::string script = dir + "/plot.gp", data = dir + "/trace.csv";
   try {
-    {
-      std::ofstream out(script);
-      out << gnuplot_script(report);
-      if (!out) {
-        warnings << "kbc: warning: cannot write " << script << ": no plots\n";
-        return outcome;
-      }
+    const WriteStatus written = write_file_atomically(script, gnuplot_script(report));
+    if (!written) {
+      outcome.error = written;
+      return outcome;
     }
     outcome.script = script;
     const std::string gnuplot = find_on_path("gnuplot");
     if (gnuplot.empty()) {
       warnings << "kbc: warning: gnuplot not found: wrote " << script << "; run `gnuplot " << script
                << "` to render (Debian: apt-get install gnuplot-nox)\n";
+      return outcome;
+    }
+    // gnuplot reads only the two regular files just written and writes only regular files.
+    std::string refused;
+    if (!is_written_file(script, written.file)) refused = script + " is no longer the file kbc wrote";
+    else if (!is_written_file(data, trace)) refused = data + " is no longer the file kbc wrote";
+    for (const auto& stem : axis_stems(report))
+      for (const char* ext : {".svg", ".png"})
+        if (refused.empty()) refused = not_writable_image(dir + "/" + stem + ext);
+    if (!refused.empty()) {
+      warnings << "kbc: warning: " << refused << ": gnuplot not run; the data and the script are in " << dir << "\n";
       return outcome;
     }
     const int status = run_gnuplot(gnuplot, script);

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "atomic_write.hpp"
 #include "runner.hpp"
 
 namespace kbc {
@@ -33,11 +34,15 @@ struct PlotOutcome {
   bool rendered = false;            // gnuplot ran and succeeded
   std::string script;               // DIR/plot.gp, or "" if it could not be written
   std::vector<std::string> images;  // the SVG and PNG files, when rendered
+  WriteStatus error;                // when DIR/plot.gp could not be written (73 or 74, with its message)
 };
 
-// Writes DIR/plot.gp and, when gnuplot is on $PATH, runs it (its output goes to stderr) to render the
-// figures. Never fails the run: without gnuplot, or when it fails, a warning goes to `warnings` and the
-// data and the script stay for later. Expects DIR/trace.csv to have been written from `report`.
-PlotOutcome write_plots(const std::string& dir, const RunReport& report, std::ostream& warnings);
+// Writes DIR/plot.gp (write_file_atomically; a failure is outcome.error) and, when gnuplot is on $PATH,
+// runs it (its output goes to stderr) to render the figures. `trace` is DIR/trace.csv as written from
+// `report`: gnuplot runs only if DIR/trace.csv and DIR/plot.gp are still the regular files just written and
+// no figure's path is a link, FIFO or device. Rendering never fails the run: without gnuplot, or when it
+// is refused or fails, a warning goes to `warnings` and the data and the script stay for later.
+PlotOutcome write_plots(const std::string& dir, const RunReport& report, const WrittenFile& trace,
+                        std::ostream& warnings);
 
 }  // namespace kbc
