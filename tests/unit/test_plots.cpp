@@ -9,6 +9,7 @@
 
 #include "plots.hpp"
 #include "report.hpp"
+#include "scenario.hpp"
 
 namespace {
 
@@ -176,4 +177,18 @@ TEST_CASE("gnuplot is run only on the trace.csv kbc wrote: a file swapped in aft
   CHECK(outcome.script == dir + "/plot.gp");
   CHECK(warnings.str() == "kbc: warning: " + dir + "/trace.csv is no longer the file kbc wrote: gnuplot not run; " +
                               "the data and the script are in " + dir + "\n");
+}
+
+TEST_CASE("kbc validate warns about a scenario name with a control character, which the plots show as a space",
+          "[plots]") {
+  const std::string sine = std::string(KBC_SOURCE_DIR) + "/scenarios/paper_linear_sine.yaml";
+  for (const char* name : {"\"x\\nsystem 'touch /tmp/kbc_pwned'\"", "\"tab\\there\"", "\"cr\\r\""}) {
+    INFO(name);
+    kbc::Diagnostics d;
+    REQUIRE(kbc::load_scenario(sine, {{"name", name}}, d));
+    CHECK(d.format().find("warning: name contains a control character") != std::string::npos);
+  }
+  kbc::Diagnostics plain;
+  REQUIRE(kbc::load_scenario(sine, {{"name", "\"quotes ' \\\" ` and ; are fine\""}}, plain));
+  CHECK(plain.format().find("control character") == std::string::npos);
 }

@@ -3,6 +3,7 @@
 #include "shipped_rules.hpp"
 #include "scenario_plants.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -33,7 +34,12 @@ class ScenarioLoader {
                   {"name", "description", "sample_time", "faults"});
     if (!root.IsMap()) return;
     out_.name = fs::path(out_.file).stem().string();
-    if (auto v = Reader::get(root, "name")) out_.name = in_.text(*v, "name").value_or(out_.name);
+    if (auto v = Reader::get(root, "name")) {
+      out_.name = in_.text(*v, "name").value_or(out_.name);
+      const auto control = [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; };
+      if (std::any_of(out_.name.begin(), out_.name.end(), control))
+        in_.warning(*v, "name contains a control character (a newline, a tab, ...); the plots show it as a space");
+    }
     if (auto v = Reader::get(root, "description")) out_.description = in_.text(*v, "description").value_or("");
     if (auto v = Reader::get(root, "steps")) {
       auto steps = in_.integer(*v, "steps");
