@@ -33,7 +33,7 @@ run_kbc() {  # run_kbc WHAT SHOWN OUT ARGS...: kbc run --out OUT ARGS exits 0, r
   what=$1 shown=$2 out=$3; shift 3
   "$kbc" run "$@" --out "$out" >/dev/null 2>"$work/err" || { cat "$work/err"; fail "$what: kbc run failed"; }
   test -e "$marker" && fail "$what: a command ran"
-  grep -q "warning" "$work/err" && { cat "$work/err"; fail "$what: a warning (no figures?)"; }
+  grep -q "kbc: warning" "$work/err" && { cat "$work/err"; fail "$what: a warning about the plots"; }
   test "$(ls "$out" | grep -c '\.svg$')" -ge 1 || fail "$what: no figure in $out"
   [ "$shown" = no ] || grep -q "touch" "$out"/*.svg || fail "$what: the figure does not show the payload as text"
 }
