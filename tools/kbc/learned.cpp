@@ -18,7 +18,8 @@ std::string exact(double v) {
 }
 }  // namespace
 
-WriteStatus save_learned(const std::string& path, const Controller& controller, const std::vector<ParameterValue>& initial) {
+WriteStatus save_learned(const std::string& path, const Controller& controller,
+                         const std::vector<ParameterValue>& initial) {
   const Engine& engine = controller.engine();
   const RuleBase& rules = engine.rules();
   std::ostringstream out;

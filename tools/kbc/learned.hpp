@@ -19,7 +19,8 @@ struct LearnedKnowledge {
 
 // Writes what the controller's rules learned (whole or not at all: write_file_atomically); `initial` are the
 // parameter values the run started with. On failure the status holds 73 or 74 and the message.
-WriteStatus save_learned(const std::string& path, const Controller& controller, const std::vector<ParameterValue>& initial);
+WriteStatus save_learned(const std::string& path, const Controller& controller,
+                         const std::vector<ParameterValue>& initial);
 // Reads a learned file and checks that it fits this rule base and number of axes.
 std::optional<LearnedKnowledge> load_learned(const std::string& path, const RuleBase& rules, int axes,
                                              Diagnostics& diagnostics);
