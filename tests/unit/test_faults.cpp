@@ -2,6 +2,7 @@
 // passed through), reports it, and resumes when the fault clears. MS over the fault is compared with
 // the servo alone over the same samples.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -48,6 +49,35 @@ TEST_CASE("a NaN measurement, a spike outside the output range and a NaN predict
   check_outcomes(report);
   // Outside the faults the search runs: far better than the servo alone over the whole run.
   CHECK(report.axes[0].ms_baseline / report.axes[0].ms_kbc > 10);
+}
+
+// A sensor stuck at 15 for 200 samples, inside the output range: the search resumes 22 samples after it
+// with a model learnt from the stuck readings, and the loop swings by up to ±55 for about 20 samples more.
+// "Recovered" is when |X − Xd| is back at its level before the fault (within max(2 × its RMS over the 20
+// samples before, 1e-3 of max |Xd|) for 20 samples in a row), computed here from the series alone.
+TEST_CASE("recovery from a stuck sensor is when the tracking error is back at its level, not when the search resumes", "[faults][recovery]") {
+  const auto report = run(source("scenarios/paper_linear_sine.yaml"),
+                          {{"steps", "500"}, {"controller.output_range", "[-1000, 1000]"},
+                           {"faults", "[{kind: measurement_spike, from: 100, to: 300, value: 15}]"}});
+  REQUIRE(report.fault_outcomes.size() == 1);
+  const auto& o = report.fault_outcomes[0];
+  const auto& s = report.axes[0];
+  auto error = [&](long k) { return std::fabs(s.output[k] - s.desired[k]); };
+  double sum = 0, max_desired = 1;
+  for (long k = 80; k < 100; ++k) sum += error(k) * error(k);
+  for (long k = 0; k <= report.steps; ++k) max_desired = std::max(max_desired, std::fabs(s.desired[k]));
+  const double band = std::max(2 * std::sqrt(sum / 20), 1e-3 * max_desired);
+  long resumed = 300;
+  while (s.passed_through[resumed]) ++resumed;
+  long swing_end = resumed;  // the last sample outside the band after the search resumed
+  for (long k = resumed; k < resumed + 100; ++k)
+    if (error(k) > band) swing_end = k;
+  INFO("searched again at " << resumed << ", outside the band until " << swing_end << ", recovered_at " << o.recovered_at);
+  CHECK(swing_end > resumed + 10);  // the swing this test is about
+  CHECK(o.recovered_at == swing_end + 1);
+  CHECK(o.samples_to_recover == o.recovered_at - 300);
+  for (long k = o.recovered_at; k < o.recovered_at + 20; ++k) CHECK(error(k) <= band);
+  CHECK(o.ms_kbc > o.ms_baseline);  // the swing counts in the MS over the fault: worse than the servo alone
 }
 
 TEST_CASE("a measurement spike that passes the range check does not corrupt the model for good", "[faults]") {

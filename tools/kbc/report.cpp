@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "recovery.hpp"
+
 namespace kbc {
 
 namespace {
@@ -38,10 +40,14 @@ void print_summary_table(std::ostream& out, const RunReport& report) {
           << "% of " << s.error_bound.samples << " searched samples (" << fixed(100 * s.error_bound.held_fraction_converged, "%.2f")
           << "% of the " << s.error_bound.converged << " that ended within eps; worst violation " << fixed(s.error_bound.worst_violation, "%.3g")
           << "); RMS e_p " << fixed(s.error_bound.rms_prediction_error, "%.4g") << ", RMS e_t " << fixed(s.error_bound.rms_tracking_error, "%.4g") << "\n";
-  for (const auto& o : report.fault_outcomes)
+  for (const auto& o : report.fault_outcomes) {
+    auto after = [](long n) { return std::to_string(n) + (n == 1 ? " sample" : " samples") + " after it ended"; };
     out << "fault " << o.spec.kind << " on " << report.axes[o.axis].name << " at k = " << o.spec.from << ".." << o.spec.to - 1
-        << ": recovered " << (o.samples_to_recover < 0 ? std::string("never") : std::to_string(o.samples_to_recover) + " samples after it ended")
+        << ": recovered (|X - Xd| within " << fixed(o.recovery_threshold, "%.4g") << " for " << recovery_window
+        << " samples) " << (o.samples_to_recover < 0 ? std::string("never") : after(o.samples_to_recover))
+        << ", searched again " << (o.samples_to_resume < 0 ? std::string("never") : after(o.samples_to_resume))
         << "; MS over it " << fixed(o.ms_kbc) << " (servo alone " << fixed(o.ms_baseline) << ")\n";
+  }
   out << "timeouts " << (report.counters.count("timeouts") ? report.counters.at("timeouts") : 0) << ", bound hits "
       << (report.counters.count("bound_hits") ? report.counters.at("bound_hits") : 0) << ", passed through "
       << report.passthrough_samples << " axis-samples"
@@ -91,7 +97,10 @@ std::string summary_json(const RunReport& report) {
   for (const auto& o : report.fault_outcomes)
     j["fault_outcomes"].push_back({{"kind", o.spec.kind}, {"axis", report.axes[o.axis].name}, {"from", o.spec.from},
                                    {"to", o.spec.to}, {"recovered_at", o.recovered_at},
-                                   {"samples_to_recover", o.samples_to_recover}, {"ms_kbc", o.ms_kbc},
+                                   {"samples_to_recover", o.samples_to_recover},
+                                   {"recovery_threshold", o.recovery_threshold},
+                                   {"search_resumed_at", o.search_resumed_at},
+                                   {"samples_to_resume", o.samples_to_resume}, {"ms_kbc", o.ms_kbc},
                                    {"ms_baseline", o.ms_baseline}});
   return j.dump(2);
 }

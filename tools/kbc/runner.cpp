@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "kbc/predictors/oracle.hpp"
+#include "recovery.hpp"
 #include <stdexcept>
 
 namespace kbc {
@@ -164,7 +165,7 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
   }
 
   if (run_options.after_run) run_options.after_run(*controller);
-  for (const auto& f : scenario.faults) {  // how each injected fault went: MS over it, samples to recover
+  for (const auto& f : scenario.faults) {  // how each injected fault went: recovery, MS over it
     for (int a = 0; a < axes; ++a) {
       if (f.axis >= 0 && f.axis != a) continue;
       AxisSeries& s = report.axes[a];
@@ -173,9 +174,13 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
       o.axis = a;
       long k = std::min(f.to, steps);
       while (k < steps && s.passed_through[k]) ++k;  // searched again from here
-      o.recovered_at = k < steps ? k : -1;
-      o.samples_to_recover = k < steps ? k - f.to : -1;
-      const long end = std::min(steps, (o.recovered_at < 0 ? steps : o.recovered_at) + horizon);
+      o.search_resumed_at = k < steps ? k : -1;
+      o.samples_to_resume = k < steps ? k - f.to : -1;
+      const TrackingRecovery recovery = tracking_recovery(s.output.data(), s.desired.data(), steps + 1, f.from, f.to);
+      o.recovered_at = recovery.recovered_at;
+      o.samples_to_recover = recovery.recovered_at < 0 ? -1 : recovery.recovered_at - f.to;
+      o.recovery_threshold = recovery.threshold;
+      const long end = o.recovered_at < 0 ? steps : std::min(steps, o.recovered_at);  // the swing after it counts
       double sum_kbc = 0, sum_base = 0;
       for (long t = std::max(1L, f.from); t <= end; ++t) {
         sum_kbc += (s.output[t] - s.desired[t]) * (s.output[t] - s.desired[t]);

@@ -37,13 +37,17 @@ struct AxisSeries {
   } error_bound;
 };
 
-// How an injected fault went: MS from its start until the axis was searched again (plus the
-// horizon), for the controlled run and the servo alone over the same samples.
+// How an injected fault went: when the tracking error came back to its level before the fault
+// (recovery.hpp), when the axis was searched again, and MS from its start until it recovered (to the end
+// of the run if it never did), for the controlled run and the servo alone over the same samples.
 struct FaultOutcome {
   FaultSpec spec;
   int axis = 0;
-  long recovered_at = -1;        // first sample searched again after the fault (-1: never)
-  long samples_to_recover = -1;  // from the fault's end
+  long recovered_at = -1;        // first sample of recovery_window with |X − Xd| in the band (-1: never)
+  long samples_to_recover = -1;  // recovered_at − the fault's end (-1: never)
+  double recovery_threshold = 0; // the band: max(2 × RMS |X − Xd| before the fault, the floor)
+  long search_resumed_at = -1;   // first sample searched again at or after the fault's end (-1: never)
+  long samples_to_resume = -1;   // from the fault's end
   double ms_kbc = 0, ms_baseline = 0;
 };
 
