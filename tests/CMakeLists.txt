@@ -123,6 +123,13 @@ cat "$out.j1.txt"
 add_test(NAME "sweep: the same table with 1 and 2 jobs, bad grids refused"
          COMMAND sh -c "${sweep_check}" sweep_check $<TARGET_FILE:kbc_cli> ${PROJECT_SOURCE_DIR}/scenarios/paper_linear_sine.yaml
                  ${CMAKE_CURRENT_BINARY_DIR}/sweep-jobs)
+# kbc run's warnings and --strict: a capped rule base warns and fails --strict; the shipped scenarios run clean,
+# except paper_linear_faults.yaml, whose injected faults warn.
+add_test(NAME "run: warnings and --strict on a capped rule base, the shipped scenarios and the injected faults"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/check_warnings.sh $<TARGET_FILE:kbc_cli> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/run-warnings)
+set_tests_properties("run: warnings and --strict on a capped rule base, the shipped scenarios and the injected faults"
+                     PROPERTIES TIMEOUT 300)
 add_test(NAME "cli: kbc --version" COMMAND kbc_cli --version)
 set_tests_properties("cli: kbc --version" PROPERTIES PASS_REGULAR_EXPRESSION "^kbc ${PROJECT_VERSION}\n$")
 set(help_check [=[

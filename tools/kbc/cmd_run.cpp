@@ -14,6 +14,7 @@
 #include <thread>
 #include "plots.hpp"
 #include "report.hpp"
+#include "run_checks.hpp"
 #include "runner.hpp"
 
 namespace kbc::cli {
@@ -24,7 +25,7 @@ struct RunArgs {
   std::string scenario, out_dir, format = "text", save_learned, load_learned;
   std::vector<std::string> sets;
   long steps = 0;
-  bool watch = false;
+  bool watch = false, strict = false;
   double pace = 0;  // seconds per sample; 0: as fast as it goes
 };
 
@@ -67,6 +68,8 @@ int run(const RunArgs& args) {
   }
   if (args.format == "json") std::cout << summary_json(*report) << "\n";
   else print_summary_table(std::cout, *report);
+  const std::vector<std::string> warnings = run_warnings(*report);  // a run that went wrong must not look normal
+  for (const auto& w : warnings) std::cerr << "kbc: warning: " << w << "\n";
   if (!args.out_dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(args.out_dir, ec);
@@ -81,7 +84,7 @@ int run(const RunArgs& args) {
     trace.close();  // complete on disk before gnuplot reads it
     write_plots(args.out_dir, *report, std::cerr);  // DIR/plot.gp and, with gnuplot, the figures; never fails
   }
-  return exit_ok;
+  return args.strict && !warnings.empty() ? exit_failed : exit_ok;
 }
 
 }  // namespace
@@ -93,11 +96,21 @@ void add_run_command(CLI::App& app, int& exit_code) {
               "  kbc run scenarios/paper_linear_sine_learned.yaml --save-learned out/sine.learned.yaml\n"
               "  kbc run scenarios/paper_linear_sine_learned.yaml --load-learned out/sine.learned.yaml\n"
               "  kbc run scenarios/paper_linear_noise.yaml --out out/noise --format json\n"
-              "  kbc run scenarios/paper_linear_ramp.yaml --set controller.parameters.eps=0.001 --steps 2000");
+              "  kbc run scenarios/paper_linear_ramp.yaml --set controller.parameters.eps=0.001 --steps 2000\n"
+              "  kbc run scenarios/paper_linear_sine.yaml --strict\n"
+              "Each abnormal kind of the run (a detected fault, the firing cap or time budget hit, Xd passed through\n"
+              "after the predictor's warm-up with no fault or on every sample, a fault the tracking error never\n"
+              "recovered from) prints a `kbc: warning:` line on stderr; --strict then exits 1. The pass-through in\n"
+              "the warm-up and the rules' counters (timeouts, bound hits) are normal and only in the summary.\n"
+              "Exit codes: 0 ok, 1 --strict and the run warned, 64 usage, 65 invalid file, 66 missing file,\n"
+              "73 cannot write an output");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
   cmd->add_option("--out", args->out_dir, "Write summary.json, trace.csv and the plots (plot.gp, <axis>.svg/.png) into this directory");
   cmd->add_option("--set", args->sets, "Override a scenario key: KEY.PATH=VALUE (repeatable)");
   cmd->add_option("--steps", args->steps, "Number of samples (overrides the scenario's steps)")->check(CLI::PositiveNumber);
+  cmd->add_flag("--strict", args->strict,
+                "Exit 1 when the run warned (a fault, the firing cap or time budget hit, Xd passed through after "
+                "warm-up, a fault not recovered from: see above)");
   cmd->add_flag("--watch", args->watch, "Reload the rule file between samples when it changes (keep the old one if the edit is invalid)");
   cmd->add_option("--pace", args->pace, "Seconds per sample (e.g. with --watch, to edit rules while it runs)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--save-learned", args->save_learned, "Save what the rules learned (facts, changed parameters) to FILE");

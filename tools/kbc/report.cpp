@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "recovery.hpp"
+#include "run_checks.hpp"
 
 namespace kbc {
 
@@ -48,10 +49,21 @@ void print_summary_table(std::ostream& out, const RunReport& report) {
         << ", searched again " << (o.samples_to_resume < 0 ? std::string("never") : after(o.samples_to_resume))
         << "; MS over it " << fixed(o.ms_kbc) << " (servo alone " << fixed(o.ms_baseline) << ")\n";
   }
-  out << "timeouts " << (report.counters.count("timeouts") ? report.counters.at("timeouts") : 0) << ", bound hits "
-      << (report.counters.count("bound_hits") ? report.counters.at("bound_hits") : 0) << ", passed through "
-      << report.passthrough_samples << " axis-samples"
-      << (report.operator_requests ? ", operator asked " + std::to_string(report.operator_requests) + " times" : "") << "\n";
+  // Every count of what went wrong, also when it is 0: a run that went wrong must not look normal.
+  const PassthroughBreakdown passed = passthrough_breakdown(report);
+  out << "passed through " << report.passthrough_samples << " axis-samples: " << passed.warmup
+      << " in the predictor's warm-up, " << passed.fault << " with a fault, " << passed.untrusted
+      << " after warm-up with the predictor not trusted\n";
+  out << "firing cap or time budget hit on " << report.firing_cap_samples << " samples, engine faults on "
+      << report.fault_samples << " samples; faults (axis-samples): ";
+  if (report.fault_counts.empty()) out << "none";
+  for (auto it = report.fault_counts.begin(); it != report.fault_counts.end(); ++it)
+    out << (it == report.fault_counts.begin() ? "" : ", ") << it->first << " " << it->second;
+  out << "\nrule counters: ";
+  if (report.counters.empty()) out << "none";
+  for (auto it = report.counters.begin(); it != report.counters.end(); ++it)
+    out << (it == report.counters.begin() ? "" : ", ") << it->first << " " << it->second;
+  out << "; operator asked " << report.operator_requests << " times\n";
 }
 
 std::string summary_json(const RunReport& report) {
