@@ -2,7 +2,8 @@
 # kbc run's warnings and --strict: a run that went wrong must not look normal.
 #   check_warnings.sh KBC SOURCE_DIR OUT
 # 1. A rule base capped below what the paper's search needs (controller.max_firings=5): the summary shows
-#    the firing-cap count, stderr says so, exit 0 without --strict and 1 with it.
+#    the firing-cap count, stderr says so, exit 0 without --strict and 1 with it; kbc sweep warns for
+#    that point.
 # 2. Every shipped scenario but paper_linear_faults.yaml runs clean: no warning, --strict exits 0.
 # 3. paper_linear_faults.yaml injects faults on purpose: the warnings name them, --strict exits 1.
 kbc=$1 src=$2 out=$3
@@ -21,6 +22,13 @@ grep -q "^kbc: warning: the rules hit the firing cap (controller.max_firings) on
   >/dev/null 2>&1
 code=$?
 [ "$code" -eq 1 ] || fail "--strict on a capped run must exit 1, got $code"
+
+# kbc sweep warns for the point whose run hit the cap, and only for it.
+"$kbc" sweep "$src/scenarios/paper_linear_sine.yaml" --grid controller.max_firings=5,100 --steps 300 --jobs 1 \
+  >"$out/sweep.txt" 2>"$out/sweep.err" || fail "kbc sweep failed"
+grep -q "^kbc: warning: point 0 (controller.max_firings=5): the rules hit the firing cap" "$out/sweep.err" ||
+  { cat "$out/sweep.err"; fail "kbc sweep does not warn for the capped point"; }
+[ "$(grep -c "warning" "$out/sweep.err")" -eq 1 ] || { cat "$out/sweep.err"; fail "kbc sweep warns for more than it"; }
 
 for scenario in "$src"/scenarios/*.yaml; do
   name=$(basename "$scenario" .yaml)

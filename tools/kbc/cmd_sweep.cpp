@@ -125,6 +125,18 @@ int sweep(const SweepArgs& args) {
   }
   if (args.format == "json") std::cout << sweep_json(table) << "\n";
   else print_sweep_table(std::cout, table);
+  // A point whose run went wrong (kbc run's warnings): the first few in full, then how many more.
+  constexpr std::size_t warned_in_full = 20;
+  std::size_t warned = 0;
+  for (const auto& p : table.points) {
+    if (p.warnings.empty()) continue;
+    if (++warned > warned_in_full) continue;
+    for (const auto& w : p.warnings)
+      std::cerr << "kbc: warning: point " << p.index << " (" << point_label(table, p) << "): " << w << "\n";
+  }
+  if (warned > warned_in_full)
+    std::cerr << "kbc: warning: " << warned - warned_in_full << " more points warned (" << warned << " of "
+              << table.points.size() << ")\n";
   std::fprintf(stderr, "kbc sweep: %zu points on %u thread%s in %.2f s wall time\n", total, options.jobs,
                options.jobs == 1 ? "" : "s", seconds);
 
@@ -161,7 +173,9 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
       "A NAME that is a parameter of the rule base sets controller.parameters.NAME; any other NAME is a scenario\n"
       "KEY.PATH. Points run in parallel, the table is in grid order (the first --grid varies slowest) and is the\n"
       "same whatever --jobs. Best by MS: the smallest sum over the axes of MS kbc; by iterations: the fewest\n"
-      "iterations per sample. Exit codes: 0 ok, 64 usage, 65 a point's scenario is invalid, 66 a file is missing");
+      "iterations per sample. A point whose run went wrong (as kbc run warns: a fault, the firing cap, ...) gets\n"
+      "`kbc: warning: point N (...)` lines on stderr.\n"
+      "Exit codes: 0 ok, 64 usage, 65 a point's scenario is invalid, 66 a file is missing");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
   cmd->add_option("--grid", args->grids, "NAME=start:stop:step or NAME=v1,v2,... (repeatable; the cartesian product)")
       ->required()

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <thread>
 
+#include "run_checks.hpp"
 #include "runner.hpp"
 
 namespace kbc {
@@ -82,6 +83,7 @@ void run_point(const std::string& scenario_path, const std::vector<GridAxis>& gr
   point.passthrough_samples = report->passthrough_samples;
   point.firing_cap_samples = report->firing_cap_samples;
   point.fault_samples = report->fault_samples;
+  point.warnings = run_warnings(*report);
 }
 
 // Whether a is a better setting than b by (primary, secondary), ties to grid order.

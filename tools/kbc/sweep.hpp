@@ -54,6 +54,7 @@ struct SweepPoint {
   int iterations_max = 0;
   std::uint64_t timeouts = 0, bound_hits = 0;
   long passthrough_samples = 0, firing_cap_samples = 0, fault_samples = 0;
+  std::vector<std::string> warnings;  // what made the point's run abnormal (run_checks.hpp)
 };
 
 struct SweepTable {
