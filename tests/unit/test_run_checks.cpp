@@ -78,4 +78,8 @@ TEST_CASE("run warnings: faults, the firing cap and a fault not recovered from e
                         "(axis-samples): measurement 5, runaway 97") != std::string::npos);
   CHECK(text.str().find("rule counters: step_limits 2, timeouts 3; operator asked 0 times") != std::string::npos);
   CHECK(text.str().find("recovered (|X - Xd| within 0 for 20 samples) never") != std::string::npos);
+  const std::string json = kbc::summary_json(r);
+  INFO(json);
+  CHECK(json.find("\"warnings\": [\n    \"" + warnings[0] + "\",\n    \"" + warnings[1] + "\"") != std::string::npos);
+  CHECK(json.find("\"firing_cap_samples\": 97") != std::string::npos);  // the keys that were there stay
 }

@@ -114,6 +114,7 @@ std::string summary_json(const RunReport& report) {
                                    {"search_resumed_at", o.search_resumed_at},
                                    {"samples_to_resume", o.samples_to_resume}, {"ms_kbc", o.ms_kbc},
                                    {"ms_baseline", o.ms_baseline}});
+  j["warnings"] = run_warnings(report);  // what kbc run prints as `kbc: warning:` lines (run_checks.hpp)
   return j.dump(2);
 }
 
