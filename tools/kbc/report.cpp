@@ -5,6 +5,9 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "recovery.hpp"
+#include "run_checks.hpp"
+
 namespace kbc {
 
 namespace {
@@ -38,14 +41,29 @@ void print_summary_table(std::ostream& out, const RunReport& report) {
           << "% of " << s.error_bound.samples << " searched samples (" << fixed(100 * s.error_bound.held_fraction_converged, "%.2f")
           << "% of the " << s.error_bound.converged << " that ended within eps; worst violation " << fixed(s.error_bound.worst_violation, "%.3g")
           << "); RMS e_p " << fixed(s.error_bound.rms_prediction_error, "%.4g") << ", RMS e_t " << fixed(s.error_bound.rms_tracking_error, "%.4g") << "\n";
-  for (const auto& o : report.fault_outcomes)
+  for (const auto& o : report.fault_outcomes) {
+    auto after = [](long n) { return std::to_string(n) + (n == 1 ? " sample" : " samples") + " after it ended"; };
     out << "fault " << o.spec.kind << " on " << report.axes[o.axis].name << " at k = " << o.spec.from << ".." << o.spec.to - 1
-        << ": recovered " << (o.samples_to_recover < 0 ? std::string("never") : std::to_string(o.samples_to_recover) + " samples after it ended")
+        << ": recovered (|X - Xd| within " << fixed(o.recovery_threshold, "%.4g") << " for " << recovery_window
+        << " samples) " << (o.samples_to_recover < 0 ? std::string("never") : after(o.samples_to_recover))
+        << ", searched again " << (o.samples_to_resume < 0 ? std::string("never") : after(o.samples_to_resume))
         << "; MS over it " << fixed(o.ms_kbc) << " (servo alone " << fixed(o.ms_baseline) << ")\n";
-  out << "timeouts " << (report.counters.count("timeouts") ? report.counters.at("timeouts") : 0) << ", bound hits "
-      << (report.counters.count("bound_hits") ? report.counters.at("bound_hits") : 0) << ", passed through "
-      << report.passthrough_samples << " axis-samples"
-      << (report.operator_requests ? ", operator asked " + std::to_string(report.operator_requests) + " times" : "") << "\n";
+  }
+  // Every count of what went wrong, also when it is 0: a run that went wrong must not look normal.
+  const PassthroughBreakdown passed = passthrough_breakdown(report);
+  out << "passed through " << report.passthrough_samples << " axis-samples: " << passed.warmup
+      << " in the predictor's warm-up, " << passed.fault << " with a fault, " << passed.untrusted
+      << " after warm-up with the predictor not trusted\n";
+  out << "firing cap or time budget hit on " << report.firing_cap_samples << " samples, engine faults on "
+      << report.fault_samples << " samples; faults (axis-samples): ";
+  if (report.fault_counts.empty()) out << "none";
+  for (auto it = report.fault_counts.begin(); it != report.fault_counts.end(); ++it)
+    out << (it == report.fault_counts.begin() ? "" : ", ") << it->first << " " << it->second;
+  out << "\nrule counters: ";
+  if (report.counters.empty()) out << "none";
+  for (auto it = report.counters.begin(); it != report.counters.end(); ++it)
+    out << (it == report.counters.begin() ? "" : ", ") << it->first << " " << it->second;
+  out << "; operator asked " << report.operator_requests << " times\n";
 }
 
 std::string summary_json(const RunReport& report) {
@@ -91,8 +109,12 @@ std::string summary_json(const RunReport& report) {
   for (const auto& o : report.fault_outcomes)
     j["fault_outcomes"].push_back({{"kind", o.spec.kind}, {"axis", report.axes[o.axis].name}, {"from", o.spec.from},
                                    {"to", o.spec.to}, {"recovered_at", o.recovered_at},
-                                   {"samples_to_recover", o.samples_to_recover}, {"ms_kbc", o.ms_kbc},
+                                   {"samples_to_recover", o.samples_to_recover},
+                                   {"recovery_threshold", o.recovery_threshold},
+                                   {"search_resumed_at", o.search_resumed_at},
+                                   {"samples_to_resume", o.samples_to_resume}, {"ms_kbc", o.ms_kbc},
                                    {"ms_baseline", o.ms_baseline}});
+  j["warnings"] = run_warnings(report);  // what kbc run prints as `kbc: warning:` lines (run_checks.hpp)
   return j.dump(2);
 }
 
