@@ -19,6 +19,17 @@ templates:
   # the last final augment and its last change, and how well two guesses of the next one did (mean
   # squares, exponentially weighted): "the same c again" (hold) and "c plus its last change" (trend).
   experience: {axis: 0, k: -1, count: 0, last_c: 0, last_dc: 0, err_hold: 0, err_trend: 0}
+  # The supervision level, per axis. The controller writes what it measured of the loop before the
+  # rules run: the tracking error X(k) - Xd(k) and its mean square, the error the servo alone would have
+  # had by the predictor's estimate (servo_error, servo_ms), how far X(k) fell from what was predicted
+  # for it (surprise), the model's gain dX/dXr, the augment applied and the mean square of its change.
+  # It reads back pass (1: pass Xd through this axis), direction (-1: search the other way) and state
+  # (for the trace: 0 engaged, 1 disengaged because the loop did worse than the servo alone would).
+  # until, hold and trips belong to the rules: when to try again, how long to wait next time, how often;
+  # against and against_k: for how many samples in a row, up to which, the gain had the other sign.
+  monitor: {axis: 0, k: -1, error: 0, error_ms: 0, servo_error: 0, servo_ms: 0, surprise: 0, surprise_ms: 0,
+            gain: 1, trusted: 0, c: 0, dc_ms: 0, pass: 0, direction: 1, state: 0, until: 0, hold: 20, trips: 0,
+            against: 0, against_k: -2}
 
 parameters:
   K: {default: 0.6, range: "(0, 1)", doc: "weighting factor: the step size of the search"}
@@ -42,6 +53,11 @@ parameters:
   learn_width: {default: 4, range: "(0, inf)", doc: "half-width of a learned node, in RMS errors of the learned guess"}
   # Against chatter (a closed loop with a zero near -1 makes an exact one-step inverse alternate).
   max_dc: {default: 0, range: "[0, inf)", doc: "if > 0, c moves at most this much from one sample to the next"}
+  # Supervision (alarm rules): never worse than the servo alone.
+  supervise: {default: 1, range: "[0, 1]", integer: true, doc: "1: pass Xd through while the loop does worse than the servo alone would"}
+  harm_ratio: {default: 1.5, range: "(1, inf)", doc: "disengage when the tracking error's mean square exceeds this times the servo alone's"}
+  max_hold: {default: 640, range: "[1, inf)", doc: "the longest wait before trying again after disengaging (the wait doubles each time)"}
+  turn_after: {default: 3, range: "[1, inf)", integer: true, doc: "samples in a row of a gain of the other sign before the search turns around"}
 
 require:
   - check: a0 < b0
@@ -60,7 +76,7 @@ functions:
 goals:
   start_node: {args: [node], doc: "the node the search of this sample starts from (Section III.C)"}
 
-groups: [start, search, learn]
+groups: [supervise, start, search, learn]
 
 # How the knowledge-based controller reads and writes working memory.
 controller:
@@ -71,8 +87,49 @@ controller:
   error: e
   best: best_c
   learned: experience
+  monitor: monitor
 
 rules:
+  - name: disengage_on_harm
+    group: supervise
+    counter: supervision_disengaged
+    doc: >-
+      the loop tracks worse than the servo alone would (by the predictor's estimate of it): pass Xd
+      through for `hold` samples, and wait twice as long the next time (up to max_hold)
+    match: {m: monitor}
+    if: [supervise == 1, m.pass == 0, m.servo_ms > 0, m.error_ms > harm_ratio * m.servo_ms + 4 * eps ^ 2]
+    then:
+      - set: {m.pass: 1, m.state: 1, m.until: m.k + m.hold, m.hold: "min(2 * m.hold, max_hold)", m.trips: m.trips + 1}
+
+  - name: reengage
+    group: supervise
+    counter: supervision_reengaged
+    doc: the wait is over; search again, judged afresh against the servo alone from here on
+    match: {m: monitor}
+    if: [m.pass == 1, m.k >= m.until]
+    then:
+      - set: {m.pass: 0, m.state: 0, m.error_ms: m.servo_ms}
+
+  - name: gain_against_search
+    group: supervise
+    doc: >-
+      the trusted model's gain dX/dXr has the other sign than the search assumes (a larger reference, a
+      larger output), and the last search ended without reaching eps: count the samples in a row it has
+    match: {m: monitor, n: node}
+    if: [supervise == 1, m.trusted == 1, m.gain * m.direction < 0, m.against_k != m.k, n.axis == m.axis, abs(n.e) > eps]
+    then:
+      - set: {m.against: "m.against_k == m.k - 1 ? m.against + 1 : 1", m.against_k: m.k}
+
+  - name: turn_search_around
+    group: supervise
+    salience: -1
+    counter: supervision_direction
+    doc: the gain kept the other sign for turn_after samples in a row; search the other way from now on
+    match: {m: monitor}
+    if: [supervise == 1, m.against >= turn_after, m.against_k == m.k]
+    then:
+      - set: {m.direction: -m.direction, m.against: 0}
+
   - name: new_sample
     group: start
     doc: a new sample starts a new search, from the node that backward chaining on start_node chooses

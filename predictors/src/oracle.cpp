@@ -17,12 +17,38 @@ std::unique_ptr<PredictorState> OraclePredictor::make_state() const {
   state->expected.assign(n, NAN);
   state->references.assign(n, 0.0);
   state->outputs.assign(n, 0.0);
+  state->servo = subsystem_->make_state();
+  state->servo_outputs.assign(n, NAN);
   return state;
 }
 
 void OraclePredictor::expect(PredictorState& state, const double* references) const {
   auto& s = static_cast<OracleState&>(state);
   std::copy(references, references + s.expected.size(), s.expected.begin());
+}
+
+// The servo alone starts as the truth at the first sample and is stepped with the last sample's Xd,
+// so it sees the same noise as the baseline run (the copy includes the noise generator).
+void OraclePredictor::observe(PredictorState& state, const double*, const double*) const {
+  auto& s = static_cast<OracleState&>(state);
+  if (!s.truth) return;
+  if (!s.servo_started) {
+    s.servo->assign(*s.truth);
+    s.servo_started = true;
+  } else {
+    subsystem_->step(*s.servo, s.nominal.data());
+  }
+  subsystem_->output(*s.servo, s.servo_outputs.data());
+}
+
+double OraclePredictor::servo_alone(const PredictorState& state, int axis) const noexcept {
+  return static_cast<const OracleState&>(state).servo_outputs[static_cast<std::size_t>(axis)];
+}
+
+double OraclePredictor::sensitivity(PredictorState& state, int axis) const noexcept {
+  auto& s = static_cast<OracleState&>(state);
+  const double at = s.nominal[static_cast<std::size_t>(axis)];
+  return predict(state, axis, at + 1.0) - predict(state, axis, at);
 }
 
 void OraclePredictor::begin_sample(PredictorState& state, const double* nominal) const {

@@ -65,6 +65,7 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
     auto& axis = s.axes[a];
     std::copy_backward(axis.references.begin(), axis.references.end() - 1, axis.references.end());
     axis.references[0] = applied[a];
+    track_augment_response(axis, applied[a]);
   }
   for (int a = 0; a < axes_; ++a) {
     auto& axis = s.axes[a];
@@ -106,6 +107,38 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
     ++axis.observed;
     ++axis.history;
   }
+}
+
+// s(k) = Σ α_i s(k−i) + Σ β_j c(k−delay−j) with the current estimates (in increments with the
+// incremental model): the output the augments alone add, on the axis's own terms (no offset, no
+// coupling). A model that makes it diverge is no estimate: it starts again from zero.
+void SelfTuningPredictor::track_augment_response(SelfTuningState::Axis& axis, double applied) const {
+  const bool inc = incremental();
+  const auto& theta = axis.rls.theta();
+  std::copy_backward(axis.augments.begin(), axis.augments.end() - 1, axis.augments.end());
+  axis.augments[0] = axis.observed > 0 && std::isfinite(applied - axis.nominal) ? applied - axis.nominal : 0.0;
+  double value = 0.0;
+  for (int i = 0; i < options_.output_order; ++i) value += theta[i] * term(axis.augment_response, i, inc);
+  for (int j = 0; j < options_.input_order; ++j)
+    value += theta[options_.output_order + j] * term(axis.augments, options_.delay - 1 + j, inc);
+  if (inc) value += axis.augment_response[0];
+  std::copy_backward(axis.augment_response.begin(), axis.augment_response.end() - 1, axis.augment_response.end());
+  axis.augment_response[0] = value;
+  // An identified model that is unstable (as one may be for a while, in noise) makes s grow without
+  // bound: beyond what any augment of the window could explain, the estimate is dropped.
+  double scale = 1.0 + std::fabs(axis.outputs[0]);
+  for (double c : axis.augments) scale += std::fabs(c);
+  if (!std::isfinite(value) || std::fabs(value) > 100 * scale) axis.augment_response.fill(0.0);
+}
+
+double SelfTuningPredictor::servo_alone(const PredictorState& state, int axis_index) const noexcept {
+  const auto& axis = static_cast<const SelfTuningState&>(state).axes[axis_index];
+  if (axis.history == 0) return std::nan("");  // the last measurement was bad
+  return axis.outputs[0] - axis.augment_response[0];
+}
+
+double SelfTuningPredictor::sensitivity(PredictorState& state, int axis_index) const noexcept {
+  return static_cast<const SelfTuningState&>(state).axes[axis_index].gain;
 }
 
 // X̂(k+d | k) by iterating the identified one-step model with Xr held at `reference` from k on (and,

@@ -402,7 +402,7 @@ TEST_CASE("the engine runs compiled code only for a rule base with its fingerpri
     CHECK(std::string(shipped.engine.compiled()->name) == "paper");
     // Which of its patterns a node passes, compiled: the search's 13 rules and learn_from_sample's n.
     const kbc::CompiledRuleBase& code = *shipped.engine.compiled();
-    REQUIRE(code.template_count == 3);
+    REQUIRE(code.template_count == 4);  // sample, node, experience, monitor
     const int node = shipped.tpl("node");
     CHECK(code.templates[node].patterns == 14);
     CHECK(code.templates[node].alpha != nullptr);
@@ -418,7 +418,7 @@ TEST_CASE("the engine runs compiled code only for a rule base with its fingerpri
              {"abs(n.e) <= eps]", "abs(n.e) < eps]"},
              {"n.c: n.b - (n.b - n.c) * K", "n.c: n.b - (n.b - n.c) * K * 1"},
              {"salience: 40", "salience: 41"},
-             {"groups: [start, search, learn]", "groups: [start, search, learn, extra]"}}) {
+             {"groups: [supervise, start, search, learn]", "groups: [supervise, start, search, learn, extra]"}}) {
       INFO(from << " -> " << to);
       const std::string text = replaced(paper, from, to);
       REQUIRE(text != paper);

@@ -6,6 +6,8 @@
 
 #include "certify.hpp"
 #include "commands.hpp"
+#include "kbc/plants/arx_servo.hpp"
+#include "loop_check.hpp"
 
 namespace kbc::cli {
 
@@ -27,6 +29,26 @@ bool looks_like_rule_base(const std::string& path) {
   return false;
 }
 
+// A linear plant is known exactly: say when the horizon cannot see the loop's delay, or when the d-step
+// inverse the search computes is unstable (the supervision rules then have to catch it at run time).
+void warn_about_loop(const Scenario& scenario, Diagnostics& diagnostics) {
+  if (!dynamic_cast<const ArxServo*>(scenario.subsystem.get())) return;
+  const int horizon = scenario.predictor.horizon;
+  for (const LoopCheck& c : check_loop(*scenario.subsystem, horizon)) {
+    const std::string axis = scenario.subsystem->axis_name(c.axis);
+    if (c.delay > horizon)
+      diagnostics.warning({scenario.file, 0, 0}, "axis " + axis + ": the loop's delay is " + std::to_string(c.delay) +
+                                                     " samples but predictor.horizon is " + std::to_string(horizon) +
+                                                     ": the search cannot see what a reference does; set horizon >= " +
+                                                     std::to_string(c.delay));
+    else if (!c.inverse_stable)
+      diagnostics.warning({scenario.file, 0, 0}, "axis " + axis + ": the loop's " + std::to_string(horizon) +
+                                                     "-step inverse is unstable (a zero outside the unit circle): an "
+                                                     "exact search would drive the augment from bound to bound; a "
+                                                     "longer horizon may make it stable");
+  }
+}
+
 int validate(const std::vector<std::string>& files) {
   int worst = exit_ok;
   for (const auto& file : files) {
@@ -34,7 +56,12 @@ int validate(const std::vector<std::string>& files) {
     std::shared_ptr<const RuleBase> rules;
     bool ok;
     if (looks_like_rule_base(file)) ok = (rules = RuleBase::load_file(file, diagnostics)) != nullptr;
-    else ok = load_scenario(file, {}, diagnostics).has_value();
+    else if (auto scenario = load_scenario(file, {}, diagnostics)) {
+      ok = true;
+      warn_about_loop(*scenario, diagnostics);
+    } else {
+      ok = false;
+    }
     const int code = exit_for(diagnostics);
     if (ok) std::cout << file << ": ok\n";
     if (rules && certify(*rules, std::cout).failures > 0 && worst == exit_ok) worst = exit_failed;

@@ -32,6 +32,8 @@ class FaultyPredictor final : public Predictor {
   void begin_sample(PredictorState& s, const double* nominal) const override { inner_->begin_sample(s, nominal); }
   bool ready(const PredictorState& s, int axis) const override { return inner_->ready(s, axis); }
   double predict(PredictorState& s, int axis, double reference) const noexcept override;
+  double servo_alone(const PredictorState& s, int axis) const noexcept override { return inner_->servo_alone(s, axis); }
+  double sensitivity(PredictorState& s, int axis) const noexcept override { return inner_->sensitivity(s, axis); }
 
  private:
   std::shared_ptr<const Predictor> inner_;

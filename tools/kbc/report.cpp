@@ -97,7 +97,7 @@ std::string summary_json(const RunReport& report) {
 }
 
 void write_trace_csv(std::ostream& out, const RunReport& report) {
-  out << "k,axis,desired,reference,output,baseline_output,iterations,augment,predicted_error,passed_through,firings,fault\n";
+  out << "k,axis,desired,reference,output,baseline_output,iterations,augment,predicted_error,passed_through,firings,fault,supervision,servo_alone\n";
   for (long k = 0; k <= report.steps; ++k) {
     for (const auto& s : report.axes) {
       const bool last = k == report.steps;
@@ -107,7 +107,8 @@ void write_trace_csv(std::ostream& out, const RunReport& report) {
           << (last ? "" : fixed(s.augment[k], "%.17g")) << ',' << (last ? "" : fixed(s.predicted_error[k], "%.17g"))
           << ',' << (last ? "" : std::to_string(static_cast<int>(s.passed_through[k]))) << ','
           << (last ? "" : std::to_string(report.firings[k])) << ','
-          << (last || s.faults.empty() ? "" : to_string(s.faults[k])) << '\n';
+          << (last || s.faults.empty() ? "" : to_string(s.faults[k])) << ','
+          << (last ? "" : std::to_string(s.supervision[k])) << ',' << (last ? "" : fixed(s.servo_alone[k], "%.17g")) << '\n';
     }
   }
 }

@@ -89,6 +89,8 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
       v->assign(steps + 1, std::nan(""));
     s.iterations.assign(steps + 1, 0);
     s.passed_through.assign(steps + 1, 0);
+    s.supervision.assign(steps + 1, 0);
+    s.servo_alone.assign(steps + 1, std::nan(""));
   }
   report.firings.assign(steps, 0);
 
@@ -149,6 +151,8 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
       s.predicted_output[k] = ar.predicted_output;
       s.iterations[k] = ar.iterations;
       s.passed_through[k] = ar.passed_through;
+      s.supervision[k] = ar.supervision;
+      s.servo_alone[k] = ar.servo_alone;
       if (ar.fault != Fault::none) {
         ++report.fault_counts[to_string(ar.fault)];
         s.faults.resize(steps + 1, Fault::none);

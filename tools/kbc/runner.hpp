@@ -19,6 +19,8 @@ struct AxisSeries {
   Series<double> desired, reference, output, baseline_output, augment, predicted_error, predicted_output;
   Series<int> iterations;
   Series<char> passed_through;
+  Series<int> supervision;     // the supervision rules' state per sample (0: engaged)
+  Series<double> servo_alone;  // the predictor's estimate of X(k) under the servo alone
   Series<Fault> faults;  // per sample, when any fault occurred (else empty)
   double ms_baseline = 0, ms_kbc = 0;
   long warmup_samples = 0;         // samples before the predictor was first trusted on this axis

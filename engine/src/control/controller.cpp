@@ -83,6 +83,25 @@ std::optional<Controller::Slots> Controller::resolve(const RuleBase& rules, Diag
     s.learned_template = bind.template_of("learned");
     s.learned_axis = bind.slot(s.learned_template, "learned_axis", "axis", true);
   }
+  if (rules.find_binding("monitor")) {
+    auto& m = s.monitor;
+    m.tpl = bind.template_of("monitor");
+    m.axis = bind.slot(m.tpl, "monitor_axis", "axis", true);
+    m.k = bind.slot(m.tpl, "monitor_k", "k", false);
+    m.error = bind.slot(m.tpl, "monitor_error", "error", false);
+    m.error_ms = bind.slot(m.tpl, "monitor_error_ms", "error_ms", false);
+    m.servo_error = bind.slot(m.tpl, "monitor_servo_error", "servo_error", false);
+    m.servo_ms = bind.slot(m.tpl, "monitor_servo_ms", "servo_ms", false);
+    m.surprise = bind.slot(m.tpl, "monitor_surprise", "surprise", false);
+    m.surprise_ms = bind.slot(m.tpl, "monitor_surprise_ms", "surprise_ms", false);
+    m.gain = bind.slot(m.tpl, "monitor_gain", "gain", false);
+    m.trusted = bind.slot(m.tpl, "monitor_trusted", "trusted", false);
+    m.c = bind.slot(m.tpl, "monitor_c", "c", false);
+    m.dc_ms = bind.slot(m.tpl, "monitor_dc_ms", "dc_ms", false);
+    m.pass = bind.slot(m.tpl, "monitor_pass", "pass", false);
+    m.direction = bind.slot(m.tpl, "monitor_direction", "direction", false);
+    m.state = bind.slot(m.tpl, "monitor_state", "state", false);
+  }
   const Binding* predict_binding = rules.find_binding("predict");
   s.predict_name = predict_binding ? predict_binding->value : "predict";
   if (auto f = rules.find_function(s.predict_name)) {
@@ -200,8 +219,9 @@ bool Controller::reload(std::shared_ptr<const RuleBase> rules, Diagnostics& diag
   }
   auto samples = per_axis(sample_facts_, slots_.sample_template, slots_.sample_axis);
   auto answers = per_axis(answer_facts_, slots_.answer_template, slots_.answer_axis);
-  std::vector<FactId> learned;
+  std::vector<FactId> learned, monitors;
   if (slots_.learned_template >= 0) learned = per_axis(learned_facts_, slots_.learned_template, slots_.learned_axis);
+  if (slots_.monitor.tpl >= 0) monitors = per_axis(monitor_facts_, slots_.monitor.tpl, slots_.monitor.axis);
   const bool tracing = engine_.trace().enabled();
   arm_deadline(next);
   engine_ = std::move(next);
@@ -209,6 +229,7 @@ bool Controller::reload(std::shared_ptr<const RuleBase> rules, Diagnostics& diag
   sample_facts_ = std::move(samples);
   answer_facts_ = std::move(answers);
   learned_facts_ = std::move(learned);
+  monitor_facts_ = std::move(monitors);
   diagnostics.append(local);
   return true;
 }
@@ -231,7 +252,9 @@ Controller::Controller(std::shared_ptr<const RuleBase> rules, std::shared_ptr<co
       output_low_(options.output_low),
       output_high_(options.output_high),
       observed_(axes, 0.0),
-      predictor_fault_(axes, 0) {
+      predictor_fault_(axes, 0),
+      prior_augments_(axes, 0.0) {
+  predicted_ahead_.assign(static_cast<std::size_t>(axes) * ahead_ring, std::nan(""));
   for (int axis = 0; axis < axes; ++axis) {
     const FactId sample = engine_.assert_fact(slots_.sample_template);
     engine_.set_slot(sample, slots_.sample_axis, axis);
@@ -244,6 +267,11 @@ Controller::Controller(std::shared_ptr<const RuleBase> rules, std::shared_ptr<co
       engine_.set_slot(learned, slots_.learned_axis, axis);
       learned_facts_.push_back(learned);
     }
+    if (slots_.monitor.tpl >= 0) {
+      const FactId monitor = engine_.assert_fact(slots_.monitor.tpl);
+      engine_.set_slot(monitor, slots_.monitor.axis, axis);
+      monitor_facts_.push_back(monitor);
+    }
   }
 }
 
@@ -254,7 +282,7 @@ double Controller::predict(const double* args, int count) noexcept {
   const int axis = static_cast<int>(axis_value);  // in range, so the conversion is exact for a whole number
   if (axis != axis_value) return std::nan("");
   ++predictions_;
-  const double predicted = predictor_->predict(*predictor_state_, axis, desired_[axis] + args[1]);
+  const double predicted = predictor_->predict(*predictor_state_, axis, desired_[axis] + direction(axis) * args[1]);
   if (!std::isfinite(predicted)) predictor_fault_[axis] = 1;
   return predicted;
 }
@@ -270,6 +298,45 @@ bool Controller::deadline_passed(void* self) {
 
 void Controller::arm_deadline(Engine& engine) {
   if (options_.clock && options_.time_budget > 0) engine.set_deadline_check(&Controller::deadline_passed, this);
+}
+
+// -1 when the supervision rules turned this axis's search around (the loop's gain is negative), else 1.
+double Controller::direction(int axis) const {
+  if (slots_.monitor.direction < 0) return 1.0;
+  return engine_.slot(monitor_facts_[axis], slots_.monitor.direction) < 0 ? -1.0 : 1.0;
+}
+
+// What the supervision rules read of the loop, written before they run. Mean squares are exponentially
+// weighted over about 1 / (1 − monitor_weight) samples; a value that cannot be measured this sample
+// (a bad measurement, an estimate the predictor cannot make) leaves its slots as they were.
+void Controller::write_monitor(int axis, long k) {
+  const Slots::Monitor& m = slots_.monitor;
+  if (m.tpl < 0) return;
+  const FactId f = monitor_facts_[axis];
+  auto put = [&](int slot, double v) {
+    if (slot >= 0 && std::isfinite(v)) engine_.set_slot(f, slot, v);
+  };
+  auto mean_square = [&](int slot, double v) {
+    if (slot >= 0 && std::isfinite(v))
+      engine_.set_slot(f, slot, monitor_weight * engine_.slot(f, slot) + (1 - monitor_weight) * v * v);
+  };
+  const double x = observed_[axis], xd = desired_[axis];
+  put(m.k, static_cast<double>(k));
+  put(m.trusted, ready_[axis] ? 1.0 : 0.0);
+  put(m.error, x - xd);
+  mean_square(m.error_ms, x - xd);
+  const double servo = predictor_->servo_alone(*predictor_state_, axis);
+  reports_[axis].servo_alone = servo;
+  put(m.servo_error, servo - xd);
+  mean_square(m.servo_ms, servo - xd);
+  const double surprise = x - predicted_ahead_[static_cast<std::size_t>(axis) * ahead_ring + static_cast<std::size_t>(k % ahead_ring)];
+  put(m.surprise, surprise);
+  mean_square(m.surprise_ms, surprise);
+  if (m.gain >= 0) put(m.gain, predictor_->sensitivity(*predictor_state_, axis));
+  const double c = reports_[axis].augment;
+  put(m.c, c);
+  mean_square(m.dc_ms, c - prior_augments_[axis]);
+  prior_augments_[axis] = c;
 }
 
 bool Controller::measurement_ok(double value) const {
@@ -297,6 +364,7 @@ StepStatus Controller::step(const SampleInput& input, double* references) noexce
     engine_.set_slot(sample, slots_.sample_target, input.target[axis]);
     engine_.set_slot(sample, slots_.sample_k, static_cast<double>(input.k));
   }
+  for (int axis = 0; axis < axes_; ++axis) write_monitor(axis, input.k);
   predictions_ = 0;
   const int host_failures_before = host_failures_;
   if (options_.clock && options_.time_budget > 0) deadline_ = options_.clock() + options_.time_budget;
@@ -312,7 +380,7 @@ StepStatus Controller::step(const SampleInput& input, double* references) noexce
     const FactId answer = answer_facts_[axis];
     const int augment_slot = status == StepStatus::firing_cap && slots_.answer_best >= 0 ? slots_.answer_best
                                                                                          : slots_.answer_augment;
-    const double augment = engine_.slot(answer, augment_slot);
+    const double augment = direction(axis) * engine_.slot(answer, augment_slot);
     report.iterations = slots_.answer_iterations >= 0 && ready_[axis]
                             ? static_cast<int>(engine_.slot(answer, slots_.answer_iterations)) : 0;
     report.predicted_error = slots_.answer_error >= 0 ? engine_.slot(answer, slots_.answer_error) : 0.0;
@@ -323,13 +391,24 @@ StepStatus Controller::step(const SampleInput& input, double* references) noexce
     else if (ready_[axis] && (predictor_fault_[axis] || !std::isfinite(augment))) report.fault = Fault::predictor;
     else if (last_run_.status == RunStatus::firing_cap) report.fault = Fault::runaway;
     else if (last_run_.status == RunStatus::deadline) report.fault = Fault::deadline;
-    report.passed_through = !ready_[axis] ||
+    const Slots::Monitor& m = slots_.monitor;
+    report.supervision = m.state >= 0 ? static_cast<int>(engine_.slot(monitor_facts_[axis], m.state)) : 0;
+    report.supervised = m.pass >= 0 && ready_[axis] && report.fault == Fault::none &&
+                        engine_.slot(monitor_facts_[axis], m.pass) > 0.5;
+    report.passed_through = !ready_[axis] || report.supervised ||
                             (report.fault != Fault::none && report.fault != Fault::runaway && report.fault != Fault::deadline);
     report.augment = report.passed_through ? 0.0 : augment;
     report.reference = input.desired[axis] + report.augment;
     // Asked of the predictor itself, not taken from the rules' e: reports check eq. (10) with it.
     report.predicted_output = report.passed_through ? std::nan("")
                                                     : predictor_->predict(*predictor_state_, axis, report.reference);
+    if (m.tpl >= 0) {  // what this sample's reference should give d samples on, for the surprise then
+      const double ahead = !ready_[axis] ? std::nan("")
+                           : report.passed_through ? predictor_->predict(*predictor_state_, axis, report.reference)
+                                                   : report.predicted_output;
+      predicted_ahead_[static_cast<std::size_t>(axis) * ahead_ring +
+                       static_cast<std::size_t>((input.k + predictor_->horizon()) % ahead_ring)] = ahead;
+    }
     if (report.passed_through && status == StepStatus::ok) status = StepStatus::passthrough;
     references[axis] = report.reference;
     applied_[axis] = report.reference;

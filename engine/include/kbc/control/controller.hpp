@@ -52,6 +52,11 @@ struct AxisReport {
   int iterations = 0;
   bool passed_through = true;
   Fault fault = Fault::none;
+  // With a `controller.monitor` template: the supervision rules' `state` slot (0 engaged; the rule
+  // base says what other values mean), and whether they passed Xd through this sample.
+  int supervision = 0;
+  bool supervised = false;
+  double servo_alone = 0.0;  // the predictor's estimate of X(k) under the servo alone (NaN: unknown)
 };
 
 struct ControllerOptions {
@@ -121,6 +126,12 @@ class Controller {
     int answer_template = -1, answer_axis = -1, answer_augment = -1, answer_iterations = -1, answer_error = -1,
         answer_best = -1;
     int learned_template = -1, learned_axis = -1;
+    // The supervision level: a per-axis fact the controller writes before the rules run (what it
+    // measured of the loop) and reads after (whether to pass Xd through, the search's direction).
+    struct Monitor {
+      int tpl = -1, axis = -1, k = -1, error = -1, error_ms = -1, servo_error = -1, servo_ms = -1, surprise = -1,
+          surprise_ms = -1, gain = -1, trusted = -1, c = -1, dc_ms = -1, bound_ms = -1, pass = -1, direction = -1, state = -1;
+    } monitor;
     std::string predict_name = "predict";
   };
   static std::optional<Slots> resolve(const RuleBase& rules, Diagnostics& diagnostics);
@@ -130,6 +141,8 @@ class Controller {
   double predict(const double* args, int count) noexcept;
   static double predict_call(void* self, const double* args, int count);  // predict() as a HostCall
   bool measurement_ok(double value) const;
+  void write_monitor(int axis, long k);
+  double direction(int axis) const;
   static bool deadline_passed(void* self);
   void arm_deadline(Engine& engine);
 
@@ -140,7 +153,7 @@ class Controller {
   Slots slots_;
   std::vector<std::pair<std::string, HostFunction>> functions_;
   ControllerOptions options_;
-  std::vector<FactId> sample_facts_, answer_facts_, learned_facts_;
+  std::vector<FactId> sample_facts_, answer_facts_, learned_facts_, monitor_facts_;
   int predictions_ = 0, last_predictions_ = 0;
   std::vector<double> desired_, applied_, outputs_, expected_;
   std::vector<char> ready_;
@@ -148,6 +161,10 @@ class Controller {
   double output_low_, output_high_;
   std::vector<double> observed_;      // X(k) as the predictor sees it: NaN where the measurement is bad
   std::vector<char> predictor_fault_;  // the predictor failed on this axis during this sample
+  static constexpr std::size_t ahead_ring = 16;  // > the longest horizon
+  static constexpr double monitor_weight = 0.95;
+  std::vector<double> predicted_ahead_;  // per axis, a ring of X̂(k) predicted d samples before k
+  std::vector<double> prior_augments_;   // c(k−2) per axis, for the monitor's dc_ms
   int host_failures_ = 0;
   double deadline_ = 0;
   RunResult last_run_;

@@ -7,6 +7,7 @@
 // const reference and may serve several controllers; everything it learns belongs in its state.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -34,6 +35,17 @@ class Predictor {
   virtual bool ready(const PredictorState& state, int axis) const = 0;
   // X̂(k+d | k) with this axis's reference at `reference` and the other axes at their nominal values.
   virtual double predict(PredictorState& state, int axis, double reference) const noexcept = 0;
+
+  // For the supervision level (the rule base's `controller.monitor`); both run inside step(), after
+  // begin_sample(), so they must not allocate or throw. NaN where the predictor cannot tell.
+  // The output X(k) the subsystem would have now had its reference been Xd throughout, without any
+  // augment: what the servo alone would have done.
+  virtual double servo_alone(const PredictorState& /*state*/, int /*axis*/) const noexcept { return nan_value(); }
+  // dX̂(k+d | k) / dXr(k) at Xr = Xd(k): the sign says which way the search must move the reference.
+  virtual double sensitivity(PredictorState& /*state*/, int /*axis*/) const noexcept { return nan_value(); }
+
+ protected:
+  static double nan_value() noexcept { return std::numeric_limits<double>::quiet_NaN(); }
 };
 
 }  // namespace kbc

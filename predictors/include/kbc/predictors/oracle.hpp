@@ -19,6 +19,10 @@ class OracleState final : public PredictorState {
   const SubsystemState* truth = nullptr;  // set by whoever runs the subsystem: track()
   std::unique_ptr<SubsystemState> scratch;
   std::vector<double> nominal, expected, references, outputs;
+  // The servo alone (Xr = Xd throughout), stepped beside the truth from the first sample on.
+  std::unique_ptr<SubsystemState> servo;
+  bool servo_started = false;
+  std::vector<double> servo_outputs;
   void track(const SubsystemState* true_state) { truth = true_state; }
 };
 
@@ -28,11 +32,13 @@ class OraclePredictor final : public Predictor {
   std::string name() const override { return "oracle"; }
   int horizon() const override { return horizon_; }
   std::unique_ptr<PredictorState> make_state() const override;
-  void observe(PredictorState&, const double*, const double*) const override {}
+  void observe(PredictorState& state, const double* outputs, const double* applied) const override;
   void expect(PredictorState& state, const double* references) const override;
   void begin_sample(PredictorState& state, const double* nominal) const override;
   bool ready(const PredictorState& state, int axis) const override;
   double predict(PredictorState& state, int axis, double reference) const noexcept override;
+  double servo_alone(const PredictorState& state, int axis) const noexcept override;
+  double sensitivity(PredictorState& state, int axis) const noexcept override;
 
  private:
   std::shared_ptr<const Subsystem> subsystem_;

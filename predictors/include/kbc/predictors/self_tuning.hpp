@@ -74,6 +74,10 @@ class SelfTuningState final : public PredictorState {
     double last_innovation = 0.0;
     int outliers_in_a_row = 0;
     long outliers = 0;
+    // The identified model's response to the augments alone, s(k), s(k−1), ... (newest first), and the
+    // augments c(k−1), c(k−2), ... = Xr − Xd: X(k) − s(k) estimates what the servo alone would give.
+    std::array<double, max_history> augment_response{};
+    std::array<double, max_history> augments{};
   };
   std::vector<Axis> axes;
   std::vector<double> expected;  // the references the axes are expected to take this sample
@@ -91,8 +95,11 @@ class SelfTuningPredictor final : public Predictor {
   void begin_sample(PredictorState& state, const double* nominal) const override;
   bool ready(const PredictorState& state, int axis) const override;
   double predict(PredictorState& state, int axis, double reference) const noexcept override;
+  double servo_alone(const PredictorState& state, int axis) const noexcept override;
+  double sensitivity(PredictorState& state, int axis) const noexcept override;
 
  private:
+  void track_augment_response(SelfTuningState::Axis& axis, double applied) const;
   int parameters() const;
   int history_needed() const;  // samples of history a regressor reads
   bool incremental() const { return options_.model == ModelForm::incremental; }  // predicts increments

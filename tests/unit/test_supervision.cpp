@@ -1,0 +1,85 @@
+// The supervision level: the controller's monitor facts (what it measured of the loop) and the alarm
+// rules of rules/paper.yaml that act on them; and what `kbc validate` tells of a known loop.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <string>
+
+#include "loop_check.hpp"
+#include "runner.hpp"
+
+namespace {
+kbc::RunReport run_case(const std::string& file, const std::vector<kbc::Override>& overrides = {}) {
+  kbc::Diagnostics diagnostics;
+  auto scenario = kbc::load_scenario(std::string(KBC_SOURCE_DIR) + "/" + file, overrides, diagnostics);
+  INFO(diagnostics.format());
+  REQUIRE(scenario);
+  auto report = kbc::run_scenario(*scenario, {}, diagnostics);
+  INFO(diagnostics.format());
+  REQUIRE(report);
+  return *report;
+}
+
+double improvement(const kbc::RunReport& r) { return r.axes.at(0).ms_baseline / r.axes.at(0).ms_kbc; }
+
+std::uint64_t counter(const kbc::RunReport& r, const std::string& name) {
+  return r.counters.count(name) ? r.counters.at(name) : 0;
+}
+}  // namespace
+
+TEST_CASE("a loop of negative gain: the supervision rules turn the search around, and it tracks", "[supervision]") {
+  const auto report = run_case("tests/supervision/negative_gain.yaml");
+  INFO("improvement " << improvement(report));
+  CHECK(counter(report, "supervision_direction") >= 1);
+  CHECK(improvement(report) >= 50);  // after turn_after samples of the wrong way
+  const auto off = run_case("tests/supervision/negative_gain.yaml", {{"controller.parameters.supervise", "0"}});
+  CHECK(counter(off, "supervision_direction") == 0);
+  CHECK(improvement(off) <= 1.0 + 1e-9);  // without them the search only ever hits the bound
+}
+
+TEST_CASE("on the shipped sine the supervision rules never fire: the run is the paper's search", "[supervision]") {
+  const auto on = run_case("scenarios/paper_linear_sine.yaml");
+  const auto off = run_case("scenarios/paper_linear_sine.yaml", {{"controller.parameters.supervise", "0"}});
+  CHECK(counter(on, "supervision_disengaged") == 0);
+  CHECK(counter(on, "supervision_direction") == 0);
+  CHECK(on.axes.at(0).ms_kbc == off.axes.at(0).ms_kbc);
+  for (long k = 0; k < on.steps; ++k) CHECK(on.axes.at(0).supervision[k] == 0);
+}
+
+TEST_CASE("the servo-alone estimate follows the servo alone: exactly with the oracle, closely with the model", "[supervision]") {
+  for (const char* predictor : {"oracle", "self_tuning"}) {
+    const auto report = run_case("scenarios/paper_linear_sine.yaml", {{"predictor.type", predictor}});
+    const auto& s = report.axes.at(0);
+    double worst = 0;
+    for (long k = 20; k < report.steps; ++k) worst = std::max(worst, std::fabs(s.servo_alone[k] - s.baseline_output[k]));
+    INFO(predictor << ": largest |servo_alone - baseline| " << worst);
+    CHECK(worst <= (std::string(predictor) == "oracle" ? 1e-9 : 0.05));
+  }
+}
+
+TEST_CASE("a loop that does worse than the servo alone is passed through, and tried again later", "[supervision]") {
+  const auto report = run_case("tests/supervision/delay_beyond_horizon.yaml");
+  CHECK(counter(report, "supervision_disengaged") >= 1);
+  CHECK(counter(report, "supervision_reengaged") >= 1);
+  long supervised = 0;
+  for (long k = 0; k < report.steps; ++k) supervised += report.axes.at(0).supervision[k] == 1;
+  CHECK(supervised > 0);
+}
+
+TEST_CASE("check_loop: the delay beyond the horizon and the unstable inverse of a known plant", "[supervision]") {
+  auto load = [](const std::string& file) {
+    kbc::Diagnostics diagnostics;
+    auto scenario = kbc::load_scenario(std::string(KBC_SOURCE_DIR) + "/" + file, {}, diagnostics);
+    REQUIRE(scenario);
+    return kbc::check_loop(*scenario->subsystem, scenario->predictor.horizon).at(0);
+  };
+  const auto paper = load("scenarios/paper_linear_sine.yaml");
+  CHECK(paper.delay == 1);
+  CHECK(paper.inverse_stable);
+  const auto noisy = load("scenarios/paper_linear_noise.yaml");
+  CHECK(noisy.inverse_stable);
+  const auto delayed = load("tests/supervision/delay_beyond_horizon.yaml");
+  CHECK(delayed.delay == 2);
+  const auto nmp = load("tests/supervision/unstable_inverse.yaml");
+  CHECK(nmp.delay == 1);
+  CHECK_FALSE(nmp.inverse_stable);
+}
