@@ -400,11 +400,12 @@ TEST_CASE("the engine runs compiled code only for a rule base with its fingerpri
     engine_test::Bench shipped(paper, with_shipped);
     REQUIRE(shipped.engine.compiled() != nullptr);
     CHECK(std::string(shipped.engine.compiled()->name) == "paper");
-    // Which of its patterns a node passes, compiled: the search's 13 rules and learn_from_sample's n.
+    // Which of its patterns a node passes, compiled: the search's 13 rules, learn_from_sample's n and
+    // gain_against_search's n.
     const kbc::CompiledRuleBase& code = *shipped.engine.compiled();
     REQUIRE(code.template_count == 4);  // sample, node, experience, monitor
     const int node = shipped.tpl("node");
-    CHECK(code.templates[node].patterns == 14);
+    CHECK(code.templates[node].patterns == 15);
     CHECK(code.templates[node].alpha != nullptr);
     CHECK(code.templates[shipped.tpl("sample")].alpha == nullptr);  // no own conditions
     const std::string redocumented = replaced(replaced(paper, "doc: keep the augment", "doc: remember the augment"),
