@@ -235,7 +235,9 @@ void explain_sample(std::ostream& out, const Controller& controller, const Expla
   out << "firings, in order:\n";
   print_firings(out, controller, request.axis);
   if (report.passed_through) {
-    out << "reference: Xr(k) = Xd(k) = " << num(report.reference) << " (passed through: the predictor is not trusted yet, or a fault)\n";
+    const std::string why = report.fault != Fault::none ? std::string("fault ") + to_string(report.fault)
+                                                        : "the predictor is not trusted yet, or a fault";
+    out << "reference: Xr(k) = Xd(k) = " << num(report.reference) << " (passed through: " << why << ")\n";
     return;
   }
   out << "reference: Xr(k) = Xd(k) + c = " << num(desired) << " + " << num(report.augment) << " = " << num(report.reference)

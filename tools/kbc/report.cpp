@@ -15,6 +15,12 @@ std::string fixed(double v, const char* format = "%.6g") {
   return buf;
 }
 double improvement(const AxisSeries& s) { return s.ms_kbc > 0 ? s.ms_baseline / s.ms_kbc : INFINITY; }
+// " (faults: measurement 7, predictor 5)": the axis-samples of each kind the controller detected, if any.
+std::string fault_list(const RunReport& report) {
+  std::string out;
+  for (const auto& [kind, count] : report.fault_counts) out += (out.empty() ? " (faults: " : ", ") + kind + " " + std::to_string(count);
+  return out.empty() ? out : out + ")";
+}
 }  // namespace
 
 void print_summary_table(std::ostream& out, const RunReport& report) {
@@ -44,7 +50,7 @@ void print_summary_table(std::ostream& out, const RunReport& report) {
         << "; MS over it " << fixed(o.ms_kbc) << " (servo alone " << fixed(o.ms_baseline) << ")\n";
   out << "timeouts " << (report.counters.count("timeouts") ? report.counters.at("timeouts") : 0) << ", bound hits "
       << (report.counters.count("bound_hits") ? report.counters.at("bound_hits") : 0) << ", passed through "
-      << report.passthrough_samples << " axis-samples"
+      << report.passthrough_samples << " axis-samples" << fault_list(report)
       << (report.operator_requests ? ", operator asked " + std::to_string(report.operator_requests) + " times" : "") << "\n";
 }
 

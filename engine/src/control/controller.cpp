@@ -24,6 +24,8 @@ const char* to_string(Fault fault) {
     case Fault::runaway: return "runaway";
     case Fault::deadline: return "deadline";
     case Fault::engine_capacity: return "engine_capacity";
+    case Fault::retracted_binding: return "retracted_binding";
+    case Fault::parameter_premise: return "parameter_premise";
   }
   return "unknown";
 }
@@ -136,6 +138,7 @@ std::unique_ptr<Controller> Controller::create(std::shared_ptr<const RuleBase> r
 
   std::unique_ptr<Controller> c(new Controller(std::move(rules), std::move(predictor), axes, options, *slots));
   for (std::size_t i = 0; i < parameters.size(); ++i) c->engine_.set_parameter(static_cast<int>(i), parameters[i].value);
+  c->prepare_guards();
   if (!c->bind_functions(c->engine_, diagnostics)) return nullptr;
   c->arm_deadline(c->engine_);
   return c;
@@ -205,6 +208,7 @@ bool Controller::reload(std::shared_ptr<const RuleBase> rules, Diagnostics& diag
   const bool tracing = engine_.trace().enabled();
   arm_deadline(next);
   engine_ = std::move(next);
+  prepare_guards();
   engine_.set_tracing(tracing);
   sample_facts_ = std::move(samples);
   answer_facts_ = std::move(answers);
@@ -299,12 +303,17 @@ StepStatus Controller::step(const SampleInput& input, double* references) noexce
   }
   predictions_ = 0;
   const int host_failures_before = host_failures_;
+  remember_parameters();
   if (options_.clock && options_.time_budget > 0) deadline_ = options_.clock() + options_.time_budget;
   last_run_ = engine_.run();
   last_predictions_ = predictions_;
+  // What the rules did to the loop's premises: a parameter outside them is undone, the sample passed through.
+  const bool premises_broken = !parameters_hold();
+  if (premises_broken) restore_parameters();
+  for (int axis = 0; axis < axes_; ++axis) binding_lost_[axis] = !bound_facts_live(axis);
   StepStatus status = StepStatus::ok;
   const bool host_failed = host_failures_ != host_failures_before;
-  if (last_run_.status == RunStatus::capacity_exceeded || host_failed) status = StepStatus::fault;
+  if (last_run_.status == RunStatus::capacity_exceeded || host_failed || premises_broken) status = StepStatus::fault;
   else if (last_run_.status == RunStatus::firing_cap || last_run_.status == RunStatus::deadline)
     status = StepStatus::firing_cap;
   for (int axis = 0; axis < axes_; ++axis) {
@@ -317,9 +326,11 @@ StepStatus Controller::step(const SampleInput& input, double* references) noexce
                             ? static_cast<int>(engine_.slot(answer, slots_.answer_iterations)) : 0;
     report.predicted_error = slots_.answer_error >= 0 ? engine_.slot(answer, slots_.answer_error) : 0.0;
     report.fault = Fault::none;
-    if (std::isnan(observed_[axis])) report.fault = Fault::measurement;
+    if (binding_lost_[axis]) report.fault = Fault::retracted_binding;  // what it read is not this sample's answer
+    else if (std::isnan(observed_[axis])) report.fault = Fault::measurement;
     else if (host_failed) report.fault = Fault::host_function;
     else if (last_run_.status == RunStatus::capacity_exceeded) report.fault = Fault::engine_capacity;
+    else if (premises_broken) report.fault = Fault::parameter_premise;
     else if (ready_[axis] && (predictor_fault_[axis] || !std::isfinite(augment))) report.fault = Fault::predictor;
     else if (last_run_.status == RunStatus::firing_cap) report.fault = Fault::runaway;
     else if (last_run_.status == RunStatus::deadline) report.fault = Fault::deadline;
@@ -334,6 +345,8 @@ StepStatus Controller::step(const SampleInput& input, double* references) noexce
     references[axis] = report.reference;
     applied_[axis] = report.reference;
   }
+  for (int axis = 0; axis < axes_; ++axis)  // after every axis read its answer: a fresh fact may reuse a gone one's id
+    if (binding_lost_[axis]) reassert_bound_facts(axis);
   return status;
 }
 

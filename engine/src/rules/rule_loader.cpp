@@ -47,6 +47,7 @@ void Loader::load(const YAML::Node& root) {
   if (auto v = yaml::Reader::get(root, "require")) requirements(*v);
   if (auto v = yaml::Reader::get(root, "controller")) bindings(*v);
   if (auto v = yaml::Reader::get(root, "rules")) rules(*v);
+  check_controller_facts();
   check_goals(root);
 }
 

@@ -48,6 +48,7 @@ class Loader {
   void groups(const std::optional<YAML::Node>& node);
   void requirements(const YAML::Node& node);
   void bindings(const YAML::Node& node);
+  void check_controller_facts();  // after the rules: none retracts a fact the controller binds
 
   // rule_loader_rules.cpp
   void rules(const YAML::Node& node);

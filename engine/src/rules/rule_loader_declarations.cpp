@@ -177,4 +177,21 @@ void Loader::bindings(const YAML::Node& node) {
       out_.bindings.push_back({it->first.Scalar(), *v, in_.where(it->second)});
 }
 
+// The `controller:` entries naming a template of which the controller asserts one fact per axis and
+// which it reads or writes every sample. A rule that retracted one would leave the controller reading a
+// fact that is gone (its last augment, for the rest of the run): refused here, at the retract.
+void Loader::check_controller_facts() {
+  for (const char* key : {"sample", "answer", "learned"}) {
+    const Binding* b = out_.find_binding(key);
+    const auto t = b ? out_.find_template(b->value) : std::nullopt;
+    if (!t) continue;  // an unknown template is the controller's to report when it binds
+    for (const Rule& r : out_.rules)
+      for (const Action& a : r.actions)
+        if (a.kind == ActionKind::retract && r.patterns[a.pattern].template_index == *t)
+          in_.diagnostics().error(a.where, "rule '" + r.name + "': retract of '" + r.patterns[a.pattern].variable +
+                                               "', a '" + b->value + "' fact, which the controller keeps one of per axis (controller." +
+                                               key + "): a rule may not retract it");
+  }
+}
+
 }  // namespace kbc::rule_loading

@@ -4,6 +4,7 @@
 // rule base says, under `controller:`, which templates and slots carry its inputs and outputs.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -28,7 +29,7 @@ enum class StepStatus {
   ok,           // every axis searched
   passthrough,  // some axis passed Xd through (predictor not trusted yet, or a fault)
   firing_cap,   // the engine hit its firing cap or the time budget; the best augment so far was used
-  fault,        // the engine failed (capacity); every axis passed Xd through
+  fault,        // the engine failed (capacity, a host function, a rule broke a parameter's premise); every axis passed Xd through
 };
 const char* to_string(StepStatus status);
 
@@ -41,6 +42,13 @@ enum class Fault {
   runaway,          // the rules hit the firing cap: the best augment so far was used (not a pass-through)
   deadline,         // the sample's time budget ran out: the best augment so far was used (not a pass-through)
   engine_capacity,  // the agenda or fact capacity overflowed; every axis falls back
+  // A fact the controller binds (controller.sample, answer or learned) of this axis was gone after the
+  // run (retracted by the host; the loader refuses a rule that retracts one). It is asserted afresh
+  // for the next sample.
+  retracted_binding,
+  // The rules set a parameter outside its range (the write was refused) or broke a `require:` check;
+  // every axis falls back, and the parameters the rules can set get back the values the sample began with.
+  parameter_premise,
 };
 const char* to_string(Fault fault);
 
@@ -132,6 +140,15 @@ class Controller {
   bool measurement_ok(double value) const;
   static bool deadline_passed(void* self);
   void arm_deadline(Engine& engine);
+  // The guards of the loop's premises (controller_guards.cpp): which parameters the rules can set and
+  // which requirements read them, found once per rule base; each sample, whether the bound facts are
+  // still there and the parameters' premises still hold, and the way back when not.
+  void prepare_guards();
+  void remember_parameters();
+  bool parameters_hold() const;
+  void restore_parameters();
+  bool bound_facts_live(int axis) const;
+  void reassert_bound_facts(int axis);
 
   Engine engine_;
   std::shared_ptr<const Predictor> predictor_;
@@ -152,6 +169,11 @@ class Controller {
   double deadline_ = 0;
   RunResult last_run_;
   bool first_sample_ = true;
+  std::vector<int> settable_parameters_;    // set by some rule's action
+  std::vector<int> guarded_requirements_;   // the requirements that read one of them
+  std::vector<double> parameters_before_;   // settable_parameters_' values when the sample began
+  std::uint64_t rejected_writes_before_ = 0;
+  std::vector<char> binding_lost_;          // per axis: a fact it binds was gone after the run
 };
 
 }  // namespace kbc
