@@ -10,6 +10,8 @@
 #include <sstream>
 
 #include "alloc_counter.hpp"
+#include "explain.hpp"
+#include "report.hpp"
 #include "runner.hpp"
 
 namespace {
@@ -34,8 +36,8 @@ std::string location_at(const std::string& text, std::size_t at) {
   return ":" + std::to_string(line) + ":" + std::to_string(column) + ":";
 }
 
-// The paper's sine scenario, run with `rules_text` as its rule base (written to a file of its own).
-kbc::RunReport run_with_rules(const std::string& rules_text, kbc::RunOptions options = {}) {
+// The paper's sine scenario with `rules_text` as its rule base (written to a file of its own).
+kbc::Scenario scenario_with_rules(const std::string& rules_text) {
   const std::string dir = "/tmp/kbc_test_rule_safety";
   std::system(("mkdir -p " + dir).c_str());
   std::ofstream(dir + "/rules.yaml") << rules_text;
@@ -43,7 +45,12 @@ kbc::RunReport run_with_rules(const std::string& rules_text, kbc::RunOptions opt
   auto scenario = kbc::load_scenario(source("scenarios/paper_linear_sine.yaml"), {{"controller.rules", dir + "/rules.yaml"}}, d);
   INFO(d.format());
   REQUIRE(scenario);
-  auto report = kbc::run_scenario(*scenario, options, d);
+  return *scenario;
+}
+
+kbc::RunReport run_with_rules(const std::string& rules_text, kbc::RunOptions options = {}) {
+  kbc::Diagnostics d;
+  auto report = kbc::run_scenario(scenario_with_rules(rules_text), options, d);
   INFO(d.format());
   REQUIRE(report);
   return *report;
@@ -138,6 +145,29 @@ TEST_CASE("a rule that breaks a parameter's premise makes that sample a fault, p
   CHECK(after_run == c.restored);
   CHECK(searched_from(report, 151) > 100);
   CHECK(report.axes[0].ms_kbc < report.axes[0].ms_baseline);
+}
+
+TEST_CASE("kbc explain and the summary name the fault", "[safety][explain]") {
+  const kbc::Scenario scenario = scenario_with_rules(paper_with(at_sample_150("sabotage", "set: {a0: 50}")));
+  std::ostringstream explained;
+  kbc::RunOptions options;  // as kbc explain --step 150 runs it
+  options.before_step = [&](long k, kbc::Controller& c) { if (k == 150) c.engine().set_tracing(true); };
+  options.after_step = [&](long k, kbc::Controller& c) {
+    if (k != 150) return;
+    kbc::ExplainRequest request;
+    request.step = k;
+    kbc::explain_sample(explained, c, request, "y", scenario.trajectory->value(0, k), scenario.trajectory->value(0, k + 1),
+                        c.last_output(0));
+  };
+  kbc::Diagnostics d;
+  const auto report = kbc::run_scenario(scenario, options, d);
+  REQUIRE(report);
+  CHECK_THAT(explained.str(), Catch::Contains("sabotage  [group learn"));
+  CHECK_THAT(explained.str(), Catch::Contains("(passed through: fault parameter_premise)"));
+  std::ostringstream table;
+  kbc::print_summary_table(table, *report);
+  CHECK_THAT(table.str(), Catch::Contains("(faults: parameter_premise 1)"));
+  CHECK_THAT(kbc::summary_json(*report), Catch::Contains("\"parameter_premise\""));
 }
 
 TEST_CASE("the rules' own parameter changes that keep the premises are no fault", "[safety]") {
