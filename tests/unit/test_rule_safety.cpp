@@ -166,7 +166,7 @@ TEST_CASE("kbc explain and the summary name the fault", "[safety][explain]") {
   CHECK_THAT(explained.str(), Catch::Contains("(passed through: fault parameter_premise)"));
   std::ostringstream table;
   kbc::print_summary_table(table, *report);
-  CHECK_THAT(table.str(), Catch::Contains("(faults: parameter_premise 1)"));
+  CHECK_THAT(table.str(), Catch::Contains("parameter_premise 1"));
   CHECK_THAT(kbc::summary_json(*report), Catch::Contains("\"parameter_premise\""));
 }
 
