@@ -61,7 +61,8 @@ bool Controller::bound_facts_live(int axis) const {
   const WorkingMemory& memory = engine_.memory();
   auto live = [&](FactId fact, int axis_slot) { return memory.alive(fact) && engine_.slot(fact, axis_slot) == axis; };
   return live(sample_facts_[axis], slots_.sample_axis) && live(answer_facts_[axis], slots_.answer_axis) &&
-         (slots_.learned_template < 0 || live(learned_facts_[axis], slots_.learned_axis));
+         (slots_.learned_template < 0 || live(learned_facts_[axis], slots_.learned_axis)) &&
+         (slots_.monitor.tpl < 0 || live(monitor_facts_[axis], slots_.monitor.axis));
 }
 
 // A fresh fact, at the template's defaults, for each bound fact of `axis` that is gone; one whose
@@ -77,6 +78,7 @@ void Controller::reassert_bound_facts(int axis) {
   renew(sample_facts_[axis], slots_.sample_template, slots_.sample_axis);
   renew(answer_facts_[axis], slots_.answer_template, slots_.answer_axis);
   if (slots_.learned_template >= 0) renew(learned_facts_[axis], slots_.learned_template, slots_.learned_axis);
+  if (slots_.monitor.tpl >= 0) renew(monitor_facts_[axis], slots_.monitor.tpl, slots_.monitor.axis);
 }
 
 }  // namespace kbc

@@ -181,7 +181,7 @@ void Loader::bindings(const YAML::Node& node) {
 // which it reads or writes every sample. A rule that retracted one would leave the controller reading a
 // fact that is gone (its last augment, for the rest of the run): refused here, at the retract.
 void Loader::check_controller_facts() {
-  for (const char* key : {"sample", "answer", "learned"}) {
+  for (const char* key : {"sample", "answer", "learned", "monitor"}) {
     const Binding* b = out_.find_binding(key);
     const auto t = b ? out_.find_template(b->value) : std::nullopt;
     if (!t) continue;  // an unknown template is the controller's to report when it binds
