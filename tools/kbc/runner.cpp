@@ -75,6 +75,17 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
       return args[2] * factor;
     });
   }
+  // Firings per rule name (and per `counter:`), summed over every engine that ran: a reload hands over
+  // the outgoing engine's counts, so a removed or renamed rule keeps what it earned under its name.
+  auto add_rule_counts = [&report](const Engine& engine) {
+    const auto& rules = engine.rules().rules;
+    for (std::size_t i = 0; i < rules.size(); ++i) {
+      const auto count = engine.firing_count(static_cast<int>(i));
+      report.rules_fired[rules[i].name] += count;
+      if (!rules[i].counter.empty()) report.counters[rules[i].counter] += count;
+    }
+  };
+  options.before_reload = add_rule_counts;
   auto controller = Controller::create(scenario.rules, predictor, axes, scenario.parameters, options, diagnostics);
   if (!controller) return std::nullopt;
 
@@ -109,7 +120,6 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
   // Controlled: Xr = Xd + c from the knowledge-based controller.
   auto state = plant.make_state();
   if (auto* oracle = dynamic_cast<OracleState*>(&controller->predictor_state())) oracle->track(state.get());
-  const auto& rules = controller->engine().rules();
   long iteration_sum = 0, firing_sum = 0, prediction_sum = 0;
   for (long k = 0; k <= steps; ++k) {
     plant.output(*state, y.data());
@@ -198,11 +208,7 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
   report.iterations_mean = steps > 0 ? static_cast<double>(iteration_sum) / (static_cast<double>(steps) * axes) : 0;
   report.firings_mean = steps > 0 ? static_cast<double>(firing_sum) / static_cast<double>(steps) : 0;
   report.predictions_mean = steps > 0 ? static_cast<double>(prediction_sum) / (static_cast<double>(steps) * axes) : 0;
-  for (std::size_t i = 0; i < rules.rules.size(); ++i) {
-    const auto count = controller->engine().firing_count(static_cast<int>(i));
-    report.rules_fired[rules.rules[i].name] = count;
-    if (!rules.rules[i].counter.empty()) report.counters[rules.rules[i].counter] += count;
-  }
+  add_rule_counts(controller->engine());
   return report;
 }
 

@@ -204,6 +204,7 @@ bool Controller::reload(std::shared_ptr<const RuleBase> rules, Diagnostics& diag
   if (slots_.learned_template >= 0) learned = per_axis(learned_facts_, slots_.learned_template, slots_.learned_axis);
   const bool tracing = engine_.trace().enabled();
   arm_deadline(next);
+  if (options_.before_reload) options_.before_reload(engine_);
   engine_ = std::move(next);
   engine_.set_tracing(tracing);
   sample_facts_ = std::move(samples);

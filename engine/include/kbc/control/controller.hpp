@@ -66,6 +66,9 @@ struct ControllerOptions {
   // read before each rule firing, so it must be cheap and must not block or throw.
   std::function<double()> clock;
   double time_budget = 0;  // seconds; 0: no time budget (the firing budget still applies)
+  // Called by reload() once it has accepted a new rule base, with the engine about to be replaced:
+  // the last look at what that engine counted (its firing counts per rule, e.g.). Never from step().
+  std::function<void(const Engine& outgoing)> before_reload;
 };
 
 // Use (tests/host/main.cpp is a complete host):
