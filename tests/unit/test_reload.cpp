@@ -32,7 +32,7 @@ TEST_CASE("kbc run --watch: a valid edit takes effect at the next sample, an inv
   kbc::Diagnostics d;
   auto scenario = kbc::load_scenario(dir + "/scenarios/sine.yaml", {{"steps", "300"}}, d);
   REQUIRE(scenario);
-  kbc::RuleWatcher watcher(rules_path);
+  kbc::RuleWatcher watcher(rules_path, 0);  // no settle time: a change is loaded at the second poll that sees it
   std::ostringstream messages;
   std::vector<long> stepped;
   double experience_before_reload = -1, experience_after_reload = -1;
@@ -54,8 +54,8 @@ TEST_CASE("kbc run --watch: a valid edit takes effect at the next sample, an inv
   REQUIRE(report);
   CHECK(watcher.accepted() == 1);
   CHECK(watcher.rejected() == 1);
-  CHECK_THAT(messages.str(), Catch::Contains("reloaded before sample 100"));
-  CHECK_THAT(messages.str(), Catch::Contains("edit rejected before sample 200"));
+  CHECK_THAT(messages.str(), Catch::Contains("reloaded before sample 101"));
+  CHECK_THAT(messages.str(), Catch::Contains("edit rejected before sample 201"));
   CHECK_THAT(messages.str(), Catch::Contains("error: YAML syntax error"));
   // Every sample ran exactly once, in order.
   REQUIRE(stepped.size() == 300);

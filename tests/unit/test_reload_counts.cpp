@@ -1,6 +1,7 @@
 // Live reload keeps the summary right: per-rule firing counts and `counter:` totals survive any
 // sequence of reloads (rules removed, added, renamed), each count under the name it was earned by,
-// and they add up to the firings.
+// and they add up to the firings; the watcher loads only a complete, settled file and says when the
+// file is gone.
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <filesystem>
@@ -46,6 +47,16 @@ std::shared_ptr<const kbc::RuleBase> rules_from(const std::string& text) {
   return rules;
 }
 
+std::unique_ptr<kbc::Controller> sine_controller(const kbc::Scenario& scenario) {
+  kbc::ControllerOptions options = scenario.controller;
+  options.functions.emplace_back("ask_operator", [](const double* args, int) { return args[2]; });
+  kbc::Diagnostics d;
+  auto c = kbc::Controller::create(scenario.rules, kbc::make_predictor(scenario), scenario.subsystem->axes(),
+                                   scenario.parameters, options, d);
+  INFO(d.format());
+  REQUIRE(c);
+  return c;
+}
 }  // namespace
 
 TEST_CASE("rule counts stay per rule name across reloads that remove, add and rename rules", "[reload]") {
@@ -112,4 +123,95 @@ TEST_CASE("rule counts stay per rule name across reloads that remove, add and re
   const std::uint64_t firings = std::accumulate(report->firings.begin(), report->firings.end(), std::uint64_t{0});
   CHECK(proved > 0);
   CHECK(by_rule == firings + proved);
+}
+
+namespace {
+struct WatchedCopy {  // a copy of rules/paper.yaml to edit, a controller on the sine, a watcher with a test clock
+  std::string dir = "/tmp/kbc_test_watch", path = dir + "/paper.yaml";
+  std::optional<kbc::Scenario> scenario;
+  std::unique_ptr<kbc::Controller> controller;
+  double now = 0;
+  std::optional<kbc::RuleWatcher> watcher;
+  std::ostringstream messages;
+  WatchedCopy() {
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    write(paper_rules());
+    kbc::Diagnostics d;
+    scenario = kbc::load_scenario(std::string(KBC_SOURCE_DIR) + "/scenarios/paper_linear_sine.yaml", {}, d);
+    REQUIRE(scenario);
+    controller = sine_controller(*scenario);
+    watcher.emplace(path, 0.1, [this] { return now; });
+  }
+  void write(const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+  bool poll_at(double t, long sample) {
+    now = t;
+    return watcher->poll(*controller, sample, messages);
+  }
+  bool running(const std::string& rule) const {
+    for (const auto& r : controller->engine().rules().rules)
+      if (r.name == rule) return true;
+    return false;
+  }
+};
+}  // namespace
+
+TEST_CASE("the watcher loads a rule file only once it is complete and unchanged for the settle time", "[reload]") {
+  WatchedCopy w;
+  const std::string original = paper_rules(), edited = original + done_rule;
+  // Half written: a prefix that parses (it ends before the rule `timeout`), without the new rule.
+  const std::string prefix = edited.substr(0, edited.find("  - name: timeout"));
+  {
+    kbc::Diagnostics d;
+    INFO(d.format());
+    REQUIRE(kbc::RuleBase::load_string(prefix, "prefix.yaml", d));
+  }
+  w.write(prefix);
+  CHECK_FALSE(w.poll_at(0.0, 10));  // a change seen: recorded, not loaded
+  CHECK_FALSE(w.poll_at(0.05, 11)); // unchanged, but not yet for the settle time
+  w.write(edited);                  // the rest arrives
+  CHECK_FALSE(w.poll_at(0.2, 12));  // changed again: waits once more
+  CHECK_FALSE(w.poll_at(0.25, 13));
+  CHECK(w.watcher->accepted() == 0);
+  CHECK(w.running("timeout"));      // the prefix never ran
+  CHECK(w.poll_at(0.35, 14));       // complete and settled
+  CHECK(w.watcher->accepted() == 1);
+  CHECK(w.running("note_search_done"));
+  CHECK(w.running("timeout"));
+  CHECK_THAT(w.messages.str(), Catch::Contains("reloaded before sample 14"));
+  CHECK_FALSE(w.poll_at(10.0, 15));  // nothing new
+
+  // The same size and modification time, other content (a rewrite within the file clock's tick):
+  // the content hash tells them apart.
+  std::string same_size = edited;
+  same_size.replace(same_size.find("note_search_done"), 16, "note_search_fine");
+  const auto stamp = std::filesystem::last_write_time(w.path);
+  w.write(original + done_rule + "#\n");
+  std::filesystem::last_write_time(w.path, stamp + std::chrono::seconds(1));
+  CHECK_FALSE(w.poll_at(11.0, 16));
+  w.write(same_size + "#\n");
+  std::filesystem::last_write_time(w.path, stamp + std::chrono::seconds(1));
+  CHECK_FALSE(w.poll_at(11.2, 17));  // same stamp, other hash: not settled
+  CHECK(w.watcher->accepted() == 1);
+  CHECK(w.poll_at(11.4, 18));
+  CHECK(w.running("note_search_fine"));
+  CHECK(w.watcher->accepted() == 2);
+  CHECK(w.watcher->rejected() == 0);
+}
+
+TEST_CASE("the watcher reports a deleted rule file once, keeps the old rules, and loads the file when it is back", "[reload]") {
+  WatchedCopy w;
+  std::filesystem::remove(w.path);
+  CHECK_FALSE(w.poll_at(0.0, 5));
+  CHECK_FALSE(w.poll_at(1.0, 6));
+  const std::string said = w.messages.str();
+  CHECK_THAT(said, Catch::Contains(w.path + ": deleted or unreadable before sample 5; the previous rule base keeps running"));
+  CHECK(said.find("deleted") == said.rfind("deleted"));  // once
+  CHECK(w.running("timeout"));
+  CHECK(w.controller->engine().rules().rules.size() == w.scenario->rules->rules.size());
+  w.write(paper_rules() + done_rule);
+  CHECK_FALSE(w.poll_at(2.0, 7));
+  CHECK(w.poll_at(2.2, 8));
+  CHECK(w.running("note_search_done"));
+  CHECK(w.watcher->accepted() == 1);
 }
