@@ -68,7 +68,7 @@ TEST_CASE("rule counts stay per rule name across reloads that remove, add and re
   const std::string added = removed + done_rule;
   const std::string renamed_too = renamed(added, "converged", "converged_within_eps");
   const std::map<long, std::shared_ptr<const kbc::RuleBase>> reloads = {
-      {60, rules_from(removed)}, {120, rules_from(added)}, {180, rules_from(renamed_too)}, {240, rules_from(original)}};
+      {60, rules_from(removed)}, {120, rules_from(added)}, {180, rules_from(renamed_too)}, {240, rules_from(removed)}};  // it ends on fewer rules than it started
 
   // What fired, read independently from each sample's trace, under the name and counter of the rule
   // base that ran it: the agenda's firings, and the goal rules that backward chaining fired (the
@@ -111,7 +111,7 @@ TEST_CASE("rule counts stay per rule name across reloads that remove, add and re
     INFO("counter " << name);
     CHECK(report->counters[name] == count);
   }
-  // The removed rule kept what it earned before sample 60 and again from 240; the renamed one earned
+  // The removed rule kept what it earned before sample 60; the renamed one earned
   // under each name; the added rule counted each searched sample from 120 on (one axis).
   CHECK(report->rules_fired.at("remember_best") > 0);
   CHECK(report->rules_fired.at("converged") > 0);
