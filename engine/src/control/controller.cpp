@@ -227,6 +227,7 @@ bool Controller::reload(std::shared_ptr<const RuleBase> rules, Diagnostics& diag
   if (slots_.monitor.tpl >= 0) monitors = per_axis(monitor_facts_, slots_.monitor.tpl, slots_.monitor.axis);
   const bool tracing = engine_.trace().enabled();
   arm_deadline(next);
+  if (options_.before_reload) options_.before_reload(engine_);
   engine_ = std::move(next);
   prepare_guards();
   engine_.set_tracing(tracing);
