@@ -12,6 +12,10 @@
 # comment. WHERE is `:LINE:COL` for the case itself, `PATH:LINE:COL` for another file (relative to
 # the case's directory, e.g. the CSV table a scenario reads), or `PATH` alone for a missing file.
 # TEXT must appear in the message.
+#
+# A learned file (kbc run --load-learned) is checked against a scenario: its second line names it,
+# `# scenario: PATH` (relative to the case's directory), and the case runs as
+# `kbc validate PATH --learned CASE`.
 set -u
 
 if [[ $# -ne 2 || ! -x $1 || ! -d $2 ]]; then
@@ -40,6 +44,15 @@ expectation_of() {
   fi
 }
 
+# The scenario that learned-file case $1 is checked against (its second line), or nothing.
+scenario_of() {
+  local line
+  line=$(sed -n 2p -- "$1" 2>/dev/null | tr -d '\r\0')
+  if [[ $line == "# scenario: "* ]]; then
+    printf '%s\n' "$(dirname -- "$1")/${line#"# scenario: "}"
+  fi
+}
+
 # Escapes $1 for use as a literal inside an extended regular expression.
 literal() { printf '%s' "$1" | sed -e 's/[][\.*^$+?(){}|/]/\\&/g'; }
 
@@ -63,8 +76,11 @@ check() {
     text=${rest#"error: "}
   fi
 
+  local command=(validate "$file") scenario
+  scenario=$(scenario_of "$file")
+  [[ -n $scenario ]] && command=(validate "$scenario" --learned "$file")
   err=$(mktemp)
-  timeout "$timeout_seconds" "$kbc" validate "$file" >/dev/null 2>"$err"
+  timeout "$timeout_seconds" "$kbc" "${command[@]}" >/dev/null 2>"$err"
   status=$?
   local stderr_text
   stderr_text=$(cat "$err")

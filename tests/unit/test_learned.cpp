@@ -38,7 +38,7 @@ TEST_CASE("what the rules learned in one run is saved and, loaded, starts the ne
   REQUIRE(kbc::run_scenario(scenario, save, d));
   REQUIRE(saved_values.at(2) > 100);  // count: it learned from most samples
 
-  auto knowledge = kbc::load_learned(path, *scenario.rules, 1, d);
+  auto knowledge = kbc::load_learned(path, *scenario.rules, scenario.parameters, 1, d);
   INFO(d.format());
   REQUIRE(knowledge);
   REQUIRE(knowledge->facts.size() == 1);
@@ -69,7 +69,7 @@ TEST_CASE("parameters the rules changed are saved with the learned facts", "[lea
     final_K = c.engine().parameter(*c.engine().rules().find_parameter("K"));
   };
   REQUIRE(kbc::run_scenario(*scenario, save, d));
-  auto knowledge = kbc::load_learned(path, *scenario->rules, 1, d);
+  auto knowledge = kbc::load_learned(path, *scenario->rules, scenario->parameters, 1, d);
   REQUIRE(knowledge);
   REQUIRE(knowledge->parameters.size() >= 1);
   const int K = *scenario->rules->find_parameter("K");
@@ -97,11 +97,51 @@ TEST_CASE("a learned file that does not fit the rule base is rejected with locat
     kbc::Diagnostics d;
     const std::string path = write(c.name, c.text);
     INFO(c.name);
-    CHECK_FALSE(kbc::load_learned(path, *scenario.rules, 1, d));
+    CHECK_FALSE(kbc::load_learned(path, *scenario.rules, scenario.parameters, 1, d));
     CHECK_THAT(d.format(), Catch::Contains(c.message));
     CHECK(d.failure() == kbc::LoadFailure::invalid);
   }
   kbc::Diagnostics missing;
-  CHECK_FALSE(kbc::load_learned("/tmp/kbc_test_no_such_file.yaml", *scenario.rules, 1, missing));
+  CHECK_FALSE(kbc::load_learned("/tmp/kbc_test_no_such_file.yaml", *scenario.rules, scenario.parameters, 1, missing));
   CHECK(missing.failure() == kbc::LoadFailure::missing);
+}
+
+TEST_CASE("a learned file is held to the checks a scenario's values get: ranges, requirements, slot ranges, one fact per axis",
+          "[learned]") {
+  const auto scenario = learned_sine();
+  const std::string header = "kbc_learned: 1\ntemplate: experience\nslots: [axis, k, count, last_c, last_dc, err_hold, err_trend]\n";
+  struct Case { const char* name; std::string text; const char* message; };
+  const Case cases[] = {
+      // a0 = 50 is inside a0's range (any number) but not below b0 = 30: the run would start with a0 > b0.
+      {"a0_above_b0.yaml", "kbc_learned: 1\nparameters: {a0: 50}\nfacts: []\n",
+       ":2:18: error: requirement 'a0 < b0' does not hold (a0 = 50, b0 = 30)"},
+      // The scenario sets a0 (its file is where a0 was set); the learned b0 is what breaks the requirement.
+      {"b0_below_a0.yaml", "kbc_learned: 1\nparameters: {b0: -40}\nfacts: []\n",
+       ":2:18: error: requirement 'a0 < b0' does not hold (a0 = -30, b0 = -40)"},
+      {"negative_count.yaml", header + "facts:\n  - [0, 1, -3, 1, 1, 1, 1]\n",
+       ":5:12: error: learned fact: slot 'count' = -3 is outside its range [0, inf), whole numbers"},
+      {"fractional_count.yaml", header + "facts:\n  - [0, 1, 2.5, 1, 1, 1, 1]\n",
+       ":5:12: error: learned fact: slot 'count' = 2.5 is outside its range [0, inf), whole numbers"},
+      {"negative_error.yaml", header + "facts:\n  - [0, 1, 3, 1, 1, -0.5, 1]\n",
+       ":5:21: error: learned fact: slot 'err_hold' = -0.5 is outside its range [0, inf)"},
+      {"duplicate_axis.yaml", header + "facts:\n  - [0, 1, 3, 1, 1, 1, 1]\n  - [0, 2, 4, 1, 1, 1, 1]\n",
+       ":6:5: error: a second learned fact for axis 0 (the first is at line 5)"},
+  };
+  for (const auto& c : cases) {
+    kbc::Diagnostics d;
+    const std::string path = write(c.name, c.text);
+    INFO(c.name);
+    CHECK_FALSE(kbc::load_learned(path, *scenario.rules, scenario.parameters, 1, d));
+    CHECK_THAT(d.format(), Catch::Contains(path + c.message));
+    CHECK(d.failure() == kbc::LoadFailure::invalid);
+  }
+  // The same values, valid: loaded.
+  kbc::Diagnostics d;
+  const std::string ok = write("valid.yaml", "kbc_learned: 1\nparameters: {a0: -50, b0: 40}\n" + header.substr(15) +
+                                                 "facts:\n  - [0, 1, 3, 1, 1, 0.5, 0]\n");
+  auto knowledge = kbc::load_learned(ok, *scenario.rules, scenario.parameters, 1, d);
+  INFO(d.format());
+  REQUIRE(knowledge);
+  CHECK(knowledge->facts.size() == 1);
+  CHECK(knowledge->parameters.size() == 2);
 }

@@ -38,7 +38,8 @@ int run(const RunArgs& args) {
   RunOptions options;
   std::optional<LearnedKnowledge> learned;
   if (!args.load_learned.empty()) {
-    learned = load_learned(args.load_learned, *scenario->rules, scenario->subsystem->axes(), diagnostics);
+    learned = load_learned(args.load_learned, *scenario->rules, scenario->parameters, scenario->subsystem->axes(),
+                           diagnostics);
     if (!learned) return exit_for(diagnostics);
     options.before_step = [&](long k, Controller& c) { if (k == 0) apply_learned(*learned, c); };
   }

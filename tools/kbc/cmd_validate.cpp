@@ -6,6 +6,7 @@
 
 #include "certify.hpp"
 #include "commands.hpp"
+#include "learned.hpp"
 
 namespace kbc::cli {
 
@@ -27,16 +28,28 @@ bool looks_like_rule_base(const std::string& path) {
   return false;
 }
 
-int validate(const std::vector<std::string>& files) {
+// `learned`: a learned file (kbc run --load-learned) to check against each scenario, as a run would load it.
+int validate(const std::vector<std::string>& files, const std::string& learned) {
   int worst = exit_ok;
   for (const auto& file : files) {
     Diagnostics diagnostics;
     std::shared_ptr<const RuleBase> rules;
     bool ok;
-    if (looks_like_rule_base(file)) ok = (rules = RuleBase::load_file(file, diagnostics)) != nullptr;
-    else ok = load_scenario(file, {}, diagnostics).has_value();
+    if (looks_like_rule_base(file)) {
+      if (!learned.empty()) {
+        std::cerr << "kbc validate: --learned is checked against a scenario, and " << file << " is a rule file\n";
+        return exit_usage;
+      }
+      ok = (rules = RuleBase::load_file(file, diagnostics)) != nullptr;
+    } else {
+      auto scenario = load_scenario(file, {}, diagnostics);
+      ok = scenario.has_value();
+      if (scenario && !learned.empty())
+        ok = load_learned(learned, *scenario->rules, scenario->parameters, scenario->subsystem->axes(), diagnostics)
+                 .has_value();
+    }
     const int code = exit_for(diagnostics);
-    if (ok) std::cout << file << ": ok\n";
+    if (ok) std::cout << file << (learned.empty() ? "" : " with " + learned) << ": ok\n";
     if (rules && certify(*rules, std::cout).failures > 0 && worst == exit_ok) worst = exit_failed;
     if (code == exit_missing || (code == exit_invalid && worst != exit_missing)) worst = code;
   }
@@ -47,11 +60,14 @@ int validate(const std::vector<std::string>& files) {
 
 void add_validate_command(CLI::App& app, int& exit_code) {
   auto files = std::make_shared<std::vector<std::string>>();
+  auto learned = std::make_shared<std::string>();
   auto* cmd = app.add_subcommand("validate", "Check rule bases and scenarios without running them");
   cmd->footer("Examples:\n  kbc validate rules/paper.yaml\n  kbc validate scenarios/*.yaml\n"
-              "Exit codes: 0 all valid, 65 a file is invalid, 66 a file is missing");
+              "  kbc validate scenarios/paper_linear_sine_learned.yaml --learned out/sine.learned.yaml\n"
+              "Exit codes: 0 all valid, 64 --learned with a rule file, 65 a file is invalid, 66 a file is missing");
   cmd->add_option("files", *files, "Rule or scenario files")->required();
-  cmd->callback([files, &exit_code] { exit_code = validate(*files); });
+  cmd->add_option("--learned", *learned, "Also check this learned file (kbc run --load-learned) against each scenario");
+  cmd->callback([files, learned, &exit_code] { exit_code = validate(*files, *learned); });
 }
 
 }  // namespace kbc::cli

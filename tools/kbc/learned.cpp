@@ -1,6 +1,7 @@
 // Saving and loading learned knowledge (see learned.hpp).
 #include "learned.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -54,7 +55,8 @@ bool save_learned(const std::string& path, const Controller& controller, const s
   return static_cast<bool>(out);
 }
 
-std::optional<LearnedKnowledge> load_learned(const std::string& path, const RuleBase& rules, int axes,
+std::optional<LearnedKnowledge> load_learned(const std::string& path, const RuleBase& rules,
+                                             const std::vector<ParameterValue>& starting, int axes,
                                              Diagnostics& diagnostics) {
   Diagnostics local;
   yaml::Reader in(path, local);
@@ -69,15 +71,21 @@ std::optional<LearnedKnowledge> load_learned(const std::string& path, const Rule
         in.error(*name, "learned with rule base '" + *n + "', but the scenario's rule base is '" + rules.name + "'");
     }
     if (auto params = yaml::Reader::get(*root, "parameters"); params && !params->IsNull() && in.check_open_map(*params, "parameters")) {
+      // The values the run would start from: the scenario's, with the learned ones in their place. Ranges
+      // and `require:` are checked on them as for a scenario; the others are placed at the rule file, so
+      // that a requirement that fails is reported at the learned value it reads.
+      std::vector<ParameterValue> resulting = starting;
+      for (std::size_t p = 0; p < resulting.size() && p < rules.parameters.size(); ++p)
+        resulting[p].where = rules.parameters[p].where;
       for (auto it = params->begin(); it != params->end(); ++it) {
         auto p = rules.find_parameter(it->first.Scalar());
         if (!p) { in.error(it->first, "the rule base has no parameter '" + it->first.Scalar() + "'"); continue; }
         auto v = in.number(it->second, "parameter " + it->first.Scalar());
-        if (v && !rules.parameters[*p].admits(*v))
-          in.error(it->second, "parameter " + it->first.Scalar() + " = " + exact(*v) + " is outside its range " + rules.parameters[*p].range_text());
-        else if (v)
-          knowledge.parameters.emplace_back(*p, *v);
+        if (!v) continue;
+        knowledge.parameters.emplace_back(*p, *v);
+        if (static_cast<std::size_t>(*p) < resulting.size()) resulting[*p] = {*v, in.where(it->second)};
       }
+      if (resulting.size() == rules.parameters.size()) rules.check_parameters(resulting, local);
     }
     const YAML::Node facts = *yaml::Reader::get(*root, "facts");
     const auto binding = rules.find_binding("learned");
@@ -100,13 +108,34 @@ std::optional<LearnedKnowledge> load_learned(const std::string& path, const Rule
           in.error(*snode, "slots do not fit template '" + t.name + "' of this rule base (it has: " + want + ")");
         }
         const auto axis_slot = t.slot("axis");
+        std::vector<SourceLocation> fact_of_axis(static_cast<std::size_t>(std::max(axes, 0)));
+        long position = -1;  // without an axis slot, the n-th fact is axis n's
         for (auto row = facts.begin(); row != facts.end(); ++row) {
+          ++position;
           auto values = in.numbers(*row, "learned fact");
           if (!values) continue;
           if (values->size() != t.slots.size()) { in.error(*row, "a learned fact needs " + std::to_string(t.slots.size()) + " values"); continue; }
-          const double axis = axis_slot ? (*values)[*axis_slot] : static_cast<double>(knowledge.facts.size());
-          if (!(axis >= 0 && axis < axes) || std::floor(axis) != axis) { in.error(*row, "learned fact for axis " + exact(axis) + ", but the scenario has " + std::to_string(axes) + " axes"); continue; }
-          knowledge.facts.push_back(*values);
+          const double axis = axis_slot ? (*values)[*axis_slot] : static_cast<double>(position);
+          if (!(axis >= 0 && axis < axes) || std::floor(axis) != axis) {
+            in.error(*row, "learned fact for axis " + exact(axis) + ", but the scenario has " + std::to_string(axes) + " axes");
+            continue;
+          }
+          SourceLocation& first = fact_of_axis[static_cast<std::size_t>(axis)];
+          if (!first.file.empty()) {
+            in.error(*row, "a second learned fact for axis " + exact(axis) + " (the first is at line " +
+                                    std::to_string(first.line) + "); one fact per axis");
+            continue;
+          }
+          first = in.where(*row);
+          bool admitted = true;
+          for (std::size_t s = 0; s < values->size(); ++s)
+            if (!t.admits(static_cast<int>(s), (*values)[s])) {
+              in.error((*row)[s], "learned fact: slot '" + t.slots[s] + "' = " + exact((*values)[s]) +
+                                      " is outside its range " + (s < t.ranges.size() ? t.ranges[s].text() : std::string("(finite)")) +
+                                      " (template '" + t.name + "')");
+              admitted = false;
+            }
+          if (admitted) knowledge.facts.push_back(*values);
         }
       }
     } else if (!facts.IsSequence()) {

@@ -19,8 +19,12 @@ struct LearnedKnowledge {
 // Writes what the controller's rules learned; `initial` are the parameter values the run started with.
 bool save_learned(const std::string& path, const Controller& controller, const std::vector<ParameterValue>& initial,
                   std::string& error);
-// Reads a learned file and checks that it fits this rule base and number of axes.
-std::optional<LearnedKnowledge> load_learned(const std::string& path, const RuleBase& rules, int axes,
+// Reads a learned file and checks that it fits this rule base and number of axes: its parameters against
+// their ranges and the rule base's `require:` (on `starting`, the run's values, with the learned ones in
+// their place), its facts against the template's slot ranges, at most one fact per axis. Any problem:
+// nullopt, with every problem in `diagnostics` (FILE:LINE:COL), and nothing to apply.
+std::optional<LearnedKnowledge> load_learned(const std::string& path, const RuleBase& rules,
+                                             const std::vector<ParameterValue>& starting, int axes,
                                              Diagnostics& diagnostics);
 void apply_learned(const LearnedKnowledge& knowledge, Controller& controller);
 

@@ -29,6 +29,24 @@ std::optional<int> Template::slot(std::string_view slot_name) const {
   return std::nullopt;
 }
 
+bool SlotRange::admits(double v) const {
+  if (!std::isfinite(v)) return false;
+  if (low_open ? !(v > low) : !(v >= low)) return false;
+  if (high_open ? !(v < high) : !(v <= high)) return false;
+  return !integer || std::floor(v) == v;
+}
+
+std::string SlotRange::text() const {
+  std::string out = (low_open ? "(" : "[") + number_text(low) + ", " + number_text(high) + (high_open ? ")" : "]");
+  if (integer) out += ", whole numbers";
+  return out;
+}
+
+bool Template::admits(int s, double v) const {
+  if (s >= 0 && static_cast<std::size_t>(s) < ranges.size()) return ranges[static_cast<std::size_t>(s)].admits(v);
+  return std::isfinite(v);
+}
+
 bool ParameterSpec::admits(double v) const {
   if (!std::isfinite(v)) return false;
   if (low_open ? !(v > low) : !(v >= low)) return false;

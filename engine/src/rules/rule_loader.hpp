@@ -44,6 +44,7 @@ class Loader {
   void templates(const YAML::Node& node);
   void parameters(const YAML::Node& node);
   bool range(const YAML::Node& node, const std::string& what, ParameterSpec& p);
+  void slot(const YAML::Node& spec, const std::string& what, double& value, SlotRange& declared);
   void functions(const YAML::Node& node);
   void groups(const std::optional<YAML::Node>& node);
   void requirements(const YAML::Node& node);

@@ -35,9 +35,11 @@ void Loader::templates(const YAML::Node& node) {
     }
     for (auto s = it->second.begin(); s != it->second.end(); ++s) {
       if (!name_ok(s->first, "slot")) continue;
-      auto value = in_.number(s->second, what + " slot '" + s->first.Scalar() + "' default");
+      const std::string slot_what = what + " slot '" + s->first.Scalar() + "'";
       t.slots.push_back(s->first.Scalar());
-      t.defaults.push_back(value.value_or(0.0));
+      t.defaults.push_back(0.0);
+      t.ranges.emplace_back();
+      slot(s->second, slot_what, t.defaults.back(), t.ranges.back());
     }
     if (t.slots.size() > static_cast<std::size_t>(max_slots_per_template))
       in_.error(it->first, what + " has more than " + std::to_string(max_slots_per_template) + " slots");
@@ -45,6 +47,33 @@ void Loader::templates(const YAML::Node& node) {
     if (out_.find_template(t.name)) continue;  // duplicate key already reported
     out_.templates.push_back(std::move(t));
   }
+}
+
+// `count: 0`, the default alone, or `count: {default: 0, range: "[0, inf)", integer: true}`.
+void Loader::slot(const YAML::Node& spec, const std::string& what, double& value, SlotRange& declared) {
+  if (!spec.IsMap()) {
+    value = in_.number(spec, what + " default").value_or(0.0);
+    return;
+  }
+  bool ok = in_.check_map(spec, what, {"default"}, {"range", "integer"});
+  if (auto d = yaml::Reader::get(spec, "default")) {
+    auto v = in_.number(*d, what + " default");
+    ok = ok && v;
+    value = v.value_or(0.0);
+  }
+  ParameterSpec interval;  // a slot's range reads like a parameter's
+  if (auto r = yaml::Reader::get(spec, "range")) {
+    ok = range(*r, what, interval) && ok;
+    declared.low = interval.low;
+    declared.high = interval.high;
+    declared.low_open = interval.low_open;
+    declared.high_open = interval.high_open;
+  }
+  if (auto i = yaml::Reader::get(spec, "integer"))
+    declared.integer = in_.boolean(*i, what + " integer").value_or(false);
+  if (ok && !declared.admits(value))
+    in_.error(yaml::Reader::get(spec, "default").value_or(spec),
+              what + " default " + format_number(value) + " is outside its range " + declared.text());
 }
 
 void Loader::parameters(const YAML::Node& node) {

@@ -17,12 +17,25 @@ namespace kbc {
 inline constexpr int max_patterns_per_rule = 4;
 inline constexpr int max_slots_per_template = 32;
 
+// The values a slot may hold, declared as `count: {default: 0, range: "[0, inf)", integer: true}`. Checked
+// where values come from outside the rules (a learned file, its default); the rules' own writes are not.
+struct SlotRange {
+  double low = -1e300, high = 1e300;
+  bool low_open = false, high_open = false;
+  bool integer = false;
+  bool admits(double v) const;
+  std::string text() const;  // e.g. "[0, inf), whole numbers"
+};
+
 struct Template {
   std::string name;
   std::vector<std::string> slots;
   std::vector<double> defaults;
+  std::vector<SlotRange> ranges;  // one per slot (any finite value where none was declared)
   SourceLocation where;
   std::optional<int> slot(std::string_view slot_name) const;
+  // Whether slot `slot` may hold `v` (finite, and inside its declared range).
+  bool admits(int slot, double v) const;
 };
 
 struct ParameterSpec {

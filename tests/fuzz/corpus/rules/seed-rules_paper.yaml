@@ -18,7 +18,11 @@ templates:
   # What the rules learn from operation, per axis (kept across samples; --save-learned saves it):
   # the last final augment and its last change, and how well two guesses of the next one did (mean
   # squares, exponentially weighted): "the same c again" (hold) and "c plus its last change" (trend).
-  experience: {axis: 0, k: -1, count: 0, last_c: 0, last_dc: 0, err_hold: 0, err_trend: 0}
+  # The ranges say what a learned file (kbc run --load-learned) may bring in: counts and mean squares are >= 0.
+  experience: {axis: {default: 0, range: "[0, inf)", integer: true},
+               k: {default: -1, range: "[-1, inf)", integer: true},
+               count: {default: 0, range: "[0, inf)", integer: true}, last_c: 0, last_dc: 0,
+               err_hold: {default: 0, range: "[0, inf)"}, err_trend: {default: 0, range: "[0, inf)"}}
 
 parameters:
   K: {default: 0.6, range: "(0, 1)", doc: "weighting factor: the step size of the search"}
