@@ -3,6 +3,9 @@
 #include "shipped_rules.hpp"
 #include "scenario_plants.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -16,6 +19,12 @@ namespace {
 
 namespace fs = std::filesystem;
 using yaml::Reader;
+
+std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
 
 std::string resolve(const std::string& scenario_file, const std::string& relative) {
   const fs::path p(relative);
@@ -150,6 +159,7 @@ class ScenarioLoader {
     }
     out_.subsystem = arm ? scenario_plants::arm(in_, plant, servo, out_.sample_time, out_.file)
                          : scenario_plants::arx(in_, plant, servo);
+    out_.plant_where = in_.where(plant);
   }
 
   void predictor(const YAML::Node& node) {
@@ -225,6 +235,7 @@ class ScenarioLoader {
         if (!axis) { in_.error(node, "trajectory: missing the trajectory of axis '" + name + "'"); ok = false; continue; }
         auto spec = formula(*axis, "trajectory." + name);
         if (spec) specs.push_back(*spec); else ok = false;
+        trajectory_where_.push_back(in_.where(*axis));
       }
       for (auto it = node.begin(); it != node.end(); ++it) {
         bool known = false;
@@ -239,6 +250,7 @@ class ScenarioLoader {
                           std::string(axes() > 1 ? ", or one such map per axis name" : ""));
       return;
     }
+    trajectory_where_.assign(static_cast<std::size_t>(axes()), in_.where(node));
     if (Reader::get(node, "type")->Scalar() == "csv") return csv(node);
     if (auto spec = formula(node, "trajectory"))
       out_.trajectory = std::make_shared<FormulaTrajectory>(std::vector<FormulaSpec>(axes(), *spec), out_.sample_time);
@@ -282,7 +294,7 @@ class ScenarioLoader {
 
   int axes() const { return out_.subsystem ? out_.subsystem->axes() : 1; }
 
-  // CSV: a header naming the axes (optional leading k or t column), one row per sample from k = 0.
+  // CSV: a header naming the axes (and optionally k and t), one row per sample from k = 0 (trajectory.hpp).
   void csv(const YAML::Node& node) {
     if (!in_.check_map(node, "trajectory", {"type", "path"}, {})) return;
     const YAML::Node path_node = *Reader::get(node, "path");
@@ -291,94 +303,12 @@ class ScenarioLoader {
     if (rel->empty()) { in_.error(path_node, "trajectory.path is empty; name the CSV file"); return; }
     const std::string path = resolve(out_.file, *rel);
     if (!readable(path, path_node, "trajectory file")) return;
-    std::ifstream file(path);
-    std::string line;
-    int line_number = 0;
-    Diagnostics& d = in_.diagnostics();
-    if (!std::getline(file, line)) { d.error({path, 1, 1}, "trajectory file is empty; expected a header row"); return; }
-    ++line_number;
-    if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // a UTF-8 byte-order mark, as spreadsheets write
-    const std::vector<Cell> header = split_csv(line);
-    const bool leading_index = !header.empty() && (header[0].text == "k" || header[0].text == "t");
-    const std::size_t first = leading_index ? 1 : 0;
-    const std::size_t wanted = static_cast<std::size_t>(axes());
-    int errors = 0;
-    for (std::size_t c = first; c < header.size(); ++c)
-      if (header[c].text.empty()) {
-        d.error({path, 1, header[c].column}, "trajectory header: column " + std::to_string(c + 1) + " has no axis name");
-        ++errors;
-      }
-    if (header.size() - first != wanted) {
-      d.error({path, 1, 1}, "trajectory header names " + std::to_string(header.size() - first) + " axes; the subsystem has " +
-                                std::to_string(wanted));
-      return;
-    }
-    std::vector<std::vector<double>> columns(wanted);
-    long sample = 0;
-    constexpr int max_errors = 20;  // a wrong file has many bad rows; the first ones say enough
-    while (std::getline(file, line)) {
-      ++line_number;
-      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-      if (errors >= max_errors) {
-        d.error({path, line_number, 1}, "stopped checking the trajectory file after " + std::to_string(max_errors) + " problems");
-        break;
-      }
-      const std::vector<Cell> cells = split_csv(line);
-      if (cells.size() != header.size()) {
-        d.error({path, line_number, 1}, "row has " + std::to_string(cells.size()) + " columns; the header has " +
-                                            std::to_string(header.size()));
-        ++errors;
-        ++sample;
-        continue;
-      }
-      for (std::size_t c = 0; c < cells.size(); ++c) {
-        auto v = yaml::parse_finite_number(cells[c].text);
-        if (!v) {
-          d.error({path, line_number, cells[c].column}, "'" + printable(cells[c].text) + "' is not a finite number");
-          ++errors;
-        } else if (c >= first) {
-          columns[c - first].push_back(*v);
-        } else if (header[0].text == "k" && *v != static_cast<double>(sample)) {
-          d.error({path, line_number, cells[c].column}, "k = " + cells[c].text + " where " + std::to_string(sample) +
-                                                            " was expected: one row per sample, from k = 0");
-          ++errors;
-          sample = static_cast<long>(*v);  // one report per gap, not one per row after it
-        }
-      }
-      ++sample;
-    }
-    if (errors) return;
-    out_.trajectory = std::make_shared<TableTrajectory>(std::move(columns));
+    if (!out_.subsystem) return;  // its axes name the columns; what is wrong with the plant is reported
+    std::vector<std::string> names;
+    for (int a = 0; a < axes(); ++a) names.push_back(out_.subsystem->axis_name(a));
+    out_.trajectory = read_csv_trajectory(path, names, out_.sample_time, in_.diagnostics());
     csv_where_ = in_.where(node);
     csv_path_ = path;
-  }
-
-  // A cell as it can go into a message: binary bytes shown as '?'.
-  static std::string printable(std::string text) {
-    if (text.size() > 40) text = text.substr(0, 37) + "...";
-    for (char& c : text)
-      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F) c = '?';
-    return text;
-  }
-
-  struct Cell {
-    std::string text;  // without surrounding blanks
-    int column;        // 1-based, of the text's first character
-  };
-  static std::vector<Cell> split_csv(const std::string& line) {
-    std::vector<Cell> cells;
-    std::size_t start = 0;
-    for (;;) {
-      const std::size_t comma = line.find(',', start);
-      const std::string raw = line.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-      const auto b = raw.find_first_not_of(" \t\r"), e = raw.find_last_not_of(" \t\r");
-      if (b == std::string::npos) cells.push_back({std::string(), static_cast<int>(start) + 1});
-      else cells.push_back({raw.substr(b, e - b + 1), static_cast<int>(start + b) + 1});
-      if (comma == std::string::npos) break;
-      start = comma + 1;
-    }
-    if (line.find_first_not_of(" \t\r") == std::string::npos) cells.clear();
-    return cells;
   }
 
   void controller(const YAML::Node& node) {
@@ -451,11 +381,35 @@ class ScenarioLoader {
                                               " (steps + horizon); add rows or lower steps");
   }
 
+  // Values a run would square and sum must stay finite: every Xd(k) it reads (k = 0 .. steps + horizon - 1,
+  // with steps and horizon as --steps and --set left them) within max_signal_magnitude, reported at the
+  // axis's trajectory; and the servo alone (Xr = Xd) over its first baseline_check_samples samples, reported
+  // at the plant. A run checks the rest of the servo alone before it starts (runner.cpp).
+  void check_finite() {
+    if (!out_.trajectory || !out_.subsystem || trajectory_where_.size() != static_cast<std::size_t>(axes())) return;
+    const long last = out_.steps + out_.predictor.horizon - 1;
+    bool ok = true;
+    for (int a = 0; a < axes(); ++a) {
+      const double bound = out_.trajectory->magnitude_bound(a, last);
+      if (bound <= max_signal_magnitude) continue;
+      in_.diagnostics().error(trajectory_where_[a], "trajectory" + (axes() > 1 ? " of axis " + out_.subsystem->axis_name(a) : std::string()) +
+                                                        ": its values over the " + std::to_string(last + 1) + " samples the run reads " +
+                                                        (std::isfinite(bound) ? "reach " + number_text(bound) : std::string("are not all finite")) +
+                                                        "; they must be finite and within +-1e100");
+      ok = false;
+    }
+    if (!ok) return;
+    const long samples = std::min(out_.steps, baseline_check_samples);
+    if (auto overflow = baseline_overflow(*out_.subsystem, *out_.trajectory, samples))
+      in_.diagnostics().error(out_.plant_where, overflow->message(*out_.subsystem));
+  }
+
  private:
   Reader& in_;
   Scenario& out_;
   SourceLocation csv_where_;
   std::string csv_path_;
+  std::vector<SourceLocation> trajectory_where_;  // per axis: its trajectory's map
 };
 
 // Applies one --set to a copy of the document, creating maps on the way.
@@ -507,6 +461,27 @@ void check_controller(const Scenario& scenario, Diagnostics& diagnostics) {
 
 }  // namespace
 
+std::string BaselineOverflow::message(const Subsystem& plant) const {
+  return "plant: the servo alone (Xr = Xd) gives X = " + number_text(value) + " on axis " + plant.axis_name(axis) +
+         " at k = " + std::to_string(sample) + "; outputs must stay finite and within +-1e100 (the plant's coefficients, gains or"
+         " initial output make the run overflow)";
+}
+
+std::optional<BaselineOverflow> baseline_overflow(const Subsystem& plant, const Trajectory& xd, long samples) {
+  const int axes = plant.axes();
+  std::vector<double> y(static_cast<std::size_t>(axes)), r(static_cast<std::size_t>(axes));
+  auto state = plant.make_state();
+  for (long k = 0; k <= samples; ++k) {
+    plant.output(*state, y.data());
+    for (int a = 0; a < axes; ++a)
+      if (!(std::fabs(y[a]) <= max_signal_magnitude)) return BaselineOverflow{k, a, y[a]};
+    if (k == samples) break;
+    for (int a = 0; a < axes; ++a) r[a] = xd.value(a, k);
+    plant.step(*state, r.data());
+  }
+  return std::nullopt;
+}
+
 std::optional<Override> parse_override(const std::string& text) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0) return std::nullopt;
@@ -531,6 +506,7 @@ std::optional<Scenario> load_scenario(const std::string& path, const std::vector
     ScenarioLoader loader(reader, scenario);
     loader.load(*root);
     loader.check_length();
+    if (!local.has_errors()) loader.check_finite();
     if (!local.has_errors()) check_controller(scenario, local);
   }
   diagnostics.append(local);

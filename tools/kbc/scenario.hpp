@@ -28,6 +28,7 @@ struct Scenario {
   long steps = 0;
   double sample_time = 1.0;
   std::shared_ptr<const Subsystem> subsystem;
+  SourceLocation plant_where;  // the scenario's `plant:`, where a plant that overflows is reported
   std::shared_ptr<const Trajectory> trajectory;
   PredictorSpec predictor;
   std::shared_ptr<const RuleBase> rules;
@@ -37,6 +38,19 @@ struct Scenario {
   double operator_factor = 2.0;
   std::vector<FaultSpec> faults;  // injected into the controlled run (scenario key `faults:`)
 };
+
+// Samples of the servo alone (Xr = Xd) that loading simulates; a run checks all of them before it starts.
+inline constexpr long baseline_check_samples = 10000;
+
+// The first output X(k) of the servo alone that is not finite or beyond max_signal_magnitude (trajectory.hpp).
+struct BaselineOverflow {
+  long sample = 0;
+  int axis = 0;
+  double value = 0;
+  std::string message(const Subsystem& plant) const;
+};
+// Simulates the servo alone, Xr(k) = Xd(k), and checks X(0) .. X(samples).
+std::optional<BaselineOverflow> baseline_overflow(const Subsystem& plant, const Trajectory& xd, long samples);
 
 // KEY.PATH=VALUE assignments applied to the scenario's YAML before it is read.
 struct Override {

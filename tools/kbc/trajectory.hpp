@@ -5,7 +5,13 @@
 #include <string>
 #include <vector>
 
+#include "kbc/rules/diagnostics.hpp"
+
 namespace kbc {
+
+// The largest |Xd(k)| and |X(k)| a scenario may give: a run squares and sums their differences over up to
+// 10^8 samples, and (2e100)^2 * 10^8 is far from overflowing.
+inline constexpr double max_signal_magnitude = 1e100;
 
 class Trajectory {
  public:
@@ -13,6 +19,8 @@ class Trajectory {
   virtual double value(int axis, long k) const = 0;
   // Samples available (CSV); a formula trajectory has no end.
   virtual long length() const { return -1; }
+  // An upper bound of |Xd(k)| over k = 0..last on `axis`: NaN or infinite when some value is not finite.
+  virtual double magnitude_bound(int axis, long last) const;
 };
 
 struct FormulaSpec {
@@ -25,6 +33,7 @@ class FormulaTrajectory final : public Trajectory {
  public:
   FormulaTrajectory(std::vector<FormulaSpec> axes, double sample_time) : axes_(std::move(axes)), dt_(sample_time) {}
   double value(int axis, long k) const override;
+  double magnitude_bound(int axis, long last) const override;  // from the shape, without visiting every k
 
  private:
   std::vector<FormulaSpec> axes_;
@@ -40,5 +49,13 @@ class TableTrajectory final : public Trajectory {
  private:
   std::vector<std::vector<double>> columns_;
 };
+
+// Reads a CSV trajectory: a header row that names each axis of `axis_names` once, in any order, and
+// optionally a `k` column (the sample index: 0, 1, 2, ...) and a `t` column (k · sample_time, to a
+// thousandth of sample_time); then one row per sample from k = 0, finite numbers only (axis values within
+// +-max_signal_magnitude). Every problem is
+// reported at FILE:LINE:COL (the first 20 in the rows); nullptr then.
+std::shared_ptr<const TableTrajectory> read_csv_trajectory(const std::string& path, const std::vector<std::string>& axis_names,
+                                                           double sample_time, Diagnostics& diagnostics);
 
 }  // namespace kbc
