@@ -82,7 +82,7 @@ int run(const RunArgs& args) {
     trace.close();  // complete on disk before gnuplot reads it
     write_plots(args.out_dir, *report, std::cerr);  // DIR/plot.gp and, with gnuplot, the figures; never fails
   }
-  return exit_ok;
+  return report->plant_fault.sample >= 0 ? exit_failed : exit_ok;  // the summary says where the plant's output failed
 }
 
 }  // namespace
@@ -94,7 +94,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
               "  kbc run scenarios/paper_linear_sine_learned.yaml --save-learned out/sine.learned.yaml\n"
               "  kbc run scenarios/paper_linear_sine_learned.yaml --load-learned out/sine.learned.yaml\n"
               "  kbc run scenarios/paper_linear_noise.yaml --out out/noise --format json\n"
-              "  kbc run scenarios/paper_linear_ramp.yaml --set controller.parameters.eps=0.001 --steps 2000");
+              "  kbc run scenarios/paper_linear_ramp.yaml --set controller.parameters.eps=0.001 --steps 2000\n"
+              "Exit codes: 0 ok; 1 the plant's output was not finite during the controlled run (a fault: the run\n"
+              "stopped there, the summary says where); 64 usage; 65 invalid scenario, trajectory, rules or learned\n"
+              "file (also a plant whose servo alone overflows); 66 a file is missing; 73 cannot write an output");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
   cmd->add_option("--out", args->out_dir, "Write summary.json, trace.csv and the plots (plot.gp, <axis>.svg/.png) into this directory");
   cmd->add_option("--set", args->sets, "Override a scenario key: KEY.PATH=VALUE (repeatable)");

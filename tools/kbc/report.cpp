@@ -38,6 +38,12 @@ void print_summary_table(std::ostream& out, const RunReport& report) {
           << "% of " << s.error_bound.samples << " searched samples (" << fixed(100 * s.error_bound.held_fraction_converged, "%.2f")
           << "% of the " << s.error_bound.converged << " that ended within eps; worst violation " << fixed(s.error_bound.worst_violation, "%.3g")
           << "); RMS e_p " << fixed(s.error_bound.rms_prediction_error, "%.4g") << ", RMS e_t " << fixed(s.error_bound.rms_tracking_error, "%.4g") << "\n";
+  if (report.plant_fault.sample >= 0) {
+    std::string names;
+    for (int a : report.plant_fault.axes) names += (names.empty() ? "" : ", ") + report.axes[a].name;
+    out << "fault: the plant's output on " << names << " was not finite (or beyond +-1e100) at k = " << report.plant_fault.sample
+        << "; the controlled run stopped there, and its MS are over k = 1.." << report.plant_fault.sample - 1 << "\n";
+  }
   for (const auto& o : report.fault_outcomes)
     out << "fault " << o.spec.kind << " on " << report.axes[o.axis].name << " at k = " << o.spec.from << ".." << o.spec.to - 1
         << ": recovered " << (o.samples_to_recover < 0 ? std::string("never") : std::to_string(o.samples_to_recover) + " samples after it ended")
@@ -87,6 +93,11 @@ std::string summary_json(const RunReport& report) {
   j["fault_samples"] = report.fault_samples;
   j["operator_requests"] = report.operator_requests;
   j["faults"] = report.fault_counts;
+  if (report.plant_fault.sample >= 0) {  // the controlled run stopped there
+    nlohmann::ordered_json axes = nlohmann::ordered_json::array();
+    for (int a : report.plant_fault.axes) axes.push_back(report.axes[a].name);
+    j["plant_fault"] = {{"sample", report.plant_fault.sample}, {"axes", axes}};
+  }
   j["fault_outcomes"] = nlohmann::ordered_json::array();
   for (const auto& o : report.fault_outcomes)
     j["fault_outcomes"].push_back({{"kind", o.spec.kind}, {"axis", report.axes[o.axis].name}, {"from", o.spec.from},

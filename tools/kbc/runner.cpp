@@ -10,8 +10,9 @@
 
 namespace kbc {
 
-double mean_square_error(const Series<double>& output, const Series<double>& desired, std::size_t first) {
-  const std::size_t n = std::min(output.size(), desired.size());
+double mean_square_error(const Series<double>& output, const Series<double>& desired, std::size_t first, long end) {
+  std::size_t n = std::min(output.size(), desired.size());
+  if (end >= 0) n = std::min(n, static_cast<std::size_t>(end));
   if (n <= first) return 0.0;
   double sum = 0.0;
   for (std::size_t k = first; k < n; ++k) sum += (output[k] - desired[k]) * (output[k] - desired[k]);
@@ -24,7 +25,7 @@ void check_error_bound(RunReport& report, int horizon, double eps) {
     long held = 0, held_converged = 0;
     double sum_p = 0, sum_t = 0;
     for (long k = 0; k + horizon <= report.steps; ++k) {
-      if (s.passed_through[k] || std::isnan(s.predicted_output[k])) continue;
+      if (s.passed_through[k] || std::isnan(s.predicted_output[k]) || std::isnan(s.output[k + horizon])) continue;
       const long at = k + horizon;
       const double predicted = s.predicted_output[k];  // X̂ᶠ(k+d | k)
       const double ep = s.output[at] - predicted, et = s.output[at] - s.desired[at];
@@ -94,10 +95,16 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
 
   std::vector<double> y(axes), r(axes), desired(axes), target(axes), seen(axes);
 
-  // Baseline: the servo alone, Xr = Xd.
+  // Baseline: the servo alone, Xr = Xd. Loading checked its first samples; an output that is not finite (or
+  // beyond max_signal_magnitude) later refuses the scenario here, before the controlled run, as loading would.
   auto baseline = plant.make_state();
   for (long k = 0; k <= steps; ++k) {
     plant.output(*baseline, y.data());
+    for (int a = 0; a < axes; ++a)
+      if (!(std::fabs(y[a]) <= max_signal_magnitude)) {
+        diagnostics.error(scenario.plant_where, BaselineOverflow{k, a, y[a]}.message(plant));
+        return std::nullopt;
+      }
     for (int a = 0; a < axes; ++a) {
       report.axes[a].baseline_output[k] = y[a];
       report.axes[a].desired[k] = xd.value(a, k);
@@ -113,6 +120,15 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
   long iteration_sum = 0, firing_sum = 0, prediction_sum = 0;
   for (long k = 0; k <= steps; ++k) {
     plant.output(*state, y.data());
+    // An output that is not finite ends the controlled run: a plant fault, in the summary; the MS are over
+    // the samples before it.
+    for (int a = 0; a < axes; ++a)
+      if (!(std::fabs(y[a]) <= max_signal_magnitude)) {
+        if (report.plant_fault.sample < 0) report.plant_fault = {k, {}};
+        report.plant_fault.axes.push_back(a);
+        ++report.fault_counts["plant_output"];
+      }
+    if (report.plant_fault.sample >= 0) break;
     for (int a = 0; a < axes; ++a) report.axes[a].output[k] = y[a];
     if (k == steps) break;
     for (int a = 0; a < axes; ++a) {  // Xd as the baseline read it (the same values: a trajectory is a function of k)
@@ -175,7 +191,8 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
       while (k < steps && s.passed_through[k]) ++k;  // searched again from here
       o.recovered_at = k < steps ? k : -1;
       o.samples_to_recover = k < steps ? k - f.to : -1;
-      const long end = std::min(steps, (o.recovered_at < 0 ? steps : o.recovered_at) + horizon);
+      long end = std::min(steps, (o.recovered_at < 0 ? steps : o.recovered_at) + horizon);
+      if (report.plant_fault.sample >= 0) end = std::min(end, report.plant_fault.sample - 1);
       double sum_kbc = 0, sum_base = 0;
       for (long t = std::max(1L, f.from); t <= end; ++t) {
         sum_kbc += (s.output[t] - s.desired[t]) * (s.output[t] - s.desired[t]);
@@ -189,10 +206,11 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
   }
   for (auto& s : report.axes) {
     s.ms_baseline = mean_square_error(s.baseline_output, s.desired);
-    s.ms_kbc = mean_square_error(s.output, s.desired);
+    s.ms_kbc = mean_square_error(s.output, s.desired, 1, report.plant_fault.sample);
     while (s.warmup_samples < steps && s.passed_through[s.warmup_samples]) ++s.warmup_samples;
     // X(k+1) is the first output that a searched reference Xr(k) decided.
-    s.ms_kbc_after_warmup = mean_square_error(s.output, s.desired, static_cast<std::size_t>(s.warmup_samples) + 1);
+    s.ms_kbc_after_warmup =
+        mean_square_error(s.output, s.desired, static_cast<std::size_t>(s.warmup_samples) + 1, report.plant_fault.sample);
   }
   if (auto eps = scenario.rules->find_parameter("eps")) check_error_bound(report, horizon, scenario.parameters[*eps].value);
   report.iterations_mean = steps > 0 ? static_cast<double>(iteration_sum) / (static_cast<double>(steps) * axes) : 0;

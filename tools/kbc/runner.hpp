@@ -64,6 +64,12 @@ struct RunReport {
   long operator_requests = 0;    // the rules asked the operator for a new bound
   std::map<std::string, long> fault_counts;  // axis-samples per kind of fault (controller-detected)
   std::vector<FaultOutcome> fault_outcomes;
+  // The controlled run's plant gave an output that is not finite (or beyond max_signal_magnitude) at `sample`
+  // on `axes`; the run stopped there, its MS are over the samples before (-1: it never did). kbc run exits 1.
+  struct PlantFault {
+    long sample = -1;
+    std::vector<int> axes;
+  } plant_fault;
   double predictions_mean = 0;   // predictor evaluations per sample
   Series<int> firings;           // per sample
 };
@@ -81,7 +87,8 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
 // Fills each axis's error_bound from its series (eps: the tolerance the searches stopped at).
 void check_error_bound(RunReport& report, int horizon, double eps);
 
-// MS over k = first..T of (X(k) − Xd(k))²; first = 1 is the DESIGN.md definition.
-double mean_square_error(const Series<double>& output, const Series<double>& desired, std::size_t first = 1);
+// MS over k = first..T of (X(k) − Xd(k))²; first = 1 is the summary's MS. end >= 0: over k < end only.
+double mean_square_error(const Series<double>& output, const Series<double>& desired, std::size_t first = 1,
+                         long end = -1);
 
 }  // namespace kbc
