@@ -1,4 +1,5 @@
-# Fuzz targets for the rule-file loader, the expression compiler and the scenario loader (README.md).
+# Fuzz targets for the rule-file loader, the expression compiler, the scenario loader and the loaders of
+# learned files and CSV trajectories (README.md).
 # With KBC_BUILD_FUZZERS (clang, the `fuzz` preset) they are libFuzzer programs; otherwise (gcc, every
 # normal build) each gets replay_main.cpp. Either way `ctest` runs each one once on its committed
 # corpus, so every seed and every past finding stays a regression test.
@@ -6,7 +7,7 @@ if(NOT TARGET kbc_scenario)  # the scenario layer is built with the CLI
   return()
 endif()
 
-foreach(name rules expression scenario)
+foreach(name rules expression scenario learned_csv)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   target_link_libraries(fuzz_${name} PRIVATE kbc::kbc kbc_shipped_rules kbc_warnings)
   if(KBC_BUILD_FUZZERS)
@@ -19,5 +20,7 @@ foreach(name rules expression scenario)
   add_test(NAME "fuzz corpus: ${name}" COMMAND fuzz_${name} ${seeds})
   set_tests_properties("fuzz corpus: ${name}" PROPERTIES LABELS fuzz TIMEOUT 300)
 endforeach()
-target_link_libraries(fuzz_scenario PRIVATE kbc_scenario)
-target_compile_definitions(fuzz_scenario PRIVATE KBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+foreach(name scenario learned_csv)
+  target_link_libraries(fuzz_${name} PRIVATE kbc_scenario)
+  target_compile_definitions(fuzz_${name} PRIVATE KBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()

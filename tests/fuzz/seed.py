@@ -7,6 +7,8 @@ expression/ every expression of those rule files (conditions, checks, action val
             tests/bad/expr_*, plus a few written here
 scenario/   scenarios/*.yaml, tests/bad/scenario_*.yaml, tests/bad/csv/scenario_*.yaml, and two
             with `#override PATH=VALUE` lines
+learned_csv/ tests/bad/learned/learned_*.yaml, tests/bad/csv/*.csv, and a few valid learned files and
+            CSV tables written here
 
 Seed files are named seed-*; the fuzzer's findings are committed as finding-* and never touched here.
 Run from anywhere: python3 tests/fuzz/seed.py (needs PyYAML only for the expressions).
@@ -35,7 +37,7 @@ def rel(path):
     return os.path.relpath(path, root).replace("/", "_")
 
 
-for target in ("rules", "expression", "scenario"):
+for target in ("rules", "expression", "scenario", "learned_csv"):
     os.makedirs(os.path.join(corpus, target), exist_ok=True)
     for old in glob.glob(os.path.join(corpus, target, "seed-*")):
         os.remove(old)
@@ -57,6 +59,20 @@ sine = read(os.path.join(root, "scenarios", "paper_linear_sine.yaml"))
 put("scenario", "overrides_sine", b"#override steps=20\n#override controller.parameters.K=0.5\n" + sine)
 put("scenario", "overrides_bad_paths", b"#override a.b.c=1\n#override steps.x=[1, 2]\n#override plant={}\n" + sine)
 put("scenario", "overrides_on_a_list", b"#override a.b=1\n- 1\n- 2\n")
+
+for p in sorted(glob.glob(os.path.join(root, "tests", "bad", "learned", "learned_*.yaml"))):
+    put("learned_csv", rel(p), read(p))
+for p in sorted(glob.glob(os.path.join(root, "tests", "bad", "csv", "*.csv"))):
+    put("learned_csv", rel(p), read(p))
+slots = "slots: [axis, k, count, last_c, last_dc, err_hold, err_trend]\n"
+put("learned_csv", "learned_one_axis", "kbc_learned: 1\nrule_base: paper\nparameters:\n  K: 0.45\ntemplate: experience\n" +
+    slots + "facts:\n  - [0, 299, 298, 1.5, 0.125, 0.04, 0.0001]\n")
+put("learned_csv", "learned_two_axes", "kbc_learned: 1\nrule_base: paper\nparameters: {a0: -2, b0: 2}\n"
+    "template: experience\n" + slots + "facts:\n  - [1, 19, 18, -0.5, 0, 0, 0]\n  - [0, 19, 18, 0.5, 0, 0, 0]\n")
+put("learned_csv", "learned_nothing", "kbc_learned: 1\nparameters: {}\nfacts: []\n")
+put("learned_csv", "csv_y", "k,t,y\n" + "".join("%d,%d,%g\n" % (k, k, 0.5 * k) for k in range(30)))
+put("learned_csv", "csv_q2_q1", "\ufeffq2,k,q1\r\n" + "".join("%g,%d,%g\r\n" % (-0.01 * k, k, 0.01 * k) for k in range(30)))
+put("learned_csv", "csv_t_q1_q2", "t,q1,q2\n" + "".join("%.2f,%g,%g\n" % (0.01 * k, 0.1, 0.2) for k in range(30)))
 
 expressions = set()
 try:
@@ -95,5 +111,5 @@ for e in sorted(expressions):  # named by content, so that a new expression rena
 for p in bad:
     if os.path.basename(p).startswith("expr_"):
         put("expression", "file_" + rel(p), read(p))  # a whole rule file is an expression with many errors
-print("seeds: rules %d, expression %d, scenario %d" % tuple(
-    len(glob.glob(os.path.join(corpus, t, "seed-*"))) for t in ("rules", "expression", "scenario")))
+print("seeds: rules %d, expression %d, scenario %d, learned_csv %d" % tuple(
+    len(glob.glob(os.path.join(corpus, t, "seed-*"))) for t in ("rules", "expression", "scenario", "learned_csv")))
