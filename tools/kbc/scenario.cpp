@@ -412,7 +412,7 @@ class ScenarioLoader {
   std::vector<SourceLocation> trajectory_where_;  // per axis: its trajectory's map
 };
 
-// Applies one --set to a copy of the document, creating maps on the way.
+// Applies one --set to the document, creating maps on the way.
 bool apply_override(YAML::Node& root, const Override& o, Diagnostics& diagnostics) {
   const SourceLocation where{"--set " + o.path, 0, 0};
   YAML::Node value;
@@ -495,11 +495,9 @@ std::optional<Scenario> load_scenario(const std::string& path, const std::vector
   Diagnostics local;
   Reader reader(path, local);
   auto root = reader.parse_file();
-  if (root && !overrides.empty()) {
-    YAML::Node copy = YAML::Clone(*root);
-    for (const auto& o : overrides) apply_override(copy, o, local);
-    root = copy;
-  }
+  // In place, not on a clone: a clone loses the nodes' marks, and every error would be at 1:1.
+  if (root)
+    for (const auto& o : overrides) apply_override(*root, o, local);
   Scenario scenario;
   scenario.file = path;
   if (root) {  // read on after problems such as duplicate keys, to report the others too
