@@ -392,9 +392,10 @@ class ScenarioLoader {
     for (int a = 0; a < axes(); ++a) {
       const double bound = out_.trajectory->magnitude_bound(a, last);
       if (bound <= max_signal_magnitude) continue;
-      in_.diagnostics().error(trajectory_where_[a], "trajectory" + (axes() > 1 ? " of axis " + out_.subsystem->axis_name(a) : std::string()) +
-                                                        ": its values over the " + std::to_string(last + 1) + " samples the run reads " +
-                                                        (std::isfinite(bound) ? "reach " + number_text(bound) : std::string("are not all finite")) +
+      const std::string which = axes() > 1 ? " of axis " + out_.subsystem->axis_name(a) : std::string();
+      const std::string values = std::isfinite(bound) ? "reach " + number_text(bound) : std::string("are not all finite");
+      in_.diagnostics().error(trajectory_where_[a], "trajectory" + which + ": its values over the " + std::to_string(last + 1) +
+                                                        " samples the run reads " + values +
                                                         "; they must be finite and within +-1e100");
       ok = false;
     }
