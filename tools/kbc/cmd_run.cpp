@@ -40,7 +40,8 @@ int run(const RunArgs& args) {
   RunOptions options;
   std::optional<LearnedKnowledge> learned;
   if (!args.load_learned.empty()) {
-    learned = load_learned(args.load_learned, *scenario->rules, scenario->subsystem->axes(), diagnostics);
+    learned = load_learned(args.load_learned, *scenario->rules, scenario->parameters, scenario->subsystem->axes(),
+                           diagnostics);
     if (!learned) return exit_for(diagnostics);
     options.before_step = [&](long k, Controller& c) { if (k == 0) apply_learned(*learned, c); };
   }
@@ -98,6 +99,7 @@ int run(const RunArgs& args) {
       return plots.error.code;
     }
   }
+  if (report->plant_fault.sample >= 0) return exit_failed;  // the summary says where the plant's output failed
   return args.strict && !warnings.empty() ? exit_failed : exit_ok;
 }
 
@@ -116,8 +118,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
               "after the predictor's warm-up with no fault or on every sample, a fault the tracking error never\n"
               "recovered from) prints a `kbc: warning:` line on stderr; --strict then exits 1. The pass-through in\n"
               "the warm-up and the rules' counters (timeouts, bound hits) are normal and only in the summary.\n"
-              "Exit codes: 0 ok, 1 --strict and the run warned, 64 usage, 65 invalid file, 66 missing file,\n"
-              "73 an output (--out, --save-learned) cannot be created, 74 an I/O error writing it. Each output is\n"
+              "Exit codes: 0 ok; 1 --strict and the run warned, or the plant's output was not finite during the\n"
+              "controlled run (a fault: the run stopped there, the summary says where); 64 usage; 65 invalid scenario,\n"
+              "trajectory, rules or learned file (also a plant whose servo alone overflows); 66 a file is missing;\n"
+              "73 an output (--out, --save-learned) cannot be created; 74 an I/O error writing it. Each output is\n"
               "written whole or not at all.");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
   cmd->add_option("--out", args->out_dir, "Write summary.json, trace.csv and the plots (plot.gp, <axis>.svg/.png) into this directory");
