@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <string>
 
 #include "kbc/rules/expression.hpp"
@@ -249,10 +250,13 @@ class Compiler {
     const int start = token_start_;
     switch (token_) {
       case Token::number: {
-        char* end = nullptr;
-        const double value = std::strtod(token_value_.c_str(), &end);
-        if (end != token_value_.c_str() + token_value_.size() || !std::isfinite(value))
-          return failb(start, "malformed number '" + token_value_ + "'");
+        double value = 0;
+        const NumberText read = read_number(token_value_, value);  // as the file's numbers are read
+        if (read == NumberText::too_small)
+          return failb(start, "number '" + token_value_ + "' is too small to represent (write 0, or a magnitude of" +
+                                  " at least " + number_text(std::numeric_limits<double>::min()) + ")");
+        if (read == NumberText::too_large) return failb(start, "number '" + token_value_ + "' is too large to represent");
+        if (read != NumberText::number) return failb(start, "malformed number '" + token_value_ + "'");
         next();
         emit({OpCode::constant, 0, 0, value}, +1);
         return true;

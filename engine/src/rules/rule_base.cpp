@@ -1,9 +1,9 @@
 // Look-ups on a compiled rule base, and the check of parameter values against their declared
 // ranges and the rule base's requirements (Section IV's premises: K in (0,1), a0 < b0, ...).
 #include <cmath>
-#include <cstdio>
 
 #include "kbc/rules/rule_base.hpp"
+#include "rules/number_text.hpp"
 
 namespace kbc {
 
@@ -13,13 +13,6 @@ std::optional<int> index_of(const std::vector<T>& items, std::string_view name) 
   for (std::size_t i = 0; i < items.size(); ++i)
     if (items[i].name == name) return static_cast<int>(i);
   return std::nullopt;
-}
-std::string number_text(double v) {
-  if (v >= 1e300) return "inf";
-  if (v <= -1e300) return "-inf";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
 }
 }  // namespace
 

@@ -4,19 +4,11 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cstdio>
+#include <limits>
+
+#include "rules/number_text.hpp"
 
 namespace kbc::rule_loading {
-
-namespace {
-
-std::string format_number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
-}  // namespace
 
 void Loader::templates(const YAML::Node& node) {
   if (!in_.check_open_map(node, "templates") || too_many(node, max_section_entries, "templates")) return;
@@ -75,7 +67,7 @@ void Loader::parameters(const YAML::Node& node) {
     }
     if (ok && !p.admits(p.value))
       in_.error(yaml::Reader::get(spec, "default").value_or(spec),
-                what + " default " + format_number(p.value) + " is outside its range " + p.range_text());
+                what + " default " + number_text(p.value) + " is outside its range " + p.range_text());
     if (!out_.find_parameter(p.name)) out_.parameters.push_back(std::move(p));
   }
 }
@@ -93,8 +85,9 @@ bool Loader::range(const YAML::Node& node, const std::string& what, ParameterSpe
     return false;
   }
   auto bound = [&](const std::string& b, double infinite) -> std::optional<double> {
-    if (b == "inf" || b == "+inf") return infinite > 0 ? std::optional<double>(1e300) : std::nullopt;
-    if (b == "-inf") return infinite < 0 ? std::optional<double>(-1e300) : std::nullopt;
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    if (b == "inf" || b == "+inf") return infinite > 0 ? std::optional<double>(inf) : std::nullopt;
+    if (b == "-inf") return infinite < 0 ? std::optional<double>(-inf) : std::nullopt;
     return yaml::parse_finite_number(b);
   };
   auto low = bound(s.substr(1, comma - 1), -1), high = bound(s.substr(comma + 1, s.size() - comma - 2), 1);

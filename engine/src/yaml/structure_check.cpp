@@ -34,7 +34,7 @@ void StructureCheck::OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) {
   if (a.open) fail(mark, "alias '*" + a.name + "' refers to itself (it is inside the node it names)");
   if (static_cast<int>(frames_.size()) + a.height - 1 > max_nesting_depth)
     fail(mark, "alias '*" + a.name + "' makes the nesting deeper than " + std::to_string(max_nesting_depth) + " levels");
-  begin(mark, nullptr);
+  begin(mark, a.scalar ? &a.text : nullptr, a.scalar ? &a.name : nullptr);
   end(a.values, a.height);
   if (!frames_.empty() && frames_.back().values > max_document_values)
     fail(mark, "aliases expand the document to more than " + std::to_string(max_document_values) + " values");
@@ -63,13 +63,15 @@ void StructureCheck::check_closed(const YAML::Mark& mark) {
 }
 
 // A node starts inside the current collection: a key or a value of a map, or a list item.
-void StructureCheck::begin(const YAML::Mark& mark, const std::string* scalar) {
+void StructureCheck::begin(const YAML::Mark& mark, const std::string* scalar, const std::string* alias) {
   if (frames_.empty() || !frames_.back().map) return;
   Frame& f = frames_.back();
   f.at_key = !f.at_key;
   if (f.at_key || !scalar) return;  // was a value, or a key that is not a plain string
   const auto [first, inserted] = f.keys.emplace(*scalar, mark);
-  if (!inserted) error(mark, "duplicate key " + in_quotes(*scalar) + " (first at " + at_line_column(first->second) + ")");
+  if (!inserted)
+    error(mark, "duplicate key " + in_quotes(*scalar) + (alias ? ", written as the alias '*" + *alias + "'," : "") +
+                    " (first at " + at_line_column(first->second) + ")");
 }
 
 // A node of `values` nodes and `height` levels has ended inside the current collection.
@@ -79,16 +81,18 @@ void StructureCheck::end(long long values, int height) {
   frames_.back().height = std::max(frames_.back().height, height + 1);
 }
 
-void StructureCheck::name_anchor(YAML::anchor_t anchor, bool open) {
+void StructureCheck::name_anchor(YAML::anchor_t anchor, bool open, const std::string* scalar) {
   if (anchor == 0) return;
   if (anchors_.size() <= anchor) anchors_.resize(anchor + 1);
   anchors_[anchor].name = anchor_name_;
   anchors_[anchor].open = open;
+  anchors_[anchor].scalar = scalar != nullptr;
+  anchors_[anchor].text = scalar ? *scalar : std::string();
 }
 
 void StructureCheck::leaf(const YAML::Mark& mark, YAML::anchor_t anchor, const std::string* scalar) {
   begin(mark, scalar);
-  name_anchor(anchor, false);
+  name_anchor(anchor, false, scalar);
   end(1, 1);
 }
 

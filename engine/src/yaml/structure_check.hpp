@@ -13,7 +13,8 @@
 
 namespace kbc::yaml::detail {
 
-// It finds what yaml-cpp accepts silently or handles badly: duplicate keys (kept twice), quoted text
+// It finds what yaml-cpp accepts silently or handles badly: duplicate keys (kept twice; also a key
+// written as an alias, `*k : 1`, of a key already there), quoted text
 // never closed (ended at the end of the file), a second document (ignored), nesting and aliases that
 // multiply the document or refer to themselves (unbounded work for every later walk).
 class StructureCheck final : public YAML::EventHandler {
@@ -54,14 +55,17 @@ class StructureCheck final : public YAML::EventHandler {
     bool open = false;
     long long values = 1;
     int height = 1;
+    bool scalar = false;  // names a scalar, whose text is `text`: an alias of it may be a key
+    std::string text;
   };
 
   void error(const YAML::Mark& mark, const std::string& message);
   void fail(const YAML::Mark& mark, const std::string& message);
   void check_closed(const YAML::Mark& mark);
-  void begin(const YAML::Mark& mark, const std::string* scalar);
+  // `alias`: the anchor's name when the node is an alias (of the scalar `scalar`).
+  void begin(const YAML::Mark& mark, const std::string* scalar, const std::string* alias = nullptr);
   void end(long long values, int height);
-  void name_anchor(YAML::anchor_t anchor, bool open);
+  void name_anchor(YAML::anchor_t anchor, bool open, const std::string* scalar = nullptr);
   void leaf(const YAML::Mark& mark, YAML::anchor_t anchor, const std::string* scalar);
   void open(const YAML::Mark& mark, YAML::anchor_t anchor, bool map);
   void close();

@@ -11,21 +11,65 @@ namespace kbc::yaml {
 
 using detail::utf8_length_of;
 
-SourceLocation Reader::where(const YAML::Node& node) const {
+namespace {
+
+// Whether `node` is `root` or inside it (aliases included: they are the same nodes).
+bool contains(const YAML::Node& root, const YAML::Node& node, int depth = 0) {
+  if (root.is(node)) return true;
+  if (depth > max_nesting_depth || !(root.IsMap() || root.IsSequence())) return false;
+  for (auto it = root.begin(); it != root.end(); ++it) {
+    if (root.IsSequence() ? contains(*it, node, depth + 1)
+                          : contains(it->first, node, depth + 1) || contains(it->second, node, depth + 1))
+      return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+void Reader::add_command_line_node(const YAML::Node& node, std::string option, std::string text) {
+  command_line_text_size_ = std::max(command_line_text_size_, text.size());
+  command_line_.push_back({node, std::move(option), std::move(text)});
+}
+
+const Reader::CommandLineNode* Reader::command_line_node(const YAML::Node& node) const {
   const YAML::Mark mark = node.Mark();
-  if (mark.line < 0) return {"--set", 0, 0};  // only values given on the command line have no mark
+  // A node of the file past the longest command-line text cannot be one (the walk is not needed).
+  if (command_line_.empty() || (!mark.is_null() && static_cast<std::size_t>(mark.pos) > command_line_text_size_))
+    return nullptr;
+  for (auto c = command_line_.rbegin(); c != command_line_.rend(); ++c)  // the latest option wins
+    if (contains(c->node, node)) return &*c;
+  return nullptr;
+}
+
+SourceLocation Reader::where(const YAML::Node& node) const {
+  if (const CommandLineNode* c = command_line_node(node)) return {c->option, 0, 0};
+  const YAML::Mark mark = node.Mark();
+  if (mark.line < 0) return {"--set", 0, 0};  // made by an option, not read from the file
   return {file_, mark.line + 1, mark.column + 1};
+}
+
+const std::string& Reader::source_of(const YAML::Node& node) const {
+  const CommandLineNode* c = command_line_node(node);
+  return c ? c->text : source_;
 }
 
 std::size_t Reader::scalar_start(const YAML::Node& scalar) const {
   const YAML::Mark mark = scalar.Mark();
   if (mark.line < 0 || mark.pos < 0) return std::string::npos;
+  const std::string& source = source_of(scalar);
   std::size_t at = static_cast<std::size_t>(mark.pos);
-  while (at < source_.size() && (source_[at] == '&' || source_[at] == '!')) {
-    while (at < source_.size() && !std::isspace(static_cast<unsigned char>(source_[at]))) ++at;
-    while (at < source_.size() && std::isspace(static_cast<unsigned char>(source_[at]))) ++at;
+  while (at < source.size() && (source[at] == '&' || source[at] == '!')) {
+    while (at < source.size() && !std::isspace(static_cast<unsigned char>(source[at]))) ++at;
+    while (at < source.size() && std::isspace(static_cast<unsigned char>(source[at]))) ++at;
   }
-  return at < source_.size() ? at : std::string::npos;
+  return at < source.size() ? at : std::string::npos;
+}
+
+bool Reader::quoted(const YAML::Node& scalar) const {
+  if (scalar.Tag() != "!") return false;
+  const std::size_t start = scalar_start(scalar);
+  return start == std::string::npos || source_of(scalar)[start] == '"' || source_of(scalar)[start] == '\'';
 }
 
 // Walks the file from the scalar's start alongside its value: characters YAML drops or rewrites
@@ -104,6 +148,7 @@ SourceLocation Reader::where_in_scalar(const YAML::Node& scalar, int offset) con
 }
 
 bool Reader::cut_at_flow_comma(const YAML::Node& scalar) const {
+  if (command_line_node(scalar)) return false;
   const std::size_t start = scalar_start(scalar);
   if (start == std::string::npos || !scalar.IsScalar() || std::strchr("\"'|>", source_[start])) return false;
   bool exact = false;

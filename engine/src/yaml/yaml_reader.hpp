@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "kbc/rules/diagnostics.hpp"
+#include "rules/number_text.hpp"
 
 namespace kbc::yaml {
 
@@ -20,6 +21,7 @@ namespace kbc::yaml {
 inline constexpr std::size_t max_document_bytes = 4u << 20;
 inline constexpr int max_nesting_depth = 64;
 inline constexpr long long max_document_values = 4LL << 20;
+inline constexpr double max_whole_number = 9.0e15;
 
 class Reader {
  public:
@@ -44,6 +46,12 @@ class Reader {
   void error(const YAML::Node& node, const std::string& message);
   void warning(const YAML::Node& node, const std::string& message);
 
+  // A node put into the document from the command line (a --set, --grid or --steps value, or a key
+  // such an option created): its problems are reported at `option`, e.g. "--set controller.parameters.K=abc",
+  // with no line, rather than at a place in the file. `text` is what the node was parsed from (its
+  // marks are positions in it); empty for a node that was not parsed.
+  void add_command_line_node(const YAML::Node& node, std::string option, std::string text = "");
+
   // Checks that `node` is a map whose keys are strings among `required` and `optional` (unknown
   // keys get a "did you mean" hint); reports missing required keys at the map itself. Duplicate
   // keys are reported once for the whole document by parse().
@@ -56,6 +64,7 @@ class Reader {
   static std::optional<YAML::Node> get(const YAML::Node& map, std::string_view key);
 
   std::optional<double> number(const YAML::Node& node, std::string_view what);
+  // A whole number from -max_whole_number to max_whole_number (every one exact as a double).
   std::optional<long long> integer(const YAML::Node& node, std::string_view what);
   std::optional<std::string> text(const YAML::Node& node, std::string_view what);
   std::optional<bool> boolean(const YAML::Node& node, std::string_view what);
@@ -66,17 +75,31 @@ class Reader {
   bool check_text(const std::string& text);
   bool check_structure(const std::string& text);
   void syntax_error(const YAML::Exception& e, const std::string& text);
-  // Where a scalar's text starts in the file (after any &anchor and !tag), or npos.
+  // Where a scalar's text starts in the file (after any &anchor and !tag), or npos; in the text of
+  // source_of(scalar).
   std::size_t scalar_start(const YAML::Node& scalar) const;
+  // The text a node was parsed from: the file, or the command-line value it came from.
+  const std::string& source_of(const YAML::Node& node) const;
+  // Written in quotes (yaml-cpp gives quoted scalars the tag "!", as it does `! text`).
+  bool quoted(const YAML::Node& scalar) const;
   std::size_t source_position(const YAML::Node& scalar, int offset, bool& exact) const;
   SourceLocation location_of(std::size_t position) const;
+  struct CommandLineNode {
+    YAML::Node node;
+    std::string option, text;
+  };
+  // The command-line node that `node` is or is inside, or nullptr.
+  const CommandLineNode* command_line_node(const YAML::Node& node) const;
 
   std::string file_;
   Diagnostics& diagnostics_;
   std::string source_;
+  std::vector<CommandLineNode> command_line_;
+  std::size_t command_line_text_size_ = 0;  // the longest command-line text: nodes past it are the file's
 };
 
-// Parses a YAML scalar's text as a finite double, strictly (no trailing text, no NaN/Inf).
+// Parses a YAML scalar's text as a finite double, strictly (read_number, rules/number_text.hpp, gives
+// NumberText::number: decimal, no NaN or Inf, not too small to represent).
 std::optional<double> parse_finite_number(const std::string& text);
 
 // "a list", "a map", "nothing", or the scalar's text in quotes: for "must be X, got Y" messages.

@@ -1,9 +1,9 @@
 // Typed values and checked maps from YAML nodes, each problem reported at its node; see yaml_reader.hpp.
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 
 #include "yaml/text_scan.hpp"
 #include "yaml/yaml_reader.hpp"
@@ -11,6 +11,16 @@
 namespace kbc::yaml {
 
 using detail::in_quotes;
+
+namespace {
+
+// A tag as it is written: yaml-cpp expands `!!str` to `tag:yaml.org,2002:str`.
+std::string tag_text(const std::string& tag) {
+  const std::string standard = "tag:yaml.org,2002:";
+  return in_quotes(tag.rfind(standard, 0) == 0 ? "!!" + tag.substr(standard.size()) : tag);
+}
+
+}  // namespace
 
 void Reader::error(const YAML::Node& node, const std::string& message) { diagnostics_.error(where(node), message); }
 void Reader::warning(const YAML::Node& node, const std::string& message) { diagnostics_.warning(where(node), message); }
@@ -71,16 +81,8 @@ std::string describe(const YAML::Node& node) {
 }
 
 std::optional<double> parse_finite_number(const std::string& text) {
-  if (text.empty()) return std::nullopt;
-  const char* begin = text.c_str();
-  char* end = nullptr;
-  errno = 0;
-  const double value = std::strtod(begin, &end);
-  if (end != begin + text.size() || errno == ERANGE || !std::isfinite(value)) return std::nullopt;
-  // strtod accepts "nan", "inf", hex floats; a knowledge engineer means none of them.
-  for (char ch : text)
-    if (!(std::isdigit(static_cast<unsigned char>(ch)) || ch == '.' || ch == '-' || ch == '+' || ch == 'e' || ch == 'E'))
-      return std::nullopt;
+  double value = 0;
+  if (read_number(text, value) != NumberText::number) return std::nullopt;
   return value;
 }
 
@@ -89,34 +91,46 @@ std::optional<double> Reader::number(const YAML::Node& node, std::string_view wh
     error(node, std::string(what) + " must be a number, got " + describe(node));
     return std::nullopt;
   }
-  if (node.Tag() == "!") {  // quoted: text, even when it reads like a number
+  const std::string& s = node.Scalar();
+  if (quoted(node)) {  // text, even when it reads like a number
     const std::size_t start = scalar_start(node);
-    const std::string q(1, start != std::string::npos && source_[start] == '\'' ? '\'' : '"');
-    error(node, std::string(what) + " must be a number, got the quoted text " + q + node.Scalar() + q +
-                    (parse_finite_number(node.Scalar()) ? " (remove the quotes)" : ""));
+    const std::string q(1, start == std::string::npos ? '"' : source_of(node)[start]);
+    error(node, std::string(what) + " must be a number, got the quoted text " + q + s + q +
+                    (parse_finite_number(s) ? " (remove the quotes)" : ""));
     return std::nullopt;
   }
-  const std::string& s = node.Scalar();
-  auto value = parse_finite_number(s);
-  if (!value) {
-    std::string lower = s;
-    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
-    const bool digits_only = !s.empty() && s.find_first_not_of("0123456789.+-eE") == std::string::npos;
-    if (lower.find("nan") != std::string::npos || lower.find("inf") != std::string::npos)
-      error(node, std::string(what) + " must be a finite number, got " + in_quotes(s));
-    else if (digits_only && std::isinf(std::strtod(s.c_str(), nullptr)))
-      error(node, std::string(what) + " must be a finite number, got " + in_quotes(s) + ", which is too large");
-    else
-      error(node, std::string(what) + " must be a number, got " + in_quotes(s));
+  if (node.Tag() != "?") {  // `!!str 300`, `!weird 0.6`: a tag says the value is something else
+    error(node, std::string(what) + " must be a number, got " + in_quotes(s) + " tagged " + tag_text(node.Tag()) +
+                    (parse_finite_number(s) ? " (remove the tag)" : ""));
+    return std::nullopt;
   }
-  return value;
+  double value = 0;
+  switch (read_number(s, value)) {
+    case NumberText::number: return value;
+    case NumberText::not_finite: error(node, std::string(what) + " must be a finite number, got " + in_quotes(s)); break;
+    case NumberText::too_large:
+      error(node, std::string(what) + " must be a finite number, got " + in_quotes(s) + ", which is too large");
+      break;
+    case NumberText::too_small:
+      error(node, std::string(what) + " must be a number, got " + in_quotes(s) +
+                      ", which is too small to represent (write 0, or a magnitude of at least " +
+                      number_text(std::numeric_limits<double>::min()) + ")");
+      break;
+    case NumberText::not_a_number: error(node, std::string(what) + " must be a number, got " + in_quotes(s)); break;
+  }
+  return std::nullopt;
 }
 
 std::optional<long long> Reader::integer(const YAML::Node& node, std::string_view what) {
   auto value = number(node, what);
   if (!value) return std::nullopt;
-  if (std::floor(*value) != *value || std::fabs(*value) > 9.0e15) {
+  if (std::floor(*value) != *value) {
     error(node, std::string(what) + " must be a whole number, got " + in_quotes(node.Scalar()));
+    return std::nullopt;
+  }
+  if (std::fabs(*value) > max_whole_number) {
+    error(node, std::string(what) + " must be a whole number from -" + number_text(max_whole_number) + " to " +
+                    number_text(max_whole_number) + ", got " + in_quotes(node.Scalar()) + ", which is too large");
     return std::nullopt;
   }
   return static_cast<long long>(*value);
@@ -131,11 +145,13 @@ std::optional<std::string> Reader::text(const YAML::Node& node, std::string_view
 }
 
 std::optional<bool> Reader::boolean(const YAML::Node& node, std::string_view what) {
-  if (node.IsScalar() && node.Tag() != "!") {
+  if (node.IsScalar() && node.Tag() == "?") {  // plain: neither quoted nor tagged
     if (node.Scalar() == "true") return true;
     if (node.Scalar() == "false") return false;
   }
-  error(node, std::string(what) + " must be true or false, got " + describe(node));
+  const bool tagged = node.IsScalar() && node.Tag() != "?" && !quoted(node);
+  error(node, std::string(what) + " must be true or false, got " + describe(node) +
+                  (tagged ? " tagged " + tag_text(node.Tag()) + " (remove the tag)" : ""));
   return std::nullopt;
 }
 

@@ -3,6 +3,7 @@
 // problem yields no rule base at all, only diagnostics.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -28,7 +29,7 @@ struct Template {
 struct ParameterSpec {
   std::string name;
   double value = 0.0;  // the default
-  double low = -1e300, high = 1e300;
+  double low = -std::numeric_limits<double>::infinity(), high = std::numeric_limits<double>::infinity();
   bool low_open = false, high_open = false;
   bool integer = false;
   std::string doc;
