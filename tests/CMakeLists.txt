@@ -117,12 +117,15 @@ cmp "$out/j1/sweep.csv" "$out/j2/sweep.csv" && cmp "$out/j1/sweep.json" "$out/j2
 test "$(wc -l <"$out/j1/sweep.csv")" -eq 7 || { echo "expected 6 points"; exit 1; }
 grep -q "^best by MS: K=" "$out.j1.txt" && grep -q "^best by iterations: K=" "$out.j1.txt" || exit 1
 "$kbc" sweep "$scenario" --grid K=0.3:0.9 >/dev/null 2>&1; test $? -eq 64 || { echo "a malformed --grid must exit 64"; exit 1; }
-"$kbc" sweep "$scenario" --grid K=0.5:1.1:0.3 >/dev/null 2>&1; test $? -eq 65 || { echo "K=1.1 must exit 65"; exit 1; }
+"$kbc" sweep "$scenario" --grid K=0.5:1.1:0.3 >/dev/null 2>&1; test $? -eq 64 || { echo "K=1.1 must exit 64"; exit 1; }
 cat "$out.j1.txt"
 ]=])
 add_test(NAME "sweep: the same table with 1 and 2 jobs, bad grids refused"
          COMMAND sh -c "${sweep_check}" sweep_check $<TARGET_FILE:kbc_cli> ${PROJECT_SOURCE_DIR}/scenarios/paper_linear_sine.yaml
                  ${CMAKE_CURRENT_BINARY_DIR}/sweep-jobs)
+# Values on the command line (--set, --grid, --steps, --pace) are checked and reported at their option.
+add_test(NAME "cli: option values are checked and reported at the option"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_option_values.sh $<TARGET_FILE:kbc_cli> ${PROJECT_SOURCE_DIR})
 add_test(NAME "cli: kbc --version" COMMAND kbc_cli --version)
 set_tests_properties("cli: kbc --version" PROPERTIES PASS_REGULAR_EXPRESSION "^kbc ${PROJECT_VERSION}\n$")
 set(help_check [=[

@@ -1,4 +1,8 @@
 // Helpers shared by the kbc subcommands.
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
 #include <iostream>
 
 #include "commands.hpp"
@@ -9,10 +13,46 @@ int exit_for(const Diagnostics& d) {
   std::cerr << d.format();
   switch (d.failure()) {
     case LoadFailure::missing: return exit_missing;
-    case LoadFailure::invalid: return exit_invalid;
+    case LoadFailure::invalid: return only_command_line_errors(d) ? exit_usage : exit_invalid;
     case LoadFailure::none: return exit_ok;
   }
   return exit_internal;
+}
+
+bool only_command_line_errors(const Diagnostics& d) {
+  return std::all_of(d.items().begin(), d.items().end(),
+                     [](const Diagnostic& x) { return x.severity != Severity::error || on_command_line(x.where); });
+}
+
+CLI::Validator steps_value() {
+  const std::string range = "1 to " + std::to_string(max_scenario_steps);
+  return CLI::Validator(
+      [range](std::string& text) -> std::string {
+        const std::size_t sign = !text.empty() && (text[0] == '+' || text[0] == '-') ? 1 : 0;
+        if (text.size() == sign || text.find_first_not_of("0123456789", sign) != std::string::npos)
+          return "must be a whole number from " + range + ", got '" + text + "'";
+        long long n = 0;
+        const auto [end, error] = std::from_chars(text.data() + sign, text.data() + text.size(), n);
+        if (text[0] != '-' && (error == std::errc::result_out_of_range || n > max_scenario_steps))
+          return "'" + text + "' is too large: at most " + std::to_string(max_scenario_steps) + " steps";
+        if (text[0] == '-' || n < 1) return "must be at least 1, got '" + text + "'";
+        return std::string();
+      },
+      range, "STEPS");
+}
+
+CLI::Validator pace_value() {
+  const std::string range = "0 to " + std::to_string(max_pace_seconds) + " s";
+  return CLI::Validator(
+      [range](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double seconds = std::strtod(text.c_str(), &end);
+        const bool number = !text.empty() && end == text.c_str() + text.size() && std::isfinite(seconds);
+        if (!number || seconds < 0 || seconds > max_pace_seconds)
+          return "must be a number of seconds from " + range + ", got '" + text + "'";
+        return std::string();
+      },
+      range, "SECONDS");
 }
 
 std::optional<std::vector<Override>> parse_overrides(const std::vector<std::string>& sets, const char* command) {
@@ -31,7 +71,7 @@ std::optional<std::vector<Override>> parse_overrides(const std::vector<std::stri
 std::optional<std::vector<Override>> scenario_overrides(const std::vector<std::string>& sets, long steps,
                                                         const char* command) {
   auto overrides = parse_overrides(sets, command);
-  if (overrides && steps > 0) overrides->push_back({"steps", std::to_string(steps)});
+  if (overrides && steps > 0) overrides->push_back({"steps", std::to_string(steps), "--steps " + std::to_string(steps)});
   return overrides;
 }
 

@@ -70,6 +70,13 @@ int sweep(const SweepArgs& args) {
     }
     grid.push_back(*axis);
   }
+  // The grid's size from its values' counts, before anything is loaded: a grid too large to run is refused at once.
+  const std::size_t total = grid_points(grid);
+  if (total == 0) {
+    std::cerr << "kbc sweep: --grid: the grid has " << grid_size_text(grid) << " points; at most " << max_sweep_points
+              << "\n";
+    return exit_usage;
+  }
 
   // The scenario as given (with --set): checked once, and its rule base says which names are parameters.
   Diagnostics diagnostics;
@@ -89,18 +96,16 @@ int sweep(const SweepArgs& args) {
   for (const auto& axis : grid)
     for (const auto& value : axis.values) {
       std::vector<Override> one = *overrides;
-      one.push_back({axis.path, value});
+      one.push_back(grid_override(axis, value));
       Diagnostics d;
       if (load_scenario(args.scenario, one, d)) continue;
-      std::cerr << "kbc sweep: --grid " << axis.name << "=" << value << ":\n" << d.format();
-      if (invalid != exit_missing) invalid = d.failure() == LoadFailure::missing ? exit_missing : exit_invalid;
+      std::cerr << d.format();
+      const int code = d.failure() == LoadFailure::missing ? exit_missing
+                       : only_command_line_errors(d)      ? exit_usage
+                                                          : exit_invalid;
+      if (invalid == exit_ok || code == exit_missing || (code == exit_invalid && invalid == exit_usage)) invalid = code;
     }
   if (invalid != exit_ok) return invalid;
-  const std::size_t total = grid_points(grid);
-  if (total == 0) {
-    std::cerr << "kbc sweep: the grid has more than " << max_sweep_points << " points\n";
-    return exit_usage;
-  }
 
   SweepOptions options;
   options.overrides = *overrides;
@@ -161,7 +166,8 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
       "A NAME that is a parameter of the rule base sets controller.parameters.NAME; any other NAME is a scenario\n"
       "KEY.PATH. Points run in parallel, the table is in grid order (the first --grid varies slowest) and is the\n"
       "same whatever --jobs. Best by MS: the smallest sum over the axes of MS kbc; by iterations: the fewest\n"
-      "iterations per sample. Exit codes: 0 ok, 64 usage, 65 a point's scenario is invalid, 66 a file is missing");
+      "iterations per sample. A grid has at most 100000 points. Exit codes: 0 ok, 64 usage (also a --grid or --set\n"
+      "value the scenario refuses), 65 a point's scenario file is invalid, 66 a file is missing");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
   cmd->add_option("--grid", args->grids, "NAME=start:stop:step or NAME=v1,v2,... (repeatable; the cartesian product)")
       ->required()
@@ -169,7 +175,8 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--jobs,-j", args->jobs, "Threads (default: all cores)");
   cmd->add_option("--set", args->sets, "Override a scenario key for every point: KEY.PATH=VALUE (repeatable)")
       ->allow_extra_args(false);
-  cmd->add_option("--steps", args->steps, "Number of samples (overrides the scenario's steps)")->check(CLI::PositiveNumber);
+  cmd->add_option("--steps", args->steps, "Number of samples, 1 to 100000000 (overrides the scenario's steps)")
+      ->check(steps_value());
   cmd->add_option("--out", args->out_dir, "Write sweep.csv and sweep.json into this directory");
   cmd->add_option("--format", args->format, "text or json")->check(CLI::IsMember({"text", "json"}))->capture_default_str();
   cmd->callback([args, &exit_code] { exit_code = sweep(*args); });

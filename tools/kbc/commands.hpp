@@ -1,5 +1,5 @@
 // The kbc subcommands: each adds itself to the CLI11 app; when chosen, it runs and sets the exit
-// code. Results go to stdout, diagnostics to stderr; exit codes per DESIGN.md.
+// code. Results go to stdout, diagnostics to stderr; exit codes as README.md lists them.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -15,8 +15,17 @@ namespace kbc::cli {
 inline constexpr int exit_ok = 0, exit_failed = 1, exit_usage = 64, exit_invalid = 65, exit_missing = 66,
                      exit_internal = 70, exit_cannot_create = 73;
 
-// Prints the diagnostics and maps them to 0, 65 (invalid) or 66 (missing input).
+// Prints the diagnostics and maps them to 0, 65 (invalid) or 66 (missing input); to 64 (usage) when
+// every error is in a value given on the command line (--set, --grid, --steps), none in a file.
 int exit_for(const Diagnostics& diagnostics);
+bool only_command_line_errors(const Diagnostics& diagnostics);
+
+// The longest --pace, in seconds per sample.
+inline constexpr int max_pace_seconds = 3600;
+// CLI11 checks of --steps (a whole number from 1 to max_scenario_steps) and --pace (a finite number of
+// seconds from 0 to max_pace_seconds), each saying what is wrong with the value.
+CLI::Validator steps_value();
+CLI::Validator pace_value();
 // KEY.PATH=VALUE options; nullopt (after saying why) when one is malformed.
 std::optional<std::vector<Override>> parse_overrides(const std::vector<std::string>& sets, const char* command);
 // The --set options, then --steps as a `steps` override when it is positive; nullopt as parse_overrides.

@@ -37,7 +37,8 @@ class ScenarioLoader {
     if (auto v = Reader::get(root, "description")) out_.description = in_.text(*v, "description").value_or("");
     if (auto v = Reader::get(root, "steps")) {
       auto steps = in_.integer(*v, "steps");
-      if (steps && (*steps < 1 || *steps > 100000000)) in_.error(*v, "steps must be between 1 and 100000000");
+      if (steps && (*steps < 1 || *steps > max_scenario_steps))
+        in_.error(*v, "steps must be between 1 and " + std::to_string(max_scenario_steps));
       else if (steps) out_.steps = *steps;
     }
     if (auto v = Reader::get(root, "sample_time")) {
@@ -458,9 +459,19 @@ class ScenarioLoader {
   std::string csv_path_;
 };
 
-// Applies one --set to a copy of the document, creating maps on the way.
-bool apply_override(YAML::Node& root, const Override& o, Diagnostics& diagnostics) {
-  const SourceLocation where{"--set " + o.path, 0, 0};
+// The value under `key` in the map `node`, with its key; nullopt when there is none.
+std::optional<std::pair<YAML::Node, YAML::Node>> entry(const YAML::Node& node, const std::string& key) {
+  for (auto it = node.begin(); it != node.end(); ++it)
+    if (it->first.IsScalar() && it->first.Scalar() == key) return std::make_pair(it->first, it->second);
+  return std::nullopt;
+}
+
+// Applies one --set to the document, creating maps on the way. What it puts in (the value, and keys and
+// maps it creates) is reported at the option, not in the file.
+bool apply_override(Reader& reader, YAML::Node& root, const Override& o) {
+  const std::string option = o.option.empty() ? "--set " + o.path + "=" + o.value : o.option;
+  const SourceLocation where{option, 0, 0};
+  Diagnostics& diagnostics = reader.diagnostics();
   YAML::Node value;
   try {
     value = YAML::Load(o.value);
@@ -480,10 +491,17 @@ bool apply_override(YAML::Node& root, const Override& o, Diagnostics& diagnostic
     }
     YAML::Node child = node[keys[i]];
     if (!child.IsDefined() || child.IsNull()) node[keys[i]] = YAML::Node(YAML::NodeType::Map);
-    node.reset(node[keys[i]]);
+    const auto made = entry(node, keys[i]);
+    if (!made) { diagnostics.error(where, "cannot set '" + keys[i] + "'"); return false; }
+    if (made->first.Mark().is_null()) reader.add_command_line_node(made->first, option);
+    if (made->second.Mark().is_null()) reader.add_command_line_node(made->second, option);
+    node.reset(made->second);
   }
   if (!node.IsMap()) { diagnostics.error(where, "cannot set '" + keys.back() + "': its parent is not a map"); return false; }
   node[keys.back()] = value;
+  const auto made = entry(node, keys.back());
+  if (made && made->first.Mark().is_null()) reader.add_command_line_node(made->first, option);
+  reader.add_command_line_node(value, option, o.value);
   return true;
 }
 
@@ -507,6 +525,8 @@ void check_controller(const Scenario& scenario, Diagnostics& diagnostics) {
 
 }  // namespace
 
+bool on_command_line(const SourceLocation& where) { return where.line == 0 && where.file.rfind("--", 0) == 0; }
+
 std::optional<Override> parse_override(const std::string& text) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0) return std::nullopt;
@@ -520,11 +540,9 @@ std::optional<Scenario> load_scenario(const std::string& path, const std::vector
   Diagnostics local;
   Reader reader(path, local);
   auto root = reader.parse_file();
-  if (root && !overrides.empty()) {
-    YAML::Node copy = YAML::Clone(*root);
-    for (const auto& o : overrides) apply_override(copy, o, local);
-    root = copy;
-  }
+  // On the document itself, not a YAML::Clone of it, which would lose every node's place in the file.
+  if (root)
+    for (const auto& o : overrides) apply_override(reader, *root, o);
   Scenario scenario;
   scenario.file = path;
   if (root) {  // read on after problems such as duplicate keys, to report the others too

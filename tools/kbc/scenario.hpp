@@ -38,14 +38,21 @@ struct Scenario {
   std::vector<FaultSpec> faults;  // injected into the controlled run (scenario key `faults:`)
 };
 
-// KEY.PATH=VALUE assignments applied to the scenario's YAML before it is read.
+// KEY.PATH=VALUE assignments applied to the scenario's YAML before it is read. Problems with the value
+// are reported at `option`, the option as given ("--grid K=2", "--steps 5"); when empty, "--set PATH=VALUE".
 struct Override {
   std::string path;
   std::string value;
+  std::string option = {};
 };
+
+// Whether a problem is located on the command line (at an option such as --set) rather than in a file.
+bool on_command_line(const SourceLocation& where);
 
 std::optional<Scenario> load_scenario(const std::string& path, const std::vector<Override>& overrides,
                                       Diagnostics& diagnostics);
+// Steps a scenario may run (its `steps:`, or --steps).
+inline constexpr long max_scenario_steps = 100000000;
 
 // Parses "KEY.PATH=VALUE"; nullopt when malformed.
 std::optional<Override> parse_override(const std::string& text);

@@ -1,6 +1,7 @@
 // kbc sweep's grid, thread pool and tables (see sweep.hpp).
 #include "sweep.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -54,7 +55,7 @@ std::vector<std::string> values_of(const std::vector<GridAxis>& grid, std::size_
 void run_point(const std::string& scenario_path, const std::vector<GridAxis>& grid, const SweepOptions& options,
                SweepPoint& point, std::string& scenario_name) {
   std::vector<Override> overrides = options.overrides;
-  for (std::size_t g = 0; g < grid.size(); ++g) overrides.push_back({grid[g].path, point.values[g]});
+  for (std::size_t g = 0; g < grid.size(); ++g) overrides.push_back(grid_override(grid[g], point.values[g]));
   Diagnostics diagnostics;
   auto scenario = load_scenario(scenario_path, overrides, diagnostics);
   std::optional<RunReport> report;
@@ -64,7 +65,11 @@ void run_point(const std::string& scenario_path, const std::vector<GridAxis>& gr
   }
   point.diagnostics = diagnostics.format();
   if (!report) {
-    point.failure_code = diagnostics.failure() == LoadFailure::missing ? 66 : 65;
+    const auto& items = diagnostics.items();
+    const bool command_line = std::all_of(items.begin(), items.end(), [](const Diagnostic& d) {
+      return d.severity != Severity::error || on_command_line(d.where);
+    });
+    point.failure_code = diagnostics.failure() == LoadFailure::missing ? 66 : command_line ? 64 : 65;
     return;
   }
   point.ok = true;
@@ -175,6 +180,22 @@ std::size_t grid_points(const std::vector<GridAxis>& grid) {
     n *= axis.values.size();
   }
   return n;
+}
+
+std::string grid_size_text(const std::vector<GridAxis>& grid) {
+  long double n = 1;
+  std::string factors;
+  for (const auto& axis : grid) {
+    n *= static_cast<long double>(axis.values.size());
+    factors += (factors.empty() ? "" : " x ") + std::to_string(axis.values.size());
+  }
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.0Lf", n);
+  return std::string(buf) + (grid.size() > 1 ? " (" + factors + ")" : "");
+}
+
+Override grid_override(const GridAxis& axis, const std::string& value) {
+  return {axis.path, value, "--grid " + axis.name + "=" + value};
 }
 
 SweepTable run_sweep(const std::string& scenario_path, const std::vector<GridAxis>& grid, const SweepOptions& options) {

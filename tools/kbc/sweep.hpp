@@ -34,6 +34,11 @@ void resolve_grid_paths(std::vector<GridAxis>& grid, const RuleBase& rules);
 
 // Number of points of the cartesian product; 0 when it exceeds max_sweep_points.
 std::size_t grid_points(const std::vector<GridAxis>& grid);
+// The number of points however large, for messages: "79000000 (100 x 100 x 100 x 79)".
+std::string grid_size_text(const std::vector<GridAxis>& grid);
+
+// The override that sets `value` of `axis`, reported as "--grid NAME=VALUE".
+Override grid_override(const GridAxis& axis, const std::string& value);
 
 struct SweepAxisResult {
   std::string name;
@@ -46,7 +51,7 @@ struct SweepPoint {
   std::vector<std::string> values;  // one per grid axis
   bool ok = false;
   std::string diagnostics;          // load or controller problems (and warnings), FILE:LINE:COL lines
-  int failure_code = 0;             // 65 invalid, 66 missing, when !ok
+  int failure_code = 0;             // 64 a value from the command line, 65 invalid, 66 missing, when !ok
   std::vector<SweepAxisResult> axes;
   double ms_baseline = 0, ms_kbc = 0;  // summed over the axes
   double ms_kbc_after_warmup = 0;      // summed over the axes
