@@ -68,7 +68,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
       "  kbc bench scenarios/paper_linear_sine.yaml --set predictor.type=oracle --steps 1000000 --realtime --no-runner");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
   cmd->add_option("--set", args->sets, "Override a scenario key: KEY.PATH=VALUE (repeatable)");
-  cmd->add_option("--steps", args->steps, "Number of samples, 1 to 100000000 (overrides the scenario's steps)")
+  cmd->add_option("--steps", args->steps, "Number of samples (overrides the scenario's steps)")
       ->check(steps_value());
   cmd->add_option("--warmup", args->warmup, "Steps run before measuring (default min(100, steps/10))")
       ->check(CLI::NonNegativeNumber);

@@ -97,10 +97,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
   cmd->add_option("--out", args->out_dir, "Write summary.json, trace.csv and the plots (plot.gp, <axis>.svg/.png) into this directory");
   cmd->add_option("--set", args->sets, "Override a scenario key: KEY.PATH=VALUE (repeatable)");
-  cmd->add_option("--steps", args->steps, "Number of samples, 1 to 100000000 (overrides the scenario's steps)")
+  cmd->add_option("--steps", args->steps, "Number of samples (overrides the scenario's steps)")
       ->check(steps_value());
   cmd->add_flag("--watch", args->watch, "Reload the rule file between samples when it changes (keep the old one if the edit is invalid)");
-  cmd->add_option("--pace", args->pace, "Seconds per sample, 0 to 3600 (e.g. with --watch, to edit rules while it runs)")
+  cmd->add_option("--pace", args->pace, "Seconds per sample (e.g. with --watch, to edit rules while it runs)")
       ->check(pace_value());
   cmd->add_option("--save-learned", args->save_learned, "Save what the rules learned (facts, changed parameters) to FILE");
   cmd->add_option("--load-learned", args->load_learned, "Start from knowledge saved by --save-learned");

@@ -175,7 +175,7 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--jobs,-j", args->jobs, "Threads (default: all cores)");
   cmd->add_option("--set", args->sets, "Override a scenario key for every point: KEY.PATH=VALUE (repeatable)")
       ->allow_extra_args(false);
-  cmd->add_option("--steps", args->steps, "Number of samples, 1 to 100000000 (overrides the scenario's steps)")
+  cmd->add_option("--steps", args->steps, "Number of samples (overrides the scenario's steps)")
       ->check(steps_value());
   cmd->add_option("--out", args->out_dir, "Write sweep.csv and sweep.json into this directory");
   cmd->add_option("--format", args->format, "text or json")->check(CLI::IsMember({"text", "json"}))->capture_default_str();
