@@ -35,7 +35,7 @@ target_link_libraries(kbc_shipped_rules PUBLIC kbc_engine)
 target_compile_options(kbc_shipped_rules PRIVATE -ffp-contract=off)  # the interpreter's arithmetic, bit for bit
 
 # The scenario layer (loader, trajectories, runner, reports): used by the CLI and the tests.
-add_library(kbc_scenario STATIC kbc/scenario.cpp kbc/trajectory.cpp kbc/runner.cpp kbc/series_memory.cpp kbc/report.cpp kbc/rule_test.cpp kbc/explain.cpp kbc/learned.cpp kbc/scenario_plants.cpp kbc/faults.cpp kbc/watch.cpp kbc/certify.cpp)
+add_library(kbc_scenario STATIC kbc/scenario.cpp kbc/trajectory.cpp kbc/trajectory_segments.cpp kbc/runner.cpp kbc/series_memory.cpp kbc/report.cpp kbc/rule_test.cpp kbc/explain.cpp kbc/learned.cpp kbc/scenario_plants.cpp kbc/faults.cpp kbc/watch.cpp kbc/certify.cpp)
 target_include_directories(kbc_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/kbc)
 target_link_libraries(kbc_scenario PUBLIC kbc::kbc kbc_shipped_rules PRIVATE kbc_yaml_internal nlohmann_json::nlohmann_json kbc_warnings)
 

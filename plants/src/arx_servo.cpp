@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace kbc {
 
@@ -10,6 +11,7 @@ void ArxServoState::assign(const SubsystemState& other) {
   const auto& o = static_cast<const ArxServoState&>(other);
   std::copy(o.y.begin(), o.y.end(), y.begin());  // same subsystem: same sizes, no allocation
   std::copy(o.u.begin(), o.u.end(), u.begin());
+  sample = o.sample;
   // The generator's 2.5 KB only where step() draws from it: the oracle predictor assigns a state
   // before each prediction, and copying an unused generator was most of its cost.
   if (o.noisy) noise = o.noise;
@@ -25,7 +27,15 @@ void shift_in(std::vector<double>& history, double newest) {
 }
 }  // namespace
 
-ArxServo::ArxServo(ArxServoModel model) : model_(std::move(model)) {}
+ArxServo::ArxServo(ArxServoModel model) : model_(std::move(model)) {
+  long previous = -1;
+  for (const auto& c : model_.changes) {
+    if (c.a.size() != model_.a.size() || c.b.size() != model_.b.size())
+      throw std::invalid_argument("ARX plant: a change must keep the plant's orders");
+    if (c.at <= previous) throw std::invalid_argument("ARX plant: changes must be at increasing samples from 0");
+    previous = c.at;
+  }
+}
 
 std::unique_ptr<SubsystemState> ArxServo::make_state() const {
   auto state = std::make_unique<ArxServoState>();
@@ -40,13 +50,22 @@ void ArxServo::output(const SubsystemState& state, double* outputs) const {
   outputs[0] = static_cast<const ArxServoState&>(state).y[0];
 }
 
+void ArxServo::measure(const SubsystemState& state, double* measured) const {
+  const auto& s = static_cast<const ArxServoState&>(state);
+  measured[0] = s.y[0] + model_.sensor.at(s.sample, 0);
+}
+
 void ArxServo::step(SubsystemState& state, const double* references) const {
   auto& s = static_cast<ArxServoState&>(state);
-  const double u_now = model_.kp * (references[0] - s.y[0]);  // u(k)
+  const double u_now = model_.kp * (references[0] - (s.y[0] + model_.sensor.at(s.sample, 0)));  // u(k)
   shift_in(s.u, u_now);  // u(k) becomes the newest
+  const std::vector<double>* a = &model_.a;
+  const std::vector<double>* b = &model_.b;
+  for (const auto& c : model_.changes)  // a few at most: the last one reached applies
+    if (s.sample >= c.at) { a = &c.a; b = &c.b; }
   double next = 0.0;
-  for (std::size_t i = 0; i < model_.a.size(); ++i) next += model_.a[i] * s.y[i];
-  for (std::size_t j = 0; j < model_.b.size(); ++j) next += model_.b[j] * s.u[j];
+  for (std::size_t i = 0; i < a->size(); ++i) next += (*a)[i] * s.y[i];
+  for (std::size_t j = 0; j < b->size(); ++j) next += (*b)[j] * s.u[j];
   if (model_.noise_std > 0.0) {
     // Box-Muller on the state's own generator: std::normal_distribution caches a value outside it.
     std::uniform_real_distribution<double> uniform(0.0, 1.0);
@@ -54,6 +73,7 @@ void ArxServo::step(SubsystemState& state, const double* references) const {
     next += model_.noise_std * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
   }
   shift_in(s.y, next);
+  ++s.sample;
 }
 
 }  // namespace kbc

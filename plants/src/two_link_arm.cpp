@@ -101,8 +101,9 @@ Eigen::Vector2d computed_torque(const ComputedTorqueServo& servo, const Eigen::V
 }
 
 TwoLinkArmServo::TwoLinkArmServo(ArmModel plant, ComputedTorqueServo servo, double sample_time, int substeps,
-                                 const Eigen::Vector2d& initial_q)
-    : plant_(plant), servo_(servo), sample_time_(sample_time), substeps_(substeps), initial_q_(initial_q) {
+                                 const Eigen::Vector2d& initial_q, SensorNoise sensor)
+    : plant_(plant), servo_(servo), sample_time_(sample_time), substeps_(substeps), initial_q_(initial_q),
+      sensor_(sensor) {
   validate(plant_);
   validate(servo_.model);
   if (!(std::isfinite(sample_time_) && sample_time_ > 0.0))
@@ -111,6 +112,8 @@ TwoLinkArmServo::TwoLinkArmServo(ArmModel plant, ComputedTorqueServo servo, doub
   if (!std::isfinite(servo_.kp) || !std::isfinite(servo_.kd))
     throw std::invalid_argument("two-link arm: servo gains must be finite");
   if (!initial_q_.allFinite()) throw std::invalid_argument("two-link arm: initial q must be finite");
+  if (!(std::isfinite(sensor_.std) && sensor_.std >= 0.0))
+    throw std::invalid_argument("two-link arm: sensor noise std must be finite and >= 0");
 }
 
 std::string TwoLinkArmServo::axis_name(int axis) const { return axis == 0 ? "q1" : "q2"; }
@@ -127,11 +130,20 @@ void TwoLinkArmServo::output(const SubsystemState& state, double* outputs) const
   outputs[1] = s.q[1];
 }
 
+void TwoLinkArmServo::measure(const SubsystemState& state, double* measured) const {
+  const auto& s = static_cast<const TwoLinkArmState&>(state);
+  measured[0] = s.q[0] + sensor_.at(s.sample, 0);
+  measured[1] = s.q[1] + sensor_.at(s.sample, 1);
+}
+
 void TwoLinkArmServo::step(SubsystemState& state, const double* references) const {
   auto& s = static_cast<TwoLinkArmState&>(state);
-  const Eigen::Vector2d torque = computed_torque(servo_, Eigen::Vector2d(references[0], references[1]), s.q, s.qd);
+  const Eigen::Vector2d q_measured(s.q[0] + sensor_.at(s.sample, 0), s.q[1] + sensor_.at(s.sample, 1));
+  const Eigen::Vector2d torque =
+      computed_torque(servo_, Eigen::Vector2d(references[0], references[1]), q_measured, s.qd);
   integrate_held_torque(plant_, torque, sample_time_, substeps_, s.q, s.qd);
   s.time += sample_time_;
+  ++s.sample;
 }
 
 }  // namespace kbc

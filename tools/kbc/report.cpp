@@ -89,7 +89,7 @@ std::string summary_json(const RunReport& report) {
   j["faults"] = report.fault_counts;
   j["fault_outcomes"] = nlohmann::ordered_json::array();
   for (const auto& o : report.fault_outcomes)
-    j["fault_outcomes"].push_back({{"kind", o.spec.kind}, {"axis", report.axes[o.axis].name}, {"from", o.spec.from},
+    j["fault_outcomes"].push_back({{"kind", to_string(o.spec.kind)}, {"axis", report.axes[o.axis].name}, {"from", o.spec.from},
                                    {"to", o.spec.to}, {"recovered_at", o.recovered_at},
                                    {"samples_to_recover", o.samples_to_recover}, {"ms_kbc", o.ms_kbc},
                                    {"ms_baseline", o.ms_baseline}});
@@ -97,7 +97,8 @@ std::string summary_json(const RunReport& report) {
 }
 
 void write_trace_csv(std::ostream& out, const RunReport& report) {
-  out << "k,axis,desired,reference,output,baseline_output,iterations,augment,predicted_error,passed_through,firings,fault\n";
+  out << "k,axis,desired,reference,output,baseline_output,iterations,augment,predicted_error,passed_through,firings,fault,"
+         "measured,gain,trusted\n";
   for (long k = 0; k <= report.steps; ++k) {
     for (const auto& s : report.axes) {
       const bool last = k == report.steps;
@@ -107,7 +108,9 @@ void write_trace_csv(std::ostream& out, const RunReport& report) {
           << (last ? "" : fixed(s.augment[k], "%.17g")) << ',' << (last ? "" : fixed(s.predicted_error[k], "%.17g"))
           << ',' << (last ? "" : std::to_string(static_cast<int>(s.passed_through[k]))) << ','
           << (last ? "" : std::to_string(report.firings[k])) << ','
-          << (last || s.faults.empty() ? "" : to_string(s.faults[k])) << '\n';
+          << (last || s.faults.empty() ? "" : to_string(s.faults[k])) << ',' << (last ? "" : fixed(s.measured[k], "%.17g"))
+          << ',' << (last ? "" : fixed(s.gain[k], "%.17g")) << ','
+          << (last ? "" : std::to_string(static_cast<int>(s.trusted[k]))) << '\n';
     }
   }
 }

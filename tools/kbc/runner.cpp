@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "kbc/predictors/oracle.hpp"
+#include "kbc/predictors/self_tuning.hpp"
 #include <stdexcept>
 
 namespace kbc {
@@ -69,7 +70,7 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
     options.functions.emplace_back("ask_operator", [&report, &scenario, &current_sample,
                                                     factor = scenario.operator_factor](const double* args, int) {
       for (const auto& f : scenario.faults)
-        if (f.kind == "host_throw" && f.active(current_sample, static_cast<int>(args[0])))
+        if (f.kind == FaultKind::host_throw && f.active(current_sample, static_cast<int>(args[0])))
           throw std::runtime_error("injected: the operator callback failed");
       ++report.operator_requests;
       return args[2] * factor;
@@ -85,14 +86,18 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
   for (int a = 0; a < axes; ++a) {
     AxisSeries& s = report.axes[a];
     s.name = plant.axis_name(a);
-    for (auto* v : {&s.desired, &s.reference, &s.output, &s.baseline_output, &s.augment, &s.predicted_error, &s.predicted_output})
+    for (auto* v : {&s.desired, &s.reference, &s.output, &s.baseline_output, &s.augment, &s.predicted_error, &s.predicted_output,
+                    &s.measured, &s.gain})
       v->assign(steps + 1, std::nan(""));
     s.iterations.assign(steps + 1, 0);
     s.passed_through.assign(steps + 1, 0);
+    s.trusted.assign(steps + 1, 0);
   }
   report.firings.assign(steps, 0);
 
   std::vector<double> y(axes), r(axes), desired(axes), target(axes), seen(axes);
+  // sensor_stuck: per fault and axis, the reading it holds (the last one before the fault began).
+  std::vector<double> held(scenario.faults.size() * static_cast<std::size_t>(axes), 0.0);
 
   // Baseline: the servo alone, Xr = Xd.
   auto baseline = plant.make_state();
@@ -109,6 +114,7 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
   // Controlled: Xr = Xd + c from the knowledge-based controller.
   auto state = plant.make_state();
   if (auto* oracle = dynamic_cast<OracleState*>(&controller->predictor_state())) oracle->track(state.get());
+  const auto* self_tuning = dynamic_cast<const SelfTuningState*>(&controller->predictor_state());
   const auto& rules = controller->engine().rules();
   long iteration_sum = 0, firing_sum = 0, prediction_sum = 0;
   for (long k = 0; k <= steps; ++k) {
@@ -122,16 +128,18 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
     }
     if (run_options.before_step) run_options.before_step(k, *controller);
     current_sample = k;
-    // What the controller reads: the true output, unless a measurement fault is injected.
-    const double* measured = y.data();
-    if (!scenario.faults.empty()) {
-      seen = y;
-      for (const auto& f : scenario.faults)
-        for (int a = 0; a < axes; ++a)
-          if (f.active(k, a) && f.kind == "measurement_nan") seen[a] = std::nan("");
-          else if (f.active(k, a) && f.kind == "measurement_spike") seen[a] = f.value;
-      measured = seen.data();
+    // What the controller reads: the servo's measurement (the true output where the sensor has no
+    // noise), changed by the measurement and sensor faults active now, in the order they are listed.
+    plant.measure(*state, seen.data());
+    for (std::size_t i = 0; i < scenario.faults.size(); ++i) {
+      const FaultSpec& f = scenario.faults[i];
+      for (int a = 0; a < axes; ++a) {
+        double& hold = held[i * static_cast<std::size_t>(axes) + static_cast<std::size_t>(a)];
+        if (k < f.from || k == 0) hold = seen[a];  // from = 0: it holds the first reading
+        if (f.active(k, a)) seen[a] = f.apply(seen[a], hold);
+      }
     }
+    const double* measured = seen.data();
     const StepStatus status = controller->step({k, measured, desired.data(), target.data()}, r.data());
     if (run_options.after_step) run_options.after_step(k, *controller);
     if (status == StepStatus::firing_cap) ++report.firing_cap_samples;
@@ -149,6 +157,9 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
       s.predicted_output[k] = ar.predicted_output;
       s.iterations[k] = ar.iterations;
       s.passed_through[k] = ar.passed_through;
+      s.measured[k] = seen[a];
+      s.trusted[k] = predictor->ready(controller->predictor_state(), a);
+      if (self_tuning) s.gain[k] = self_tuning->axes[a].gain;
       if (ar.fault != Fault::none) {
         ++report.fault_counts[to_string(ar.fault)];
         s.faults.resize(steps + 1, Fault::none);

@@ -17,8 +17,11 @@ namespace kbc {
 struct AxisSeries {
   std::string name;
   Series<double> desired, reference, output, baseline_output, augment, predicted_error, predicted_output;
+  Series<double> measured;  // X(k) as the controller read it: the servo's measurement, after injected faults
+  Series<double> gain;      // the self-tuning model's dX̂(k+d)/dXr(k) at sample k (NaN for other predictors)
   Series<int> iterations;
   Series<char> passed_through;
+  Series<char> trusted;     // the predictor's ready() after the step
   Series<Fault> faults;  // per sample, when any fault occurred (else empty)
   double ms_baseline = 0, ms_kbc = 0;
   long warmup_samples = 0;         // samples before the predictor was first trusted on this axis

@@ -2,6 +2,7 @@
 #include "scenario.hpp"
 #include "shipped_rules.hpp"
 #include "scenario_plants.hpp"
+#include "trajectory_segments.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -30,7 +31,7 @@ class ScenarioLoader {
   void load(const YAML::Node& root) {
     if (looks_like_rule_file(root)) return;
     in_.check_map(root, "scenario", {"steps", "plant", "servo", "trajectory", "predictor", "controller"},
-                  {"name", "description", "sample_time", "faults"});
+                  {"name", "description", "sample_time", "faults", "sensor"});
     if (!root.IsMap()) return;
     out_.name = fs::path(out_.file).stem().string();
     if (auto v = Reader::get(root, "name")) out_.name = in_.text(*v, "name").value_or(out_.name);
@@ -47,7 +48,8 @@ class ScenarioLoader {
     }
     const auto plant = Reader::get(root, "plant");
     const auto servo = Reader::get(root, "servo");
-    if (plant && servo) subsystem(*plant, *servo);
+    const auto sensor = Reader::get(root, "sensor");
+    if (plant && servo) subsystem(*plant, *servo, sensor ? &*sensor : nullptr);
     if (auto v = Reader::get(root, "predictor")) predictor(*v);
     if (auto v = Reader::get(root, "trajectory")) trajectory(*v);
     if (auto v = Reader::get(root, "controller")) controller(*v);
@@ -57,15 +59,16 @@ class ScenarioLoader {
   void faults(const YAML::Node& node) {
     if (!node.IsSequence()) { in_.error(node, "faults must be a list of {kind, from, to, axis, value}"); return; }
     for (auto it = node.begin(); it != node.end(); ++it) {
-      if (!in_.check_map(*it, "fault", {"kind", "from", "to"}, {"axis", "value"})) continue;
+      if (!in_.check_map(*it, "fault", {"kind", "from", "to"}, {"axis", "value", "low", "high"})) continue;
       FaultSpec f;
       auto kind = in_.text(*Reader::get(*it, "kind"), "fault kind");
-      const std::vector<std::string> kinds = {"measurement_nan", "measurement_spike", "predictor_nan", "host_throw"};
-      if (kind && std::find(kinds.begin(), kinds.end(), *kind) == kinds.end()) {
-        in_.error(*Reader::get(*it, "kind"), "unknown fault kind '" + *kind + "'" + yaml::did_you_mean(*kind, kinds));
+      const auto parsed = kind ? parse_fault_kind(*kind) : std::nullopt;
+      if (kind && !parsed) {
+        in_.error(*Reader::get(*it, "kind"), "unknown fault kind '" + *kind + "'" + yaml::did_you_mean(*kind, fault_kind_names()));
         continue;
       }
-      f.kind = kind.value_or("");
+      if (!parsed) continue;
+      f.kind = *parsed;
       auto from = in_.integer(*Reader::get(*it, "from"), "fault from");
       auto to = in_.integer(*Reader::get(*it, "to"), "fault to");
       if (!from || !to) continue;
@@ -77,9 +80,35 @@ class ScenarioLoader {
         if (v && (*v < 0 || *v >= axes())) { in_.error(*a, "fault axis out of range"); continue; }
         f.axis = static_cast<int>(v.value_or(-1));
       }
-      if (auto v = Reader::get(*it, "value")) f.value = in_.number(*v, "fault value").value_or(f.value);
-      out_.faults.push_back(f);
+      if (auto v = Reader::get(*it, "value")) {
+        f.has_value = true;
+        f.value = in_.number(*v, "fault value").value_or(f.value);
+      }
+      if (fault_bounds(*it, f)) out_.faults.push_back(f);
     }
+  }
+
+  // The keys each sensor fault needs: sensor_bias a value, sensor_saturate low < high, no other kind
+  // low or high.
+  bool fault_bounds(const YAML::Node& node, FaultSpec& f) {
+    const std::string name = to_string(f.kind);
+    const auto low = Reader::get(node, "low"), high = Reader::get(node, "high");
+    if (f.kind != FaultKind::sensor_saturate) {
+      if (low || high) { in_.error(low ? *low : *high, "fault " + name + " takes no low or high (sensor_saturate does)"); return false; }
+      if (f.kind == FaultKind::sensor_bias && !f.has_value) {
+        in_.error(node, "fault sensor_bias needs a value: the offset added to the measurement");
+        return false;
+      }
+      return true;
+    }
+    if (f.has_value) { in_.error(*Reader::get(node, "value"), "fault sensor_saturate takes low and high, not a value"); return false; }
+    if (!low || !high) { in_.error(node, "fault sensor_saturate needs low and high: the range the reading is clamped to"); return false; }
+    auto l = in_.number(*low, "fault low"), h = in_.number(*high, "fault high");
+    if (!l || !h) return false;
+    if (!(*l < *h)) { in_.error(*low, "fault sensor_saturate needs low < high"); return false; }
+    f.low = *l;
+    f.high = *h;
+    return true;
   }
 
  private:
@@ -134,7 +163,7 @@ class ScenarioLoader {
     return fallback;
   }
 
-  void subsystem(const YAML::Node& plant, const YAML::Node& servo) {
+  void subsystem(const YAML::Node& plant, const YAML::Node& servo, const YAML::Node* sensor) {
     if (!plant.IsMap()) { in_.error(plant, "plant must be a map with a 'type'"); return; }
     if (!Reader::get(plant, "type")) { in_.error(plant, "plant: missing required key 'type'"); return; }
     auto plant_type = type_of(plant, "plant", {"arx", "two_link_arm", "mujoco"});
@@ -148,8 +177,8 @@ class ScenarioLoader {
                                                  "' (arx takes proportional; two_link_arm and mujoco take computed_torque)");
       return;
     }
-    out_.subsystem = arm ? scenario_plants::arm(in_, plant, servo, out_.sample_time, out_.file)
-                         : scenario_plants::arx(in_, plant, servo);
+    out_.subsystem = arm ? scenario_plants::arm(in_, plant, servo, sensor, out_.sample_time, out_.file)
+                         : scenario_plants::arx(in_, plant, servo, sensor, out_.steps);
   }
 
   void predictor(const YAML::Node& node) {
@@ -218,11 +247,18 @@ class ScenarioLoader {
     if (node.IsMap() && !Reader::get(node, "type") && out_.subsystem && out_.subsystem->axes() > 1) {
       if (!in_.check_open_map(node, "trajectory")) return;
       std::vector<FormulaSpec> specs;
+      std::vector<std::shared_ptr<const Trajectory>> parts;  // per axis, where some axis has segments
       bool ok = true;
       for (int a = 0; a < axes(); ++a) {
         const std::string name = out_.subsystem->axis_name(a);
         auto axis = Reader::get(node, name);
         if (!axis) { in_.error(node, "trajectory: missing the trajectory of axis '" + name + "'"); ok = false; continue; }
+        if (is_segments(*axis)) {
+          parts.resize(static_cast<std::size_t>(axes()));
+          if (!(parts[static_cast<std::size_t>(a)] = read_segments(in_, *axis, "trajectory." + name, out_.sample_time))) ok = false;
+          specs.emplace_back();
+          continue;
+        }
         auto spec = formula(*axis, "trajectory." + name);
         if (spec) specs.push_back(*spec); else ok = false;
       }
@@ -231,25 +267,32 @@ class ScenarioLoader {
         for (int a = 0; a < axes(); ++a) known = known || it->first.Scalar() == out_.subsystem->axis_name(a);
         if (!known) { in_.error(it->first, "trajectory: the subsystem has no axis '" + it->first.Scalar() + "'"); ok = false; }
       }
-      if (ok) out_.trajectory = std::make_shared<FormulaTrajectory>(specs, out_.sample_time);
+      if (ok && !parts.empty()) {
+        for (std::size_t a = 0; a < parts.size(); ++a)
+          if (!parts[a]) parts[a] = std::make_shared<FormulaTrajectory>(std::vector<FormulaSpec>{specs[a]}, out_.sample_time);
+        out_.trajectory = std::make_shared<AxesTrajectory>(std::move(parts));
+      } else if (ok) {
+        out_.trajectory = std::make_shared<FormulaTrajectory>(specs, out_.sample_time);
+      }
       return;
     }
     if (!node.IsMap() || !Reader::get(node, "type")) {
-      in_.error(node, "trajectory must be a map with a 'type' (step, ramp, parabola, sine or csv)" +
+      in_.error(node, "trajectory must be a map with a 'type' (step, ramp, parabola, sine, segments or csv)" +
                           std::string(axes() > 1 ? ", or one such map per axis name" : ""));
       return;
     }
     if (Reader::get(node, "type")->Scalar() == "csv") return csv(node);
+    if (is_segments(node)) { out_.trajectory = read_segments(in_, node, "trajectory", out_.sample_time); return; }
     if (auto spec = formula(node, "trajectory"))
       out_.trajectory = std::make_shared<FormulaTrajectory>(std::vector<FormulaSpec>(axes(), *spec), out_.sample_time);
   }
 
   std::optional<FormulaSpec> formula(const YAML::Node& node, const std::string& what) {
     if (!node.IsMap() || !Reader::get(node, "type")) {
-      in_.error(node, what + " must be a map with a 'type' (step, ramp, parabola or sine)");
+      in_.error(node, what + " must be a map with a 'type' (step, ramp, parabola, sine or segments)");
       return std::nullopt;
     }
-    auto type = type_of(node, what, {"step", "ramp", "parabola", "sine", "csv"});
+    auto type = type_of(node, what, {"step", "ramp", "parabola", "sine", "segments", "csv"});
     if (!type) return std::nullopt;
     if (*type == "csv") { in_.error(node, what + ": a CSV trajectory covers all axes (one column each)"); return std::nullopt; }
     using Shape = FormulaSpec::Shape;
@@ -281,6 +324,10 @@ class ScenarioLoader {
   }
 
   int axes() const { return out_.subsystem ? out_.subsystem->axes() : 1; }
+  static bool is_segments(const YAML::Node& node) {
+    auto t = node.IsMap() ? Reader::get(node, "type") : std::nullopt;
+    return t && t->IsScalar() && t->Scalar() == "segments";
+  }
 
   // CSV: a header naming the axes (optional leading k or t column), one row per sample from k = 0.
   void csv(const YAML::Node& node) {

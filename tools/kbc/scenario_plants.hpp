@@ -10,12 +10,16 @@
 
 namespace kbc::scenario_plants {
 
-// plant: {type: arx, a, b, noise: {std, seed}, initial_output}; servo: {type: proportional, kp}
-std::shared_ptr<const Subsystem> arx(yaml::Reader& in, const YAML::Node& plant, const YAML::Node& servo);
+// plant: {type: arx, a, b, noise: {std, seed}, initial_output, changes: [{at, a, b}]};
+// servo: {type: proportional, kp}; sensor (the scenario's top-level key, or null): {noise: {std, seed}}.
+// steps: the scenario's, which bounds a change's `at` (0: not known, not checked).
+std::shared_ptr<const Subsystem> arx(yaml::Reader& in, const YAML::Node& plant, const YAML::Node& servo,
+                                     const YAML::Node* sensor, long steps);
 
 // plant: {type: two_link_arm, links: [{length, com, mass, inertia}, {...}], gravity, initial, substeps}
 // or {type: mujoco, model: FILE.xml, initial}; servo: {type: computed_torque, kp, kd, model: {links, gravity}}
+// sensor as for arx (two_link_arm only: the MuJoCo arm has no sensor model).
 std::shared_ptr<const Subsystem> arm(yaml::Reader& in, const YAML::Node& plant, const YAML::Node& servo,
-                                     double sample_time, const std::string& scenario_file);
+                                     const YAML::Node* sensor, double sample_time, const std::string& scenario_file);
 
 }  // namespace kbc::scenario_plants

@@ -27,6 +27,9 @@ class Subsystem {
   virtual std::unique_ptr<SubsystemState> make_state() const = 0;
   // X(k) for every axis.
   virtual void output(const SubsystemState& state, double* outputs) const = 0;
+  // X(k) as the servo's own sensor reads it, and so as a controller above it reads it: the true output
+  // plus the measurement noise of a subsystem that models some. Never allocates.
+  virtual void measure(const SubsystemState& state, double* measured) const { output(state, measured); }
   // Advances one sampling interval with the references held: X(k) -> X(k+1). Never allocates.
   virtual void step(SubsystemState& state, const double* references) const = 0;
 };

@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 
 #include "kbc/control/subsystem.hpp"
+#include "kbc/plants/sensor_noise.hpp"
 
 namespace kbc {
 
@@ -75,15 +76,18 @@ class TwoLinkArmState final : public SubsystemState {
   Eigen::Vector2d q = Eigen::Vector2d::Zero();
   Eigen::Vector2d qd = Eigen::Vector2d::Zero();
   double time = 0.0;
+  long sample = 0;  // k
 };
 
 // Subsystem with axes q1, q2 (outputs and references in radians). Each step holds r, computes τ once from
 // the servo's model, holds τ and integrates the true plant one sample with `substeps` RK4 steps.
+// With a sensor, the servo computes τ from the measured q + n(k) (its q̇ stays exact) and measure()
+// returns q + n(k); output() stays the true q.
 class TwoLinkArmServo final : public Subsystem {
  public:
   // Throws std::invalid_argument for a non-physical model, sample_time <= 0 or substeps < 1.
   TwoLinkArmServo(ArmModel plant, ComputedTorqueServo servo, double sample_time, int substeps = 10,
-                  const Eigen::Vector2d& initial_q = Eigen::Vector2d::Zero());
+                  const Eigen::Vector2d& initial_q = Eigen::Vector2d::Zero(), SensorNoise sensor = {});
 
   const ArmModel& plant() const { return plant_; }
   const ComputedTorqueServo& servo() const { return servo_; }
@@ -95,6 +99,7 @@ class TwoLinkArmServo final : public Subsystem {
   // At rest at initial_q, time 0.
   std::unique_ptr<SubsystemState> make_state() const override;
   void output(const SubsystemState& state, double* outputs) const override;
+  void measure(const SubsystemState& state, double* measured) const override;
   void step(SubsystemState& state, const double* references) const override;
 
  private:
@@ -103,6 +108,7 @@ class TwoLinkArmServo final : public Subsystem {
   double sample_time_;
   int substeps_;
   Eigen::Vector2d initial_q_;
+  SensorNoise sensor_;
 };
 
 }  // namespace kbc

@@ -1,0 +1,15 @@
+# expect: 65 :9:12: error: plant.changes[1].at must come after the previous change's (6)
+steps: 10
+plant:
+  type: arx
+  a: [0.45181, 0.47546]
+  b: [-0.04560, -0.00404]
+  changes:
+    - {at: 6, b: [-0.03, -0.003]}
+    - {at: 4, b: [-0.02, -0.002]}
+servo: {type: proportional, kp: -20.9}
+trajectory: {type: sine, amplitude: 20, period: 60}
+predictor: {type: self_tuning, horizon: 1}
+controller:
+  rules: support/rules.yaml
+  parameters: {K: 0.6, eps: 0.01, a0: -30, b0: 30, N: 60}

@@ -1,0 +1,14 @@
+# expect: 65 :8:18: error: plant.changes[0].a has 3 coefficients; the plant's a has 2 (a change keeps t
+steps: 10
+plant:
+  type: arx
+  a: [0.45181, 0.47546]
+  b: [-0.04560, -0.00404]
+  changes:
+    - {at: 5, a: [0.4, 0.4, 0.1]}
+servo: {type: proportional, kp: -20.9}
+trajectory: {type: sine, amplitude: 20, period: 60}
+predictor: {type: self_tuning, horizon: 1}
+controller:
+  rules: support/rules.yaml
+  parameters: {K: 0.6, eps: 0.01, a0: -30, b0: 30, N: 60}

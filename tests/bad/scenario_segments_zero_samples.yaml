@@ -1,0 +1,12 @@
+# expect: 65 :8:29: error: trajectory.pieces[0].samples must be between 1 and 100000000
+steps: 10
+plant: {type: arx, a: [0.45181, 0.47546], b: [-0.04560, -0.00404]}
+servo: {type: proportional, kp: -20.9}
+trajectory:
+  type: segments
+  pieces:
+    - {type: ramp, samples: 0, to: 1}
+predictor: {type: self_tuning, horizon: 1}
+controller:
+  rules: support/rules.yaml
+  parameters: {K: 0.6, eps: 0.01, a0: -30, b0: 30, N: 60}
