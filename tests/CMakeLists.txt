@@ -56,6 +56,24 @@ add_test(NAME "kbc compile: paper.yaml as the build compiles it, and bad input"
                  ${PROJECT_BINARY_DIR}/tools/compiled_rules/paper.cpp ${CMAKE_CURRENT_BINARY_DIR}/kbc-compile)
 add_test(NAME "validate: rules/paper.yaml" COMMAND kbc_cli validate ${PROJECT_SOURCE_DIR}/rules/paper.yaml)
 
+# The held-out suite (scenarios/heldout/, cases kbc was not tuned on; not in the per-scenario tests above):
+# every case must load. The gate, that kbc is never worse than the servo alone over a whole run on any
+# case (tools/heldout_table --check), fails today; it is added disabled and switched on with
+# -DKBC_HELDOUT_GATE=ON (label heldout; asan_slow: 46 cases, each run twice).
+file(GLOB heldout_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/heldout/*.yaml)
+add_test(NAME "validate: held-out suite" COMMAND kbc_cli validate ${heldout_files})
+option(KBC_HELDOUT_GATE "Run the held-out gate: kbc no worse than the servo alone on every held-out case" OFF)
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME "heldout: kbc never worse than the servo alone (improvement >= 1 on every case)"
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/heldout_table --kbc $<TARGET_FILE:kbc_cli> --check)
+  set_tests_properties("heldout: kbc never worse than the servo alone (improvement >= 1 on every case)"
+                       PROPERTIES LABELS "heldout;asan_slow" TIMEOUT 900)
+  if(NOT KBC_HELDOUT_GATE)
+    set_tests_properties("heldout: kbc never worse than the servo alone (improvement >= 1 on every case)" PROPERTIES DISABLED TRUE)
+  endif()
+endif()
+
 # YAML rule tests (kbc test), and proof that they can fail.
 file(GLOB rule_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rules/*.yaml)
 add_test(NAME "rule tests: tests/rules" COMMAND kbc_cli test ${rule_tests})

@@ -1,0 +1,35 @@
+# The arm, accurate servo, holding still at a pose with joint-angle measurement noise
+# sigma = 0.002 rad.
+name: heldout_arm_accurate_sensor_noise_dwell
+steps: 300
+sample_time: 0.01
+plant:
+  type: two_link_arm
+  links:
+    - {length: 1.0, com: 0.5, mass: 20, inertia: 0.8}
+    - {length: 1.0, com: 0.5, mass: 10, inertia: 0.2}
+  gravity: 9.81
+servo:
+  type: computed_torque
+  kp: 986.96
+  kd: 62.83
+  model:
+    links:
+      - {length: 1.0, com: 0.5, mass: 20, inertia: 0.8}
+      - {length: 1.0, com: 0.5, mass: 10, inertia: 0.2}
+    gravity: 9.81
+trajectory:
+  q1:
+    type: segments
+    pieces:
+      - {type: move, to: 0.3, samples: 50}
+      - {type: hold, samples: 251}
+  q2:
+    type: segments
+    pieces:
+      - {type: hold, samples: 301, value: 0}
+sensor: {noise: {std: 0.002, seed: 9}}
+predictor: {type: self_tuning, horizon: 2, initial_covariance: 1.0e6}
+controller:
+  rules: ../../rules/paper.yaml
+  parameters: {K: 0.6, eps: 0.0001, a0: -1, b0: 1, N: 60, delta: 0.001}
