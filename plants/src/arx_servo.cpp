@@ -57,15 +57,17 @@ void ArxServo::measure(const SubsystemState& state, double* measured) const {
 
 void ArxServo::step(SubsystemState& state, const double* references) const {
   auto& s = static_cast<ArxServoState&>(state);
-  const double u_now = model_.kp * (references[0] - (s.y[0] + model_.sensor.at(s.sample, 0)));  // u(k)
+  const double fed_back = model_.sensor.active() ? s.y[0] + model_.sensor.at(s.sample, 0) : s.y[0];
+  const double u_now = model_.kp * (references[0] - fed_back);  // u(k)
   shift_in(s.u, u_now);  // u(k) becomes the newest
-  const std::vector<double>* a = &model_.a;
-  const std::vector<double>* b = &model_.b;
+  const ArxCoefficientChange* change = nullptr;
   for (const auto& c : model_.changes)  // a few at most: the last one reached applies
-    if (s.sample >= c.at) { a = &c.a; b = &c.b; }
+    if (s.sample >= c.at) change = &c;
+  const std::vector<double>& a = change ? change->a : model_.a;
+  const std::vector<double>& b = change ? change->b : model_.b;
   double next = 0.0;
-  for (std::size_t i = 0; i < a->size(); ++i) next += (*a)[i] * s.y[i];
-  for (std::size_t j = 0; j < b->size(); ++j) next += (*b)[j] * s.u[j];
+  for (std::size_t i = 0; i < a.size(); ++i) next += a[i] * s.y[i];
+  for (std::size_t j = 0; j < b.size(); ++j) next += b[j] * s.u[j];
   if (model_.noise_std > 0.0) {
     // Box-Muller on the state's own generator: std::normal_distribution caches a value outside it.
     std::uniform_real_distribution<double> uniform(0.0, 1.0);
