@@ -35,7 +35,7 @@ target_link_libraries(kbc_shipped_rules PUBLIC kbc_engine)
 target_compile_options(kbc_shipped_rules PRIVATE -ffp-contract=off)  # the interpreter's arithmetic, bit for bit
 
 # The scenario layer (loader, trajectories, runner, reports): used by the CLI and the tests.
-add_library(kbc_scenario STATIC kbc/scenario.cpp kbc/trajectory.cpp kbc/runner.cpp kbc/series_memory.cpp kbc/report.cpp kbc/rule_test.cpp kbc/explain.cpp kbc/learned.cpp kbc/scenario_plants.cpp kbc/faults.cpp kbc/watch.cpp kbc/certify.cpp)
+add_library(kbc_scenario STATIC kbc/scenario.cpp kbc/trajectory.cpp kbc/trajectory_segments.cpp kbc/runner.cpp kbc/series_memory.cpp kbc/report.cpp kbc/rule_test.cpp kbc/explain.cpp kbc/learned.cpp kbc/scenario_plants.cpp kbc/faults.cpp kbc/watch.cpp kbc/certify.cpp)
 target_sources(kbc_scenario PRIVATE kbc/recovery.cpp kbc/run_checks.cpp)  # recovery after a fault; a run's warnings
 target_sources(kbc_scenario PRIVATE kbc/loop_check.cpp)  # what validate tells of a known loop
 target_include_directories(kbc_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/kbc)

@@ -118,7 +118,7 @@ std::string summary_json(const RunReport& report) {
   }
   j["fault_outcomes"] = nlohmann::ordered_json::array();
   for (const auto& o : report.fault_outcomes)
-    j["fault_outcomes"].push_back({{"kind", o.spec.kind}, {"axis", report.axes[o.axis].name}, {"from", o.spec.from},
+    j["fault_outcomes"].push_back({{"kind", to_string(o.spec.kind)}, {"axis", report.axes[o.axis].name}, {"from", o.spec.from},
                                    {"to", o.spec.to}, {"recovered_at", o.recovered_at},
                                    {"samples_to_recover", o.samples_to_recover},
                                    {"recovery_threshold", o.recovery_threshold},
@@ -146,7 +146,8 @@ std::string csv_field(const std::string& text) {
 }  // namespace
 
 void write_trace_csv(std::ostream& out, const RunReport& report) {
-  out << "k,axis,desired,reference,output,baseline_output,iterations,augment,predicted_error,passed_through,firings,fault,supervision,servo_alone\n";
+  out << "k,axis,desired,reference,output,baseline_output,iterations,augment,predicted_error,passed_through,firings,fault,"
+         "measured,gain,trusted,supervision,servo_alone\n";
   for (long k = 0; k <= report.steps; ++k) {
     for (const auto& s : report.axes) {
       const bool last = k == report.steps;
@@ -156,7 +157,9 @@ void write_trace_csv(std::ostream& out, const RunReport& report) {
           << (last ? "" : fixed(s.augment[k], "%.17g")) << ',' << (last ? "" : fixed(s.predicted_error[k], "%.17g"))
           << ',' << (last ? "" : std::to_string(static_cast<int>(s.passed_through[k]))) << ','
           << (last ? "" : std::to_string(report.firings[k])) << ','
-          << (last || s.faults.empty() ? "" : to_string(s.faults[k])) << ','
+          << (last || s.faults.empty() ? "" : to_string(s.faults[k])) << ',' << (last ? "" : fixed(s.measured[k], "%.17g"))
+          << ',' << (last ? "" : fixed(s.gain[k], "%.17g")) << ','
+          << (last ? "" : std::to_string(static_cast<int>(s.trusted[k]))) << ','
           << (last ? "" : std::to_string(s.supervision[k])) << ',' << (last ? "" : fixed(s.servo_alone[k], "%.17g")) << '\n';
     }
   }
