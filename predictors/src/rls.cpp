@@ -2,11 +2,39 @@
 #include "kbc/predictors/rls.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace kbc {
 
+std::vector<OptionProblem> Rls::problems(int parameters, const RlsOptions& options) {
+  std::vector<OptionProblem> out;
+  if (parameters < 1 || parameters > max_rls_parameters)
+    out.push_back({"parameters", std::to_string(parameters) + " model parameters; between 1 and " +
+                                     std::to_string(max_rls_parameters) + " are allowed"});
+  if (!(options.forgetting > 0 && options.forgetting <= 1)) out.push_back({"forgetting", "must be in (0, 1]"});
+  if (!(options.initial_covariance > 0) || !std::isfinite(options.initial_covariance))
+    out.push_back({"initial_covariance", "must be greater than 0 and finite"});
+  if (!(options.covariance_limit >= 0) || !std::isfinite(options.covariance_limit))
+    out.push_back({"covariance_limit", "must be 0 (the initial trace) or greater, and finite"});
+  return out;
+}
+
+std::string describe_problems(const std::string& what, const std::vector<OptionProblem>& problems) {
+  std::string text = what + ":";
+  for (std::size_t i = 0; i < problems.size(); ++i) text += (i ? "; " : " ") + problems[i].key + " " + problems[i].message;
+  return text;
+}
+
+namespace {
+const RlsOptions& checked(int parameters, const RlsOptions& options) {
+  const auto found = Rls::problems(parameters, options);
+  if (!found.empty()) throw std::invalid_argument(describe_problems("invalid RLS options", found));
+  return options;
+}
+}  // namespace
+
 Rls::Rls(int parameters, const RlsOptions& options)
-    : options_(options),
+    : options_(checked(parameters, options)),
       theta_(RlsVector::Zero(parameters)),
       covariance_(RlsMatrix::Identity(parameters, parameters) * options.initial_covariance) {
   if (!(options_.covariance_limit > 0)) options_.covariance_limit = options_.initial_covariance * parameters;

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace kbc {
 
@@ -15,7 +17,44 @@ double term(const Series& x, int i, bool incremental) {
 }
 }  // namespace
 
-SelfTuningPredictor::SelfTuningPredictor(int axes, SelfTuningOptions options) : axes_(axes), options_(options) {
+namespace {
+int parameters_of(int axes, const SelfTuningOptions& o) {
+  return o.output_order + o.input_order * (o.coupling ? axes : 1) + (o.offset ? 1 : 0);
+}
+const SelfTuningOptions& checked(int axes, const SelfTuningOptions& options) {
+  const auto found = SelfTuningPredictor::problems(axes, options);
+  if (!found.empty()) throw std::invalid_argument(describe_problems("invalid self-tuning predictor options", found));
+  return options;
+}
+}  // namespace
+
+std::vector<OptionProblem> SelfTuningPredictor::problems(int axes, const SelfTuningOptions& o) {
+  std::vector<OptionProblem> out;
+  auto range = [&](const char* key, int value, int low, int high) {
+    if (value < low || value > high) out.push_back({key, "must be between " + std::to_string(low) + " and " + std::to_string(high)});
+  };
+  if (axes < 1) out.push_back({"axes", "the subsystem must have at least one axis"});
+  range("horizon", o.horizon, 1, 8);
+  range("output_order", o.output_order, 1, 6);
+  range("input_order", o.input_order, 1, 6);
+  range("delay", o.delay, 1, 4);
+  if (o.delay >= 1 && o.horizon >= 1 && o.delay > o.horizon)
+    out.push_back({"delay", std::to_string(o.delay) + " exceeds horizon " + std::to_string(o.horizon)});
+  if (o.warmup < 0) out.push_back({"warmup", "must be 0 (the default) or more"});
+  if (!(o.trust_ratio > 0) || !std::isfinite(o.trust_ratio)) out.push_back({"trust_ratio", "must be greater than 0 and finite"});
+  if (!(o.trust_window > 0 && o.trust_window < 1)) out.push_back({"trust_window", "must be in (0, 1)"});
+  if (!(o.outlier_gate >= 0) || !std::isfinite(o.outlier_gate)) out.push_back({"outlier_gate", "must be 0 (off) or greater, and finite"});
+  if (o.outlier_limit < 0) out.push_back({"outlier_limit", "must be 0 or more"});
+  if (!out.empty()) return out;  // the size below assumes the ranges above
+  const int n = parameters_of(std::max(axes, 1), o);
+  if (n > max_rls_parameters)
+    out.push_back({"output_order", "output_order + input_order (x axes with coupling) + offset must be at most " +
+                                       std::to_string(max_rls_parameters) + " parameters; these options need " + std::to_string(n)});
+  for (const auto& p : Rls::problems(std::min(n, max_rls_parameters), o.rls)) out.push_back(p);
+  return out;
+}
+
+SelfTuningPredictor::SelfTuningPredictor(int axes, SelfTuningOptions options) : axes_(axes), options_(checked(axes, options)) {
   // Default: the first sample at which the RLS has had as many updates as it has parameters.
   if (options_.warmup <= 0) options_.warmup = options_.output_order + options_.input_order + history_needed();
 }

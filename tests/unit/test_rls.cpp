@@ -4,6 +4,7 @@
 #include <random>
 
 #include "kbc/plants/arx_servo.hpp"
+#include "kbc/predictors/oracle.hpp"
 #include "kbc/predictors/rls.hpp"
 #include "kbc/predictors/self_tuning.hpp"
 #include "hand_set_model.hpp"
@@ -101,4 +102,32 @@ TEST_CASE("an axis is not trusted before its warm-up, so the controller passes X
   predictor.observe(*state, &y, &y);
   predictor.begin_sample(*state, &r);
   CHECK_FALSE(predictor.ready(*state, 0));
+}
+
+// A host that builds a predictor with options out of range gets an exception naming them, not a crash
+// inside the control step (horizon 0 indexed before an array; order 50 overran the fixed-size RLS).
+TEST_CASE("predictors refuse options out of range at construction with std::invalid_argument", "[rls][options]") {
+  kbc::SelfTuningOptions zero_horizon;
+  zero_horizon.horizon = 0;
+  CHECK_THROWS_WITH(kbc::SelfTuningPredictor(1, zero_horizon), Catch::Contains("horizon must be between 1 and 8"));
+  kbc::SelfTuningOptions order_50;
+  order_50.output_order = 50;
+  CHECK_THROWS_WITH(kbc::SelfTuningPredictor(1, order_50), Catch::Contains("output_order must be between 1 and 6"));
+  kbc::SelfTuningOptions too_many;  // 6 + 6: more than max_rls_parameters
+  too_many.output_order = 6;
+  too_many.input_order = 6;
+  CHECK_THROWS_WITH(kbc::SelfTuningPredictor(1, too_many), Catch::Contains("at most 8 parameters"));
+  kbc::SelfTuningOptions late;
+  late.delay = 2;
+  CHECK_THROWS_AS(kbc::SelfTuningPredictor(1, late), std::invalid_argument);
+  kbc::SelfTuningOptions bad_rls;
+  bad_rls.rls.forgetting = 0;
+  CHECK_THROWS_WITH(kbc::SelfTuningPredictor(1, bad_rls), Catch::Contains("forgetting must be in (0, 1]"));
+  CHECK(kbc::SelfTuningPredictor::problems(1, kbc::SelfTuningOptions{}).empty());
+  CHECK_NOTHROW(kbc::SelfTuningPredictor(2, kbc::SelfTuningOptions{}));
+  kbc::RlsOptions nan_p0;
+  nan_p0.initial_covariance = std::nan("");
+  CHECK_THROWS_AS(kbc::Rls(2, nan_p0), std::invalid_argument);
+  CHECK_THROWS_AS(kbc::Rls(9, kbc::RlsOptions{}), std::invalid_argument);
+  CHECK_THROWS_AS(kbc::OraclePredictor(nullptr, 1), std::invalid_argument);
 }

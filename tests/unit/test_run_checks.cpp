@@ -58,7 +58,7 @@ TEST_CASE("run warnings: faults, the firing cap and a fault not recovered from e
   r.counters["timeouts"] = 3;
   r.counters["step_limits"] = 2;
   kbc::FaultOutcome o;
-  o.spec.kind = "measurement_nan";
+  o.spec.kind = kbc::FaultKind::measurement_nan;
   o.spec.from = 100;
   o.spec.to = 105;
   r.fault_outcomes.push_back(o);  // recovered_at -1: never

@@ -79,7 +79,7 @@ std::vector<std::string> run_warnings(const RunReport& report) {
                          " samples: Xd passed through on every one (the servo alone)");
   for (const auto& o : report.fault_outcomes)
     if (o.recovered_at < 0)
-      warnings.push_back("fault " + o.spec.kind + " on " + report.axes[o.axis].name + " at k = " +
+      warnings.push_back(std::string("fault ") + to_string(o.spec.kind) + " on " + report.axes[o.axis].name + " at k = " +
                          std::to_string(o.spec.from) + ".." + std::to_string(o.spec.to - 1) +
                          ": the tracking error never came back to its level before the fault");
   return warnings;

@@ -21,12 +21,6 @@ namespace {
 namespace fs = std::filesystem;
 using yaml::Reader;
 
-std::string number_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
 std::string resolve(const std::string& scenario_file, const std::string& relative) {
   const fs::path p(relative);
   if (p.is_absolute()) return relative;
@@ -200,7 +194,8 @@ class ScenarioLoader {
   void predictor(const YAML::Node& node) {
     if (!in_.check_map(node, "predictor", {"type"},
                        {"horizon", "output_order", "input_order", "delay", "forgetting", "initial_covariance",
-                        "covariance_limit", "iteration", "warmup", "trust_ratio", "coupling", "offset", "model"}))
+                        "covariance_limit", "iteration", "warmup", "trust_ratio", "trust_window", "outlier_gate",
+                        "outlier_limit", "coupling", "offset", "model"}))
       return;
     auto type = type_of(node, "predictor", {"self_tuning", "oracle"});
     if (!type) return;
@@ -239,6 +234,15 @@ class ScenarioLoader {
     positive("initial_covariance", st.rls.initial_covariance, 1e12);
     positive("covariance_limit", st.rls.covariance_limit, 1e15);
     positive("trust_ratio", st.trust_ratio, 1e6);
+    positive("trust_window", st.trust_window, 1.0);
+    if (st.trust_window >= 1.0)
+      in_.error(*Reader::get(node, "trust_window"), "predictor.trust_window must be below 1 (a window of weight 1 never forgets)");
+    if (auto v = Reader::get(node, "outlier_gate")) {  // 0: off
+      auto x = in_.number(*v, "predictor.outlier_gate");
+      if (x && (!(*x >= 0) || *x > 1e6)) in_.error(*v, "predictor.outlier_gate must be 0 (off) or up to 1e6 RMS errors");
+      else if (x) st.outlier_gate = *x;
+    }
+    int_in("outlier_limit", 0, 1000000, st.outlier_limit);
     if (auto c = Reader::get(node, "coupling")) st.coupling = in_.boolean(*c, "predictor.coupling").value_or(false);
     if (auto o = Reader::get(node, "offset")) st.offset = in_.boolean(*o, "predictor.offset").value_or(false);
     if (st.output_order + st.input_order * (st.coupling ? axes() : 1) + (st.offset ? 1 : 0) > max_rls_parameters)

@@ -83,12 +83,6 @@ std::string printable(std::string text) {
   return text;
 }
 
-std::string number_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
-
 // What a header column holds: the sample index k, the time t, or axis `axis`.
 struct Column {
   enum class Kind { k, t, axis } kind = Kind::axis;

@@ -65,7 +65,7 @@ void Loader::slot(const YAML::Node& spec, const std::string& what, double& value
     declared.integer = in_.boolean(*i, what + " integer").value_or(false);
   if (ok && !declared.admits(value))
     in_.error(yaml::Reader::get(spec, "default").value_or(spec),
-              what + " default " + format_number(value) + " is outside its range " + declared.text());
+              what + " default " + number_text(value) + " is outside its range " + declared.text());
 }
 
 void Loader::parameters(const YAML::Node& node) {

@@ -28,6 +28,7 @@ class OracleState final : public PredictorState {
 
 class OraclePredictor final : public Predictor {
  public:
+  // Throws std::invalid_argument without a subsystem or with a horizon outside 1..8.
   OraclePredictor(std::shared_ptr<const Subsystem> subsystem, int horizon);
   std::string name() const override { return "oracle"; }
   int horizon() const override { return horizon_; }

@@ -6,6 +6,9 @@
 // an update that would leave θ or P non-finite is undone and P reset to p0 I (counted in resets()).
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include <Eigen/Core>
 
 namespace kbc {
@@ -23,9 +26,21 @@ struct RlsOptions {
   double covariance_limit = 0;
 };
 
+// One option out of its range: the option's name and what it must be.
+struct OptionProblem {
+  std::string key;
+  std::string message;
+};
+// "WHAT: key message; key message": the text of the exception a predictor's constructor throws.
+std::string describe_problems(const std::string& what, const std::vector<OptionProblem>& problems);
+
 class Rls {
  public:
+  // Throws std::invalid_argument (with problems()' text) for options out of their ranges.
   Rls(int parameters, const RlsOptions& options);
+  // What is wrong with these options: 1 ≤ parameters ≤ max_rls_parameters, λ in (0, 1], p0 > 0 and
+  // finite, covariance_limit ≥ 0 and finite. Empty when they are fine.
+  static std::vector<OptionProblem> problems(int parameters, const RlsOptions& options);
   // One update with regressor φ and measurement y; returns the a-priori error ε.
   double update(const RlsVector& regressor, double measurement);
   const RlsVector& theta() const { return theta_; }

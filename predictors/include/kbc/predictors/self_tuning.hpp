@@ -10,10 +10,11 @@
 // An axis is passed through (Xr = Xd) until its model is trusted: `warmup` samples observed, and
 // the model's one-step error over an exponential window no larger than `trust_ratio` times that of
 // the naive prediction X̂(k+1) = X(k).
-// The constructor does not check its options; a host must keep them in the ranges the scenario loader
-// enforces: 1 ≤ horizon ≤ 8, 1 ≤ output_order, input_order ≤ 6, 1 ≤ delay ≤ min(4, horizon), and at
-// most max_rls_parameters model parameters (na + nb, plus nb per other axis with `coupling`, plus 1 with
-// `offset`). One predictor may serve several controllers: what it learns lives in each SelfTuningState.
+// The constructor checks its options and throws std::invalid_argument naming each one out of range
+// (problems() lists them without throwing): 1 ≤ horizon ≤ 8, 1 ≤ output_order, input_order ≤ 6,
+// 1 ≤ delay ≤ min(4, horizon), at most max_rls_parameters model parameters (na + nb, plus nb per other
+// axis with `coupling`, plus 1 with `offset`), the RLS options (Rls::problems), warmup ≥ 0,
+// trust_ratio > 0, trust_window in (0, 1), outlier_gate ≥ 0, outlier_limit ≥ 0. One predictor may serve several controllers: what it learns lives in each SelfTuningState.
 #pragma once
 
 #include <array>
@@ -86,6 +87,7 @@ class SelfTuningState final : public PredictorState {
 class SelfTuningPredictor final : public Predictor {
  public:
   SelfTuningPredictor(int axes, SelfTuningOptions options);
+  static std::vector<OptionProblem> problems(int axes, const SelfTuningOptions& options);
   std::string name() const override { return "self_tuning"; }
   int horizon() const override { return options_.horizon; }
   const SelfTuningOptions& options() const { return options_; }
