@@ -24,11 +24,12 @@ templates:
   # had by the predictor's estimate (servo_error, servo_ms), how far X(k) fell from what was predicted
   # for it (surprise), the model's gain dX/dXr, the augment applied and the mean square of its change.
   # It reads back pass (1: pass Xd through this axis), direction (-1: search the other way) and state
-  # (for the trace: 0 engaged, 1 disengaged because the loop did worse than the servo alone would).
+  # (for the trace: 0 engaged, 1 disengaged because the loop did worse than the servo alone would, 2 passed
+  # through because the model's gain at the horizon is small beside its gain one sample later: gain_beyond).
   # until, hold and trips belong to the rules: when to try again, how long to wait next time, how often;
   # against and against_k: for how many samples in a row, up to which, the gain had the other sign.
   monitor: {axis: 0, k: -1, error: 0, error_ms: 0, servo_error: 0, servo_ms: 0, surprise: 0, surprise_ms: 0,
-            gain: 1, trusted: 0, c: 0, dc_ms: 0, pass: 0, direction: 1, state: 0, until: 0, hold: 20, trips: 0,
+            surprise_slow_ms: 0, gain: 1, gain_beyond: 0, reversals: 0, trusted: 0, c: 0, dc_ms: 0, pass: 0, direction: 1, state: 0, until: 0, hold: 20, trips: 0,
             against: 0, against_k: -2}
 
 parameters:
@@ -58,6 +59,7 @@ parameters:
   harm_ratio: {default: 1.5, range: "(1, inf)", doc: "disengage when the tracking error's mean square exceeds this times the servo alone's"}
   max_hold: {default: 640, range: "[1, inf)", doc: "the longest wait before trying again after disengaging (the wait doubles each time)"}
   turn_after: {default: 3, range: "[1, inf)", integer: true, doc: "samples in a row of a gain of the other sign before the search turns around"}
+  horizon_ratio: {default: 0.1, range: "(0, 0.5)", doc: "pass Xd through while the model's gain at the horizon is below this times its gain one sample beyond"}
 
 require:
   - check: a0 < b0
@@ -106,7 +108,30 @@ rules:
     counter: supervision_reengaged
     doc: the wait is over; search again, judged afresh against the servo alone from here on
     match: {m: monitor}
-    if: [m.pass == 1, m.k >= m.until]
+    if: [m.pass == 1, m.state == 1, m.k >= m.until]
+    then:
+      - set: {m.pass: 0, m.state: 0, m.error_ms: m.servo_ms}
+
+  - name: horizon_too_short
+    group: supervise
+    counter: supervision_horizon
+    doc: >-
+      the trusted model says a reference does most of what it does after the horizon (its gain at k+d is
+      below horizon_ratio times its gain at k+d+1, as where the loop's delay exceeds the horizon): a
+      search that sets X̂(k+d) right drives the output off after it. Pass Xd through for at least `hold`
+      samples, and on while so
+    match: {m: monitor}
+    if: [supervise == 1, m.pass == 0, m.trusted == 1, abs(m.gain) < horizon_ratio * abs(m.gain_beyond)]
+    then:
+      - set: {m.pass: 1, m.state: 2, m.until: m.k + m.hold}
+
+  - name: horizon_long_enough
+    group: supervise
+    doc: >-
+      the wait is over and the model's gain at the horizon is at least 4 horizon_ratio times the one beyond it
+      (a gain one sample on below twice the gain at the horizon, as a loop without delay beyond it has); search again
+    match: {m: monitor}
+    if: [m.state == 2, m.k >= m.until, abs(m.gain) >= 4 * horizon_ratio * abs(m.gain_beyond)]
     then:
       - set: {m.pass: 0, m.state: 0, m.error_ms: m.servo_ms}
 

@@ -141,6 +141,27 @@ double SelfTuningPredictor::sensitivity(PredictorState& state, int axis_index) c
   return static_cast<const SelfTuningState&>(state).axes[axis_index].gain;
 }
 
+// The identified model's response at k + d + 1 to a unit step of its own reference at k (X and the
+// other inputs at rest; the incremental model's increments summed): dX̂(k+d+1)/dXr.
+double SelfTuningPredictor::sensitivity_beyond(PredictorState& state, int axis_index) const noexcept {
+  const auto& theta = static_cast<const SelfTuningState&>(state).axes[axis_index].rls.theta();
+  const bool inc = incremental();
+  const int steps = options_.horizon + 1;
+  std::array<double, max_history + 8> y{};  // y[t]: the response (its increment, inc) t samples after the step
+  double sum = 0.0;
+  for (int t = 1; t <= steps; ++t) {
+    double value = 0.0;
+    for (int i = 0; i < options_.output_order; ++i) value += t - 1 - i >= 1 ? theta[i] * y[t - 1 - i] : 0.0;
+    for (int j = 0; j < options_.input_order; ++j) {
+      const int since = t - options_.delay - j;  // samples since the step at that input's time
+      value += theta[options_.output_order + j] * (inc ? (since == 0 ? 1.0 : 0.0) : (since >= 0 ? 1.0 : 0.0));
+    }
+    y[t] = value;
+    sum += value;
+  }
+  return inc ? sum : y[steps];
+}
+
 // X̂(k+d | k) by iterating the identified one-step model with Xr held at `reference` from k on (and,
 // with coupling, the other axes' references held at what they are expected to take). The incremental
 // model predicts ΔX̂(k+step) from the increments and adds it to X̂(k+step−1).

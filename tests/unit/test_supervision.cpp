@@ -57,7 +57,9 @@ TEST_CASE("the servo-alone estimate follows the servo alone: exactly with the or
 }
 
 TEST_CASE("a loop that does worse than the servo alone is passed through, and tried again later", "[supervision]") {
-  const auto report = run_case("tests/supervision/delay_beyond_horizon.yaml");
+  // With horizon_too_short kept out of it (a ratio no model reaches), the search harms and is stopped.
+  const auto report =
+      run_case("tests/supervision/delay_beyond_horizon.yaml", {{"controller.parameters.horizon_ratio", "1e-9"}});
   CHECK(counter(report, "supervision_disengaged") >= 1);
   CHECK(counter(report, "supervision_reengaged") >= 1);
   long supervised = 0;
@@ -82,4 +84,16 @@ TEST_CASE("check_loop: the delay beyond the horizon and the unstable inverse of 
   const auto nmp = load("tests/supervision/unstable_inverse.yaml");
   CHECK(nmp.delay == 1);
   CHECK_FALSE(nmp.inverse_stable);
+}
+
+TEST_CASE("a loop whose delay exceeds the horizon is passed through before the search slams it", "[supervision]") {
+  // The model's gain at the horizon is a small part of its gain one sample later (gain_beyond): the
+  // search would push c to a bound for an effect that only shows after the horizon.
+  const auto report = run_case("tests/supervision/delay_beyond_horizon.yaml");
+  INFO("improvement " << improvement(report));
+  CHECK(counter(report, "supervision_horizon") >= 1);
+  CHECK(improvement(report) >= 1.0);
+  long horizon = 0;
+  for (long k = 0; k < report.steps; ++k) horizon += report.axes.at(0).supervision[k] == 2;
+  CHECK(horizon > report.steps / 2);
 }

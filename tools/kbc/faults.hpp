@@ -34,6 +34,7 @@ class FaultyPredictor final : public Predictor {
   double predict(PredictorState& s, int axis, double reference) const noexcept override;
   double servo_alone(const PredictorState& s, int axis) const noexcept override { return inner_->servo_alone(s, axis); }
   double sensitivity(PredictorState& s, int axis) const noexcept override { return inner_->sensitivity(s, axis); }
+  double sensitivity_beyond(PredictorState& s, int axis) const noexcept override { return inner_->sensitivity_beyond(s, axis); }
 
  private:
   std::shared_ptr<const Predictor> inner_;

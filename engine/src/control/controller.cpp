@@ -94,6 +94,9 @@ std::optional<Controller::Slots> Controller::resolve(const RuleBase& rules, Diag
     m.servo_ms = bind.slot(m.tpl, "monitor_servo_ms", "servo_ms", false);
     m.surprise = bind.slot(m.tpl, "monitor_surprise", "surprise", false);
     m.surprise_ms = bind.slot(m.tpl, "monitor_surprise_ms", "surprise_ms", false);
+    m.surprise_slow_ms = bind.slot(m.tpl, "monitor_surprise_slow_ms", "surprise_slow_ms", false);
+    m.gain_beyond = bind.slot(m.tpl, "monitor_gain_beyond", "gain_beyond", false);
+    m.reversals = bind.slot(m.tpl, "monitor_reversals", "reversals", false);
     m.gain = bind.slot(m.tpl, "monitor_gain", "gain", false);
     m.trusted = bind.slot(m.tpl, "monitor_trusted", "trusted", false);
     m.c = bind.slot(m.tpl, "monitor_c", "c", false);
@@ -253,7 +256,9 @@ Controller::Controller(std::shared_ptr<const RuleBase> rules, std::shared_ptr<co
       output_high_(options.output_high),
       observed_(axes, 0.0),
       predictor_fault_(axes, 0),
-      prior_augments_(axes, 0.0) {
+      prior_augments_(axes, 0.0),
+      prior_changes_(axes, 0.0),
+      reversals_(axes, 0) {
   predicted_ahead_.assign(static_cast<std::size_t>(axes) * ahead_ring, std::nan(""));
   for (int axis = 0; axis < axes; ++axis) {
     const FactId sample = engine_.assert_fact(slots_.sample_template);
@@ -316,9 +321,8 @@ void Controller::write_monitor(int axis, long k) {
   auto put = [&](int slot, double v) {
     if (slot >= 0 && std::isfinite(v)) engine_.set_slot(f, slot, v);
   };
-  auto mean_square = [&](int slot, double v) {
-    if (slot >= 0 && std::isfinite(v))
-      engine_.set_slot(f, slot, monitor_weight * engine_.slot(f, slot) + (1 - monitor_weight) * v * v);
+  auto mean_square = [&](int slot, double v, double weight = monitor_weight) {
+    if (slot >= 0 && std::isfinite(v)) engine_.set_slot(f, slot, weight * engine_.slot(f, slot) + (1 - weight) * v * v);
   };
   const double x = observed_[axis], xd = desired_[axis];
   put(m.k, static_cast<double>(k));
@@ -332,10 +336,17 @@ void Controller::write_monitor(int axis, long k) {
   const double surprise = x - predicted_ahead_[static_cast<std::size_t>(axis) * ahead_ring + static_cast<std::size_t>(k % ahead_ring)];
   put(m.surprise, surprise);
   mean_square(m.surprise_ms, surprise);
+  mean_square(m.surprise_slow_ms, surprise, monitor_slow_weight);
   if (m.gain >= 0) put(m.gain, predictor_->sensitivity(*predictor_state_, axis));
-  const double c = reports_[axis].augment;
+  if (m.gain_beyond >= 0) put(m.gain_beyond, predictor_->sensitivity_beyond(*predictor_state_, axis));
+  const double c = reports_[axis].augment, change = c - prior_augments_[axis];
   put(m.c, c);
-  mean_square(m.dc_ms, c - prior_augments_[axis]);
+  mean_square(m.dc_ms, change);
+  // Chatter: each change of c turns back the last one and is larger than it.
+  const bool reversed = change * prior_changes_[axis] < 0 && std::fabs(change) > std::fabs(prior_changes_[axis]);
+  reversals_[axis] = reversed ? reversals_[axis] + 1 : 0;
+  put(m.reversals, reversals_[axis]);
+  prior_changes_[axis] = change;
   prior_augments_[axis] = c;
 }
 

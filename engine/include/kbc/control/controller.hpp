@@ -130,7 +130,7 @@ class Controller {
     // measured of the loop) and reads after (whether to pass Xd through, the search's direction).
     struct Monitor {
       int tpl = -1, axis = -1, k = -1, error = -1, error_ms = -1, servo_error = -1, servo_ms = -1, surprise = -1,
-          surprise_ms = -1, gain = -1, trusted = -1, c = -1, dc_ms = -1, bound_ms = -1, pass = -1, direction = -1, state = -1;
+          surprise_ms = -1, surprise_slow_ms = -1, gain = -1, gain_beyond = -1, reversals = -1, trusted = -1, c = -1, dc_ms = -1, bound_ms = -1, pass = -1, direction = -1, state = -1;
     } monitor;
     std::string predict_name = "predict";
   };
@@ -163,8 +163,11 @@ class Controller {
   std::vector<char> predictor_fault_;  // the predictor failed on this axis during this sample
   static constexpr std::size_t ahead_ring = 16;  // > the longest horizon
   static constexpr double monitor_weight = 0.95;
+  static constexpr double monitor_slow_weight = 0.995;
   std::vector<double> predicted_ahead_;  // per axis, a ring of X̂(k) predicted d samples before k
   std::vector<double> prior_augments_;   // c(k−2) per axis, for the monitor's dc_ms
+  std::vector<double> prior_changes_;    // c(k−2) − c(k−3) per axis
+  std::vector<int> reversals_;           // per axis: changes of c in a row that reversed the last and outgrew it
   int host_failures_ = 0;
   double deadline_ = 0;
   RunResult last_run_;

@@ -43,6 +43,9 @@ class Predictor {
   virtual double servo_alone(const PredictorState& /*state*/, int /*axis*/) const noexcept { return nan_value(); }
   // dX̂(k+d | k) / dXr(k) at Xr = Xd(k): the sign says which way the search must move the reference.
   virtual double sensitivity(PredictorState& /*state*/, int /*axis*/) const noexcept { return nan_value(); }
+  // dX̂(k+d+1 | k) / dXr(k), the reference held one sample beyond the horizon: beside sensitivity(), it
+  // tells how much of what a reference does comes after the horizon the search sees.
+  virtual double sensitivity_beyond(PredictorState& /*state*/, int /*axis*/) const noexcept { return nan_value(); }
 
  protected:
   static double nan_value() noexcept { return std::numeric_limits<double>::quiet_NaN(); }

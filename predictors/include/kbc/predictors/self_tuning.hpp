@@ -97,6 +97,7 @@ class SelfTuningPredictor final : public Predictor {
   double predict(PredictorState& state, int axis, double reference) const noexcept override;
   double servo_alone(const PredictorState& state, int axis) const noexcept override;
   double sensitivity(PredictorState& state, int axis) const noexcept override;
+  double sensitivity_beyond(PredictorState& state, int axis) const noexcept override;
 
  private:
   void track_augment_response(SelfTuningState::Axis& axis, double applied) const;
