@@ -143,8 +143,12 @@ TEST_CASE("RLS windup: a forgetting factor of 0.8 under a mostly constant refere
   CHECK(guarded.axes[0].ms_kbc < guarded.axes[0].ms_baseline / 5);  // the default trace bound holds P at p0 n
   auto unbounded = windup;
   unbounded.push_back({"predictor.covariance_limit", "1e15"});
+  const auto supervised = run(source("scenarios/paper_linear_noise.yaml"), unbounded);
+  // The wound-up model's gain at the horizon collapses beside its gain beyond it: horizon_too_short passes Xd through.
+  CHECK(supervised.axes[0].ms_kbc <= supervised.axes[0].ms_baseline);
+  unbounded.push_back({"controller.parameters.supervise", "0"});
   const auto wound_up = run(source("scenarios/paper_linear_noise.yaml"), unbounded);
-  CHECK(wound_up.axes[0].ms_kbc > wound_up.axes[0].ms_baseline);  // without it, P winds up: worse than the servo
+  CHECK(wound_up.axes[0].ms_kbc > wound_up.axes[0].ms_baseline);  // without either, P winds up: worse than the servo
 }
 
 // The controller's predict(axis, augment) answers NaN for an axis that is not a whole number naming
