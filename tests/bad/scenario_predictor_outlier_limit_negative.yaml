@@ -1,4 +1,4 @@
-# expect: 65 :8:57: error: predictor.outlier_limit must be between 0 and 1000000
+# expect: 65 :8:59: error: predictor.outlier_limit must be between 0 and 1000000
 name: bad
 steps: 10
 plant: {type: arx, a: [0.45181, 0.47546], b: [-0.04560, -0.00404]}

@@ -1,4 +1,4 @@
-# expect: 65 :8:68: error: predictor.trust_window must be below 1
+# expect: 65 :8:58: error: predictor.trust_window must be below 1
 name: bad
 steps: 10
 plant: {type: arx, a: [0.45181, 0.47546], b: [-0.04560, -0.00404]}

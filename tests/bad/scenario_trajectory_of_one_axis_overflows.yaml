@@ -1,4 +1,4 @@
-# expect: 65 :8:7: error: trajectory of axis q2: its values over the 11 samples the run reads reach 1e+306
+# expect: 65 :8:7: error: trajectory of axis q2: its values over the 11 samples the run reads reach 1.0000000000000002e+306
 steps: 10
 sample_time: 0.01
 plant: {type: two_link_arm}
