@@ -60,10 +60,12 @@ parameters:
   max_dc: {default: 0, range: "[0, inf)", doc: "if > 0, c moves at most this much from one sample to the next"}
   # Supervision (alarm rules): never worse than the servo alone.
   supervise: {default: 1, range: "[0, 1]", integer: true, doc: "1: pass Xd through while the loop does worse than the servo alone would"}
-  harm_ratio: {default: 1.5, range: "(1, inf)", doc: "disengage when the tracking error's mean square exceeds this times the servo alone's"}
+  harm_ratio: {default: 3, range: "(1, inf)", doc: "disengage when the tracking error's mean square exceeds this times the servo alone's"}
   max_hold: {default: 640, range: "[1, inf)", doc: "the longest wait before trying again after disengaging (the wait doubles each time)"}
+  turn_search: {default: 0, range: "[0, 1]", integer: true, doc: "1: turn the search around when the trusted gain keeps the other sign (off: a gain the model cannot tell from 0, as where the delay exceeds the horizon, may have either sign)"}
   turn_after: {default: 3, range: "[1, inf)", integer: true, doc: "samples in a row of a gain of the other sign before the search turns around"}
-  horizon_ratio: {default: 0.1, range: "(0, 0.5)", doc: "pass Xd through while the model's gain at the horizon is below this times its gain one sample beyond"}
+  horizon_ratio: {default: 0.05, range: "(0, 0.5)", doc: "pass Xd through while the model's gain at the horizon is below this times its gain one sample beyond"}
+  horizon_release: {default: 0.4, range: "(0, 1)", doc: "and search again only once that ratio is back above this"}
 
 require:
   - check: a0 < b0
@@ -132,10 +134,10 @@ rules:
   - name: horizon_long_enough
     group: supervise
     doc: >-
-      the wait is over and the model's gain at the horizon is at least 4 horizon_ratio times the one beyond it
+      the wait is over and the model's gain at the horizon is at least horizon_release times the one beyond it
       (a gain one sample on below twice the gain at the horizon, as a loop without delay beyond it has); search again
     match: {m: monitor}
-    if: [m.state == 2, m.k >= m.until, abs(m.gain) >= 4 * horizon_ratio * abs(m.gain_beyond)]
+    if: [m.state == 2, m.k >= m.until, abs(m.gain) >= horizon_release * abs(m.gain_beyond)]
     then:
       - set: {m.pass: 0, m.state: 0, m.error_ms: m.servo_ms}
 
@@ -143,9 +145,12 @@ rules:
     group: supervise
     doc: >-
       the trusted model's gain dX/dXr has the other sign than the search assumes (a larger reference, a
-      larger output), and the last search ended without reaching eps: count the samples in a row it has
+      larger output), one sample beyond the horizon too (a gain that changes sign is a zero outside the
+      unit circle, whose inverse no search may follow), and the last search ended without reaching eps:
+      count the samples in a row it has
     match: {m: monitor, n: node}
-    if: [supervise == 1, m.trusted == 1, m.gain * m.direction < 0, m.against_k != m.k, n.axis == m.axis, abs(n.e) > eps]
+    if: [supervise == 1, turn_search == 1, m.trusted == 1, m.pass == 0, m.gain * m.direction < 0,
+         m.gain_beyond * m.direction < 0, m.against_k != m.k, n.axis == m.axis, abs(n.e) > eps]
     then:
       - set: {m.against: "m.against_k == m.k - 1 ? m.against + 1 : 1", m.against_k: m.k}
 

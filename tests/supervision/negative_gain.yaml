@@ -9,3 +9,4 @@ trajectory: {type: sine, amplitude: 5, period: 60}
 predictor: {type: self_tuning, horizon: 1}
 controller:
   rules: ../../rules/paper.yaml
+  parameters: {turn_search: 1}  # the supervision rule this case shows, off by default

@@ -3,6 +3,7 @@
 // and they add up to the firings; the watcher loads only a complete, settled file and says when the
 // file is gone.
 #include <catch2/catch.hpp>
+#include <unistd.h>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -127,7 +128,8 @@ TEST_CASE("rule counts stay per rule name across reloads that remove, add and re
 
 namespace {
 struct WatchedCopy {  // a copy of rules/paper.yaml to edit, a controller on the sine, a watcher with a test clock
-  std::string dir = "/tmp/kbc_test_watch", path = dir + "/paper.yaml";
+  // One directory per process: CTest runs the watcher's test cases side by side.
+  std::string dir = "/tmp/kbc_test_watch_" + std::to_string(::getpid()), path = dir + "/paper.yaml";
   std::optional<kbc::Scenario> scenario;
   std::unique_ptr<kbc::Controller> controller;
   double now = 0;

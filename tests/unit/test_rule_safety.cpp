@@ -4,6 +4,9 @@
 // outside its range or against a `require:` check makes that sample a fault, passed through, and the
 // parameters go back to the values the sample began with. The guarded samples allocate nothing.
 #include <catch2/catch.hpp>
+#include <unistd.h>
+
+#include <filesystem>
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
@@ -38,8 +41,9 @@ std::string location_at(const std::string& text, std::size_t at) {
 
 // The paper's sine scenario with `rules_text` as its rule base (written to a file of its own).
 kbc::Scenario scenario_with_rules(const std::string& rules_text) {
-  const std::string dir = "/tmp/kbc_test_rule_safety";
-  std::system(("mkdir -p " + dir).c_str());
+  // One directory per process: CTest runs this file's test cases side by side.
+  const std::string dir = "/tmp/kbc_test_rule_safety_" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
   std::ofstream(dir + "/rules.yaml") << rules_text;
   kbc::Diagnostics d;
   auto scenario = kbc::load_scenario(source("scenarios/paper_linear_sine.yaml"), {{"controller.rules", dir + "/rules.yaml"}}, d);

@@ -243,9 +243,7 @@ TEST_CASE("the trace keeps its first columns and adds what kbc read, the model's
   std::string header;
   std::getline(lines, header);
   CHECK(header.rfind("k,axis,desired,reference,output,baseline_output,iterations,", 0) == 0);
-  const std::string added = ",measured,gain,trusted";
-  REQUIRE(header.size() > added.size());
-  CHECK(header.substr(header.size() - added.size()) == added);
+  CHECK(header.find(",fault,measured,gain,trusted,supervision,servo_alone") != std::string::npos);
   const auto& a = report.axes[0];
   long trusted = 0;
   for (long k = 0; k < report.steps; ++k) {
@@ -256,8 +254,8 @@ TEST_CASE("the trace keeps its first columns and adds what kbc read, the model's
   }
   CHECK(trusted > report.steps - 20);
   CHECK(a.trusted[0] == 0);
-  // The oracle has no model gain: the column stays empty.
+  // The oracle's gain is the true loop's, from two predictions: kp b1 exactly.
   const auto oracle = run(sine, {{"predictor.type", "oracle"}});
-  CHECK(std::isnan(oracle.axes[0].gain[10]));
+  CHECK(oracle.axes[0].gain[10] == Approx(-20.9 * -0.04560).epsilon(1e-9));
   CHECK(oracle.axes[0].trusted[10] == 1);
 }

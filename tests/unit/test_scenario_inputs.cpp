@@ -84,7 +84,7 @@ TEST_CASE("a trajectory is checked over the samples the run reads, with --steps 
   kbc::Diagnostics longer;
   CHECK_FALSE(kbc::load_scenario(path, {{"steps", "10000"}}, longer));
   CHECK_THAT(longer.format(),
-             Catch::Contains(path + ":4:13: error: trajectory: its values over the 10001 samples the run reads reach 1e+101"));
+             Catch::Contains(path + ":4:13: error: trajectory: its values over the 10001 samples the run reads reach 1.0000000000000001e+101"));
   kbc::Diagnostics further;  // the horizon counts too: 2 more samples
   CHECK_FALSE(kbc::load_scenario(path, {{"steps", "10000"}, {"predictor.horizon", "3"}}, further));
   CHECK_THAT(further.format(), Catch::Contains("over the 10003 samples"));
