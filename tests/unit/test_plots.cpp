@@ -80,6 +80,11 @@ kbc::RunReport report_named(const std::string& scenario, const std::vector<std::
       s.predicted_error.push_back(0);
       s.iterations.push_back(1);
       s.passed_through.push_back(0);
+      s.measured.push_back(v);
+      s.gain.push_back(1);
+      s.trusted.push_back(1);
+      s.supervision.push_back(0);
+      s.servo_alone.push_back(v);
     }
     s.ms_baseline = 1;
     s.ms_kbc = 0.5;
