@@ -100,13 +100,18 @@ class SegmentReader {
   std::optional<long> samples(const YAML::Node& map, const std::string& what) {
     auto v = Reader::get(map, "samples");
     if (!v) return std::nullopt;
-    auto n = in_.integer(*v, what + ".samples");
-    if (n && (*n < 1 || *n > 100000000)) {
-      in_.error(*v, what + ".samples must be between 1 and 100000000");
-      n.reset();
+    const auto n = in_.integer(*v, what + ".samples");
+    if (!n) {
+      ok_ = false;
+      return std::nullopt;
     }
-    if (!n) { ok_ = false; return std::nullopt; }
-    return static_cast<long>(*n);
+    const auto count = *n;  // read once: GCC's profile-guided build saw the reset optional as maybe uninitialised
+    if (count < 1 || count > 100000000) {
+      in_.error(*v, what + ".samples must be between 1 and 100000000");
+      ok_ = false;
+      return std::nullopt;
+    }
+    return static_cast<long>(count);
   }
 
   // One piece, starting at `previous` (the end of the piece before it).
