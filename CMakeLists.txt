@@ -1,5 +1,5 @@
 # kbc — hierarchical knowledge-based control: a production-rule engine that modifies only the
-# reference input of an untouched servo loop (Shin & Cui). See README.md and ../shared/DESIGN.md.
+# reference input of an untouched servo loop (Shin & Cui). See README.md.
 cmake_minimum_required(VERSION 3.25)
 project(kbc VERSION 0.1.0 LANGUAGES CXX)
 

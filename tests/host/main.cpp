@@ -85,7 +85,7 @@ std::unique_ptr<kbc::Controller> make_controller(const std::shared_ptr<const kbc
 }
 
 // One run of kSteps samples; `controller` null for the baseline (Xr = Xd). Returns MS per axis over
-// k = 1..T, as DESIGN.md defines it. With a controller, reloads the rule base at k = T/2.
+// k = 1..T, as README.md defines it. With a controller, reloads the rule base at k = T/2.
 std::vector<double> run(std::unique_ptr<kbc::Controller>& controller, const std::string& rules_path,
                         bool use_compiled = true) {
   std::vector<LagServo> plants = make_plants();

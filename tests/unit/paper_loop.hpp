@@ -1,5 +1,5 @@
 // Section VI's linear plant under the stable P servo, for the tests of the plant and of the predictors
-// that identify it (DESIGN.md: the paper's Kp = 20.9 is kp = -20.9), and a way to drive it.
+// that identify it (the paper's Kp = 20.9 is kp = -20.9: the plant's gain is negative), and a way to drive it.
 #pragma once
 
 #include <random>

@@ -1,5 +1,5 @@
 // The paper's search written by hand in C++: the yardstick `kbc bench` measures the rule engine
-// against. It is DESIGN.md's "The paper's search, exactly" with the decisions of the rules of
+// against. It is the paper's search, exactly, with the decisions of the rules of
 // rules/paper.yaml that fire when learn_start = 0 and bound_action is 0 (off) or 3 (stop with the
 // best c): start at the root, remember_best, converged, stop_at_bound, timeout (with its change of
 // K), increase, decrease; and the learn group's experience statistics, so both do the same work.

@@ -9,7 +9,7 @@
 namespace kbc {
 
 void print_summary_table(std::ostream& out, const RunReport& report);
-std::string summary_json(const RunReport& report);  // the DESIGN.md summary.json contract
+std::string summary_json(const RunReport& report);  // the summary.json contract (README.md)
 void write_trace_csv(std::ostream& out, const RunReport& report);
 
 }  // namespace kbc

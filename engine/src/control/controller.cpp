@@ -1,4 +1,4 @@
-// The per-sample data flow of DESIGN.md: observe, write facts, run the groups, read the augments.
+// One sample's data flow: observe, write facts, run the groups, read the augments.
 #include "kbc/control/controller.hpp"
 
 #include <cmath>
