@@ -188,7 +188,7 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
       s.servo_alone[k] = ar.servo_alone;
       s.measured[k] = seen[a];
       s.trusted[k] = predictor->ready(controller->predictor_state(), a);
-      s.gain[k] = predictor->sensitivity(controller->predictor_state(), a);
+      s.gain[k] = ar.gain;  // what the controller computed for its monitor: no second evaluation
       if (ar.fault != Fault::none) {
         ++report.fault_counts[to_string(ar.fault)];
         s.faults.resize(steps + 1, Fault::none);

@@ -342,7 +342,10 @@ void Controller::write_monitor(int axis, long k) {
   put(m.surprise, surprise);
   mean_square(m.surprise_ms, surprise);
   mean_square(m.surprise_slow_ms, surprise, monitor_slow_weight);
-  if (m.gain >= 0) put(m.gain, predictor_->sensitivity(*predictor_state_, axis));
+  if (m.gain >= 0) {
+    reports_[axis].gain = predictor_->sensitivity(*predictor_state_, axis);
+    put(m.gain, reports_[axis].gain);
+  }
   if (m.gain_beyond >= 0) put(m.gain_beyond, predictor_->sensitivity_beyond(*predictor_state_, axis));
   const double c = reports_[axis].augment, change = c - prior_augments_[axis];
   put(m.c, c);

@@ -65,6 +65,7 @@ struct AxisReport {
   int supervision = 0;
   bool supervised = false;
   double servo_alone = 0.0;  // the predictor's estimate of X(k) under the servo alone (NaN: unknown)
+  double gain = std::numeric_limits<double>::quiet_NaN();  // dX̂/dXr this sample, when the monitor binds `gain`
 };
 
 struct ControllerOptions {
