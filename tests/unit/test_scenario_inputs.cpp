@@ -2,6 +2,9 @@
 // trajectories and plants whose values a run would square are refused at load when they overflow; a plant
 // whose output stops being finite during the controlled run is a reported fault, never a blank figure.
 #include <catch2/catch.hpp>
+#include <unistd.h>
+
+#include <filesystem>
 
 #include <cmath>
 #include <fstream>
@@ -16,7 +19,10 @@ namespace {
 std::string source(const char* path) { return std::string(KBC_SOURCE_DIR) + "/" + path; }
 
 std::string write(const std::string& name, const std::string& text) {
-  const std::string path = std::string("/tmp/kbc_test_inputs_") + name;
+  // One directory per process: CTest runs this file's test cases side by side, and they share names.
+  const std::string dir = "/tmp/kbc_test_inputs_" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/kbc_test_inputs_" + name;
   std::ofstream(path) << text;
   return path;
 }
