@@ -1,4 +1,4 @@
-# expect: 65 :8:21: error: unknown name 'epsilon'
+# expect: 65 :8:21: error: unknown name 'epsilon' (did you mean 'eps'?)
 kbc: 1
 templates: {node: {e: 0, done: 0}}
 parameters: {eps: 0.01}

@@ -1,4 +1,4 @@
-# expect: 65 support/rules_bad_binding.yaml:35:12: error: template 'node' needs a slot 'cc' (controller.augment)
+# expect: 65 support/rules_bad_binding.yaml:35:12: error: template 'node' needs a slot 'cc' (controller.augment) (did you mean 'c'?)
 # The rule base is valid on its own; the scenario pairs it with the knowledge-based controller, whose
 # bindings it does not fit. kbc run would fail on it, so kbc validate must too.
 steps: 10

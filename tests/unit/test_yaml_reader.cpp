@@ -144,3 +144,15 @@ TEST_CASE("numbers in messages read back as the same value, and only infinity is
   CHECK(unbounded.admits(1e301));
   CHECK(unbounded.range_text() == "[-inf, inf]");
 }
+
+TEST_CASE("did_you_mean: a near spelling, or a name spelt out or cut short, as rules/README.md promises", "[yaml]") {
+  using kbc::yaml::did_you_mean;
+  const std::vector<std::string> parameters = {"K", "eps", "a0", "b0", "N", "K_low", "K_high", "learn_start"};
+  CHECK(did_you_mean("epsilon", parameters) == " (did you mean 'eps'?)");  // spelt out: eps is its start
+  CHECK(did_you_mean("Kx", parameters) == " (did you mean 'K'?)");
+  CHECK(did_you_mean("learn", parameters) == " (did you mean 'learn_start'?)");  // cut short
+  CHECK(did_you_mean("nod", {"sample", "node", "experience"}) == " (did you mean 'node'?)");
+  CHECK(did_you_mean("increse", {"new_sample", "increase", "decrease"}) == " (did you mean 'increase'?)");
+  CHECK(did_you_mean("ex", {"experience"}).empty());  // too short to be its start
+  CHECK(did_you_mean("velocity", parameters).empty());
+}

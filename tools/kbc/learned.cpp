@@ -76,7 +76,11 @@ std::optional<LearnedKnowledge> load_learned(const std::string& path, const Rule
         resulting[p].where = rules.parameters[p].where;
       for (auto it = params->begin(); it != params->end(); ++it) {
         auto p = rules.find_parameter(it->first.Scalar());
-        if (!p) { in.error(it->first, "the rule base has no parameter '" + it->first.Scalar() + "'"); continue; }
+        if (!p) {
+          in.error(it->first, "the rule base has no parameter '" + it->first.Scalar() + "'" +
+                                  yaml::did_you_mean(it->first.Scalar(), yaml::names_of(rules.parameters)));
+          continue;
+        }
         auto v = in.number(it->second, "parameter " + it->first.Scalar());
         if (!v) continue;
         knowledge.parameters.emplace_back(*p, *v);

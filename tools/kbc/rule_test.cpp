@@ -78,7 +78,11 @@ class TestLoader {
     if (!in_.check_open_map(node, what)) return out;
     for (auto it = node.begin(); it != node.end(); ++it) {
       auto p = rules_.find_parameter(it->first.Scalar());
-      if (!p) { in_.error(it->first, what + ": the rule base has no parameter '" + it->first.Scalar() + "'"); continue; }
+      if (!p) {
+        in_.error(it->first, what + ": the rule base has no parameter '" + it->first.Scalar() + "'" +
+                                 yaml::did_you_mean(it->first.Scalar(), yaml::names_of(rules_.parameters)));
+        continue;
+      }
       if (auto v = in_.number(it->second, "parameter " + it->first.Scalar())) out.emplace_back(*p, *v);
     }
     return out;
@@ -88,13 +92,20 @@ class TestLoader {
     if (!node.IsMap() || node.size() != 1) { in_.error(node, "a fact is {template: {slot: value, ...}}"); return; }
     const YAML::Node key = node.begin()->first;
     auto tpl = rules_.find_template(key.Scalar());
-    if (!tpl) { in_.error(key, "unknown template '" + key.Scalar() + "'"); return; }
+    if (!tpl) {
+      in_.error(key, "unknown template '" + key.Scalar() + "'" + yaml::did_you_mean(key.Scalar(), yaml::names_of(rules_.templates)));
+      return;
+    }
     std::vector<std::pair<int, double>> values;
     const YAML::Node slots = node.begin()->second;
     if (!slots.IsNull() && in_.check_open_map(slots, "fact " + key.Scalar()))
       for (auto it = slots.begin(); it != slots.end(); ++it) {
         auto s = rules_.templates[*tpl].slot(it->first.Scalar());
-        if (!s) { in_.error(it->first, "template '" + key.Scalar() + "' has no slot '" + it->first.Scalar() + "'"); continue; }
+        if (!s) {
+          in_.error(it->first, "template '" + key.Scalar() + "' has no slot '" + it->first.Scalar() + "'" +
+                                   yaml::did_you_mean(it->first.Scalar(), rules_.templates[*tpl].slots));
+          continue;
+        }
         if (auto v = in_.number(it->second, "slot " + it->first.Scalar())) values.emplace_back(*s, *v);
       }
     t.facts.emplace_back(*tpl, std::move(values));
@@ -105,7 +116,8 @@ class TestLoader {
     std::vector<std::string> out;
     for (auto it = node.begin(); it != node.end(); ++it) {
       if (!it->IsScalar() || !rules_.find_rule(it->Scalar())) {
-        in_.error(*it, what + ": the rule base has no rule '" + (it->IsScalar() ? it->Scalar() : std::string()) + "'");
+        in_.error(*it, what + ": the rule base has no rule '" + (it->IsScalar() ? it->Scalar() : std::string()) + "'" +
+                           (it->IsScalar() ? yaml::did_you_mean(it->Scalar(), yaml::names_of(rules_.rules)) : ""));
         continue;
       }
       out.push_back(it->Scalar());
@@ -142,7 +154,10 @@ class TestLoader {
       SlotExpectation e;
       e.fact = static_cast<int>(*index);
       e.slot = it->first.Scalar();
-      if (!tpl.slot(e.slot)) { in_.error(it->first, "template '" + tpl.name + "' has no slot '" + e.slot + "'"); continue; }
+      if (!tpl.slot(e.slot)) {
+        in_.error(it->first, "template '" + tpl.name + "' has no slot '" + e.slot + "'" + yaml::did_you_mean(e.slot, tpl.slots));
+        continue;
+      }
       if (it->second.IsMap()) {
         if (!in_.check_map(it->second, "slot " + e.slot, {"value"}, {"tolerance"})) continue;
         e.value = in_.number(*Reader::get(it->second, "value"), "value").value_or(0);
@@ -261,7 +276,8 @@ RuleTestSummary run_rule_tests(const std::string& file, std::ostream& out, Diagn
         ArgumentScope scope;
         for (auto it = f->begin(); it != f->end(); ++it) {
           if (!rules->find_function(it->first.Scalar())) {
-            in.error(it->first, "the rule base declares no function '" + it->first.Scalar() + "'");
+            in.error(it->first, "the rule base declares no function '" + it->first.Scalar() + "'" +
+                                    yaml::did_you_mean(it->first.Scalar(), yaml::names_of(rules->functions)));
             continue;
           }
           if (!it->second.IsScalar()) { in.error(it->second, "a test function is an expression over x0, x1, ..."); continue; }

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "yaml/yaml_reader.hpp"  // did_you_mean
+
 namespace kbc {
 
 const char* to_string(StepStatus status) {
@@ -43,7 +45,9 @@ class BindingResolver {
       return -1;
     }
     auto t = rules_.find_template(b->value);
-    if (!t) diagnostics_.error(b->where, std::string("controller.") + key + ": unknown template '" + b->value + "'");
+    if (!t)
+      diagnostics_.error(b->where, std::string("controller.") + key + ": unknown template '" + b->value + "'" +
+                                       yaml::did_you_mean(b->value, yaml::names_of(rules_.templates)));
     return t.value_or(-1);
   }
   // A slot of `tpl`: named by the binding `key` if present, else `fallback` (when not optional).
@@ -55,7 +59,8 @@ class BindingResolver {
     auto s = rules_.templates[tpl].slot(name);
     if (!s && (required || b)) {
       diagnostics_.error(b ? b->where : rules_.templates[tpl].where,
-                         "template '" + rules_.templates[tpl].name + "' needs a slot '" + name + "' (controller." + key + ")");
+                         "template '" + rules_.templates[tpl].name + "' needs a slot '" + name + "' (controller." + key +
+                             ")" + yaml::did_you_mean(name, rules_.templates[tpl].slots));
     }
     return s.value_or(-1);
   }
@@ -113,7 +118,8 @@ std::optional<Controller::Slots> Controller::resolve(const RuleBase& rules, Diag
     if (rules.functions[*f].arity != 2)
       local.error(rules.functions[*f].where, "function '" + s.predict_name + "' must take 2 arguments (axis, augment)");
   } else if (predict_binding) {
-    local.error(predict_binding->where, "controller.predict: the rule base declares no function '" + s.predict_name + "'");
+    local.error(predict_binding->where, "controller.predict: the rule base declares no function '" + s.predict_name + "'" +
+                                            yaml::did_you_mean(s.predict_name, yaml::names_of(rules.functions)));
   }
   diagnostics.append(local);
   if (local.has_errors()) return std::nullopt;
@@ -136,9 +142,12 @@ bool Controller::bind_functions(Engine& engine, Diagnostics& diagnostics) {
     };
     if (!engine.bind_function(name, guarded, &why)) diagnostics.warning({engine.rules().source_file, 0, 0}, why);
   }
+  std::vector<std::string> provided{slots_.predict_name};
+  for (const auto& function : functions_) provided.push_back(function.first);
   for (const auto& missing : engine.unbound_functions())
     diagnostics.error(engine.rules().functions[*engine.rules().find_function(missing)].where,
-                      "function '" + missing + "' is declared but the controller provides no such host function");
+                      "function '" + missing + "' is declared but the controller provides no such host function" +
+                          yaml::did_you_mean(missing, provided));
   return engine.unbound_functions().empty();
 }
 

@@ -6,6 +6,15 @@
 
 namespace kbc::rule_loading {
 
+namespace {
+// The variables a rule's `match` binds, for a "did you mean" on a retract.
+std::vector<std::string> pattern_variables(const Rule& r) {
+  std::vector<std::string> names;
+  for (const auto& p : r.patterns) names.push_back(p.variable);
+  return names;
+}
+}  // namespace
+
 void Loader::actions(const YAML::Node& node, const std::string& what, Rule& r, const Unresolved& unresolved) {
   if (r.stage_conditions.empty()) r.stage_conditions.assign(std::max<std::size_t>(r.patterns.size(), 1), {});
   if (!node.IsSequence() || node.size() == 0) {
@@ -48,7 +57,8 @@ void Loader::actions(const YAML::Node& node, const std::string& what, Rule& r, c
       if (!var) continue;
       auto p = std::find_if(r.patterns.begin(), r.patterns.end(), [&](const Pattern& x) { return x.variable == *var; });
       if (p == r.patterns.end()) {
-        if (!unresolved.covers(*var)) in_.error(body, what + ": retract of unknown variable '" + *var + "'");
+        if (!unresolved.covers(*var))
+          in_.error(body, what + ": retract of unknown variable '" + *var + "'" + yaml::did_you_mean(*var, pattern_variables(r)));
         continue;
       }
       Action a;
@@ -131,7 +141,11 @@ void Loader::assert_action(const YAML::Node& body, const std::string& what, Rule
   }
   const YAML::Node tkey = body.begin()->first;
   auto t = out_.find_template(tkey.Scalar());
-  if (!t) { in_.error(tkey, what + ": assert of unknown template '" + tkey.Scalar() + "'"); return; }
+  if (!t) {
+    in_.error(tkey, what + ": assert of unknown template '" + tkey.Scalar() + "'" +
+                        yaml::did_you_mean(tkey.Scalar(), yaml::names_of(out_.templates)));
+    return;
+  }
   Action a;
   a.kind = ActionKind::assert_fact;
   a.template_index = *t;

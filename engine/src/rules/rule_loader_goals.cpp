@@ -22,7 +22,9 @@ void Loader::goals(const YAML::Node& node) {
       else
         for (auto a = args->begin(); a != args->end(); ++a) {
           auto t = a->IsScalar() ? out_.find_template(a->Scalar()) : std::nullopt;
-          if (!t) in_.error(*a, what + ": unknown template '" + (a->IsScalar() ? a->Scalar() : std::string()) + "'");
+          if (!t)
+            in_.error(*a, what + ": unknown template '" + (a->IsScalar() ? a->Scalar() : std::string()) + "'" +
+                              (a->IsScalar() ? yaml::did_you_mean(a->Scalar(), yaml::names_of(out_.templates)) : ""));
           else g.argument_templates.push_back(*t);
         }
       if (g.argument_templates.size() > static_cast<std::size_t>(max_patterns_per_rule))

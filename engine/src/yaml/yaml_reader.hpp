@@ -108,5 +108,13 @@ std::string describe(const YAML::Node& node);
 // Edit distance, for "did you mean" suggestions.
 std::size_t edit_distance(std::string_view a, std::string_view b);
 std::string did_you_mean(std::string_view name, const std::vector<std::string>& candidates);
+// The `name` of each item (templates, parameters, rules, functions, axes ...), as did_you_mean's candidates.
+template <class Named>
+std::vector<std::string> names_of(const std::vector<Named>& items) {
+  std::vector<std::string> names;
+  names.reserve(items.size());
+  for (const auto& item : items) names.push_back(item.name);
+  return names;
+}
 
 }  // namespace kbc::yaml
