@@ -27,6 +27,13 @@ std::string resolve(const std::string& scenario_file, const std::string& relativ
   return (fs::path(scenario_file).parent_path() / p).lexically_normal().string();
 }
 
+// A path written in the scenario file is relative to that file; one given on the command line (--set, --grid)
+// is relative to the current directory, as a path typed in a shell is.
+std::string resolve(const Reader& in, const YAML::Node& written, const std::string& scenario_file,
+                    const std::string& relative) {
+  return on_command_line(in.where(written)) ? relative : resolve(scenario_file, relative);
+}
+
 class ScenarioLoader {
  public:
   ScenarioLoader(Reader& in, Scenario& out) : in_(in), out_(out) {}
@@ -286,7 +293,12 @@ class ScenarioLoader {
       for (auto it = node.begin(); it != node.end(); ++it) {
         bool known = false;
         for (int a = 0; a < axes(); ++a) known = known || it->first.Scalar() == out_.subsystem->axis_name(a);
-        if (!known) { in_.error(it->first, "trajectory: the subsystem has no axis '" + it->first.Scalar() + "'"); ok = false; }
+        if (known) continue;
+        std::vector<std::string> axis_names;
+        for (int a = 0; a < axes(); ++a) axis_names.push_back(out_.subsystem->axis_name(a));
+        in_.error(it->first, "trajectory: the subsystem has no axis '" + it->first.Scalar() + "'" +
+                                 yaml::did_you_mean(it->first.Scalar(), axis_names));
+        ok = false;
       }
       if (ok && !parts.empty()) {
         for (std::size_t a = 0; a < parts.size(); ++a)
@@ -358,7 +370,7 @@ class ScenarioLoader {
     auto rel = in_.text(path_node, "trajectory.path");
     if (!rel) return;
     if (rel->empty()) { in_.error(path_node, "trajectory.path is empty; name the CSV file"); return; }
-    const std::string path = resolve(out_.file, *rel);
+    const std::string path = resolve(in_, path_node, out_.file, *rel);
     if (!readable(path, path_node, "trajectory file")) return;
     if (!out_.subsystem) return;  // its axes name the columns; what is wrong with the plant is reported
     std::vector<std::string> names;
@@ -400,7 +412,7 @@ class ScenarioLoader {
     auto rel = in_.text(rules_node, "controller.rules");
     if (!rel) return;
     if (rel->empty()) { in_.error(rules_node, "controller.rules is empty; name the rule file"); return; }
-    const std::string path = resolve(out_.file, *rel);
+    const std::string path = resolve(in_, rules_node, out_.file, *rel);
     if (readable(path, rules_node, "rules file")) out_.rules = RuleBase::load_file(path, in_.diagnostics());
     if (auto cap = Reader::get(node, "max_firings")) {
       auto v = in_.integer(*cap, "controller.max_firings");

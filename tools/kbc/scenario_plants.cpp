@@ -1,5 +1,6 @@
 // The subsystems a scenario can name (see scenario_plants.hpp).
 #include "scenario_plants.hpp"
+#include "scenario.hpp"  // on_command_line
 
 #include <filesystem>
 
@@ -212,11 +213,14 @@ std::shared_ptr<const Subsystem> arm(Reader& in, const YAML::Node& plant, const 
       }
       return std::make_shared<TwoLinkArmServo>(*model, ct, sample_time, substeps, *q0, *noise);
     }
-    auto file = in.text(*Reader::get(plant, "model"), "plant.model");
+    const YAML::Node model_node = *Reader::get(plant, "model");
+    auto file = in.text(model_node, "plant.model");
     if (!file) return nullptr;
     const std::filesystem::path p(*file);
-    const std::string path =
-        p.is_absolute() ? *file : (std::filesystem::path(scenario_file).parent_path() / p).lexically_normal().string();
+    const bool from_file = !on_command_line(in.where(model_node));  // a --set path is the current directory's
+    const std::string path = p.is_absolute() || !from_file
+                                 ? *file
+                                 : (std::filesystem::path(scenario_file).parent_path() / p).lexically_normal().string();
 #ifdef KBC_HAVE_MUJOCO
     if (!std::filesystem::exists(path)) {
       in.diagnostics().missing_input({path, 0, 0}, "cannot open the MuJoCo model (from " + scenario_file + ")");
