@@ -197,3 +197,51 @@ TEST_CASE("kbc validate warns about a scenario name with a control character, wh
   REQUIRE(kbc::load_scenario(sine, {{"name", "\"quotes ' \\\" ` and ; are fine\""}}, plain));
   CHECK(plain.format().find("control character") == std::string::npos);
 }
+
+namespace {
+// A run of `steps` samples of one axis: Xd = sin, X = Xd + an error that peaks once, at k = peak.
+kbc::RunReport long_report(long steps, long peak) {
+  kbc::RunReport report = report_named("long", {"y"});
+  report.steps = steps;
+  kbc::AxisSeries& s = report.axes[0];
+  s = kbc::AxisSeries{};
+  s.name = "y";
+  for (long k = 0; k <= steps; ++k) {
+    const double xd = std::sin(0.1 * static_cast<double>(k));
+    s.desired.push_back(xd);
+    s.output.push_back(xd + (k == peak ? 5.0 : 1e-3));
+    s.baseline_output.push_back(0.9 * xd);
+    s.reference.push_back(xd);
+    s.augment.push_back(k == peak ? -7.0 : 0.1);
+    s.iterations.push_back(k == peak ? 60 : 3);
+  }
+  return report;
+}
+
+long data_rows(const std::string& csv) {
+  std::istringstream lines(csv);
+  std::string line;
+  long rows = 0;
+  while (std::getline(lines, line)) rows += !line.empty() && line[0] != '#';
+  return rows;
+}
+}  // namespace
+
+TEST_CASE("plot.csv of a long run has at most max_plot_rows rows per axis and keeps every excursion", "[plots]") {
+  const kbc::RunReport report = long_report(20000, 12345);
+  const std::string csv = kbc::plot_data_csv(report);
+  CHECK(data_rows(csv) <= kbc::max_plot_rows);
+  CHECK(data_rows(csv) >= kbc::max_plot_rows / 2);
+  // The one sample whose error is 5, whose augment is -7 and whose search took 60 iterations is in it.
+  CHECK(csv.find(",60,-7,5,") == std::string::npos);  // minimum row and maximum row, not one row with all
+  CHECK(csv.find(",60,0.1,5,") != std::string::npos);  // the maximum of its bucket: iterations, augment, error
+  CHECK(csv.find(",3,-7,") != std::string::npos);      // the minimum of its bucket: the augment's -7
+  // A short run, or a window of one: every sample, exactly.
+  CHECK(data_rows(kbc::plot_data_csv(long_report(500, 7))) == 500);
+  CHECK(data_rows(kbc::plot_data_csv(report, {12000, 12999})) == 1000);
+  const std::string script = kbc::gnuplot_script(report, {12000, 12999});
+  CHECK(script.find("set xrange [12000:12999]\n") != std::string::npos);
+  CHECK(script.find("set title 'tracking error |X - X_d| (log scale)'") != std::string::npos);
+  CHECK(script.find("set title 'augment c = X_r - X_d'") != std::string::npos);
+  CHECK(script.size() < 16384);
+}
