@@ -165,7 +165,14 @@ set_tests_properties("run: warnings and --strict on a capped rule base, the ship
 add_test(NAME "cli: option values are checked and reported at the option"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_option_values.sh $<TARGET_FILE:kbc_cli> ${PROJECT_SOURCE_DIR})
 add_test(NAME "cli: kbc --version" COMMAND kbc_cli --version)
-set_tests_properties("cli: kbc --version" PROPERTIES PASS_REGULAR_EXPRESSION "^kbc ${PROJECT_VERSION}\n$")
+set_tests_properties("cli: kbc --version" PROPERTIES PASS_REGULAR_EXPRESSION "^kbc ${PROJECT_VERSION}\ncommit [^\n]+\nbuild type [^\n]+\n$")
+# What a new user stumbled on (tests/cli/new_user.sh, one part each): --set paths, did-you-mean, the plots of a
+# long run, --version, explain --axis, the exit codes in --help.
+foreach(part paths did_you_mean plots version explain_axis exit_codes)
+  add_test(NAME "cli: new user: ${part}"
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/new_user.sh $<TARGET_FILE:kbc_cli> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/new-user/${part} ${CMAKE_COMMAND} ${part})
+endforeach()
 set(help_check [=[
 kbc=$1
 for cmd in "" $("$kbc" --help | sed -n '/^Subcommands:/,$p' | awk 'NR > 1 && NF { print $1 }'); do

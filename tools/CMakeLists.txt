@@ -53,6 +53,15 @@ target_sources(kbc_scenario PRIVATE kbc/atomic_write.cpp)  # every output file, 
 target_link_libraries(kbc_scenario PRIVATE Threads::Threads)
 target_sources(kbc_cli PRIVATE kbc/cmd_sweep.cpp)
 target_compile_definitions(kbc_cli PRIVATE KBC_VERSION="${PROJECT_VERSION}")  # kbc --version
+# kbc --version also gives the commit (tools/kbc/version.cmake, rerun at every build) and the build type.
+set(KBC_GIT_COMMIT "" CACHE STRING "The commit kbc --version reports when the source is not a git checkout (a tarball)")
+add_custom_target(kbc_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/kbc_git_commit.cpp
+          "-DCOMMIT_FALLBACK=${KBC_GIT_COMMIT}" -P ${CMAKE_CURRENT_SOURCE_DIR}/kbc/version.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/kbc_git_commit.cpp VERBATIM)
+target_sources(kbc_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/kbc_git_commit.cpp)
+add_dependencies(kbc_cli kbc_git_commit)
+target_compile_definitions(kbc_cli PRIVATE "KBC_BUILD_TYPE=\"$<CONFIG>\"")
 # The allocation hook (replaced operator new and malloc, alloc_counter.hpp): an object library, so that a
 # program that links it always gets the replacement, whatever it references. The kbc executable and the test
 # binary link it; run_bench counts with it.

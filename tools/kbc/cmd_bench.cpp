@@ -65,7 +65,9 @@ void add_bench_command(CLI::App& app, int& exit_code) {
       "  kbc bench scenarios/paper_linear_sine.yaml --axes 8 --no-runner\n"
       "  kbc bench scenarios/paper_linear_sine.yaml --irrelevant 100 --no-runner\n"
       "  kbc bench scenarios/paper_linear_step.yaml --check\n"
-      "  kbc bench scenarios/paper_linear_sine.yaml --set predictor.type=oracle --steps 1000000 --realtime --no-runner");
+      "  kbc bench scenarios/paper_linear_sine.yaml --set predictor.type=oracle --steps 1000000 --realtime --no-runner\n"
+      "Exit codes: 0 ok, 1 --check failed, 64 usage, 65 an invalid scenario or rule file (also a --dump that\n"
+      "cannot be written), 66 a file is missing, 70 internal error");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
   cmd->add_option("--set", args->sets, "Override a scenario key: KEY.PATH=VALUE (repeatable)");
   cmd->add_option("--steps", args->steps, "Number of samples (overrides the scenario's steps)")

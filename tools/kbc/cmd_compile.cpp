@@ -15,7 +15,7 @@ void add_compile_command(CLI::App& app, int& exit_code) {
   cmd->footer("Examples:\n  kbc compile rules/paper.yaml -o paper_rules.cpp --symbol paper_rules\n"
               "Link the file with kbc::kbc, declare `extern const kbc::CompiledRuleBase paper_rules;` and add\n"
               "&paper_rules to EngineOptions::compiled. Exit codes: 0 written, 64 bad symbol, 65 invalid rules,\n"
-              "66 missing rules, 73 cannot create OUT, 74 an I/O error writing OUT");
+              "66 missing rules, 70 internal error, 73 cannot create OUT, 74 an I/O error writing OUT");
   cmd->add_option("rules", args->rules, "Rule file")->required();
   cmd->add_option("-o,--out", args->out, "C++ file to write")->required();
   cmd->add_option("--symbol", args->symbol, "Name of the kbc::CompiledRuleBase it defines")->capture_default_str();

@@ -5,6 +5,7 @@
 #include "commands.hpp"
 #include "explain.hpp"
 #include "runner.hpp"
+#include "yaml/yaml_reader.hpp"
 
 namespace kbc::cli {
 
@@ -28,15 +29,25 @@ int explain(const ExplainArgs& args) {
   ExplainRequest request;
   request.step = args.step;
   request.axis = -1;
-  for (int a = 0; a < scenario->subsystem->axes(); ++a)
-    if (scenario->subsystem->axis_name(a) == args.axis || std::to_string(a) == args.axis) request.axis = a;
+  std::vector<std::string> axis_names;
+  for (int a = 0; a < scenario->subsystem->axes(); ++a) {
+    axis_names.push_back(scenario->subsystem->axis_name(a));
+    if (axis_names.back() == args.axis || std::to_string(a) == args.axis) request.axis = a;
+  }
   if (request.axis < 0) {
-    std::cerr << "kbc explain: no axis '" << args.axis << "'\n";
+    std::string valid;
+    for (std::size_t a = 0; a < axis_names.size(); ++a)
+      valid += (a ? ", " : "") + axis_names[a] + " (" + std::to_string(a) + ")";
+    std::cerr << "kbc explain: --axis: the scenario has no axis '" << args.axis << "'"
+              << yaml::did_you_mean(args.axis, axis_names) << "; its axes: " << valid << "\n";
     return exit_usage;
   }
   if (!args.why_not.empty()) {
     if (!scenario->rules->find_rule(args.why_not)) {
-      std::cerr << "kbc explain: the rule base has no rule '" << args.why_not << "'\n";
+      std::vector<std::string> rule_names;
+      for (const auto& rule : scenario->rules->rules) rule_names.push_back(rule.name);
+      std::cerr << "kbc explain: --why-not: the rule base has no rule '" << args.why_not << "'"
+                << yaml::did_you_mean(args.why_not, rule_names) << "\n";
       return exit_usage;
     }
     request.why_not = args.why_not;
@@ -61,7 +72,9 @@ void add_explain_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("explain", "Explain one sample: the firings, proofs and values, or why a rule did not fire");
   cmd->footer("Examples:\n  kbc explain scenarios/paper_linear_sine.yaml --step 150\n"
               "  kbc explain scenarios/paper_linear_sine.yaml --step 150 --why-not timeout\n"
-              "  kbc explain scenarios/paper_linear_sine.yaml --step 150 --set controller.parameters.learn_start=1");
+              "  kbc explain scenarios/paper_linear_sine.yaml --step 150 --set controller.parameters.learn_start=1\n"
+              "Exit codes: 0 ok, 64 usage (also a --step, --axis or --why-not the scenario does not have), 65 an\n"
+              "invalid scenario, rule or trajectory file, 66 a file is missing, 70 internal error");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
   cmd->add_option("--step", args->step, "The sample k to explain")->required();
   cmd->add_option("--axis", args->axis, "Axis name or index (default 0)");

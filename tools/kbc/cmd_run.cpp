@@ -23,18 +23,37 @@ namespace kbc::cli {
 namespace {
 
 struct RunArgs {
-  std::string scenario, out_dir, format = "text", save_learned, load_learned;
+  std::string scenario, out_dir, format = "text", save_learned, load_learned, window;
   std::vector<std::string> sets;
   long steps = 0;
   bool watch = false, strict = false;
   double pace = 0;  // seconds per sample; 0: as fast as it goes
 };
 
+// --window K0:K1 (whole numbers, K0 < K1), checked by CLI11 before anything runs; its end against the
+// scenario's steps once they are known.
+std::optional<PlotWindow> parse_window(const std::string& text) {
+  const auto colon = text.find(':');
+  if (colon == std::string::npos) return std::nullopt;
+  PlotWindow w;
+  for (auto [part, target] : {std::pair{text.substr(0, colon), &w.first}, std::pair{text.substr(colon + 1), &w.last}}) {
+    if (part.empty() || part.size() > 12 || part.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+    *target = std::stol(part);
+  }
+  if (w.first >= w.last) return std::nullopt;
+  return w;
+}
+
 int run(const RunArgs& args) {
   Diagnostics diagnostics;
   int failed = exit_ok;
   auto scenario = load_command_scenario(args.scenario, args.sets, args.steps, "run", diagnostics, failed);
   if (!scenario) return failed;
+  const PlotWindow window = args.window.empty() ? PlotWindow{} : *parse_window(args.window);
+  if (window.last >= scenario->steps) {
+    std::cerr << "kbc run: --window " << args.window << ": the run's samples are 0 to " << scenario->steps - 1 << "\n";
+    return exit_usage;
+  }
   std::cerr << diagnostics.format();  // warnings
   spdlog::info("scenario {}: {} steps, rule base {}", scenario->name, scenario->steps, scenario->rules->source_file);
   RunOptions options;
@@ -93,7 +112,7 @@ int run(const RunArgs& args) {
     }
     spdlog::info("wrote {}/summary.json and {}/trace.csv", args.out_dir, args.out_dir);
     // DIR/plot.gp and, with gnuplot, the figures; only the script's write can fail the run
-    const PlotOutcome plots = write_plots(args.out_dir, *report, trace.file, std::cerr);
+    const PlotOutcome plots = write_plots(args.out_dir, *report, trace.file, std::cerr, window);
     if (plots.error.code != 0) {
       std::cerr << plots.error.message << "\n";
       return plots.error.code;
@@ -112,6 +131,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
               "  kbc run scenarios/paper_linear_sine_learned.yaml --save-learned out/sine.learned.yaml\n"
               "  kbc run scenarios/paper_linear_sine_learned.yaml --load-learned out/sine.learned.yaml\n"
               "  kbc run scenarios/paper_linear_noise.yaml --out out/noise --format json\n"
+              "  kbc run scenarios/paper_linear_sine.yaml --steps 20000 --out out/long --window 19000:19999\n"
               "  kbc run scenarios/paper_linear_ramp.yaml --set controller.parameters.eps=0.001 --steps 2000\n"
               "  kbc run scenarios/paper_linear_sine.yaml --strict\n"
               "Each abnormal kind of the run (a detected fault, the firing cap or time budget hit, Xd passed through\n"
@@ -121,11 +141,20 @@ void add_run_command(CLI::App& app, int& exit_code) {
               "Exit codes: 0 ok; 1 --strict and the run warned, or the plant's output was not finite during the\n"
               "controlled run (a fault: the run stopped there, the summary says where); 64 usage; 65 invalid scenario,\n"
               "trajectory, rules or learned file (also a plant whose servo alone overflows); 66 a file is missing;\n"
-              "73 an output (--out, --save-learned) cannot be created; 74 an I/O error writing it. Each output is\n"
-              "written whole or not at all.");
+              "70 internal error; 73 an output (--out, --save-learned) cannot be created; 74 an I/O error writing it.\n"
+              "Each output is written whole or not at all.");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
-  cmd->add_option("--out", args->out_dir, "Write summary.json, trace.csv and the plots (plot.gp, <axis>.svg/.png) into this directory");
-  cmd->add_option("--set", args->sets, "Override a scenario key: KEY.PATH=VALUE (repeatable)");
+  cmd->add_option("--out", args->out_dir,
+                  "Write summary.json, trace.csv and the plots (plot.csv, plot.gp, <axis>.svg/.png) into this directory");
+  cmd->add_option("--window", args->window, "Plot only the samples K0 to K1 (with --out; the trace keeps them all)")
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            return parse_window(text) ? std::string() : "must be K0:K1, whole numbers with K0 < K1, got '" + text + "'";
+          },
+          "K0:K1", "WINDOW"));
+  cmd->add_option("--set", args->sets,
+                  "Override a scenario key: KEY.PATH=VALUE (repeatable; a file named in VALUE is relative to the current "
+                  "directory, one in the scenario to the scenario file)");
   cmd->add_option("--steps", args->steps, "Number of samples (overrides the scenario's steps)")
       ->check(steps_value());
   cmd->add_flag("--strict", args->strict,

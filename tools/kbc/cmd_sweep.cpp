@@ -13,6 +13,7 @@
 #include "atomic_write.hpp"
 #include "commands.hpp"
 #include "sweep.hpp"
+#include "yaml/yaml_reader.hpp"
 
 namespace kbc::cli {
 
@@ -94,18 +95,28 @@ int sweep(const SweepArgs& args) {
   // Each value on its own, before anything runs: a misspelt key or an out-of-range value fails fast. (A
   // combination that is invalid only together, such as a0 >= b0, is reported by its point in the table.)
   int invalid = exit_ok;
-  for (const auto& axis : grid)
+  for (const auto& axis : grid) {
+    bool hinted = false;
     for (const auto& value : axis.values) {
       std::vector<Override> one = *overrides;
       one.push_back(grid_override(axis, value));
       Diagnostics d;
       if (load_scenario(args.scenario, one, d)) continue;
       std::cerr << d.format();
+      // A NAME with no '.' that is no parameter was read as a scenario key: say which parameter it resembles.
+      const std::string hint = axis.path.find('.') == std::string::npos
+                                   ? yaml::did_you_mean(axis.name, yaml::names_of(base->rules->parameters))
+                                   : std::string();
+      if (!hint.empty() && !hinted)
+        std::cerr << "--grid " << axis.name << ": error: the rule base has no parameter '" << axis.name << "'" << hint
+                  << "\n";
+      hinted = true;
       const int code = d.failure() == LoadFailure::missing ? exit_missing
                        : only_command_line_errors(d)      ? exit_usage
                                                           : exit_invalid;
       if (invalid == exit_ok || code == exit_missing || (code == exit_invalid && invalid == exit_usage)) invalid = code;
     }
+  }
   if (invalid != exit_ok) return invalid;
 
   SweepOptions options;
@@ -183,7 +194,8 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
       "iterations per sample. A grid has at most 100000 points. A point whose run went wrong (as kbc run warns:\n"
       "a fault, the firing cap, ...) gets `kbc: warning: point N (...)` lines on stderr.\n"
       "Exit codes: 0 ok, 64 usage (also a --grid or --set value the scenario refuses), 65 a point's scenario\n"
-      "file is invalid, 66 a file is missing, 73 an output cannot be created, 74 an I/O error writing it");
+      "file is invalid, 66 a file is missing, 70 internal error (also a point that failed inside kbc), 73 an output\n"
+      "cannot be created, 74 an I/O error writing it");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
   cmd->add_option("--grid", args->grids, "NAME=start:stop:step or NAME=v1,v2,... (repeatable; the cartesian product)")
       ->required()

@@ -87,7 +87,8 @@ void add_validate_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("validate", "Check rule bases and scenarios without running them");
   cmd->footer("Examples:\n  kbc validate rules/paper.yaml\n  kbc validate scenarios/*.yaml\n"
               "  kbc validate scenarios/paper_linear_sine_learned.yaml --learned out/sine.learned.yaml\n"
-              "Exit codes: 0 all valid, 64 --learned with a rule file, 65 a file is invalid, 66 a file is missing");
+              "Exit codes: 0 all valid, 1 a rule moves the augment the wrong way (the certification above), 64 usage (also\n"
+              "--learned with a rule file), 65 a file is invalid, 66 a file is missing, 70 internal error");
   cmd->add_option("files", *files, "Rule or scenario files")->required();
   cmd->add_option("--learned", *learned, "Also check this learned file (kbc run --load-learned) against each scenario");
   cmd->callback([files, learned, &exit_code] { exit_code = validate(*files, *learned); });

@@ -12,6 +12,11 @@
 #ifndef KBC_VERSION
 #define KBC_VERSION "0.1.0"
 #endif
+#ifndef KBC_BUILD_TYPE
+#define KBC_BUILD_TYPE ""
+#endif
+
+extern const char* const kbc_git_commit;  // kbc_git_commit.cpp, written at build time by tools/kbc/version.cmake
 
 namespace {
 // CLI11 prints the footer last; kbc's footers hold the examples, so every help leads with them:
@@ -35,7 +40,9 @@ int main(int argc, char** argv) {
   std::signal(SIGXFSZ, SIG_IGN);  // a file over the size limit: the write fails (EFBIG, exit 74), kbc is not killed
   CLI::App app{"kbc: hierarchical knowledge-based control (a rule engine that modifies a servo's reference)"};
   app.formatter(std::make_shared<ExamplesFirst>());  // before the subcommands, which inherit it
-  app.set_version_flag("--version", std::string("kbc ") + KBC_VERSION);
+  const std::string build_type = *KBC_BUILD_TYPE ? KBC_BUILD_TYPE : "none";
+  app.set_version_flag("--version", std::string("kbc ") + KBC_VERSION + "\ncommit " + kbc_git_commit +
+                                        "\nbuild type " + build_type);
   app.require_subcommand(1);
   app.footer(
       "Examples:\n"
@@ -46,8 +53,16 @@ int main(int argc, char** argv) {
       "  kbc test tests/rules/*.yaml\n"
       "  kbc explain scenarios/paper_linear_sine.yaml --step 150 --why-not increase\n"
       "  kbc sweep scenarios/paper_linear_sine.yaml --grid K=0.3:0.9:0.1 --grid eps=0.001,0.01 --out out/sweep\n"
-      "Exit codes: 0 ok, 1 check failed, 64 usage, 65 invalid file, 66 missing file, 70 internal error,\n"
-      "73 an output cannot be created, 74 an I/O error writing an output");
+      "Exit codes (every subcommand; its --help says which it uses):\n"
+      "   0  ok\n"
+      "   1  a check or a rule test failed (kbc test, validate's certification, bench --check, run --strict,\n"
+      "      a plant output that was not finite)\n"
+      "  64  usage: a wrong option or option value (--set, --grid, --steps, --axis, ...)\n"
+      "  65  an invalid rule, scenario, trajectory, learned or rule test file\n"
+      "  66  an input file is missing or unreadable\n"
+      "  70  internal error (a bug in kbc: please report it)\n"
+      "  73  an output (--out, --save-learned, -o) cannot be created\n"
+      "  74  an I/O error writing an output (a full disk, a closed standard output)");
   std::string log_level = "warn";
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}))
