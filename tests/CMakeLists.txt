@@ -1,17 +1,40 @@
 find_package(Catch2 2.13 CONFIG REQUIRED)
 include(Catch)
 
-# Unit tests: every tests/unit/*.cpp joins one Catch2 binary; each TEST_CASE becomes a CTest test.
-file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
-add_executable(kbc_tests test_main.cpp ${unit_sources})
-target_link_libraries(kbc_tests PRIVATE kbc_scenario kbc_yaml_internal Catch2::Catch2 kbc_warnings)
-# alloc_counter.hpp: the allocation hook the kbc binary has too (tools/alloc_counter).
-target_link_libraries(kbc_tests PRIVATE kbc_alloc_counter)
-target_compile_definitions(kbc_tests PRIVATE KBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# Compiled code for test_compiled.cpp: random expressions and random rule bases generated as C++ at build time
-# (tests/compiled/), which the test draws again from the same seeds and holds to the interpreter.
+# Catch2 tests, one binary per layer: tests/LAYER/*.cpp becomes kbc_LAYER_tests, each TEST_CASE a CTest
+# test "LAYER: NAME". A layer's binary links only that layer and the ones below it, so the engine's tests
+# build without the predictors, plants, scenario runner or CLI (-DKBC_BUILD_CLI=OFF builds them alone).
+# tests/support holds the fixtures and Catch2's main that the layers share.
+add_library(kbc_test_main OBJECT support/test_main.cpp)
+target_link_libraries(kbc_test_main PUBLIC Catch2::Catch2)
+# The allocation hook (replaced operator new and malloc): an object library, so that a program that links it
+# always gets the replacement. The CLI defines it when it is built; the tests need it without the CLI too.
+if(NOT TARGET kbc_alloc_counter)
+  add_library(kbc_alloc_counter OBJECT ${PROJECT_SOURCE_DIR}/tools/alloc_counter/alloc_counter.cpp)
+  target_include_directories(kbc_alloc_counter PUBLIC ${PROJECT_SOURCE_DIR}/tools/alloc_counter)
+endif()
+function(kbc_layer_tests layer)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
+  add_executable(kbc_${layer}_tests ${sources})
+  target_link_libraries(kbc_${layer}_tests PRIVATE kbc_test_main kbc_alloc_counter Catch2::Catch2 kbc_warnings ${ARGN})
+  target_include_directories(kbc_${layer}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_compile_definitions(kbc_${layer}_tests PRIVATE KBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  catch_discover_tests(kbc_${layer}_tests TEST_PREFIX "${layer}: " PROPERTIES TIMEOUT 120)
+endfunction()
+kbc_layer_tests(engine kbc_engine kbc_yaml_internal)
+kbc_layer_tests(plants kbc_plants)
+if(TARGET kbc_plants_mujoco)
+  target_link_libraries(kbc_plants_tests PRIVATE kbc_plants_mujoco)
+endif()
+kbc_layer_tests(predictors kbc_predictors kbc_plants)
+if(NOT TARGET kbc_scenario)  # the scenario layer and everything above it are built with the CLI
+  return()
+endif()
+kbc_layer_tests(sim kbc_scenario kbc_yaml_internal)
+# Compiled code for sim/test_compiled.cpp: random expressions and random rule bases generated as C++ at build
+# time (tests/compiled/), which the test draws again from the same seeds and holds to the interpreter.
 add_executable(kbc_make_compiled_tests compiled/make_compiled_tests.cpp)
-target_include_directories(kbc_make_compiled_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit ${CMAKE_CURRENT_SOURCE_DIR}/compiled)
+target_include_directories(kbc_make_compiled_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support ${CMAKE_CURRENT_SOURCE_DIR}/compiled)
 target_link_libraries(kbc_make_compiled_tests PRIVATE kbc_engine kbc_warnings)
 set(test_compiled_dir ${CMAKE_CURRENT_BINARY_DIR}/compiled)
 file(MAKE_DIRECTORY ${test_compiled_dir})
@@ -21,9 +44,16 @@ add_custom_command(OUTPUT ${test_compiled_dir}/expressions.cpp ${test_compiled_d
 add_library(kbc_test_compiled STATIC ${test_compiled_dir}/expressions.cpp ${test_compiled_dir}/random_rules.cpp)
 target_link_libraries(kbc_test_compiled PUBLIC kbc_engine)
 target_compile_options(kbc_test_compiled PRIVATE -ffp-contract=off)
-target_link_libraries(kbc_tests PRIVATE kbc_test_compiled)
-target_include_directories(kbc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/compiled)
-catch_discover_tests(kbc_tests TEST_PREFIX "unit: " PROPERTIES TIMEOUT 120)
+target_link_libraries(kbc_sim_tests PRIVATE kbc_test_compiled)
+target_include_directories(kbc_sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/compiled)
+kbc_layer_tests(cli kbc_scenario)
+# Counts, not times, of kbc bench (tests/bench/test_counts.cpp): see the ctests at the end.
+kbc_layer_tests(bench kbc_bench)
+file(GLOB unsorted_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+if(unsorted_tests)  # a branch that still adds tests under tests/unit: built until they move to their layer
+  kbc_layer_tests(unit kbc_scenario kbc_bench kbc_yaml_internal kbc_test_compiled)
+  target_include_directories(kbc_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/compiled)
+endif()
 
 # Every scenario runs end to end through the CLI; and gives the same trace and summary with the direct
 # groups (engine_direct.cpp) as with every group through the agenda, and with the shipped compiled rules
@@ -185,7 +215,6 @@ add_subdirectory(bad)
 # Counts, not times (tools/kbc/bench*.cpp): after warm-up the control step allocates nothing, its
 # firings and iterations stay within their bounds and equal a hand-written search's, on the paper's
 # scenarios, with several axes and with rules that never match; and the check can fail.
-target_link_libraries(kbc_tests PRIVATE kbc_bench)
 foreach(name paper_linear_sine paper_linear_step paper_linear_ramp paper_linear_parabola paper_linear_noise
         paper_linear_slow_K paper_robot_accurate_sine paper_robot_inaccurate_step)
   set(steps 2000)

@@ -1,4 +1,4 @@
-// Writes the compiled code that tests/unit/test_compiled.cpp holds to the interpreter, into OUT_DIR:
+// Writes the compiled code that tests/sim/test_compiled.cpp holds to the interpreter, into OUT_DIR:
 //   expressions.cpp   4000 random expressions and the fixed ones (random_expressions.hpp) compiled, with their texts;
 //   random_rules.cpp  the random rule bases of seeds 1..random_seeds + shared_seeds and the fixed ones (random_rule_base.hpp).
 // The test draws the same expressions and rule bases from the same seeds and finds these by fingerprint.
@@ -78,7 +78,7 @@ std::string random_rules() {
   const std::string random = compiled_table(drawn, "kbc_test_random_", 1, "kbc_test_random_rules");
   const std::string fixed = compiled_table(kbc_test::fixed_rule_bases(), "kbc_test_fixed_", 0, "kbc_test_fixed_rules");
   if (random.empty() || fixed.empty()) return {};
-  return "// The random rule bases of tests/unit/random_rule_base.hpp, compiled.\n" + random + fixed;
+  return "// The random rule bases of tests/support/random_rule_base.hpp, compiled.\n" + random + fixed;
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// What tests/compiled/make_compiled_tests.cpp compiles and tests/unit/test_compiled.cpp draws again.
+// What tests/compiled/make_compiled_tests.cpp compiles and tests/sim/test_compiled.cpp draws again.
 #pragma once
 
 #include <cstdint>

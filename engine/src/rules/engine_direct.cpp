@@ -16,7 +16,7 @@
 // else), and is then done once by settle(): the same agenda the firings one by one would have left,
 // because what settle() adds for a changed fact depends only on the facts and parameters then, except
 // for refraction, which direct_flush() restores by removing the activations that have fired since
-// their fact last changed. tests/unit/test_direct_groups.cpp compares both ways on random rule bases.
+// their fact last changed. tests/engine/test_direct_groups.cpp compares both ways on random rule bases.
 // The exception is an agenda that overflows (capacity_exceeded): the flush briefly holds the fired
 // activations it then removes, the firings one by one hold others, so the two may lose different ones.
 #include <algorithm>

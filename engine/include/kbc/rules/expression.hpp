@@ -121,7 +121,7 @@ inline constexpr int max_expression_stack = 64;
 
 double evaluate(const Expression& expression, const EvalContext& context) noexcept;
 // The plain stack machine over `code`, the definition evaluate() must match bit for bit
-// (tests/unit/test_expression_fused.cpp); also what evaluate() runs for an Expression built by hand.
+// (tests/engine/test_expression_fused.cpp); also what evaluate() runs for an Expression built by hand.
 double evaluate_reference(const Expression& expression, const EvalContext& context) noexcept;
 
 // How names in an expression resolve; supplied by the rule compiler.
