@@ -30,6 +30,12 @@ paths)
   expect 0 "" run "$sine" --steps 20 --set controller.rules=mine.yaml
   expect 0 "" run "$sine" --steps 20 --set "trajectory={type: csv, path: steps.csv}"
   expect 0 "" explain "$sine" --step 3 --set controller.rules=./mine.yaml
+  # plant.model, where kbc has MuJoCo: the user's copy of the model.
+  mujoco="$source/scenarios/paper_robot_mujoco_sine.yaml"
+  if "$kbc" validate "$mujoco" >/dev/null 2>&1; then
+    cp "$source/plants/models/two_link_arm.xml" arm.xml || exit 1
+    expect 0 "" run "$mujoco" --steps 5 --set plant.model=arm.xml
+  fi
   # Missing: reported as the user wrote it, at the option (66).
   expect 66 "--set controller.rules=nope.yaml: error: cannot open rules file 'nope.yaml': no such file" \
     run "$sine" --steps 20 --set controller.rules=nope.yaml
