@@ -58,9 +58,11 @@ class Replicated final : public Subsystem {
 
 // The oracle on replicated axes: a prediction for an axis steps only the copy that axis belongs to,
 // so that its cost does not grow with the number of axes (the copies are independent).
-class ReplicatedOracleState final : public PredictorState {
+class ReplicatedOracleState final : public PredictorState, public PlantObserver {
  public:
   const ReplicatedState* truth = nullptr;
+  void track(const SubsystemState* state) override { truth = static_cast<const ReplicatedState*>(state); }
+  PlantObserver* plant_observer() noexcept override { return this; }
   std::vector<std::unique_ptr<SubsystemState>> scratch;
   std::vector<double> nominal, references, outputs;
 };
@@ -121,8 +123,7 @@ ReplicatedLoop replicate(const Scenario& scenario, int axes) {
 }
 
 void track(PredictorState& state, const SubsystemState* truth) {
-  if (auto* o = dynamic_cast<OracleState*>(&state)) o->track(truth);
-  if (auto* r = dynamic_cast<ReplicatedOracleState*>(&state)) r->truth = static_cast<const ReplicatedState*>(truth);
+  if (PlantObserver* observer = state.plant_observer()) observer->track(truth);
 }
 
 }  // namespace kbc::bench

@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cmath>
 
-#include "kbc/predictors/oracle.hpp"
 #include "recovery.hpp"
 #include <stdexcept>
 
@@ -133,7 +132,7 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
 
   // Controlled: Xr = Xd + c from the knowledge-based controller.
   auto state = plant.make_state();
-  if (auto* oracle = dynamic_cast<OracleState*>(&controller->predictor_state())) oracle->track(state.get());
+  if (PlantObserver* observer = controller->predictor_state().plant_observer()) observer->track(state.get());
   long iteration_sum = 0, firing_sum = 0, prediction_sum = 0;
   for (long k = 0; k <= steps; ++k) {
     plant.output(*state, y.data());

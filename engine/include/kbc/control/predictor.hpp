@@ -13,9 +13,22 @@
 
 namespace kbc {
 
+class SubsystemState;
+
+// What a predictor may watch of the run besides the measurements it is given: the true subsystem's state,
+// which whoever steps the subsystem hands over once (the oracle predicts from a copy of it). The state must
+// outlive the controller's use of it.
+class PlantObserver {
+ public:
+  virtual ~PlantObserver() = default;
+  virtual void track(const SubsystemState* true_state) = 0;
+};
+
 class PredictorState {
  public:
   virtual ~PredictorState() = default;
+  // The observer this state offers, or nullptr: most predictors need only the measurements.
+  virtual PlantObserver* plant_observer() noexcept { return nullptr; }
 };
 
 class Predictor {

@@ -3,8 +3,9 @@
 // to measure the limit of the search under the same bounds. With output noise it also knows the
 // future disturbance (the copy includes the noise generator).
 // Use: after Controller::create, the code that steps the true subsystem state calls
-//   static_cast<OracleState&>(controller.predictor_state()).track(&true_state);
-// (the scenario runner does); the state must outlive the controller's use of it.
+//   controller.predictor_state().plant_observer()->track(&true_state);
+// (the scenario runner does, for any predictor that offers an observer); the state must outlive the
+// controller's use of it.
 #pragma once
 
 #include <vector>
@@ -14,7 +15,7 @@
 
 namespace kbc {
 
-class OracleState final : public PredictorState {
+class OracleState final : public PredictorState, public PlantObserver {
  public:
   const SubsystemState* truth = nullptr;  // set by whoever runs the subsystem: track()
   std::unique_ptr<SubsystemState> scratch;
@@ -23,7 +24,8 @@ class OracleState final : public PredictorState {
   std::unique_ptr<SubsystemState> servo;
   bool servo_started = false;
   std::vector<double> servo_outputs;
-  void track(const SubsystemState* true_state) { truth = true_state; }
+  void track(const SubsystemState* true_state) override { truth = true_state; }
+  PlantObserver* plant_observer() noexcept override { return this; }
 };
 
 class OraclePredictor final : public Predictor {
