@@ -86,13 +86,14 @@ if(KBC_BUILD_TESTS)
 endif()
 
 # Install: the libraries, their public headers, the CLI, the paper's rule base, and a CMake package so that a
-# host writes find_package(kbc CONFIG REQUIRED) + target_link_libraries(app PRIVATE kbc::kbc).
+# host writes find_package(kbc CONFIG REQUIRED) + target_link_libraries(app PRIVATE kbc::kbc) (or kbc::sim, the
+# scenario runner).
 # tests/host is such a host, built against a fresh install by the test suite.
 if(KBC_INSTALL)
   set(KBC_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/kbc)
   set(KBC_INSTALL_RULESDIR ${CMAKE_INSTALL_DATADIR}/kbc/rules)
   set(KBC_INSTALL_BINDIR ${CMAKE_INSTALL_BINDIR})
-  install(TARGETS kbc_engine kbc_plants kbc_predictors kbc EXPORT kbcTargets
+  install(TARGETS kbc_engine kbc_plants kbc_predictors kbc_sim kbc EXPORT kbcTargets
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
           RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   install(DIRECTORY engine/include/ predictors/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -4,8 +4,8 @@ include(Catch)
 # Unit tests: every tests/unit/*.cpp joins one Catch2 binary; each TEST_CASE becomes a CTest test.
 file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(kbc_tests test_main.cpp ${unit_sources})
-target_link_libraries(kbc_tests PRIVATE kbc_scenario kbc_yaml_internal Catch2::Catch2 kbc_warnings)
-# alloc_counter.hpp: the allocation hook the kbc binary has too (tools/alloc_counter).
+target_link_libraries(kbc_tests PRIVATE kbc_sim kbc_cli_support kbc_yaml_internal Catch2::Catch2 kbc_warnings)
+# alloc_counter.hpp: the allocation hook the kbc binary has too (tools/bench/alloc_counter).
 target_link_libraries(kbc_tests PRIVATE kbc_alloc_counter)
 target_compile_definitions(kbc_tests PRIVATE KBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Compiled code for test_compiled.cpp: random expressions and random rule bases generated as C++ at build time
@@ -182,7 +182,7 @@ add_test(NAME "cli: kbc --help and every subcommand's help lead with examples"
 # The bad-input corpus: every file is refused with the documented exit code and FILE:LINE:COL lines.
 add_subdirectory(bad)
 
-# Counts, not times (tools/kbc/bench*.cpp): after warm-up the control step allocates nothing, its
+# Counts, not times (tools/bench/src/bench*.cpp): after warm-up the control step allocates nothing, its
 # firings and iterations stay within their bounds and equal a hand-written search's, on the paper's
 # scenarios, with several axes and with rules that never match; and the check can fail.
 target_link_libraries(kbc_tests PRIVATE kbc_bench)

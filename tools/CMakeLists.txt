@@ -2,10 +2,11 @@ find_package(CLI11 2.1 CONFIG REQUIRED)
 find_package(nlohmann_json 3.10 CONFIG REQUIRED)
 
 # Compiled rule bases (kbc/rules/compiled.hpp): every rules/*.yaml generated as C++ at build time by
-# kbc_compile_rules and linked into the scenario layer, which offers them to each engine it creates (the
-# engine runs one only for a rule base with the same fingerprint; an edited file is interpreted).
-add_executable(kbc_compile_rules kbc/compile_main.cpp kbc/compile_rules.cpp kbc/atomic_write.cpp)
-target_link_libraries(kbc_compile_rules PRIVATE kbc_engine kbc_warnings)
+# kbc_compile_rules and linked into the kbc program, which registers them with kbc::sim
+# (register_compiled_rules) so that each engine a scenario creates is offered them (the engine runs one only
+# for a rule base with the same fingerprint; an edited file is interpreted).
+add_executable(kbc_compile_rules kbc/compile_main.cpp kbc/compile_rules.cpp)
+target_link_libraries(kbc_compile_rules PRIVATE kbc_sim kbc_warnings)
 file(GLOB KBC_SHIPPED_RULES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/rules/*.yaml)
 set(KBC_COMPILED_DIR ${CMAKE_CURRENT_BINARY_DIR}/compiled_rules)
 file(MAKE_DIRECTORY ${KBC_COMPILED_DIR})
@@ -34,36 +35,25 @@ target_include_directories(kbc_shipped_rules PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_link_libraries(kbc_shipped_rules PUBLIC kbc_engine)
 target_compile_options(kbc_shipped_rules PRIVATE -ffp-contract=off)  # the interpreter's arithmetic, bit for bit
 
-# The scenario layer (loader, trajectories, runner, reports): used by the CLI and the tests.
-add_library(kbc_scenario STATIC kbc/scenario.cpp kbc/trajectory.cpp kbc/trajectory_segments.cpp kbc/runner.cpp kbc/series_memory.cpp kbc/report.cpp kbc/rule_test.cpp kbc/explain.cpp kbc/learned.cpp kbc/scenario_plants.cpp kbc/faults.cpp kbc/watch.cpp kbc/certify.cpp)
-target_sources(kbc_scenario PRIVATE kbc/recovery.cpp kbc/run_checks.cpp)  # recovery after a fault; a run's warnings
-target_sources(kbc_scenario PRIVATE kbc/loop_check.cpp)  # what validate tells of a known loop
-target_include_directories(kbc_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/kbc)
-target_link_libraries(kbc_scenario PUBLIC kbc::kbc kbc_shipped_rules PRIVATE kbc_yaml_internal nlohmann_json::nlohmann_json kbc_warnings)
+# What the kbc program adds to kbc::sim: kbc run --out's figures (gnuplot) and the watching of rule and learned
+# files for reload (kbc run --watch); the tests link it too. The product (scenarios, the run loop, reports,
+# sweep, explain, rule tests) is kbc::sim (engine/src/sim).
+add_library(kbc_cli_support STATIC kbc/plots.cpp kbc/watch.cpp)
+target_include_directories(kbc_cli_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/kbc)
+target_link_libraries(kbc_cli_support PUBLIC kbc_sim kbc::kbc kbc_shipped_rules PRIVATE kbc_warnings)
+if(TARGET kbc_plants_mujoco)
+  target_link_libraries(kbc_cli_support PUBLIC kbc_sim_mujoco)  # plant type 'mujoco' (use_mujoco_arm)
+endif()
 
 add_executable(kbc_cli kbc/main.cpp kbc/cli_common.cpp kbc/cmd_run.cpp kbc/cmd_validate.cpp kbc/cmd_test.cpp
   kbc/cmd_explain.cpp kbc/cmd_compile.cpp kbc/compile_rules.cpp)
 set_target_properties(kbc_cli PROPERTIES OUTPUT_NAME kbc)
-target_link_libraries(kbc_cli PRIVATE kbc_scenario kbc_yaml_internal CLI11::CLI11 spdlog::spdlog kbc_warnings)
-
-# kbc run --out's figures (gnuplot) and kbc sweep's parameter grid (threads).
-find_package(Threads REQUIRED)
-target_sources(kbc_scenario PRIVATE kbc/plots.cpp kbc/sweep.cpp)
-target_sources(kbc_scenario PRIVATE kbc/atomic_write.cpp)  # every output file, whole or not at all
-target_link_libraries(kbc_scenario PRIVATE Threads::Threads)
+target_link_libraries(kbc_cli PRIVATE kbc_cli_support kbc_yaml_internal CLI11::CLI11 spdlog::spdlog
+  nlohmann_json::nlohmann_json kbc_warnings)
 target_sources(kbc_cli PRIVATE kbc/cmd_sweep.cpp)
 target_compile_definitions(kbc_cli PRIVATE KBC_VERSION="${PROJECT_VERSION}")  # kbc --version
-# The allocation hook (replaced operator new and malloc, alloc_counter.hpp): an object library, so that a
-# program that links it always gets the replacement, whatever it references. The kbc executable and the test
-# binary link it; run_bench counts with it.
-add_library(kbc_alloc_counter OBJECT alloc_counter/alloc_counter.cpp)
-target_include_directories(kbc_alloc_counter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/alloc_counter)
-target_link_libraries(kbc_alloc_counter PRIVATE kbc_warnings)
-
-# kbc bench's measurement (tools/kbc/bench*.cpp): run by the CLI and by the count tests.
-add_library(kbc_bench STATIC kbc/bench.cpp kbc/bench_measure.cpp kbc/bench_stats.cpp kbc/bench_replicated.cpp
-  kbc/bench_irrelevant.cpp kbc/bench_report.cpp kbc/bench_hand.cpp kbc/bench_realtime.cpp)
-target_include_directories(kbc_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/alloc_counter)
-target_link_libraries(kbc_bench PUBLIC kbc_scenario PRIVATE kbc_warnings)
+# The benchmarks beside the product (tools/bench: the measurement, the allocation counter, experiments);
+# `kbc bench` is the command over them.
+add_subdirectory(bench)
 target_sources(kbc_cli PRIVATE kbc/cmd_bench.cpp)
 target_link_libraries(kbc_cli PRIVATE kbc_bench kbc_alloc_counter)

@@ -3,7 +3,7 @@
 # With KBC_BUILD_FUZZERS (clang, the `fuzz` preset) they are libFuzzer programs; otherwise (gcc, every
 # normal build) each gets replay_main.cpp. Either way `ctest` runs each one once on its committed
 # corpus, so every seed and every past finding stays a regression test.
-if(NOT TARGET kbc_scenario)  # the scenario layer is built with the CLI
+if(NOT TARGET kbc_cli_support)  # the shipped compiled rules are built with the CLI
   return()
 endif()
 
@@ -21,6 +21,6 @@ foreach(name rules expression scenario learned_csv)
   set_tests_properties("fuzz corpus: ${name}" PROPERTIES LABELS fuzz TIMEOUT 300)
 endforeach()
 foreach(name scenario learned_csv)
-  target_link_libraries(fuzz_${name} PRIVATE kbc_scenario)
+  target_link_libraries(fuzz_${name} PRIVATE kbc_cli_support kbc_yaml_internal)
   target_compile_definitions(fuzz_${name} PRIVATE KBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()

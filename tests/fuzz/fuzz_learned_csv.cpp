@@ -19,10 +19,10 @@
 #include <vector>
 
 #include "fuzz_common.hpp"
-#include "learned.hpp"
-#include "runner.hpp"
-#include "scenario.hpp"
-#include "trajectory.hpp"
+#include "kbc/sim/learned.hpp"
+#include "kbc/sim/runner.hpp"
+#include "kbc/sim/scenario.hpp"
+#include "kbc/sim/trajectory.hpp"
 
 namespace fs = std::filesystem;
 
@@ -52,23 +52,23 @@ const fs::path& input_path() {
   std::abort();
 }
 
-kbc::Scenario load_fixed(const char* relative) {
+kbc::sim::Scenario load_fixed(const char* relative) {
   kbc::Diagnostics d;
-  auto s = kbc::load_scenario(std::string(KBC_SOURCE_DIR) + "/" + relative, {{"steps", "20"}}, d);
+  auto s = kbc::sim::load_scenario(std::string(KBC_SOURCE_DIR) + "/" + relative, {{"steps", "20"}}, d);
   if (!s) finding(std::string("cannot load ") + relative + ": " + d.format());
   return *s;
 }
 
-const std::vector<kbc::Scenario>& scenarios() {
-  static const std::vector<kbc::Scenario> all = {load_fixed("scenarios/paper_linear_sine_learned.yaml"),
+const std::vector<kbc::sim::Scenario>& scenarios() {
+  static const std::vector<kbc::sim::Scenario> all = {load_fixed("scenarios/paper_linear_sine_learned.yaml"),
                                                  load_fixed("scenarios/paper_robot_accurate_sine.yaml")};
   return all;
 }
 
-void learned(const std::string& path, const kbc::Scenario& scenario) {
+void learned(const std::string& path, const kbc::sim::Scenario& scenario) {
   const int axes = scenario.subsystem->axes();
   kbc::Diagnostics d;
-  auto knowledge = kbc::load_learned(path, *scenario.rules, scenario.parameters, axes, d);
+  auto knowledge = kbc::sim::load_learned(path, *scenario.rules, scenario.parameters, axes, d);
   (void)d.format();
   if (!knowledge) {
     if (!d.has_errors()) finding("no learned knowledge and no error");
@@ -88,16 +88,16 @@ void learned(const std::string& path, const kbc::Scenario& scenario) {
     if (!(axis >= 0 && axis < axes) || seen[static_cast<std::size_t>(axis)]) finding("a learned fact for a bad or repeated axis");
     seen[static_cast<std::size_t>(axis)] = true;
   }
-  kbc::RunOptions options;
-  options.before_step = [&](long k, kbc::Controller& c) { if (k == 0) kbc::apply_learned(*knowledge, c); };
+  kbc::sim::RunOptions options;
+  options.before_step = [&](long k, kbc::Controller& c) { if (k == 0) kbc::sim::apply_learned(*knowledge, c); };
   options.stop_after = 3;
   kbc::Diagnostics run;
-  if (!kbc::run_scenario(scenario, options, run)) finding("the run with learned knowledge failed: " + run.format());
+  if (!kbc::sim::run_scenario(scenario, options, run)) finding("the run with learned knowledge failed: " + run.format());
 }
 
 void csv(const std::string& path, const std::vector<std::string>& axes, double sample_time) {
   kbc::Diagnostics d;
-  auto table = kbc::read_csv_trajectory(path, axes, sample_time, d);
+  auto table = kbc::sim::read_csv_trajectory(path, axes, sample_time, d);
   (void)d.format();
   if (!table) {
     if (!d.has_errors()) finding("no CSV trajectory and no error");
@@ -105,7 +105,7 @@ void csv(const std::string& path, const std::vector<std::string>& axes, double s
   }
   if (d.has_errors()) finding("CSV trajectory loaded with errors");
   for (int a = 0; a < static_cast<int>(axes.size()); ++a)
-    if (!(table->magnitude_bound(a, table->length() - 1) <= kbc::max_signal_magnitude))
+    if (!(table->magnitude_bound(a, table->length() - 1) <= kbc::sim::max_signal_magnitude))
       finding("a CSV trajectory value that is not finite or too large");
 }
 

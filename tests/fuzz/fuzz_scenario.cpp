@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "fuzz_common.hpp"
-#include "scenario.hpp"
+#include "kbc/sim/scenario.hpp"
 
 namespace fs = std::filesystem;
 
@@ -59,14 +59,14 @@ const fs::path& scenario_path() {
   return path;
 }
 
-std::vector<kbc::Override> overrides_in(const std::string& text) {
-  std::vector<kbc::Override> out;
+std::vector<kbc::sim::Override> overrides_in(const std::string& text) {
+  std::vector<kbc::sim::Override> out;
   std::istringstream in(text);
   std::string line;
   const std::string mark = "#override ";
   while (std::getline(in, line) && out.size() < 8)
     if (line.rfind(mark, 0) == 0)
-      if (auto o = kbc::parse_override(line.substr(mark.size()))) out.push_back(*o);
+      if (auto o = kbc::sim::parse_override(line.substr(mark.size()))) out.push_back(*o);
   return out;
 }
 
@@ -83,7 +83,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (!out) { std::fprintf(stderr, "fuzz_scenario: cannot write %s\n", path.c_str()); std::abort(); }
     }
     kbc::Diagnostics diagnostics;
-    auto scenario = kbc::load_scenario(path.string(), overrides_in(text), diagnostics);
+    auto scenario = kbc::sim::load_scenario(path.string(), overrides_in(text), diagnostics);
     if (!scenario && !diagnostics.has_errors()) kbc::fuzz::exception_finding("fuzz_scenario", "no scenario and no error");
     (void)diagnostics.format();
     if (scenario) kbc::fuzz::exercise_engine(scenario->rules, "fuzz_scenario");

@@ -23,3 +23,12 @@ target_compile_definitions(kbc_host PRIVATE KBC_HOST_DEFAULT_RULES="${kbc_RULES_
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(kbc_host PRIVATE -Wall -Wextra -Wpedantic -Werror)  # kbc's headers stay warning-free
 endif()
+
+# A host of kbc::sim, the scenario runner: it registers a plant type of its own and runs lag.yaml with it.
+add_executable(kbc_sim_host sim_host.cpp)
+target_compile_features(kbc_sim_host PRIVATE cxx_std_17)
+target_link_libraries(kbc_sim_host PRIVATE kbc::sim)
+target_compile_definitions(kbc_sim_host PRIVATE KBC_HOST_DEFAULT_RULES="${kbc_RULES_DIR}/paper.yaml")
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(kbc_sim_host PRIVATE -Wall -Wextra -Wpedantic -Werror)
+endif()

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "certify.hpp"
+#include "kbc/sim/certify.hpp"
 
 namespace {
 std::string paper() {
@@ -13,13 +13,13 @@ std::string paper() {
   s << in.rdbuf();
   return s.str();
 }
-kbc::Certificate certify_text(const std::string& text, std::string& output) {
+kbc::sim::Certificate certify_text(const std::string& text, std::string& output) {
   kbc::Diagnostics d;
   auto rules = kbc::RuleBase::load_string(text, "paper.yaml", d);
   INFO(d.format());
   REQUIRE(rules);
   std::ostringstream out;
-  const auto c = kbc::certify(*rules, out);
+  const auto c = kbc::sim::certify(*rules, out);
   output = out.str();
   return c;
 }

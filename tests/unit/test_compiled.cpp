@@ -16,7 +16,7 @@
 #include "kbc/rules/compiled.hpp"
 #include "random_expressions.hpp"
 #include "random_rule_base.hpp"
-#include "scenario.hpp"
+#include "kbc/sim/scenario.hpp"
 #include "shipped_rules.hpp"
 #include "test_compiled_seeds.hpp"
 
@@ -469,8 +469,8 @@ TEST_CASE("the engine runs compiled code only for a rule base with its fingerpri
 TEST_CASE("a scenario runs the shipped compiled rules unless controller.compiled is false", "[compiled][scenario]") {
   const std::string path = std::string(KBC_SOURCE_DIR) + "/scenarios/paper_linear_sine.yaml";
   kbc::Diagnostics diagnostics;
-  auto on = kbc::load_scenario(path, {}, diagnostics);
-  auto off = kbc::load_scenario(path, {{"controller.compiled", "false"}}, diagnostics);
+  auto on = kbc::sim::load_scenario(path, {}, diagnostics);
+  auto off = kbc::sim::load_scenario(path, {{"controller.compiled", "false"}}, diagnostics);
   INFO(diagnostics.format());
   REQUIRE(on);
   REQUIRE(off);

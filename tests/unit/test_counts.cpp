@@ -19,9 +19,9 @@ namespace {
 
 std::string source(const std::string& path) { return std::string(KBC_SOURCE_DIR) + "/" + path; }
 
-kbc::Scenario scenario(const std::string& name, const std::string& predictor) {
+kbc::sim::Scenario scenario(const std::string& name, const std::string& predictor) {
   kbc::Diagnostics d;
-  auto s = kbc::load_scenario(source("scenarios/" + name + ".yaml"), {{"predictor.type", predictor}}, d);
+  auto s = kbc::sim::load_scenario(source("scenarios/" + name + ".yaml"), {{"predictor.type", predictor}}, d);
   INFO(d.format());
   REQUIRE(s);
   return *s;
@@ -37,7 +37,7 @@ kbc::bench::BenchOptions options_for(long steps) {
   return options;
 }
 
-kbc::bench::BenchReport bench(const kbc::Scenario& s, const kbc::bench::BenchOptions& options) {
+kbc::bench::BenchReport bench(const kbc::sim::Scenario& s, const kbc::bench::BenchOptions& options) {
   kbc::Diagnostics d;
   auto report = kbc::bench::run_bench(s, options, d);
   INFO(d.format());
@@ -45,7 +45,7 @@ kbc::bench::BenchReport bench(const kbc::Scenario& s, const kbc::bench::BenchOpt
   return *report;
 }
 
-kbc::bench::BenchReport bench(const kbc::Scenario& s, long steps, int axes = 0, int irrelevant = 0) {
+kbc::bench::BenchReport bench(const kbc::sim::Scenario& s, long steps, int axes = 0, int irrelevant = 0) {
   kbc::bench::BenchOptions options = options_for(steps);
   options.axes = axes;
   options.irrelevant = irrelevant;
@@ -84,7 +84,7 @@ TEST_CASE("the control step allocates nothing after warm-up and decides as the h
 TEST_CASE("the issue's sine: amplitude 10, period 100, oracle: about 10 iterations and 17 firings per step",
           "[counts]") {
   kbc::Diagnostics d;
-  auto s = kbc::load_scenario(source("scenarios/paper_linear_sine.yaml"),
+  auto s = kbc::sim::load_scenario(source("scenarios/paper_linear_sine.yaml"),
                               {{"predictor.type", "oracle"}, {"trajectory.amplitude", "10"}, {"trajectory.period", "100"}}, d);
   REQUIRE(s);
   const auto r = bench(*s, 2000);
@@ -173,7 +173,7 @@ TEST_CASE("without --realtime the JSON says so", "[counts]") {
 }
 
 TEST_CASE("the machine floor is timed in the same loop, allocates nothing, and can be left out", "[counts]") {
-  const kbc::Scenario s = scenario("paper_linear_sine", "oracle");
+  const kbc::sim::Scenario s = scenario("paper_linear_sine", "oracle");
   const auto with = bench(s, 300);
   CHECK(with.has_machine_floor);
   CHECK(with.machine_floor_allocations == 0);
@@ -193,7 +193,7 @@ TEST_CASE("the machine floor is timed in the same loop, allocates nothing, and c
 
 TEST_CASE("the count check fails when it must", "[counts]") {
   SECTION("a rule that decides differently from the hand-written search is caught") {
-    kbc::Scenario s = scenario("paper_linear_sine", "oracle");
+    kbc::sim::Scenario s = scenario("paper_linear_sine", "oracle");
     std::string text;
     {
       kbc::Diagnostics d;
@@ -240,15 +240,15 @@ TEST_CASE("the count check fails when it must", "[counts]") {
 
 TEST_CASE("the hand-written search declines what it does not implement", "[counts]") {
   std::string why;
-  const kbc::Scenario learned = [] {
+  const kbc::sim::Scenario learned = [] {
     kbc::Diagnostics d;
-    auto s = kbc::load_scenario(source("scenarios/paper_linear_sine_learned.yaml"), {}, d);
+    auto s = kbc::sim::load_scenario(source("scenarios/paper_linear_sine_learned.yaml"), {}, d);
     REQUIRE(s);
     return *s;
   }();
   CHECK(!kbc::bench::hand_parameters(*learned.rules, learned.parameters, why));
   CHECK(why.find("learn_start") != std::string::npos);
-  const kbc::Scenario plain = scenario("paper_linear_sine", "oracle");
+  const kbc::sim::Scenario plain = scenario("paper_linear_sine", "oracle");
   auto p = kbc::bench::hand_parameters(*plain.rules, plain.parameters, why);
   REQUIRE(p);
   CHECK(p->K == 0.6);

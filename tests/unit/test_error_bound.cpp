@@ -2,13 +2,13 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "runner.hpp"
+#include "kbc/sim/runner.hpp"
 
 namespace {
-kbc::RunReport one_sample(double desired_next, double output_next, double predicted_output) {
-  kbc::RunReport r;
+kbc::sim::RunReport one_sample(double desired_next, double output_next, double predicted_output) {
+  kbc::sim::RunReport r;
   r.steps = 1;
-  kbc::AxisSeries s;
+  kbc::sim::AxisSeries s;
   s.desired = {0, desired_next};
   s.output = {0, output_next};
   s.predicted_output = {predicted_output, NAN};
@@ -20,7 +20,7 @@ kbc::RunReport one_sample(double desired_next, double output_next, double predic
 
 TEST_CASE("eq. (10) holds on a search that ended within eps of the desired output", "[eq10]") {
   auto r = one_sample(1.0, 1.5, 1.004);  // X̂ - Xd = 0.004 <= eps; e_p = 0.496, e_t = 0.5
-  kbc::check_error_bound(r, 1, 0.01);
+  kbc::sim::check_error_bound(r, 1, 0.01);
   const auto& b = r.axes[0].error_bound;
   CHECK(b.samples == 1);
   CHECK(b.converged == 1);
@@ -32,7 +32,7 @@ TEST_CASE("eq. (10) holds on a search that ended within eps of the desired outpu
 
 TEST_CASE("a search that stopped outside eps (a timeout) can break eq. (10), and the report shows by how much", "[eq10]") {
   auto r = one_sample(1.0, 1.5, 1.3);  // X̂ - Xd = 0.3 > eps: e_p = 0.2, e_t = 0.5 > 0.2 + 0.01
-  kbc::check_error_bound(r, 1, 0.01);
+  kbc::sim::check_error_bound(r, 1, 0.01);
   const auto& b = r.axes[0].error_bound;
   CHECK(b.samples == 1);
   CHECK(b.converged == 0);
@@ -43,6 +43,6 @@ TEST_CASE("a search that stopped outside eps (a timeout) can break eq. (10), and
 TEST_CASE("passed-through samples have no prediction and are not checked", "[eq10]") {
   auto r = one_sample(1.0, 1.5, 1.0);
   r.axes[0].passed_through[0] = 1;
-  kbc::check_error_bound(r, 1, 0.01);
+  kbc::sim::check_error_bound(r, 1, 0.01);
   CHECK(r.axes[0].error_bound.samples == 0);
 }

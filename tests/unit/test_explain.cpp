@@ -2,27 +2,27 @@
 #include <catch2/catch.hpp>
 #include <sstream>
 
-#include "explain.hpp"
-#include "runner.hpp"
+#include "kbc/sim/explain.hpp"
+#include "kbc/sim/runner.hpp"
 
 namespace {
 std::string explain(long step, std::optional<std::string> why_not = std::nullopt) {
   kbc::Diagnostics d;
-  auto scenario = kbc::load_scenario(std::string(KBC_SOURCE_DIR) + "/scenarios/paper_linear_sine.yaml", {}, d);
+  auto scenario = kbc::sim::load_scenario(std::string(KBC_SOURCE_DIR) + "/scenarios/paper_linear_sine.yaml", {}, d);
   REQUIRE(scenario);
   std::ostringstream out;
-  kbc::RunOptions options;
+  kbc::sim::RunOptions options;
   options.stop_after = step;
   options.before_step = [&](long k, kbc::Controller& c) { if (k == step) c.engine().set_tracing(true); };
   options.after_step = [&](long k, kbc::Controller& c) {
     if (k != step) return;
-    kbc::ExplainRequest request;
+    kbc::sim::ExplainRequest request;
     request.step = step;
     request.why_not = why_not;
-    kbc::explain_sample(out, c, request, "y", scenario->trajectory->value(0, k), scenario->trajectory->value(0, k + 1),
+    kbc::sim::explain_sample(out, c, request, "y", scenario->trajectory->value(0, k), scenario->trajectory->value(0, k + 1),
                         c.last_output(0));
   };
-  REQUIRE(kbc::run_scenario(*scenario, options, d));
+  REQUIRE(kbc::sim::run_scenario(*scenario, options, d));
   return out.str();
 }
 }  // namespace
@@ -53,19 +53,19 @@ TEST_CASE("explain before the predictor is trusted says the sample was passed th
 
 TEST_CASE("why-not for a goal rule says which rule proved the goal first", "[explain]") {
   kbc::Diagnostics d;
-  auto scenario = kbc::load_scenario(std::string(KBC_SOURCE_DIR) + "/scenarios/paper_linear_sine_learned.yaml", {}, d);
+  auto scenario = kbc::sim::load_scenario(std::string(KBC_SOURCE_DIR) + "/scenarios/paper_linear_sine_learned.yaml", {}, d);
   REQUIRE(scenario);
   std::ostringstream out;
-  kbc::RunOptions options;
+  kbc::sim::RunOptions options;
   options.stop_after = 150;
   options.before_step = [&](long k, kbc::Controller& c) { if (k == 150) c.engine().set_tracing(true); };
   options.after_step = [&](long k, kbc::Controller& c) {
     if (k != 150) return;
-    kbc::ExplainRequest request;
+    kbc::sim::ExplainRequest request;
     request.step = 150;
     request.why_not = "start_at_root";
-    kbc::explain_sample(out, c, request, "y", 0, 0, c.last_output(0));
+    kbc::sim::explain_sample(out, c, request, "y", 0, 0, c.last_output(0));
   };
-  REQUIRE(kbc::run_scenario(*scenario, options, d));
+  REQUIRE(kbc::sim::run_scenario(*scenario, options, d));
   CHECK_THAT(out.str(), Catch::Contains("proved first by 'start_from_experience' (salience 10 against this rule's 0"));
 }

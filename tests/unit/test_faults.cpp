@@ -9,23 +9,23 @@
 #include <sstream>
 
 #include "kbc/predictors/rls.hpp"
-#include "runner.hpp"
+#include "kbc/sim/runner.hpp"
 
 namespace {
 std::string source(const std::string& path) { return std::string(KBC_SOURCE_DIR) + "/" + path; }
 
-kbc::RunReport run(const std::string& scenario, const std::vector<kbc::Override>& overrides = {}) {
+kbc::sim::RunReport run(const std::string& scenario, const std::vector<kbc::sim::Override>& overrides = {}) {
   kbc::Diagnostics d;
-  auto s = kbc::load_scenario(scenario, overrides, d);
+  auto s = kbc::sim::load_scenario(scenario, overrides, d);
   INFO(d.format());
   REQUIRE(s);
-  auto r = kbc::run_scenario(*s, {}, d);
+  auto r = kbc::sim::run_scenario(*s, {}, d);
   INFO(d.format());
   REQUIRE(r);
   return *r;
 }
 
-void check_outcomes(const kbc::RunReport& report) {
+void check_outcomes(const kbc::sim::RunReport& report) {
   REQUIRE(!report.fault_outcomes.empty());
   for (const auto& o : report.fault_outcomes) {
     INFO(o.spec.kind << " at " << o.spec.from << ": MS " << o.ms_kbc << " vs servo alone " << o.ms_baseline
@@ -141,13 +141,13 @@ TEST_CASE("RLS that would diverge is reset: the last finite estimate is kept and
 
 TEST_CASE("a per-sample time budget read from the host's clock is never exceeded: past it the best c so far is used", "[faults][deadline]") {
   kbc::Diagnostics d;
-  auto scenario = kbc::load_scenario(source("scenarios/paper_linear_sine.yaml"), {}, d);
+  auto scenario = kbc::sim::load_scenario(source("scenarios/paper_linear_sine.yaml"), {}, d);
   REQUIRE(scenario);
   // A clock that advances one unit per reading: a budget of 6 allows about six firings per sample.
   auto ticks = std::make_shared<double>(0.0);
   scenario->controller.clock = [ticks] { return *ticks += 1.0; };
   scenario->controller.time_budget = 6;
-  auto report = kbc::run_scenario(*scenario, {}, d);
+  auto report = kbc::sim::run_scenario(*scenario, {}, d);
   INFO(d.format());
   REQUIRE(report);
   REQUIRE(report->fault_counts.count("deadline") == 1);
@@ -159,13 +159,13 @@ TEST_CASE("a per-sample time budget read from the host's clock is never exceeded
   CHECK(report->axes[0].ms_baseline / report->axes[0].ms_kbc > 2.69);
 
   scenario->controller.time_budget = 1e9;  // a budget that is never reached changes nothing
-  auto relaxed = kbc::run_scenario(*scenario, {}, d);
+  auto relaxed = kbc::sim::run_scenario(*scenario, {}, d);
   REQUIRE(relaxed);
   CHECK(relaxed->fault_counts.count("deadline") == 0);
 }
 
 TEST_CASE("RLS windup: a forgetting factor of 0.8 under a mostly constant reference with noise does not make the loop worse", "[faults][rls]") {
-  const std::vector<kbc::Override> windup = {{"predictor.forgetting", "0.8"},
+  const std::vector<kbc::sim::Override> windup = {{"predictor.forgetting", "0.8"},
                                              {"trajectory", "{type: step, amplitude: 10, period: 1000}"},
                                              {"steps", "2000"}};
   const auto guarded = run(source("scenarios/paper_linear_noise.yaml"), windup);

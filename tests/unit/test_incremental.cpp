@@ -8,7 +8,7 @@
 #include "kbc/predictors/self_tuning.hpp"
 #include "hand_set_model.hpp"
 #include "paper_loop.hpp"
-#include "runner.hpp"
+#include "kbc/sim/runner.hpp"
 
 namespace {
 
@@ -80,12 +80,12 @@ TEST_CASE("the incremental model's default warm-up waits one sample more: an inc
 TEST_CASE("predictor.model selects the model form in a scenario", "[predictor][scenario]") {
   const std::string file = std::string(KBC_SOURCE_DIR) + "/scenarios/paper_linear_sine.yaml";
   kbc::Diagnostics diagnostics;
-  auto plain = kbc::load_scenario(file, {}, diagnostics);
-  auto incremental = kbc::load_scenario(file, {{"predictor.model", "incremental"}}, diagnostics);
+  auto plain = kbc::sim::load_scenario(file, {}, diagnostics);
+  auto incremental = kbc::sim::load_scenario(file, {{"predictor.model", "incremental"}}, diagnostics);
   INFO(diagnostics.format());
   REQUIRE(plain);
   REQUIRE(incremental);
   CHECK(plain->predictor.self_tuning.model == kbc::ModelForm::positional);
   CHECK(incremental->predictor.self_tuning.model == kbc::ModelForm::incremental);
-  CHECK_FALSE(kbc::load_scenario(file, {{"predictor.model", "differenced"}}, diagnostics));
+  CHECK_FALSE(kbc::sim::load_scenario(file, {{"predictor.model", "differenced"}}, diagnostics));
 }

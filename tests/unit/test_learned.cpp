@@ -3,15 +3,15 @@
 #include <cstdio>
 #include <fstream>
 
-#include "learned.hpp"
-#include "runner.hpp"
+#include "kbc/sim/learned.hpp"
+#include "kbc/sim/runner.hpp"
 
 namespace {
 std::string source(const char* path) { return std::string(KBC_SOURCE_DIR) + "/" + path; }
 
-kbc::Scenario learned_sine() {
+kbc::sim::Scenario learned_sine() {
   kbc::Diagnostics d;
-  auto s = kbc::load_scenario(source("scenarios/paper_linear_sine_learned.yaml"), {}, d);
+  auto s = kbc::sim::load_scenario(source("scenarios/paper_linear_sine_learned.yaml"), {}, d);
   INFO(d.format());
   REQUIRE(s);
   return *s;
@@ -28,46 +28,46 @@ TEST_CASE("what the rules learned in one run is saved and, loaded, starts the ne
   const auto scenario = learned_sine();
   const std::string path = "/tmp/kbc_test_learned.yaml";
   std::vector<double> saved_values;
-  kbc::RunOptions save;
+  kbc::sim::RunOptions save;
   save.after_run = [&](kbc::Controller& c) {
-    REQUIRE(kbc::save_learned(path, c, scenario.parameters));
+    REQUIRE(kbc::sim::save_learned(path, c, scenario.parameters));
     for (int s = 0; s < 7; ++s) saved_values.push_back(c.engine().slot(c.learned_facts()[0], s));
   };
   kbc::Diagnostics d;
-  REQUIRE(kbc::run_scenario(scenario, save, d));
+  REQUIRE(kbc::sim::run_scenario(scenario, save, d));
   REQUIRE(saved_values.at(2) > 100);  // count: it learned from most samples
 
-  auto knowledge = kbc::load_learned(path, *scenario.rules, scenario.parameters, 1, d);
+  auto knowledge = kbc::sim::load_learned(path, *scenario.rules, scenario.parameters, 1, d);
   INFO(d.format());
   REQUIRE(knowledge);
   REQUIRE(knowledge->facts.size() == 1);
   for (std::size_t s = 0; s < saved_values.size(); ++s) CHECK(knowledge->facts[0][s] == saved_values[s]);  // exact round trip
 
-  kbc::RunOptions load;
+  kbc::sim::RunOptions load;
   double count_at_start = -1;
   load.before_step = [&](long k, kbc::Controller& c) {
     if (k != 0) return;
-    kbc::apply_learned(*knowledge, c);
+    kbc::sim::apply_learned(*knowledge, c);
     count_at_start = c.engine().slot(c.learned_facts()[0], 2);
   };
-  REQUIRE(kbc::run_scenario(scenario, load, d));
+  REQUIRE(kbc::sim::run_scenario(scenario, load, d));
   CHECK(count_at_start == saved_values[2]);
 }
 
 TEST_CASE("parameters the rules changed are saved with the learned facts", "[learned]") {
   kbc::Diagnostics d;
-  auto scenario = kbc::load_scenario(source("scenarios/paper_linear_slow_K.yaml"), {}, d);
+  auto scenario = kbc::sim::load_scenario(source("scenarios/paper_linear_slow_K.yaml"), {}, d);
   INFO(d.format());
   REQUIRE(scenario);
   const std::string path = "/tmp/kbc_test_learned_K.yaml";
   double final_K = 0;
-  kbc::RunOptions save;
+  kbc::sim::RunOptions save;
   save.after_run = [&](kbc::Controller& c) {
-    REQUIRE(kbc::save_learned(path, c, scenario->parameters));
+    REQUIRE(kbc::sim::save_learned(path, c, scenario->parameters));
     final_K = c.engine().parameter(*c.engine().rules().find_parameter("K"));
   };
-  REQUIRE(kbc::run_scenario(*scenario, save, d));
-  auto knowledge = kbc::load_learned(path, *scenario->rules, scenario->parameters, 1, d);
+  REQUIRE(kbc::sim::run_scenario(*scenario, save, d));
+  auto knowledge = kbc::sim::load_learned(path, *scenario->rules, scenario->parameters, 1, d);
   REQUIRE(knowledge);
   REQUIRE(knowledge->parameters.size() >= 1);
   const int K = *scenario->rules->find_parameter("K");
@@ -95,12 +95,12 @@ TEST_CASE("a learned file that does not fit the rule base is rejected with locat
     kbc::Diagnostics d;
     const std::string path = write(c.name, c.text);
     INFO(c.name);
-    CHECK_FALSE(kbc::load_learned(path, *scenario.rules, scenario.parameters, 1, d));
+    CHECK_FALSE(kbc::sim::load_learned(path, *scenario.rules, scenario.parameters, 1, d));
     CHECK_THAT(d.format(), Catch::Contains(c.message));
     CHECK(d.failure() == kbc::LoadFailure::invalid);
   }
   kbc::Diagnostics missing;
-  CHECK_FALSE(kbc::load_learned("/tmp/kbc_test_no_such_file.yaml", *scenario.rules, scenario.parameters, 1, missing));
+  CHECK_FALSE(kbc::sim::load_learned("/tmp/kbc_test_no_such_file.yaml", *scenario.rules, scenario.parameters, 1, missing));
   CHECK(missing.failure() == kbc::LoadFailure::missing);
 }
 
@@ -129,7 +129,7 @@ TEST_CASE("a learned file is held to the checks a scenario's values get: ranges,
     kbc::Diagnostics d;
     const std::string path = write(c.name, c.text);
     INFO(c.name);
-    CHECK_FALSE(kbc::load_learned(path, *scenario.rules, scenario.parameters, 1, d));
+    CHECK_FALSE(kbc::sim::load_learned(path, *scenario.rules, scenario.parameters, 1, d));
     CHECK_THAT(d.format(), Catch::Contains(path + c.message));
     CHECK(d.failure() == kbc::LoadFailure::invalid);
   }
@@ -137,7 +137,7 @@ TEST_CASE("a learned file is held to the checks a scenario's values get: ranges,
   kbc::Diagnostics d;
   const std::string ok = write("valid.yaml", "kbc_learned: 1\nparameters: {a0: -50, b0: 40}\n" + header.substr(15) +
                                                  "facts:\n  - [0, 1, 3, 1, 1, 0.5, 0]\n");
-  auto knowledge = kbc::load_learned(ok, *scenario.rules, scenario.parameters, 1, d);
+  auto knowledge = kbc::sim::load_learned(ok, *scenario.rules, scenario.parameters, 1, d);
   INFO(d.format());
   REQUIRE(knowledge);
   CHECK(knowledge->facts.size() == 1);

@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "plots.hpp"
-#include "report.hpp"
-#include "scenario.hpp"
+#include "kbc/sim/report.hpp"
+#include "kbc/sim/scenario.hpp"
 
 namespace {
 
@@ -64,12 +64,12 @@ std::string outside_literals(const std::string& script) {
   return out;
 }
 
-kbc::RunReport report_named(const std::string& scenario, const std::vector<std::string>& axes) {
-  kbc::RunReport report;
+kbc::sim::RunReport report_named(const std::string& scenario, const std::vector<std::string>& axes) {
+  kbc::sim::RunReport report;
   report.scenario = scenario;
   report.steps = 2;
   for (const auto& name : axes) {
-    kbc::AxisSeries s;
+    kbc::sim::AxisSeries s;
     s.name = name;
     for (double v : {0.0, 1.0, 2.0}) {
       s.desired.push_back(v);
@@ -139,7 +139,7 @@ TEST_CASE("an axis name is one field of trace.csv, whatever it holds: the rows g
   for (const auto& payload : payloads) {
     INFO(payload);
     std::ostringstream csv;
-    kbc::write_trace_csv(csv, report_named("s", {payload, "plain"}));
+    kbc::sim::write_trace_csv(csv, report_named("s", {payload, "plain"}));
     const std::string text = csv.str();
     CHECK(std::count(text.begin(), text.end(), '\n') == 1 + 3 * 2);  // header, then steps + 1 rows per axis
     CHECK(std::none_of(text.begin(), text.end(), [](char c) { return c != '\n' && control(c); }));
@@ -159,7 +159,7 @@ TEST_CASE("an axis name is one field of trace.csv, whatever it holds: the rows g
     }
   }
   std::ostringstream csv;
-  kbc::write_trace_csv(csv, report_named("s", {"a,b \"c\""}));
+  kbc::sim::write_trace_csv(csv, report_named("s", {"a,b \"c\""}));
   CHECK(csv.str().find("\n0,\"a,b \"\"c\"\"\",0,") != std::string::npos);  // RFC 4180: quoted, quotes doubled
 }
 
@@ -168,10 +168,10 @@ TEST_CASE("gnuplot is run only on the trace.csv kbc wrote: a file swapped in aft
   const std::string dir = "/tmp/kbc_test_plots_swapped";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  const kbc::RunReport report = report_named("s", {"y"});
+  const kbc::sim::RunReport report = report_named("s", {"y"});
   std::ostringstream csv;
-  kbc::write_trace_csv(csv, report);
-  const kbc::WriteStatus trace = kbc::write_file_atomically(dir + "/trace.csv", csv.str());
+  kbc::sim::write_trace_csv(csv, report);
+  const kbc::sim::WriteStatus trace = kbc::sim::write_file_atomically(dir + "/trace.csv", csv.str());
   REQUIRE(trace);
   std::filesystem::remove(dir + "/trace.csv");
   std::filesystem::create_symlink("/dev/zero", dir + "/trace.csv");  // gnuplot would read it for ever
@@ -190,10 +190,10 @@ TEST_CASE("kbc validate warns about a scenario name with a control character, wh
   for (const char* name : {"\"x\\nsystem 'touch /tmp/kbc_pwned'\"", "\"tab\\there\"", "\"cr\\r\""}) {
     INFO(name);
     kbc::Diagnostics d;
-    REQUIRE(kbc::load_scenario(sine, {{"name", name}}, d));
+    REQUIRE(kbc::sim::load_scenario(sine, {{"name", name}}, d));
     CHECK(d.format().find("warning: name contains a control character") != std::string::npos);
   }
   kbc::Diagnostics plain;
-  REQUIRE(kbc::load_scenario(sine, {{"name", "\"quotes ' \\\" ` and ; are fine\""}}, plain));
+  REQUIRE(kbc::sim::load_scenario(sine, {{"name", "\"quotes ' \\\" ` and ; are fine\""}}, plain));
   CHECK(plain.format().find("control character") == std::string::npos);
 }

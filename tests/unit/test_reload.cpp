@@ -4,7 +4,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "runner.hpp"
+#include "kbc/sim/runner.hpp"
 #include "watch.hpp"
 
 namespace {
@@ -30,13 +30,13 @@ TEST_CASE("kbc run --watch: a valid edit takes effect at the next sample, an inv
   std::ofstream(dir + "/scenarios/sine.yaml") << read(std::string(KBC_SOURCE_DIR) + "/scenarios/paper_linear_sine.yaml");
 
   kbc::Diagnostics d;
-  auto scenario = kbc::load_scenario(dir + "/scenarios/sine.yaml", {{"steps", "300"}}, d);
+  auto scenario = kbc::sim::load_scenario(dir + "/scenarios/sine.yaml", {{"steps", "300"}}, d);
   REQUIRE(scenario);
   kbc::RuleWatcher watcher(rules_path, 0);  // no settle time: a change is loaded at the second poll that sees it
   std::ostringstream messages;
   std::vector<long> stepped;
   double experience_before_reload = -1, experience_after_reload = -1;
-  kbc::RunOptions options;
+  kbc::sim::RunOptions options;
   options.before_step = [&](long k, kbc::Controller& c) {
     if (k == 100) {  // a valid edit: converge at ten times the tolerance
       std::string edited = original;
@@ -49,7 +49,7 @@ TEST_CASE("kbc run --watch: a valid edit takes effect at the next sample, an inv
     if (k == 101) experience_after_reload = c.engine().slot(c.learned_facts()[0], 2);
     stepped.push_back(k);
   };
-  auto report = kbc::run_scenario(*scenario, options, d);
+  auto report = kbc::sim::run_scenario(*scenario, options, d);
   INFO(d.format() << messages.str());
   REQUIRE(report);
   CHECK(watcher.accepted() == 1);
@@ -77,13 +77,13 @@ TEST_CASE("kbc run --watch: a valid edit takes effect at the next sample, an inv
 
 TEST_CASE("a reload whose bindings do not fit is refused and leaves the running rule base alone", "[reload]") {
   kbc::Diagnostics d;
-  auto scenario = kbc::load_scenario(std::string(KBC_SOURCE_DIR) + "/scenarios/paper_linear_sine.yaml", {}, d);
+  auto scenario = kbc::sim::load_scenario(std::string(KBC_SOURCE_DIR) + "/scenarios/paper_linear_sine.yaml", {}, d);
   REQUIRE(scenario);
   auto broken = kbc::RuleBase::load_string(
       "templates: {node: {x: 0}}\ncontroller: {sample: node, answer: node}\nrules:\n"
       "  - {name: r, match: {n: node}, then: [set: {n.x: 1}]}\n", "broken.yaml", d);
   REQUIRE(broken);
-  kbc::RunOptions options;
+  kbc::sim::RunOptions options;
   bool refused = false;
   std::string rules_name;
   options.before_step = [&](long k, kbc::Controller& c) {
@@ -93,7 +93,7 @@ TEST_CASE("a reload whose bindings do not fit is refused and leaves the running 
     rules_name = c.engine().rules().name;
     CHECK_THAT(why.format(), Catch::Contains("needs a slot 'axis'"));
   };
-  auto report = kbc::run_scenario(*scenario, options, d);
+  auto report = kbc::sim::run_scenario(*scenario, options, d);
   REQUIRE(report);
   CHECK(refused);
   CHECK(rules_name == "paper");

@@ -11,7 +11,7 @@
 #include <numeric>
 #include <sstream>
 
-#include "runner.hpp"
+#include "kbc/sim/runner.hpp"
 #include "watch.hpp"
 
 namespace {
@@ -48,11 +48,11 @@ std::shared_ptr<const kbc::RuleBase> rules_from(const std::string& text) {
   return rules;
 }
 
-std::unique_ptr<kbc::Controller> sine_controller(const kbc::Scenario& scenario) {
+std::unique_ptr<kbc::Controller> sine_controller(const kbc::sim::Scenario& scenario) {
   kbc::ControllerOptions options = scenario.controller;
   options.functions.emplace_back("ask_operator", [](const double* args, int) { return args[2]; });
   kbc::Diagnostics d;
-  auto c = kbc::Controller::create(scenario.rules, kbc::make_predictor(scenario), scenario.subsystem->axes(),
+  auto c = kbc::Controller::create(scenario.rules, kbc::sim::make_predictor(scenario), scenario.subsystem->axes(),
                                    scenario.parameters, options, d);
   INFO(d.format());
   REQUIRE(c);
@@ -62,7 +62,7 @@ std::unique_ptr<kbc::Controller> sine_controller(const kbc::Scenario& scenario) 
 
 TEST_CASE("rule counts stay per rule name across reloads that remove, add and rename rules", "[reload]") {
   kbc::Diagnostics d;
-  auto scenario = kbc::load_scenario(std::string(KBC_SOURCE_DIR) + "/scenarios/paper_linear_sine.yaml", {}, d);
+  auto scenario = kbc::sim::load_scenario(std::string(KBC_SOURCE_DIR) + "/scenarios/paper_linear_sine.yaml", {}, d);
   REQUIRE(scenario);
   const std::string original = paper_rules();
   const std::string removed = without_rule(original, "remember_best");  // every later rule's index shifts down
@@ -76,7 +76,7 @@ TEST_CASE("rule counts stay per rule name across reloads that remove, add and re
   // proofs they ended; a run's firing count, report.firings, leaves those out).
   std::map<std::string, std::uint64_t> fired, counted;
   std::uint64_t proved = 0;
-  kbc::RunOptions options;
+  kbc::sim::RunOptions options;
   options.before_step = [&](long k, kbc::Controller& c) {
     if (k == 0) c.engine().set_tracing(true);
     if (reloads.count(k)) {
@@ -96,7 +96,7 @@ TEST_CASE("rule counts stay per rule name across reloads that remove, add and re
     for (const kbc::ProofStep& p : c.engine().trace().proofs())
       if (p.outcome == kbc::ProofStep::Outcome::proved) ++proved, count(p.rule);
   };
-  auto report = kbc::run_scenario(*scenario, options, d);
+  auto report = kbc::sim::run_scenario(*scenario, options, d);
   INFO(d.format());
   REQUIRE(report);
 
@@ -130,7 +130,7 @@ namespace {
 struct WatchedCopy {  // a copy of rules/paper.yaml to edit, a controller on the sine, a watcher with a test clock
   // One directory per process: CTest runs the watcher's test cases side by side.
   std::string dir = "/tmp/kbc_test_watch_" + std::to_string(::getpid()), path = dir + "/paper.yaml";
-  std::optional<kbc::Scenario> scenario;
+  std::optional<kbc::sim::Scenario> scenario;
   std::unique_ptr<kbc::Controller> controller;
   double now = 0;
   std::optional<kbc::RuleWatcher> watcher;
@@ -140,7 +140,7 @@ struct WatchedCopy {  // a copy of rules/paper.yaml to edit, a controller on the
     std::filesystem::create_directories(dir);
     write(paper_rules());
     kbc::Diagnostics d;
-    scenario = kbc::load_scenario(std::string(KBC_SOURCE_DIR) + "/scenarios/paper_linear_sine.yaml", {}, d);
+    scenario = kbc::sim::load_scenario(std::string(KBC_SOURCE_DIR) + "/scenarios/paper_linear_sine.yaml", {}, d);
     REQUIRE(scenario);
     controller = sine_controller(*scenario);
     watcher.emplace(path, 0.1, [this] { return now; });

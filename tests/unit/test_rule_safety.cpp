@@ -13,9 +13,9 @@
 #include <sstream>
 
 #include "alloc_counter.hpp"
-#include "explain.hpp"
-#include "report.hpp"
-#include "runner.hpp"
+#include "kbc/sim/explain.hpp"
+#include "kbc/sim/report.hpp"
+#include "kbc/sim/runner.hpp"
 
 namespace {
 std::string source(const std::string& path) { return std::string(KBC_SOURCE_DIR) + "/" + path; }
@@ -40,33 +40,33 @@ std::string location_at(const std::string& text, std::size_t at) {
 }
 
 // The paper's sine scenario with `rules_text` as its rule base (written to a file of its own).
-kbc::Scenario scenario_with_rules(const std::string& rules_text) {
+kbc::sim::Scenario scenario_with_rules(const std::string& rules_text) {
   // One directory per process: CTest runs this file's test cases side by side.
   const std::string dir = "/tmp/kbc_test_rule_safety_" + std::to_string(::getpid());
   std::filesystem::create_directories(dir);
   std::ofstream(dir + "/rules.yaml") << rules_text;
   kbc::Diagnostics d;
-  auto scenario = kbc::load_scenario(source("scenarios/paper_linear_sine.yaml"), {{"controller.rules", dir + "/rules.yaml"}}, d);
+  auto scenario = kbc::sim::load_scenario(source("scenarios/paper_linear_sine.yaml"), {{"controller.rules", dir + "/rules.yaml"}}, d);
   INFO(d.format());
   REQUIRE(scenario);
   return *scenario;
 }
 
-kbc::RunReport run_with_rules(const std::string& rules_text, kbc::RunOptions options = {}) {
+kbc::sim::RunReport run_with_rules(const std::string& rules_text, kbc::sim::RunOptions options = {}) {
   kbc::Diagnostics d;
-  auto report = kbc::run_scenario(scenario_with_rules(rules_text), options, d);
+  auto report = kbc::sim::run_scenario(scenario_with_rules(rules_text), options, d);
   INFO(d.format());
   REQUIRE(report);
   return *report;
 }
 
-long fault_count(const kbc::RunReport& report, const std::string& kind) {
+long fault_count(const kbc::sim::RunReport& report, const std::string& kind) {
   const auto it = report.fault_counts.find(kind);
   return it == report.fault_counts.end() ? 0 : it->second;
 }
 
 // The samples of axis 0 that were not passed through, from `from` on.
-long searched_from(const kbc::RunReport& report, long from) {
+long searched_from(const kbc::sim::RunReport& report, long from) {
   long searched = 0;
   for (long k = from; k < report.steps; ++k) searched += !report.axes[0].passed_through[k];
   return searched;
@@ -109,16 +109,16 @@ TEST_CASE("a rule may still retract facts of templates the controller does not b
 TEST_CASE("a bound fact the host retracts makes that sample a fault passed through, and the controller asserts it afresh", "[safety]") {
   const std::string which = GENERATE(as<std::string>{}, "node", "sample", "experience");
   kbc::Diagnostics d;
-  auto scenario = kbc::load_scenario(source("scenarios/paper_linear_sine.yaml"), {}, d);
+  auto scenario = kbc::sim::load_scenario(source("scenarios/paper_linear_sine.yaml"), {}, d);
   REQUIRE(scenario);
-  kbc::RunOptions options;
+  kbc::sim::RunOptions options;
   options.before_step = [&](long k, kbc::Controller& c) {  // what no loader can see: the engine's API
     if (k != 150) return;
     const int t = *c.engine().rules().find_template(which);
     const std::vector<kbc::FactId> facts = c.engine().memory().facts_of(t);
     for (kbc::FactId f : facts) c.engine().retract(f);
   };
-  const auto report = kbc::run_scenario(*scenario, options, d);
+  const auto report = kbc::sim::run_scenario(*scenario, options, d);
   INFO(d.format());
   REQUIRE(report);
   INFO("retracted " << which << ": MS " << report->axes[0].ms_kbc << " vs servo alone " << report->axes[0].ms_baseline);
@@ -136,7 +136,7 @@ TEST_CASE("a rule that breaks a parameter's premise makes that sample a fault, p
                           Case{"set: {K: 2}", "K", 0.6},       // outside its range: the engine refuses the write
                           Case{"set: {N: 0.5}", "N", 60});     // not a whole number
   double after_run = 0;
-  kbc::RunOptions options;
+  kbc::sim::RunOptions options;
   options.after_run = [&](kbc::Controller& controller) {
     after_run = controller.engine().parameter(*controller.engine().rules().find_parameter(c.parameter));
   };
@@ -152,26 +152,26 @@ TEST_CASE("a rule that breaks a parameter's premise makes that sample a fault, p
 }
 
 TEST_CASE("kbc explain and the summary name the fault", "[safety][explain]") {
-  const kbc::Scenario scenario = scenario_with_rules(paper_with(at_sample_150("sabotage", "set: {a0: 50}")));
+  const kbc::sim::Scenario scenario = scenario_with_rules(paper_with(at_sample_150("sabotage", "set: {a0: 50}")));
   std::ostringstream explained;
-  kbc::RunOptions options;  // as kbc explain --step 150 runs it
+  kbc::sim::RunOptions options;  // as kbc explain --step 150 runs it
   options.before_step = [&](long k, kbc::Controller& c) { if (k == 150) c.engine().set_tracing(true); };
   options.after_step = [&](long k, kbc::Controller& c) {
     if (k != 150) return;
-    kbc::ExplainRequest request;
+    kbc::sim::ExplainRequest request;
     request.step = k;
-    kbc::explain_sample(explained, c, request, "y", scenario.trajectory->value(0, k), scenario.trajectory->value(0, k + 1),
+    kbc::sim::explain_sample(explained, c, request, "y", scenario.trajectory->value(0, k), scenario.trajectory->value(0, k + 1),
                         c.last_output(0));
   };
   kbc::Diagnostics d;
-  const auto report = kbc::run_scenario(scenario, options, d);
+  const auto report = kbc::sim::run_scenario(scenario, options, d);
   REQUIRE(report);
   CHECK_THAT(explained.str(), Catch::Contains("sabotage  [group learn"));
   CHECK_THAT(explained.str(), Catch::Contains("(passed through: fault parameter_premise)"));
   std::ostringstream table;
-  kbc::print_summary_table(table, *report);
+  kbc::sim::print_summary_table(table, *report);
   CHECK_THAT(table.str(), Catch::Contains("parameter_premise 1"));
-  CHECK_THAT(kbc::summary_json(*report), Catch::Contains("\"parameter_premise\""));
+  CHECK_THAT(kbc::sim::summary_json(*report), Catch::Contains("\"parameter_premise\""));
 }
 
 TEST_CASE("the rules' own parameter changes that keep the premises are no fault", "[safety]") {
@@ -187,7 +187,7 @@ TEST_CASE("the guarded samples allocate nothing: a retracted bound fact and a br
                            "    then:\n      - set: {a0: 50}\n";
   std::size_t allocations = 0;
   long guarded_samples = 0;
-  kbc::RunOptions options;
+  kbc::sim::RunOptions options;
   options.before_step = [&](long k, kbc::Controller& c) {
     if (k < 100) return;  // warm-up
     if (k % 10 == 5) {

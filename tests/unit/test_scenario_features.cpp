@@ -8,39 +8,39 @@
 
 #include "kbc/plants/arx_servo.hpp"
 #include "kbc/plants/two_link_arm.hpp"
-#include "report.hpp"
-#include "runner.hpp"
+#include "kbc/sim/report.hpp"
+#include "kbc/sim/runner.hpp"
 
 namespace {
 std::string source(const std::string& path) { return std::string(KBC_SOURCE_DIR) + "/" + path; }
 const std::string sine = source("scenarios/paper_linear_sine.yaml");
 
-kbc::Scenario load(const std::string& scenario, const std::vector<kbc::Override>& overrides = {}) {
+kbc::sim::Scenario load(const std::string& scenario, const std::vector<kbc::sim::Override>& overrides = {}) {
   kbc::Diagnostics d;
-  auto s = kbc::load_scenario(scenario, overrides, d);
+  auto s = kbc::sim::load_scenario(scenario, overrides, d);
   INFO(d.format());
   REQUIRE(s);
   return *s;
 }
 
-kbc::RunReport run(const std::string& scenario, const std::vector<kbc::Override>& overrides = {}) {
-  const kbc::Scenario s = load(scenario, overrides);
+kbc::sim::RunReport run(const std::string& scenario, const std::vector<kbc::sim::Override>& overrides = {}) {
+  const kbc::sim::Scenario s = load(scenario, overrides);
   kbc::Diagnostics d;
-  auto r = kbc::run_scenario(s, {}, d);
+  auto r = kbc::sim::run_scenario(s, {}, d);
   INFO(d.format());
   REQUIRE(r);
   return *r;
 }
 
-std::string errors(const std::string& scenario, const std::vector<kbc::Override>& overrides) {
+std::string errors(const std::string& scenario, const std::vector<kbc::sim::Override>& overrides) {
   kbc::Diagnostics d;
-  CHECK_FALSE(kbc::load_scenario(scenario, overrides, d));
+  CHECK_FALSE(kbc::sim::load_scenario(scenario, overrides, d));
   return d.format();
 }
 }  // namespace
 
 TEST_CASE("a plant change replaces the coefficients from its sample on, in both runs and in the oracle", "[features]") {
-  const std::vector<kbc::Override> change = {{"plant.changes", "[{at: 150, b: [-0.0319, -0.0028]}]"}};
+  const std::vector<kbc::sim::Override> change = {{"plant.changes", "[{at: 150, b: [-0.0319, -0.0028]}]"}};
   const auto before = run(sine), after = run(sine, change);
   const auto &x = before.axes[0], &y = after.axes[0];
   for (long k = 0; k <= 150; ++k) CHECK(y.baseline_output[k] == x.baseline_output[k]);
@@ -105,7 +105,7 @@ TEST_CASE("sensor noise enters the servo's feedback and kbc's reading alike; MS 
   // The servo alone reacts to the noise it measures: u(k) = kp (r(k) - y(k) - n(k)).
   CHECK(c.baseline_output[1] == 0);
   CHECK(n.baseline_output[1] == Approx(-0.04560 * -20.9 * -noise.at(0, 0)));
-  CHECK(n.ms_baseline == Approx(kbc::mean_square_error(n.baseline_output, n.desired)));
+  CHECK(n.ms_baseline == Approx(kbc::sim::mean_square_error(n.baseline_output, n.desired)));
   CHECK(n.ms_baseline != c.ms_baseline);
   // The same seed, the same run; another seed, another run.
   CHECK(run(sine, {{"sensor", "{noise: {std: 0.1, seed: 4}}"}}).axes[0].ms_kbc == n.ms_kbc);
@@ -162,15 +162,15 @@ TEST_CASE("sensor faults change only what kbc reads: stuck, stuck at a value, bi
 }
 
 TEST_CASE("a fault kind is parsed once and keeps its name", "[features]") {
-  for (const auto& name : kbc::fault_kind_names()) {
-    const auto kind = kbc::parse_fault_kind(name);
+  for (const auto& name : kbc::sim::fault_kind_names()) {
+    const auto kind = kbc::sim::parse_fault_kind(name);
     REQUIRE(kind);
-    CHECK(kbc::to_string(*kind) == name);
+    CHECK(kbc::sim::to_string(*kind) == name);
   }
-  CHECK_FALSE(kbc::parse_fault_kind("sensor_stuk"));
+  CHECK_FALSE(kbc::sim::parse_fault_kind("sensor_stuk"));
   const auto s = load(sine, {{"faults", "[{kind: sensor_bias, from: 1, to: 2, value: 1}]"}});
   REQUIRE(s.faults.size() == 1);
-  CHECK(s.faults[0].kind == kbc::FaultKind::sensor_bias);
+  CHECK(s.faults[0].kind == kbc::sim::FaultKind::sensor_bias);
   CHECK(errors(sine, {{"faults", "[{kind: sensor_saturate, from: 1, to: 2, low: 1, high: 1}]"}})
             .find("needs low < high") != std::string::npos);
 }
@@ -181,7 +181,7 @@ TEST_CASE("a trajectory of pieces: hold, ramp, move from rest to rest, sine, chi
                                             "{type: move, samples: 40, to: -8}, {type: hold, samples: 5, value: 1},"
                                             "{type: sine, samples: 30, amplitude: 3, period: 12},"
                                             "{type: chirp, samples: 100, amplitude: 2, f0: 0.01, f1: 0.2}]}"}});
-  const kbc::Trajectory& t = *s.trajectory;
+  const kbc::sim::Trajectory& t = *s.trajectory;
   CHECK(t.length() == -1);
   CHECK(t.value(0, 0) == 2);
   CHECK(t.value(0, 9) == 2);
@@ -213,7 +213,7 @@ TEST_CASE("a move by velocity and acceleration limits keeps to them and lasts as
   const auto s = load(sine, {{"sample_time", "2"},
                              {"trajectory", "{type: segments, pieces: [{type: move, to: 10, velocity: 0.5, acceleration: 0.05},"
                                             " {type: hold, samples: 3, value: 4}]}"}});
-  const kbc::Trajectory& t = *s.trajectory;
+  const kbc::sim::Trajectory& t = *s.trajectory;
   for (long k = 0; k < 14; ++k) {
     CHECK((t.value(0, k + 1) - t.value(0, k)) / 2 <= 0.5 + 1e-12);
     CHECK(t.value(0, k + 1) >= t.value(0, k));
@@ -238,7 +238,7 @@ TEST_CASE("per-axis trajectories mix pieces and formulas on the arm", "[features
 TEST_CASE("the trace keeps its first columns and adds what kbc read, the model's gain and whether it was trusted", "[features]") {
   const auto report = run(sine);
   std::ostringstream csv;
-  kbc::write_trace_csv(csv, report);
+  kbc::sim::write_trace_csv(csv, report);
   std::istringstream lines(csv.str());
   std::string header;
   std::getline(lines, header);

@@ -10,9 +10,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "report.hpp"
-#include "runner.hpp"
-#include "scenario.hpp"
+#include "kbc/sim/report.hpp"
+#include "kbc/sim/runner.hpp"
+#include "kbc/sim/scenario.hpp"
 
 namespace {
 
@@ -51,7 +51,7 @@ TEST_CASE("a CSV trajectory's columns go to the axes their header names, in any 
   for (int k = 0; k <= 11; ++k) table << -0.01 * k << "," << k << "," << 0.5 + 0.01 * k << "\n";
   write("arm.csv", table.str());
   kbc::Diagnostics d;
-  auto scenario = kbc::load_scenario(write("arm.yaml", with_rules(arm_scenario)), {}, d);
+  auto scenario = kbc::sim::load_scenario(write("arm.yaml", with_rules(arm_scenario)), {}, d);
   INFO(d.format());
   REQUIRE(scenario);
   REQUIRE(scenario->subsystem->axis_name(0) == "q1");
@@ -68,10 +68,10 @@ TEST_CASE("a t column must be k times the sample time", "[scenario][csv]") {
   write("arm.csv", table.str());
   const std::string path = write("arm.yaml", with_rules(arm_scenario));
   kbc::Diagnostics fits;
-  CHECK(kbc::load_scenario(path, {}, fits));
+  CHECK(kbc::sim::load_scenario(path, {}, fits));
   INFO(fits.format());
   kbc::Diagnostics twice;  // the same table read with sample_time 0.02: t is half of what it must be
-  CHECK_FALSE(kbc::load_scenario(path, {{"sample_time", "0.02"}}, twice));
+  CHECK_FALSE(kbc::sim::load_scenario(path, {{"sample_time", "0.02"}}, twice));
   CHECK_THAT(twice.format(), Catch::Contains("kbc_test_inputs_arm.csv:3:1: error: t = 0.01 where 0.02 was expected"));
 }
 
@@ -84,15 +84,15 @@ TEST_CASE("a trajectory is checked over the samples the run reads, with --steps 
                                               "predictor: {type: self_tuning, horizon: 1}\n"
                                               "controller: {rules: " + source("rules/paper.yaml") + "}\n");
   kbc::Diagnostics fine;
-  auto scenario = kbc::load_scenario(path, {}, fine);
+  auto scenario = kbc::sim::load_scenario(path, {}, fine);
   INFO(fine.format());
   REQUIRE_FALSE(fine.has_errors());
   kbc::Diagnostics longer;
-  CHECK_FALSE(kbc::load_scenario(path, {{"steps", "10000"}}, longer));
+  CHECK_FALSE(kbc::sim::load_scenario(path, {{"steps", "10000"}}, longer));
   CHECK_THAT(longer.format(),
              Catch::Contains(path + ":4:13: error: trajectory: its values over the 10001 samples the run reads reach 1.0000000000000001e+101"));
   kbc::Diagnostics further;  // the horizon counts too: 2 more samples
-  CHECK_FALSE(kbc::load_scenario(path, {{"steps", "10000"}, {"predictor.horizon", "3"}}, further));
+  CHECK_FALSE(kbc::sim::load_scenario(path, {{"steps", "10000"}, {"predictor.horizon", "3"}}, further));
   CHECK_THAT(further.format(), Catch::Contains("over the 10003 samples"));
 }
 
@@ -105,14 +105,14 @@ TEST_CASE("a plant whose servo alone overflows after the samples loading checks 
                                                  "predictor: {type: self_tuning, horizon: 1}\n"
                                                  "controller: {rules: " + source("rules/paper.yaml") + "}\n");
   kbc::Diagnostics d;
-  auto scenario = kbc::load_scenario(path, {}, d);
+  auto scenario = kbc::sim::load_scenario(path, {}, d);
   INFO(d.format());
   REQUIRE(scenario);
-  CHECK_FALSE(kbc::run_scenario(*scenario, {}, d));
+  CHECK_FALSE(kbc::sim::run_scenario(*scenario, {}, d));
   CHECK_THAT(d.format(), Catch::Contains(path + ":2:8: error: plant: the servo alone (Xr = Xd) gives X = "));
   CHECK_THAT(d.format(), Catch::Contains("at k = 23141"));
   kbc::Diagnostics shorter;  // cut to 10000 samples, loading sees all of them: fine
-  CHECK(kbc::load_scenario(path, {{"steps", "10000"}}, shorter));
+  CHECK(kbc::sim::load_scenario(path, {{"steps", "10000"}}, shorter));
 }
 
 namespace {
@@ -170,22 +170,22 @@ class DivergesInTheControlledRun final : public kbc::Subsystem {
 TEST_CASE("a plant output that is not finite in the controlled run is a fault in the summary, and no figure is blank",
           "[scenario]") {
   kbc::Diagnostics d;
-  auto scenario = kbc::load_scenario(source("scenarios/paper_linear_sine.yaml"), {}, d);
+  auto scenario = kbc::sim::load_scenario(source("scenarios/paper_linear_sine.yaml"), {}, d);
   INFO(d.format());
   REQUIRE(scenario);
   scenario->subsystem = std::make_shared<DivergesInTheControlledRun>(scenario->subsystem, 150);
-  auto report = kbc::run_scenario(*scenario, {}, d);
+  auto report = kbc::sim::run_scenario(*scenario, {}, d);
   REQUIRE(report);
   CHECK(report->plant_fault.sample == 150);
   CHECK(report->plant_fault.axes == std::vector<int>{0});
   CHECK(report->fault_counts.at("plant_output") == 1);
-  const kbc::AxisSeries& y = report->axes[0];
+  const kbc::sim::AxisSeries& y = report->axes[0];
   for (double figure : {y.ms_baseline, y.ms_kbc, y.ms_kbc_after_warmup, y.error_bound.rms_prediction_error,
                         y.error_bound.rms_tracking_error, y.error_bound.worst_violation})
     CHECK(std::isfinite(figure));
-  CHECK(y.ms_kbc == Approx(kbc::mean_square_error(y.output, y.desired, 1, 150)));
+  CHECK(y.ms_kbc == Approx(kbc::sim::mean_square_error(y.output, y.desired, 1, 150)));
   std::ostringstream text;
-  kbc::print_summary_table(text, *report);
+  kbc::sim::print_summary_table(text, *report);
   CHECK_THAT(text.str(), Catch::Contains("fault: the plant's output on y was not finite (or beyond +-1e100) at k = 150"));
-  CHECK_THAT(kbc::summary_json(*report), Catch::Contains("\"plant_fault\": {\n    \"sample\": 150"));
+  CHECK_THAT(kbc::sim::summary_json(*report), Catch::Contains("\"plant_fault\": {\n    \"sample\": 150"));
 }

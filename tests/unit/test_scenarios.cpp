@@ -3,15 +3,15 @@
 #include <catch2/catch.hpp>
 #include <string>
 
-#include "runner.hpp"
+#include "kbc/sim/runner.hpp"
 
 namespace {
-kbc::RunReport run(const std::string& name, const std::vector<kbc::Override>& overrides = {}) {
+kbc::sim::RunReport run(const std::string& name, const std::vector<kbc::sim::Override>& overrides = {}) {
   kbc::Diagnostics diagnostics;
-  auto scenario = kbc::load_scenario(std::string(KBC_SOURCE_DIR) + "/scenarios/" + name + ".yaml", overrides, diagnostics);
+  auto scenario = kbc::sim::load_scenario(std::string(KBC_SOURCE_DIR) + "/scenarios/" + name + ".yaml", overrides, diagnostics);
   INFO(diagnostics.format());
   REQUIRE(scenario);
-  auto report = kbc::run_scenario(*scenario, {}, diagnostics);
+  auto report = kbc::sim::run_scenario(*scenario, {}, diagnostics);
   INFO(diagnostics.format());
   REQUIRE(report);
   return *report;
@@ -33,7 +33,7 @@ TEST_CASE("every paper_linear scenario with the self-tuning predictor improves M
 }
 
 TEST_CASE("the oracle predictor tracks the sine to within eps: MS of order eps^2, and identical on every run", "[scenario]") {
-  const std::vector<kbc::Override> oracle = {{"predictor.type", "oracle"}, {"trajectory.amplitude", "10"},
+  const std::vector<kbc::sim::Override> oracle = {{"predictor.type", "oracle"}, {"trajectory.amplitude", "10"},
                                              {"trajectory.period", "100"}, {"steps", "20000"}};
   const auto first = run("paper_linear_sine", oracle);
   const auto second = run("paper_linear_sine", oracle);

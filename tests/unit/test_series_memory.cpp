@@ -7,10 +7,10 @@
 #include <sstream>
 #include <string>
 
-#include "series_memory.hpp"
+#include "kbc/sim/series_memory.hpp"
 
 namespace {
-using kbc::series_memory::huge_page;
+using kbc::sim::series_memory::huge_page;
 
 bool aligned_to_huge_page(const void* p) { return reinterpret_cast<std::uintptr_t>(p) % huge_page == 0; }
 
@@ -41,18 +41,18 @@ bool kernel_offers_huge_pages() {
 }  // namespace
 
 TEST_CASE("a series of a megabyte or more is mapped 2 MB-aligned; a smaller one comes from the heap", "[series]") {
-  CHECK_FALSE(kbc::series_memory::maps(1000));
-  CHECK_FALSE(kbc::series_memory::maps(kbc::series_memory::huge_threshold - 1));
-  if (!kbc::series_memory::maps(kbc::series_memory::huge_threshold)) {
+  CHECK_FALSE(kbc::sim::series_memory::maps(1000));
+  CHECK_FALSE(kbc::sim::series_memory::maps(kbc::sim::series_memory::huge_threshold - 1));
+  if (!kbc::sim::series_memory::maps(kbc::sim::series_memory::huge_threshold)) {
     WARN("series memory is heap memory in this build (AddressSanitizer or not Linux)");
     return;
   }
-  kbc::Series<double> small(1000, 1.0), large(300001, std::nan(""));
+  kbc::sim::Series<double> small(1000, 1.0), large(300001, std::nan(""));
   CHECK(aligned_to_huge_page(large.data()));
   CHECK(std::isnan(large.front()));
   CHECK(std::isnan(large.back()));
   large[150000] = 2.5;
-  kbc::Series<double> copy = large;  // a copy is a series of its own, mapped as well
+  kbc::sim::Series<double> copy = large;  // a copy is a series of its own, mapped as well
   CHECK(copy.data() != large.data());
   CHECK(aligned_to_huge_page(copy.data()));
   CHECK(copy[150000] == 2.5);
@@ -64,11 +64,11 @@ TEST_CASE("a series of a megabyte or more is mapped 2 MB-aligned; a smaller one 
 }
 
 TEST_CASE("a large series's memory is in huge pages where the kernel offers them", "[series]") {
-  if (!kbc::series_memory::maps(kbc::series_memory::huge_threshold) || !kernel_offers_huge_pages()) {
+  if (!kbc::sim::series_memory::maps(kbc::sim::series_memory::huge_threshold) || !kernel_offers_huge_pages()) {
     WARN("no transparent huge pages here: the series stay in 4 KB pages");
     return;
   }
-  kbc::Series<double> series(2 * huge_page / sizeof(double), 0.0);  // touches both 2 MB pages
+  kbc::sim::Series<double> series(2 * huge_page / sizeof(double), 0.0);  // touches both 2 MB pages
   const long huge = huge_kb_of(series.data());
   INFO("AnonHugePages of the series's mapping: " << huge << " kB");
   CHECK(huge >= 2048);

@@ -4,24 +4,24 @@
 #include <cmath>
 #include <string>
 
-#include "loop_check.hpp"
-#include "runner.hpp"
+#include "kbc/sim/loop_check.hpp"
+#include "kbc/sim/runner.hpp"
 
 namespace {
-kbc::RunReport run_case(const std::string& file, const std::vector<kbc::Override>& overrides = {}) {
+kbc::sim::RunReport run_case(const std::string& file, const std::vector<kbc::sim::Override>& overrides = {}) {
   kbc::Diagnostics diagnostics;
-  auto scenario = kbc::load_scenario(std::string(KBC_SOURCE_DIR) + "/" + file, overrides, diagnostics);
+  auto scenario = kbc::sim::load_scenario(std::string(KBC_SOURCE_DIR) + "/" + file, overrides, diagnostics);
   INFO(diagnostics.format());
   REQUIRE(scenario);
-  auto report = kbc::run_scenario(*scenario, {}, diagnostics);
+  auto report = kbc::sim::run_scenario(*scenario, {}, diagnostics);
   INFO(diagnostics.format());
   REQUIRE(report);
   return *report;
 }
 
-double improvement(const kbc::RunReport& r) { return r.axes.at(0).ms_baseline / r.axes.at(0).ms_kbc; }
+double improvement(const kbc::sim::RunReport& r) { return r.axes.at(0).ms_baseline / r.axes.at(0).ms_kbc; }
 
-std::uint64_t counter(const kbc::RunReport& r, const std::string& name) {
+std::uint64_t counter(const kbc::sim::RunReport& r, const std::string& name) {
   return r.counters.count(name) ? r.counters.at(name) : 0;
 }
 }  // namespace
@@ -70,9 +70,9 @@ TEST_CASE("a loop that does worse than the servo alone is passed through, and tr
 TEST_CASE("check_loop: the delay beyond the horizon and the unstable inverse of a known plant", "[supervision]") {
   auto load = [](const std::string& file) {
     kbc::Diagnostics diagnostics;
-    auto scenario = kbc::load_scenario(std::string(KBC_SOURCE_DIR) + "/" + file, {}, diagnostics);
+    auto scenario = kbc::sim::load_scenario(std::string(KBC_SOURCE_DIR) + "/" + file, {}, diagnostics);
     REQUIRE(scenario);
-    return kbc::check_loop(*scenario->subsystem, scenario->predictor.horizon).at(0);
+    return kbc::sim::check_loop(*scenario->subsystem, scenario->predictor.horizon).at(0);
   };
   const auto paper = load("scenarios/paper_linear_sine.yaml");
   CHECK(paper.delay == 1);

@@ -3,8 +3,8 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "explain.hpp"
-#include "runner.hpp"
+#include "kbc/sim/explain.hpp"
+#include "kbc/sim/runner.hpp"
 
 namespace kbc::cli {
 

@@ -6,17 +6,17 @@
 #include <memory>
 #include <sstream>
 
-#include "atomic_write.hpp"
+#include "kbc/sim/atomic_write.hpp"
 #include "commands.hpp"
-#include "learned.hpp"
+#include "kbc/sim/learned.hpp"
 #include "watch.hpp"
 
 #include <chrono>
 #include <thread>
 #include "plots.hpp"
-#include "report.hpp"
-#include "run_checks.hpp"
-#include "runner.hpp"
+#include "kbc/sim/report.hpp"
+#include "kbc/sim/run_checks.hpp"
+#include "kbc/sim/runner.hpp"
 
 namespace kbc::cli {
 

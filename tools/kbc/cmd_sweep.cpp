@@ -10,9 +10,9 @@
 #include <set>
 #include <thread>
 
-#include "atomic_write.hpp"
+#include "kbc/sim/atomic_write.hpp"
 #include "commands.hpp"
-#include "sweep.hpp"
+#include "kbc/sim/sweep.hpp"
 
 namespace kbc::cli {
 

@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "rule_test.hpp"
+#include "kbc/sim/rule_test.hpp"
 
 namespace kbc::cli {
 

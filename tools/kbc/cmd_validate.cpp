@@ -4,11 +4,11 @@
 #include <iostream>
 #include <memory>
 
-#include "certify.hpp"
+#include "kbc/sim/certify.hpp"
 #include "commands.hpp"
 #include "kbc/plants/arx_servo.hpp"
-#include "loop_check.hpp"
-#include "learned.hpp"
+#include "kbc/sim/loop_check.hpp"
+#include "kbc/sim/learned.hpp"
 
 namespace kbc::cli {
 

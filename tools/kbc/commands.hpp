@@ -8,9 +8,11 @@
 #include <vector>
 
 #include "kbc/rules/diagnostics.hpp"
-#include "scenario.hpp"
+#include "kbc/sim/scenario.hpp"
 
 namespace kbc::cli {
+
+using namespace kbc::sim;  // the commands are thin: what they run is kbc::sim
 
 inline constexpr int exit_ok = 0, exit_failed = 1, exit_usage = 64, exit_invalid = 65, exit_missing = 66,
                      exit_internal = 70, exit_cannot_create = 73, exit_io_error = 74;

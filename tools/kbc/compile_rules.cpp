@@ -2,7 +2,7 @@
 
 #include <cctype>
 
-#include "atomic_write.hpp"
+#include "kbc/sim/atomic_write.hpp"
 #include "kbc/rules/compiled.hpp"
 #include "kbc/rules/rule_base.hpp"
 
@@ -27,7 +27,7 @@ int compile_rule_file(const std::string& rules_path, const std::string& out, con
   auto rules = RuleBase::load_file(rules_path, diagnostics);
   errors << diagnostics.format();
   if (!rules) return diagnostics.failure() == LoadFailure::missing ? 66 : 65;
-  const WriteStatus written = write_file_atomically(out, generate_compiled_rules(*rules, symbol));
+  const sim::WriteStatus written = sim::write_file_atomically(out, generate_compiled_rules(*rules, symbol));
   if (!written) {
     errors << written.message << "\n";
     return written.code;

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "use_shipped.hpp"
 
 #ifndef KBC_VERSION
 #define KBC_VERSION "0.1.0"
@@ -32,6 +33,7 @@ class ExamplesFirst : public CLI::Formatter {
 
 int main(int argc, char** argv) {
   using namespace kbc::cli;
+  kbc::use_shipped_rules_and_plants();
   std::signal(SIGXFSZ, SIG_IGN);  // a file over the size limit: the write fails (EFBIG, exit 74), kbc is not killed
   CLI::App app{"kbc: hierarchical knowledge-based control (a rule engine that modifies a servo's reference)"};
   app.formatter(std::make_shared<ExamplesFirst>());  // before the subcommands, which inherit it

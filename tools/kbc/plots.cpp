@@ -18,6 +18,7 @@
 extern char** environ;
 
 namespace kbc {
+using namespace sim;  // the run report, the atomic writes
 
 namespace {
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "atomic_write.hpp"
-#include "runner.hpp"
+#include "kbc/sim/atomic_write.hpp"
+#include "kbc/sim/runner.hpp"
 
 namespace kbc {
 
@@ -22,7 +22,7 @@ std::string gnuplot_string(const std::string& text);
 
 // The gnuplot script for a run whose trace.csv lies next to the script: one figure per axis, written as
 // <axis>.svg and <axis>.png (file_stem(axis name)) beside it.
-std::string gnuplot_script(const RunReport& report);
+std::string gnuplot_script(const sim::RunReport& report);
 
 // An axis name made safe as a file name: letters, digits, '-', '_' and '.' kept, the rest '_'.
 std::string file_stem(const std::string& axis_name);
@@ -34,7 +34,7 @@ struct PlotOutcome {
   bool rendered = false;            // gnuplot ran and succeeded
   std::string script;               // DIR/plot.gp, or "" if it could not be written
   std::vector<std::string> images;  // the SVG and PNG files, when rendered
-  WriteStatus error;                // when DIR/plot.gp could not be written (73 or 74, with its message)
+  sim::WriteStatus error;               // when DIR/plot.gp could not be written (73 or 74, with its message)
 };
 
 // Writes DIR/plot.gp (write_file_atomically; a failure is outcome.error) and, when gnuplot is on $PATH,
@@ -42,7 +42,7 @@ struct PlotOutcome {
 // `report`: gnuplot runs only if DIR/trace.csv and DIR/plot.gp are still the regular files just written and
 // no figure's path is a link, FIFO or device. Rendering never fails the run: without gnuplot, or when it
 // is refused or fails, a warning goes to `warnings` and the data and the script stay for later.
-PlotOutcome write_plots(const std::string& dir, const RunReport& report, const WrittenFile& trace,
+PlotOutcome write_plots(const std::string& dir, const sim::RunReport& report, const sim::WrittenFile& trace,
                         std::ostream& warnings);
 
 }  // namespace kbc

@@ -1,5 +1,6 @@
 // The rule files under rules/, compiled into kbc at build time (tools/CMakeLists.txt, kbc/rules/compiled.hpp).
-// A scenario offers them all to its engine, which runs the one whose fingerprint matches its rule base.
+// The kbc program registers them with kbc::sim (use_shipped.hpp), which offers them all to a scenario's engine;
+// the engine runs the one whose fingerprint matches its rule base.
 #pragma once
 
 #include <vector>
