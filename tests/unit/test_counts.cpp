@@ -1,9 +1,9 @@
 // Counts, not times (the CI check): on the paper's scenarios the control step makes no heap
 // allocation after warm-up, its firings and iterations stay within the rule base's bounds, and it
-// decides exactly as the hand-written search of tools/kbc/bench_hand.cpp does - with several axes
+// decides exactly as the hand-written search of tools/bench/src/bench_hand.cpp does - with several axes
 // and with many rules that never match too. The measuring loop is `kbc bench`'s own (run_bench);
 // allocations are counted by the allocation hook that the kbc binary has too
-// (tools/alloc_counter/alloc_counter.cpp).
+// (tools/bench/alloc_counter/alloc_counter.cpp).
 #include <sched.h>
 
 #include <catch2/catch.hpp>

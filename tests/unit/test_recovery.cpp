@@ -1,4 +1,4 @@
-// Recovery after a fault (tools/kbc/recovery.hpp): the tracking error back at its level before the
+// Recovery after a fault (kbc/sim/recovery.hpp): the tracking error back at its level before the
 // fault for recovery_window samples in a row, not the search merely running again.
 #include <catch2/catch.hpp>
 #include <cmath>

@@ -1,4 +1,4 @@
-// A run's warnings (tools/kbc/run_checks.hpp): the warm-up's pass-through is normal, also where the
+// A run's warnings (kbc/sim/run_checks.hpp): the warm-up's pass-through is normal, also where the
 // predictor's trust flickers before its model settles; a pass-through after it, a fault or the firing cap
 // is not, and the text summary shows every count.
 #include <catch2/catch.hpp>

@@ -1,4 +1,4 @@
-// Series memory (tools/kbc/series_memory.hpp): large series in 2 MB-aligned mappings advised for huge
+// Series memory (kbc/sim/series_memory.hpp): large series in 2 MB-aligned mappings advised for huge
 // pages, small ones on the heap, and either kind an ordinary vector to its users.
 #include <catch2/catch.hpp>
 #include <cmath>

@@ -6,6 +6,7 @@
 # binary link it; run_bench counts with it.
 add_library(kbc_alloc_counter OBJECT alloc_counter/alloc_counter.cpp)
 target_include_directories(kbc_alloc_counter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/alloc_counter)
+target_include_directories(kbc_alloc_counter PRIVATE ${PROJECT_SOURCE_DIR}/engine/src/sim)  # address_sanitizer.hpp
 target_link_libraries(kbc_alloc_counter PRIVATE kbc_warnings)
 
 # kbc bench's measurement: run by the CLI and by the count tests (tests/unit/test_counts*.cpp).

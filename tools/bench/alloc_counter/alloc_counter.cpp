@@ -3,7 +3,7 @@
 // allocation, then forward to glibc's allocator. One source for the kbc executable (kbc bench) and
 // the test binary; never linked into the libraries a host links.
 #include "alloc_counter.hpp"
-#include "../../../engine/src/sim/address_sanitizer.hpp"
+#include "address_sanitizer.hpp"  // engine/src/sim: series_memory.cpp needs it too
 
 #include <cstdlib>
 #include <new>
