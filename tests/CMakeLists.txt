@@ -10,8 +10,9 @@ target_link_libraries(kbc_test_main PUBLIC Catch2::Catch2)
 # The allocation hook (replaced operator new and malloc): an object library, so that a program that links it
 # always gets the replacement. The CLI defines it when it is built; the tests need it without the CLI too.
 if(NOT TARGET kbc_alloc_counter)
-  add_library(kbc_alloc_counter OBJECT ${PROJECT_SOURCE_DIR}/tools/alloc_counter/alloc_counter.cpp)
-  target_include_directories(kbc_alloc_counter PUBLIC ${PROJECT_SOURCE_DIR}/tools/alloc_counter)
+  add_library(kbc_alloc_counter OBJECT ${PROJECT_SOURCE_DIR}/tools/bench/alloc_counter/alloc_counter.cpp)
+  target_include_directories(kbc_alloc_counter PUBLIC ${PROJECT_SOURCE_DIR}/tools/bench/alloc_counter
+                             PRIVATE ${PROJECT_SOURCE_DIR}/engine/src/sim)  # address_sanitizer.hpp
 endif()
 function(kbc_layer_tests layer)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
@@ -27,10 +28,12 @@ if(TARGET kbc_plants_mujoco)
   target_link_libraries(kbc_plants_tests PRIVATE kbc_plants_mujoco)
 endif()
 kbc_layer_tests(predictors kbc_predictors kbc_plants)
-if(NOT TARGET kbc_scenario)  # the scenario layer and everything above it are built with the CLI
+if(NOT TARGET kbc_cli_support)  # the layers above are tested as the kbc program runs them, with the CLI
   return()
 endif()
-kbc_layer_tests(sim kbc_scenario kbc_yaml_internal)
+# sim, cli and bench run scenarios as the kbc program does (tests/LAYER/shipped.cpp: the shipped compiled rules,
+# plant type 'mujoco' where built).
+kbc_layer_tests(sim kbc_sim kbc_cli_support kbc_yaml_internal)
 # Compiled code for sim/test_compiled.cpp: random expressions and random rule bases generated as C++ at build
 # time (tests/compiled/), which the test draws again from the same seeds and holds to the interpreter.
 add_executable(kbc_make_compiled_tests compiled/make_compiled_tests.cpp)
@@ -46,12 +49,12 @@ target_link_libraries(kbc_test_compiled PUBLIC kbc_engine)
 target_compile_options(kbc_test_compiled PRIVATE -ffp-contract=off)
 target_link_libraries(kbc_sim_tests PRIVATE kbc_test_compiled)
 target_include_directories(kbc_sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/compiled)
-kbc_layer_tests(cli kbc_scenario)
+kbc_layer_tests(cli kbc_sim kbc_cli_support kbc_yaml_internal)
 # Counts, not times, of kbc bench (tests/bench/test_counts.cpp): see the ctests at the end.
 kbc_layer_tests(bench kbc_bench)
 file(GLOB unsorted_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 if(unsorted_tests)  # a branch that still adds tests under tests/unit: built until they move to their layer
-  kbc_layer_tests(unit kbc_scenario kbc_bench kbc_yaml_internal kbc_test_compiled)
+  kbc_layer_tests(unit kbc_sim kbc_cli_support kbc_bench kbc_yaml_internal kbc_test_compiled)
   target_include_directories(kbc_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/compiled)
 endif()
 
@@ -219,7 +222,7 @@ add_test(NAME "cli: kbc --help and every subcommand's help lead with examples"
 # The bad-input corpus: every file is refused with the documented exit code and FILE:LINE:COL lines.
 add_subdirectory(bad)
 
-# Counts, not times (tools/kbc/bench*.cpp): after warm-up the control step allocates nothing, its
+# Counts, not times (tools/bench/src/bench*.cpp): after warm-up the control step allocates nothing, its
 # firings and iterations stay within their bounds and equal a hand-written search's, on the paper's
 # scenarios, with several axes and with rules that never match; and the check can fail.
 foreach(name paper_linear_sine paper_linear_step paper_linear_ramp paper_linear_parabola paper_linear_noise

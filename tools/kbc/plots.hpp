@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "atomic_write.hpp"
-#include "runner.hpp"
+#include "kbc/sim/atomic_write.hpp"
+#include "kbc/sim/runner.hpp"
 
 namespace kbc {
 
@@ -27,7 +27,7 @@ struct PlotWindow {
   long first = 0, last = -1;
 };
 // The window as the samples of `report` bound it: 0 <= first <= last <= steps - 1.
-PlotWindow clamp_window(const RunReport& report, PlotWindow window);
+PlotWindow clamp_window(const sim::RunReport& report, PlotWindow window);
 
 // The most rows per axis in plot.csv. A window of more samples is cut into at most max_plot_rows / 2
 // buckets of equal length, each given as two rows, the minimum and the maximum of every column over the
@@ -40,11 +40,11 @@ long plot_bucket(long samples);
 // DIR/plot.csv: a comment line naming the columns (k, desired, reference, output, baseline_output,
 // iterations, augment, error = |X - Xd|, baseline_error = |X - Xd| of the servo alone), then one block per
 // axis, blocks separated by two empty lines (gnuplot's `index`). Numbers only: no name reaches it.
-std::string plot_data_csv(const RunReport& report, PlotWindow window = {});
+std::string plot_data_csv(const sim::RunReport& report, PlotWindow window = {});
 
 // The gnuplot script for a run whose plot.csv lies next to the script: one figure per axis, written as
 // <axis>.svg and <axis>.png (file_stem(axis name)) beside it.
-std::string gnuplot_script(const RunReport& report, PlotWindow window = {});
+std::string gnuplot_script(const sim::RunReport& report, PlotWindow window = {});
 
 // An axis name made safe as a file name: letters, digits, '-', '_' and '.' kept, the rest '_'.
 std::string file_stem(const std::string& axis_name);
@@ -56,7 +56,7 @@ struct PlotOutcome {
   bool rendered = false;            // gnuplot ran and succeeded
   std::string script;               // DIR/plot.gp, or "" if it could not be written
   std::vector<std::string> images;  // the SVG and PNG files, when rendered
-  WriteStatus error;                // when DIR/plot.gp could not be written (73 or 74, with its message)
+  sim::WriteStatus error;           // when DIR/plot.gp could not be written (73 or 74, with its message)
 };
 
 // Writes DIR/plot.csv and DIR/plot.gp (write_file_atomically; a failure is outcome.error) and, when gnuplot is
@@ -64,7 +64,7 @@ struct PlotOutcome {
 // `report`: gnuplot runs only if DIR/trace.csv, DIR/plot.csv and DIR/plot.gp are still the regular files just written and
 // no figure's path is a link, FIFO or device. Rendering never fails the run: without gnuplot, or when it
 // is refused or fails, a warning goes to `warnings` and the data and the script stay for later.
-PlotOutcome write_plots(const std::string& dir, const RunReport& report, const WrittenFile& trace,
+PlotOutcome write_plots(const std::string& dir, const sim::RunReport& report, const sim::WrittenFile& trace,
                         std::ostream& warnings, PlotWindow window = {});
 
 }  // namespace kbc
