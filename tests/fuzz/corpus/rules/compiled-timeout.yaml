@@ -1,7 +1,7 @@
 # The knowledge base of Shin & Cui, "Design of a Knowledge-Based Controller for Intelligent Control
 # Systems" (Section III): a decision-tree search for the augment c added to the servo's reference,
 # Xr(k) = Xd(k) + c, stopped when the predicted error is within eps or after N iterations.
-# The search is stated exactly in ../shared/DESIGN.md ("The paper's search, exactly"); the rule
+# The search is stated exactly in docs/design.md ("The paper's search, exactly"); the rule
 # language is described in rules/README.md.
 kbc: 1
 name: paper
