@@ -204,3 +204,14 @@ add_test(NAME "counts: the issue's oracle sine, 8 axes, 100x irrelevant rules"
                  --no-runner --check)
 add_test(NAME "counts: the check fails when the rules decide differently"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/check_fails.sh $<TARGET_FILE:kbc_cli> ${PROJECT_SOURCE_DIR})
+
+# The repository explains itself: every relative Markdown link resolves (file and heading), no file points
+# outside the repository, README.md stays at most 400 lines, and a listing in a Markdown file is its file
+# (tools/check_docs); the "Your first rule" walk-through of rules/README.md runs as written.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME "docs: links resolve, nothing outside the repository, README.md at most 400 lines"
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_docs ${PROJECT_SOURCE_DIR})
+endif()
+add_test(NAME "docs: the walk-through of rules/README.md, your first rule"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/walkthrough.sh $<TARGET_FILE:kbc_cli> ${PROJECT_SOURCE_DIR})

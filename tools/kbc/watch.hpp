@@ -1,4 +1,4 @@
-// Live reload for `kbc run --watch` (the behaviour: rules/README.md, "Editing while it runs"). Between
+// Live reload for `kbc run --watch` (behaviour: rules/README.md, "Editing a rule base while it runs"). Between
 // two samples, a change of the rule file (its size or modification time) is recorded; a later poll at
 // least `settle` seconds on that finds the same size, time and content hash loads it into the
 // controller (Controller::reload; an invalid file is rejected, the old rules keep running). A deleted

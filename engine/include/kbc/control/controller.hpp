@@ -93,8 +93,8 @@ struct ControllerOptions {
 //   every sample: c->step({k, X, Xd, Xd_ahead}, Xr); then c->report(axis), c->engine().trace().
 // Everything is allocated by create(); step() never allocates, locks, logs or throws. A controller is
 // used by one thread at a time; several controllers may share one rule base and one predictor.
-// To reload a rule base, load it and create a new controller, and switch between two samples only if
-// both succeeded (the new one's predictor state starts afresh).
+// To change the rule base between two samples, reload() it (what carries over: rules/README.md, "Editing
+// a rule base while it runs").
 class Controller {
  public:
   // Builds a controller for `axes` axes; nullptr with diagnostics when the rule base's `controller:`
@@ -110,11 +110,8 @@ class Controller {
   // kbc. The status and report(axis).passed_through say so.
   StepStatus step(const SampleInput& input, double* references) noexcept;
 
-  // Replaces the rule base between two steps (live reload). Facts whose template the new rule base
-  // still has move over with the slots it still has, per-axis roles included; parameters keep their
-  // current values where the new ranges admit them and the edit left their default alone. On any
-  // problem (bindings, parameters, host
-  // functions) returns false with diagnostics, and the old rule base keeps running untouched.
+  // Replaces the rule base between two steps (live reload; the behaviour: rules/README.md, "Editing a
+  // rule base while it runs"). On any problem returns false with diagnostics, the old one kept untouched.
   bool reload(std::shared_ptr<const RuleBase> rules, Diagnostics& diagnostics);
 
   int axes() const { return axes_; }
