@@ -61,6 +61,33 @@ if(KBC_BUILD_FUZZERS)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+# The Python module kbc (python/, pybind11): on by default when pybind11 is found. Its interpreter is the
+# first of /usr/bin/python3 and the python3 on PATH that imports numpy (the Debian packages tools/setup
+# installs), unless Python_EXECUTABLE is given. The libraries linked into the module are made
+# position-independent (python/CMakeLists.txt).
+if(NOT DEFINED Python_EXECUTABLE)
+  foreach(candidate /usr/bin/python3 python3)
+    find_program(kbc_python_candidate NAMES ${candidate} NO_CACHE)
+    if(kbc_python_candidate)
+      execute_process(COMMAND ${kbc_python_candidate} -c "import numpy" RESULT_VARIABLE numpy_missing
+                      OUTPUT_QUIET ERROR_QUIET)
+      if(numpy_missing EQUAL 0)
+        set(Python_EXECUTABLE ${kbc_python_candidate} CACHE FILEPATH "The Python interpreter of the kbc module")
+        break()
+      endif()
+    endif()
+    unset(kbc_python_candidate)
+  endforeach()
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 2.6 CONFIG QUIET)
+option(KBC_BUILD_PYTHON "Build the Python module kbc (python/; needs pybind11, Python and numpy)" ${pybind11_FOUND})
+if(KBC_BUILD_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "KBC_BUILD_PYTHON needs pybind11 (Debian pybind11-dev, python3-dev, python3-numpy: tools/setup)")
+  endif()
+endif()
+
 add_subdirectory(engine)
 add_subdirectory(plants)
 add_subdirectory(predictors)
@@ -83,6 +110,10 @@ endif()
 if(KBC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(KBC_BUILD_PYTHON AND KBC_BUILD_CLI)  # the module binds the scenario layer, built with the CLI
+  add_subdirectory(python)
 endif()
 
 # Install: the libraries, their public headers, the CLI, the paper's rule base, and a CMake package so that a
@@ -120,4 +151,20 @@ if(KBC_INSTALL)
                                    COMPATIBILITY SameMinorVersion)  # 0.x: a minor release may break the API
   install(FILES ${PROJECT_BINARY_DIR}/package/kbcConfig.cmake ${PROJECT_BINARY_DIR}/package/kbcConfigVersion.cmake
           DESTINATION ${KBC_INSTALL_CMAKEDIR})
+  # kbc.pc beside the CMake package, for hosts built without CMake. The static libraries need the private
+  # dependencies linked too, so they are plain Requires then; with BUILD_SHARED_LIBS, Requires.private.
+  file(RELATIVE_PATH pc_to_prefix /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)  # relocatable: from the .pc
+  set(KBC_PC_PREFIX "\${pcfiledir}/${pc_to_prefix}")
+  set(KBC_PC_LIBDIR "\${prefix}/${CMAKE_INSTALL_LIBDIR}")
+  set(KBC_PC_INCLUDEDIR "\${prefix}/${CMAKE_INSTALL_INCLUDEDIR}")
+  set(KBC_PC_RULESDIR "\${prefix}/${KBC_INSTALL_RULESDIR}")
+  if(BUILD_SHARED_LIBS)
+    set(KBC_PC_REQUIRES "")
+    set(KBC_PC_REQUIRES_PRIVATE "yaml-cpp yaml-0.1")
+  else()
+    set(KBC_PC_REQUIRES "yaml-cpp yaml-0.1")
+    set(KBC_PC_REQUIRES_PRIVATE "")
+  endif()
+  configure_file(cmake/kbc.pc.in ${PROJECT_BINARY_DIR}/package/kbc.pc @ONLY)
+  install(FILES ${PROJECT_BINARY_DIR}/package/kbc.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 endif()

@@ -29,6 +29,7 @@ add_library(kbc_engine
   src/rules/backward.cpp
   src/control/controller.cpp
   src/control/controller_guards.cpp
+  src/control/events.cpp
   src/yaml/yaml_reader.cpp
   src/yaml/yaml_locations.cpp
   src/yaml/yaml_values.cpp

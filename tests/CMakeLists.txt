@@ -88,8 +88,19 @@ if(KBC_INSTALL AND NOT KBC_BUILD_FUZZERS)
            COMMAND ${CMAKE_COMMAND} -DKBC_BUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/host
                    -DHOST_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/host -DGENERATOR=${CMAKE_GENERATOR}
                    -DBUILD_TYPE=$<CONFIG> "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}" "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
-                   "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}" -P ${CMAKE_CURRENT_SOURCE_DIR}/host/run_host_test.cmake)
+                   "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}" "-DPYTHON_EXECUTABLE=${Python_EXECUTABLE}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/host/run_host_test.cmake)
   set_tests_properties("host: install and build against the package" PROPERTIES TIMEOUT 300)
+endif()
+# BUILD_SHARED_LIBS: a second, Debug build of the libraries alone as shared libraries, installed, and
+# tests/host and the pkg-config host linked against it once (host/run_shared_test.cmake). Its own build
+# directory; with a compiler launcher (ccache) a rerun costs little.
+if(KBC_INSTALL AND NOT KBC_BUILD_FUZZERS AND NOT BUILD_SHARED_LIBS AND TARGET kbc_cli)
+  add_test(NAME "host: shared libraries (BUILD_SHARED_LIBS)"
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/host-shared
+                   -DGENERATOR=${CMAKE_GENERATOR} -DKBC_PROGRAM=$<TARGET_FILE:kbc_cli>
+                   "-DCOMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}" -P ${CMAKE_CURRENT_SOURCE_DIR}/host/run_shared_test.cmake)
+  set_tests_properties("host: shared libraries (BUILD_SHARED_LIBS)" PROPERTIES TIMEOUT 1800)
 endif()
 
 # kbc run --out's figures: rendered with gnuplot when it is on PATH; without it, a warning, the data and the

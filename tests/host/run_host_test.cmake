@@ -4,6 +4,7 @@
 #   -DKBC_BUILD_DIR=  the kbc build tree          -DWORK_DIR=   scratch directory (emptied first)
 #   -DHOST_SOURCE_DIR= tests/host                  -DGENERATOR=  CMake generator for the host build
 #   -DBUILD_TYPE= -DCXX_COMPILER= -DCXX_FLAGS= -DLINKER_FLAGS=  as in the kbc build (e.g. sanitizers)
+#   -DPYTHON_EXECUTABLE= to import the installed Python package   -DKBC_PROGRAM= -DEXPECT_SHARED= (run_shared_test.cmake)
 cmake_minimum_required(VERSION 3.25)
 foreach(var KBC_BUILD_DIR WORK_DIR HOST_SOURCE_DIR GENERATOR)
   if(NOT DEFINED ${var})
@@ -32,6 +33,10 @@ if(BUILD_TYPE)
   set(config_args --config ${BUILD_TYPE})
 endif()
 run_step("install kbc into a fresh prefix" ${CMAKE_COMMAND} --install ${KBC_BUILD_DIR} --prefix ${prefix} ${config_args})
+# A build without the CLI (run_shared_test.cmake) gets the main build's program, for kbc_compile_rules.
+if(KBC_PROGRAM AND NOT EXISTS ${prefix}/bin/kbc)
+  file(COPY ${KBC_PROGRAM} DESTINATION ${prefix}/bin)
+endif()
 
 # What the package exports: the namespaced targets, and nothing internal in their link interfaces.
 file(GLOB_RECURSE targets_files ${prefix}/*/kbcTargets.cmake)
@@ -85,6 +90,43 @@ if(EXISTS ${HOST_SOURCE_DIR}/README.md)
   message("== tests/host/README.md lists main.cpp as it is")
 endif()
 
+# The Python package, when this build has it: installed under the prefix's site directory, importable from there.
+file(GLOB_RECURSE python_modules ${prefix}/*/site-packages/kbc/_kbc*.so)
+if(python_modules AND PYTHON_EXECUTABLE)
+  list(GET python_modules 0 python_module)
+  get_filename_component(site_dir ${python_module} DIRECTORY)
+  get_filename_component(site_dir ${site_dir} DIRECTORY)
+  run_step("import the installed Python package from ${site_dir}" ${CMAKE_COMMAND} -E env PYTHONPATH=${site_dir}
+           ${PYTHON_EXECUTABLE} -c "import kbc; r = kbc.RuleBase.load('${prefix}/share/kbc/rules/paper.yaml'); print(kbc.__file__, r)")
+endif()
+
+# kbc.pc beside the CMake package: the smallest host built with pkg-config's flags alone.
+file(GLOB_RECURSE pc_files ${prefix}/*/pkgconfig/kbc.pc)
+if(NOT pc_files)
+  message(FATAL_ERROR "no pkgconfig/kbc.pc under ${prefix}")
+endif()
+list(GET pc_files 0 pc_file)
+get_filename_component(pc_dir ${pc_file} DIRECTORY)
+find_program(pkg_config pkg-config REQUIRED)
+set(ENV{PKG_CONFIG_PATH} ${pc_dir})
+execute_process(COMMAND ${pkg_config} --cflags --libs kbc RESULT_VARIABLE rc OUTPUT_VARIABLE pc_flags
+                ERROR_VARIABLE err OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "pkg-config --cflags --libs kbc failed: ${err}")
+endif()
+message("== pkg-config --cflags --libs kbc: ${pc_flags}")
+separate_arguments(pc_flags UNIX_COMMAND "${pc_flags}")
+separate_arguments(extra_flags UNIX_COMMAND "${CXX_FLAGS} ${LINKER_FLAGS}")
+set(compiler c++)
+if(CXX_COMPILER)
+  set(compiler ${CXX_COMPILER})
+endif()
+execute_process(COMMAND ${pkg_config} --variable=libdir kbc OUTPUT_VARIABLE pc_libdir OUTPUT_STRIP_TRAILING_WHITESPACE)
+set(pc_rpath "-Wl,-rpath,${pc_libdir}")  # for shared libraries (BUILD_SHARED_LIBS); harmless for static ones
+run_step("build a host with pkg-config's flags" ${compiler} -std=c++17 ${extra_flags} ${HOST_SOURCE_DIR}/pkg_config_host.cpp
+         -o ${WORK_DIR}/pkg_config_host ${pc_flags} ${pc_rpath})
+run_step("run it" ${WORK_DIR}/pkg_config_host ${prefix}/share/kbc/rules/paper.yaml)
+
 # Build the host against the prefix alone, as a host without MuJoCo would (the package must not need it).
 set(host_args -S ${HOST_SOURCE_DIR} -B ${host_build} -G ${GENERATOR} -DCMAKE_PREFIX_PATH=${prefix}
     -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF -DCMAKE_DISABLE_FIND_PACKAGE_mujoco=ON)
@@ -104,6 +146,13 @@ endif()
 run_step("build the host" ${CMAKE_COMMAND} --build ${host_build} ${config_args})
 find_program(host_exe kbc_host PATHS ${host_build} ${host_build}/${BUILD_TYPE} NO_DEFAULT_PATH REQUIRED)
 run_step("run the host (its own loop and plant, the controller once per sample)" ${host_exe})
+if(EXPECT_SHARED)  # BUILD_SHARED_LIBS: the host must load the installed shared libraries
+  execute_process(COMMAND ldd ${host_exe} OUTPUT_VARIABLE needed)
+  if(NOT needed MATCHES "libkbc_engine\\.so => ${prefix}/")
+    message(FATAL_ERROR "kbc_host does not load ${prefix}'s libkbc_engine.so:\n${needed}")
+  endif()
+  message("== kbc_host loads the shared libraries of ${prefix}")
+endif()
 # ... with paper.yaml compiled by kbc_compile_rules, which its engine must have taken (same fingerprint).
 execute_process(COMMAND ${host_exe} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0 OR NOT out MATCHES "compiled rules: paper\n" OR NOT out MATCHES "compiled and interpreted rules: the same MS")

@@ -1,0 +1,297 @@
+// kbc.SelfTuningPredictor, kbc.OraclePredictor and kbc.Controller: a control loop written in Python
+// around its own plant, stepping the C++ controller once per sample with numpy arrays.
+#include <pybind11/functional.h>
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+
+#include "bindings.hpp"
+#include "controller_handle.hpp"
+#include "kbc/predictors/oracle.hpp"
+#include "kbc/predictors/self_tuning.hpp"
+
+namespace kbc::python {
+
+namespace {
+
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+IterationRule iteration_of(const std::string& name) {
+  if (name == "affine") return IterationRule::affine;
+  if (name == "eq6") return IterationRule::eq6;
+  throw py::value_error("SelfTuningPredictor: iteration must be 'affine' or 'eq6', not '" + name + "'");
+}
+
+ModelForm model_of(const std::string& name) {
+  if (name == "positional") return ModelForm::positional;
+  if (name == "incremental") return ModelForm::incremental;
+  throw py::value_error("SelfTuningPredictor: model must be 'positional' or 'incremental', not '" + name + "'");
+}
+
+py::dict options_dict(const SelfTuningOptions& o) {
+  py::dict d;
+  d["horizon"] = o.horizon;
+  d["output_order"] = o.output_order;
+  d["input_order"] = o.input_order;
+  d["delay"] = o.delay;
+  d["forgetting"] = o.rls.forgetting;
+  d["initial_covariance"] = o.rls.initial_covariance;
+  d["covariance_limit"] = o.rls.covariance_limit;
+  d["iteration"] = o.iteration == IterationRule::affine ? "affine" : "eq6";
+  d["model"] = o.model == ModelForm::positional ? "positional" : "incremental";
+  d["warmup"] = o.warmup;
+  d["trust_ratio"] = o.trust_ratio;
+  d["trust_window"] = o.trust_window;
+  d["coupling"] = o.coupling;
+  d["offset"] = o.offset;
+  d["outlier_gate"] = o.outlier_gate;
+  d["outlier_limit"] = o.outlier_limit;
+  return d;
+}
+
+// The three inputs of a step, each `axes` values.
+const double* axis_values(const Array& values, int axes, const char* what) {
+  if (values.size() != axes)
+    throw py::value_error(std::string("step: ") + what + " needs " + std::to_string(axes) + " values, got " +
+                          std::to_string(values.size()));
+  return values.data();
+}
+
+}  // namespace
+
+// Calls the Python callable; what it raises is kept (its text) and becomes the controller's
+// Fault::host_function for the sample, through the exception the controller catches.
+double ControllerHandle::call_host(PyObject* function, const double* args, int count) {
+  py::gil_scoped_acquire gil;
+  try {
+    py::tuple arguments(count);
+    for (int i = 0; i < count; ++i) arguments[i] = py::float_(args[i]);
+    return py::reinterpret_borrow<py::object>(function)(*arguments).cast<double>();
+  } catch (py::error_already_set& e) {
+    host_error = e.what();
+  } catch (const std::exception& e) {  // py::cast_error: the callable returned something not a number
+    host_error = e.what();
+  }
+  ++host_errors;
+  throw std::runtime_error(host_error);
+}
+
+void ControllerHandle::PythonListener::rule_fired(const Controller& controller, long k, const Firing& firing) {
+  const Rule& rule = controller.engine().rules().rules[firing.rule];
+  py::dict event;
+  event["kind"] = "firing";
+  event["k"] = k;
+  event["rule"] = rule.name;
+  event["group"] = controller.engine().rules().groups[rule.group];
+  event["facts"] = firing.fact_count;
+  callable(event);
+}
+
+void ControllerHandle::PythonListener::fault(const Controller&, long k, int axis, Fault kind) {
+  py::dict event;
+  event["kind"] = "fault";
+  event["k"] = k;
+  event["axis"] = axis;
+  event["fault"] = to_string(kind);
+  callable(event);
+}
+
+void ControllerHandle::PythonListener::step_done(const Controller&, long k, StepStatus status) {
+  if (!step_events) return;
+  py::dict event;
+  event["kind"] = "step";
+  event["k"] = k;
+  event["status"] = to_string(status);
+  callable(event);
+}
+
+py::dict report_dict(const AxisReport& r) {
+  py::dict d;
+  d["reference"] = r.reference;
+  d["augment"] = r.augment;
+  d["predicted_error"] = r.predicted_error;
+  d["predicted_output"] = r.predicted_output;
+  d["iterations"] = r.iterations;
+  d["passed_through"] = r.passed_through;
+  d["fault"] = to_string(r.fault);
+  d["supervision"] = r.supervision;
+  d["supervised"] = r.supervised;
+  d["servo_alone"] = r.servo_alone;
+  d["gain"] = r.gain;
+  return d;
+}
+
+std::unique_ptr<ControllerHandle> make_controller(const RuleBaseHandle& rules, std::shared_ptr<Predictor> predictor,
+                                                  int axes, const py::dict& parameters, const py::dict& functions,
+                                                  bool trace, int max_firings) {
+  if (axes < 1) throw py::value_error("Controller: axes must be at least 1, got " + std::to_string(axes));
+  if (!predictor) throw py::value_error("Controller: a predictor is needed");
+  auto handle = std::make_unique<ControllerHandle>();
+  handle->rules = rules.rules;
+  handle->predictor = predictor;
+  handle->initial = parameters_from(*rules.rules, parameters, "Controller(parameters=...)");
+  ControllerOptions options;
+  options.engine.compiled = shipped_rules();
+  if (max_firings > 0) options.engine.max_firings_per_run = max_firings;
+  for (const auto& [key, value] : functions) {
+    if (!PyCallable_Check(value.ptr())) throw py::type_error("Controller: functions['" + std::string(py::str(key)) + "'] is not callable");
+    handle->callables.push_back(py::reinterpret_borrow<py::object>(value));
+    PyObject* function = value.ptr();
+    ControllerHandle* self = handle.get();
+    options.functions.emplace_back(py::str(key), [self, function](const double* args, int count) {
+      return self->call_host(function, args, count);
+    });
+  }
+  Diagnostics diagnostics;
+  handle->controller = Controller::create(rules.rules, predictor, axes, handle->initial, options, diagnostics);
+  if (!handle->controller) raise_load_error(diagnostics, "Controller: error: the controller could not be built");
+  handle->warnings = diagnostics.format();
+  if (trace) handle->controller->engine().set_tracing(true);
+  handle->references.assign(static_cast<std::size_t>(axes), 0.0);
+  return handle;
+}
+
+void bind_control(py::module_& m) {
+  py::class_<Predictor, std::shared_ptr<Predictor>>(m, "Predictor", "An output predictor X^(k+d | k)")
+      .def_property_readonly("name", &Predictor::name)
+      .def_property_readonly("horizon", &Predictor::horizon);
+
+  py::class_<SelfTuningPredictor, Predictor, std::shared_ptr<SelfTuningPredictor>>(
+      m, "SelfTuningPredictor",
+      "The self-tuning d-step-ahead predictor (ARX by RLS); every option by keyword, checked: ValueError names each "
+      "one out of range")
+      .def(py::init([](int axes, int horizon, int output_order, int input_order, int delay, double forgetting,
+                       double initial_covariance, double covariance_limit, const std::string& iteration,
+                       const std::string& model, int warmup, double trust_ratio, double trust_window, bool coupling,
+                       bool offset, double outlier_gate, int outlier_limit) {
+             SelfTuningOptions o;
+             o.horizon = horizon;
+             o.output_order = output_order;
+             o.input_order = input_order;
+             o.delay = delay;
+             o.rls.forgetting = forgetting;
+             o.rls.initial_covariance = initial_covariance;
+             o.rls.covariance_limit = covariance_limit;
+             o.iteration = iteration_of(iteration);
+             o.model = model_of(model);
+             o.warmup = warmup;
+             o.trust_ratio = trust_ratio;
+             o.trust_window = trust_window;
+             o.coupling = coupling;
+             o.offset = offset;
+             o.outlier_gate = outlier_gate;
+             o.outlier_limit = outlier_limit;
+             if (axes < 1) throw py::value_error("SelfTuningPredictor: axes must be at least 1");
+             return std::make_shared<SelfTuningPredictor>(axes, o);  // std::invalid_argument: ValueError
+           }),
+           py::kw_only(), py::arg("axes") = 1, py::arg("horizon") = 1, py::arg("output_order") = 2,
+           py::arg("input_order") = 2, py::arg("delay") = 1, py::arg("forgetting") = 1.0,
+           py::arg("initial_covariance") = 1e4, py::arg("covariance_limit") = 0.0, py::arg("iteration") = "affine",
+           py::arg("model") = "positional", py::arg("warmup") = 0, py::arg("trust_ratio") = 1.0,
+           py::arg("trust_window") = 0.95, py::arg("coupling") = false, py::arg("offset") = false,
+           py::arg("outlier_gate") = 50.0, py::arg("outlier_limit") = 3)
+      .def_property_readonly("options", [](const SelfTuningPredictor& p) { return options_dict(p.options()); });
+
+  py::class_<OraclePredictor, Predictor, std::shared_ptr<OraclePredictor>>(
+      m, "OraclePredictor",
+      "Predicts by stepping a copy of the true plant state (a kbc.Plant); the controller must track() that state")
+      .def(py::init([](const PlantHandle& plant, int horizon) {
+             return std::make_shared<OraclePredictor>(plant.subsystem, horizon);
+           }),
+           py::arg("plant"), py::kw_only(), py::arg("horizon") = 1);
+
+  py::class_<ControllerHandle>(m, "Controller",
+                               "The knowledge-based controller: once per sample, Xr(k) = Xd(k) + c from the rules")
+      .def(py::init(&make_controller), py::arg("rules"), py::arg("predictor"), py::kw_only(), py::arg("axes") = 1,
+           py::arg("parameters") = py::dict(), py::arg("functions") = py::dict(), py::arg("trace") = false,
+           py::arg("max_firings") = 0)
+      .def(
+          "step",
+          [](ControllerHandle& h, long k, const Array& outputs, const Array& desired, const Array& target) {
+            const int axes = h.controller->axes();
+            const SampleInput input{k, axis_values(outputs, axes, "outputs"), axis_values(desired, axes, "desired"),
+                                    axis_values(target, axes, "target")};
+            h.status = h.controller->step(input, h.references.data());  // noexcept; host functions take the GIL
+            h.last_k = k;
+            h.last_desired.assign(input.desired, input.desired + axes);
+            h.last_target.assign(input.target, input.target + axes);
+            if (h.events) h.events->deliver(k, h.status);  // listeners, after the step
+            return Array(axes, h.references.data());
+          },
+          py::arg("k"), py::arg("outputs"), py::arg("desired"), py::arg("target"),
+          "One sample: X(k), Xd(k), Xd(k+d) per axis -> the references Xr(k) (a numpy array)")
+      .def_property_readonly("axes", [](const ControllerHandle& h) { return h.controller->axes(); })
+      .def_property_readonly("status", [](const ControllerHandle& h) { return std::string(to_string(h.status)); })
+      .def_property_readonly("warnings", [](const ControllerHandle& h) { return h.warnings; })
+      .def_property_readonly("host_error", [](const ControllerHandle& h) { return h.host_error; },
+                             "The text of the last exception a host function raised ('' when none)")
+      .def_property_readonly("host_errors", [](const ControllerHandle& h) { return h.host_errors; })
+      .def_property_readonly("last_firings", [](const ControllerHandle& h) { return h.controller->last_firings(); })
+      .def_property_readonly("firings",
+                             [](const ControllerHandle& h) {
+                               std::vector<std::string> names;
+                               const Engine& engine = h.controller->engine();
+                               for (const Firing& f : engine.trace().firings())
+                                 names.push_back(engine.rules().rules[f.rule].name);
+                               return names;
+                             },
+                             "The rules fired in the last step, in order (with trace=True or a listener)")
+      .def(
+          "report",
+          [](const ControllerHandle& h, int axis) {
+            if (axis < 0 || axis >= h.controller->axes()) throw py::index_error("report: no axis " + std::to_string(axis));
+            return report_dict(h.controller->report(axis));
+          },
+          py::arg("axis") = 0, "What the last step did on one axis: reference, augment, iterations, fault, ...")
+      .def_property_readonly(
+          "parameters",
+          [](const ControllerHandle& h) {
+            py::dict d;
+            const Engine& engine = h.controller->engine();
+            for (std::size_t i = 0; i < engine.rules().parameters.size(); ++i)
+              d[py::str(engine.rules().parameters[i].name)] = engine.parameter(static_cast<int>(i));
+            return d;
+          },
+          "The parameters' current values (the rules may change some)")
+      .def(
+          "reload",
+          [](ControllerHandle& h, const RuleBaseHandle& rules) {
+            Diagnostics diagnostics;
+            if (!h.controller->reload(rules.rules, diagnostics))
+              raise_load_error(diagnostics, "reload: error: the rule base was refused");
+            h.rules = rules.rules;
+          },
+          py::arg("rules"), "Live reload between two steps; kbc.LoadError (and the old rules keep running) if refused")
+      .def(
+          "track",
+          [](ControllerHandle& h, py::object state) {
+            auto* oracle = dynamic_cast<OracleState*>(&h.controller->predictor_state());
+            if (!oracle) throw py::value_error("track: the controller's predictor is not an OraclePredictor");
+            oracle->track(state.cast<PlantStateHandle&>().state.get());
+            h.tracked = std::move(state);
+          },
+          py::arg("state"), "The plant state an OraclePredictor predicts from (kept alive by the controller)")
+      .def(
+          "add_listener",
+          [](ControllerHandle& h, py::object callable, bool steps) {
+            if (!h.events) h.events = std::make_unique<ControllerEvents>(*h.controller);
+            h.listeners.push_back(std::make_unique<ControllerHandle::PythonListener>(std::move(callable), steps));
+            h.events->add(*h.listeners.back());
+          },
+          py::arg("listener"), py::kw_only(), py::arg("steps") = false,
+          "listener(event) after each step: {'kind': 'firing', 'k', 'rule', 'group', 'facts'} per firing, "
+          "{'kind': 'fault', 'k', 'axis', 'fault'} per faulted axis, and with steps=True {'kind': 'step', 'k', "
+          "'status'}")
+      .def("remove_listener", [](ControllerHandle& h, py::object callable) {
+        for (auto it = h.listeners.begin(); it != h.listeners.end(); ++it)
+          if ((*it)->callable.is(callable) || (*it)->callable.equal(callable)) {
+            h.events->remove(**it);
+            h.listeners.erase(it);
+            return;
+          }
+        throw py::value_error("remove_listener: not a listener of this controller");
+      }, py::arg("listener"));
+}
+
+}  // namespace kbc::python
