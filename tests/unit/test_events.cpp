@@ -63,7 +63,7 @@ TEST_CASE("listeners get each step's firings and faults after the step, without 
     double y = 0, xr = 0;
     plant.measure(*state, &y);
     if (k == 120) y = std::nan("");  // a bad measurement: the measurement fault
-    const double xd = 20 * std::sin(2 * M_PI * static_cast<double>(k) / 60), target = 20 * std::sin(2 * M_PI * (k + 1.0) / 60);
+    const double t = static_cast<double>(k), xd = 20 * std::sin(2 * M_PI * t / 60), target = 20 * std::sin(2 * M_PI * (t + 1) / 60);
     const kbc::StepStatus status = controller->step({k, &y, &xd, &target}, &xr);
     listener.rules.clear();
     {
