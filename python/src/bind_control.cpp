@@ -4,6 +4,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <chrono>
 #include <cmath>
 
 #include "bindings.hpp"
@@ -212,7 +213,10 @@ void bind_control(py::module_& m) {
             const int axes = h.controller->axes();
             const SampleInput input{k, axis_values(outputs, axes, "outputs"), axis_values(desired, axes, "desired"),
                                     axis_values(target, axes, "target")};
+            const auto start = std::chrono::steady_clock::now();
             h.status = h.controller->step(input, h.references.data());  // noexcept; host functions take the GIL
+            h.step_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            ++h.steps;
             h.last_k = k;
             h.last_desired.assign(input.desired, input.desired + axes);
             h.last_target.assign(input.target, input.target + axes);
@@ -227,6 +231,9 @@ void bind_control(py::module_& m) {
       .def_property_readonly("host_error", [](const ControllerHandle& h) { return h.host_error; },
                              "The text of the last exception a host function raised ('' when none)")
       .def_property_readonly("host_errors", [](const ControllerHandle& h) { return h.host_errors; })
+      .def_property_readonly("steps", [](const ControllerHandle& h) { return h.steps; }, "step() calls so far")
+      .def_property_readonly("step_seconds", [](const ControllerHandle& h) { return h.step_seconds; },
+                             "Time spent in the C++ Controller::step over all step() calls (steady clock)")
       .def_property_readonly("last_firings", [](const ControllerHandle& h) { return h.controller->last_firings(); })
       .def_property_readonly("firings",
                              [](const ControllerHandle& h) {

@@ -39,6 +39,8 @@ struct ControllerHandle {
   StepStatus status = StepStatus::ok;
   std::string warnings, host_error;
   long host_errors = 0;
+  long steps = 0;
+  double step_seconds = 0;  // in Controller::step, measured around the call
 };
 
 py::dict report_dict(const AxisReport& report);

@@ -1,6 +1,6 @@
 // The C++ host loop that test_controller.py writes again in Python: tests/host's two lag servos under
 // the paper's rules and a self-tuning predictor, without the reload. Prints the MS of each axis to the
-// last bit and, with a repeat count, the mean time of Controller::step (for python/step_overhead.py).
+// last bit and, with a repeat count, the mean time of Controller::step (for python/tests/step_overhead.py).
 //
 //   kbc_python_reference_loop RULES.yaml [REPEATS]
 #include <kbc/control/controller.hpp>

@@ -91,7 +91,7 @@ if(EXISTS ${HOST_SOURCE_DIR}/README.md)
 endif()
 
 # The Python package, when this build has it: installed under the prefix's site directory, importable from there.
-file(GLOB_RECURSE python_modules ${prefix}/*/site-packages/kbc/_kbc*.so)
+file(GLOB_RECURSE python_modules ${prefix}/_kbc*.so)
 if(python_modules AND PYTHON_EXECUTABLE)
   list(GET python_modules 0 python_module)
   get_filename_component(site_dir ${python_module} DIRECTORY)
