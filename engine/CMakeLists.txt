@@ -15,6 +15,7 @@ add_library(kbc_engine
   src/rules/agenda.cpp
   src/rules/trace.cpp
   src/rules/engine.cpp
+  src/rules/engine_state.cpp
   src/rules/engine_compiled.cpp
   src/rules/engine_compiled_rules.cpp
   src/rules/compiled_fingerprint.cpp
@@ -29,6 +30,7 @@ add_library(kbc_engine
   src/rules/backward.cpp
   src/control/controller.cpp
   src/control/controller_guards.cpp
+  src/control/controller_state.cpp
   src/yaml/yaml_reader.cpp
   src/yaml/yaml_locations.cpp
   src/yaml/yaml_values.cpp

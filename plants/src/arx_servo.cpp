@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "kbc/rules/state_io.hpp"
+
 namespace kbc {
 
 void ArxServoState::assign(const SubsystemState& other) {
@@ -16,6 +18,33 @@ void ArxServoState::assign(const SubsystemState& other) {
   // before each prediction, and copying an unused generator was most of its cost.
   if (o.noisy) noise = o.noise;
   noisy = o.noisy;
+}
+
+template <class Archive>
+static void visit_state(Archive& a, ArxServoState& s) {
+  static_assert(std::is_trivially_copyable_v<std::mt19937_64>, "the generator is saved as its bytes");
+  std::uint64_t sizes[2] = {s.y.size(), s.u.size()};
+  a.field(sizes);
+  if constexpr (Archive::reading) {
+    a.expect(sizes[0], s.y.size(), "the ARX plant's output history");
+    a.expect(sizes[1], s.u.size(), "the ARX plant's input history");
+    if (!a.ok()) return;
+  }
+  a.bytes(s.y.data(), s.y.size() * sizeof(double));
+  a.bytes(s.u.data(), s.u.size() * sizeof(double));
+  a.field(s.sample);
+  a.field(s.noise);
+  a.field(s.noisy);
+}
+
+bool ArxServoState::save(StateWriter& out) const {
+  visit_state(out, const_cast<ArxServoState&>(*this));
+  return true;
+}
+
+bool ArxServoState::load(StateReader& in) {
+  visit_state(in, *this);
+  return in.ok();
 }
 
 namespace {

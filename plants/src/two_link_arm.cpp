@@ -1,6 +1,8 @@
 // Two-link arm dynamics, computed-torque servo and the Subsystem that joins them (see two_link_arm.hpp).
 #include "kbc/plants/two_link_arm.hpp"
 
+#include "kbc/rules/state_io.hpp"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -8,6 +10,24 @@
 #include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
 
 namespace kbc {
+
+template <class Archive>
+static void visit_state(Archive& a, TwoLinkArmState& s) {
+  a.bytes(s.q.data(), 2 * sizeof(double));
+  a.bytes(s.qd.data(), 2 * sizeof(double));
+  a.field(s.time);
+  a.field(s.sample);
+}
+
+bool TwoLinkArmState::save(StateWriter& out) const {
+  visit_state(out, const_cast<TwoLinkArmState&>(*this));
+  return true;
+}
+
+bool TwoLinkArmState::load(StateReader& in) {
+  visit_state(in, *this);
+  return in.ok();
+}
 
 ArmModel ArmModel::paper() {
   ArmModel model;

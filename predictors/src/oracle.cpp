@@ -5,7 +5,40 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "kbc/rules/state_io.hpp"
+
 namespace kbc {
+
+std::unique_ptr<PredictorState> OracleState::clone() const {
+  auto copy = std::make_unique<OracleState>();
+  copy->truth = truth;
+  copy->scratch = scratch->clone();
+  copy->nominal = nominal;
+  copy->expected = expected;
+  copy->references = references;
+  copy->outputs = outputs;
+  copy->servo = servo->clone();
+  copy->servo_started = servo_started;
+  copy->servo_outputs = servo_outputs;
+  return copy;
+}
+
+template <class Archive>
+static bool visit_state(Archive& a, OracleState& s) {
+  const std::size_t n = s.nominal.size();
+  for (auto* v : {&s.nominal, &s.expected, &s.references, &s.outputs, &s.servo_outputs}) {
+    a.field(*v);
+    if constexpr (Archive::reading) a.expect(v->size(), n, "the oracle's axes");
+  }
+  a.field(s.servo_started);
+  if (!a.ok()) return false;
+  if constexpr (Archive::reading) return s.scratch->load(a) && s.servo->load(a);
+  else return s.scratch->save(a) && s.servo->save(a);
+}
+
+bool OracleState::save(StateWriter& out) const { return visit_state(out, const_cast<OracleState&>(*this)); }
+
+bool OracleState::load(StateReader& in) { return visit_state(in, *this) && in.ok(); }
 
 OraclePredictor::OraclePredictor(std::shared_ptr<const Subsystem> subsystem, int horizon)
     : subsystem_(std::move(subsystem)), horizon_(horizon) {

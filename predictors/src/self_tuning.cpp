@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "kbc/rules/state_io.hpp"
+
 namespace kbc {
 
 namespace {
@@ -16,6 +18,45 @@ double term(const Series& x, int i, bool incremental) {
   return incremental ? x[i] - x[i + 1] : x[i];
 }
 }  // namespace
+
+template <class Archive>
+static void visit_state(Archive& a, SelfTuningState& s) {
+  std::uint64_t axes = s.axes.size();
+  a.field(axes);
+  if constexpr (Archive::reading) {
+    a.expect(axes, s.axes.size(), "the self-tuning predictor's axes");
+    if (!a.ok()) return;
+  }
+  for (SelfTuningState::Axis& x : s.axes) {
+    x.rls.visit_state(a);
+    a.field(x.outputs);
+    a.field(x.references);
+    a.field(x.observed);
+    a.field(x.history);
+    a.field(x.model_error_ms);
+    a.field(x.naive_error_ms);
+    a.field(x.nominal);
+    a.field(x.first_prediction);
+    a.field(x.gain);
+    a.field(x.last_innovation);
+    a.field(x.outliers_in_a_row);
+    a.field(x.outliers);
+    a.field(x.augment_response);
+    a.field(x.augments);
+  }
+  a.field(s.expected);
+  if constexpr (Archive::reading) a.expect(s.expected.size(), s.axes.size(), "the self-tuning predictor's axes");
+}
+
+bool SelfTuningState::save(StateWriter& out) const {
+  visit_state(out, const_cast<SelfTuningState&>(*this));
+  return true;
+}
+
+bool SelfTuningState::load(StateReader& in) {
+  visit_state(in, *this);
+  return in.ok();
+}
 
 namespace {
 int parameters_of(int axes, const SelfTuningOptions& o) {

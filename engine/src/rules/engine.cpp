@@ -58,9 +58,9 @@ Engine::Engine(std::shared_ptr<const RuleBase> rules, EngineOptions options)
   parameter_changed_.assign(parameters_.size(), 0);
   // Until the host binds them, host functions return NaN (conditions on NaN are false): calling
   // an empty std::function would throw inside run().
-  host_.assign(base.functions.size(), [](const double*, int) { return std::nan(""); });
-  host_calls_ = host_calls_of(host_.data(), host_.size());  // host_ is never resized
-  host_bound_.assign(base.functions.size(), 0);
+  host_.functions.assign(base.functions.size(), [](const double*, int) { return std::nan(""); });
+  host_.calls = host_calls_of(host_.functions.data(), host_.functions.size());  // never resized
+  host_.bound.assign(base.functions.size(), 0);
   rules_by_goal_.resize(base.goals.size());
   for (std::size_t r = 0; r < base.rules.size(); ++r)
     if (base.rules[r].is_goal_rule()) rules_by_goal_[base.rules[r].concludes].push_back(static_cast<int>(r));
@@ -166,24 +166,24 @@ std::optional<std::size_t> Engine::function_to_bind(std::string_view name, bool 
 bool Engine::bind_function(std::string_view name, HostFunction function, std::string* error) {
   const auto index = function_to_bind(name, static_cast<bool>(function), error);
   if (!index) return false;
-  host_[*index] = std::move(function);
-  host_calls_[*index] = HostCall::of(host_[*index]);
-  host_bound_[*index] = 1;
+  host_.functions[*index] = std::move(function);
+  host_.calls[*index] = HostCall::of(host_.functions[*index]);
+  host_.bound[*index] = 1;
   return true;
 }
 
 bool Engine::bind_function(std::string_view name, HostCall call, std::string* error) {
   const auto index = function_to_bind(name, call.function != nullptr, error);
   if (!index) return false;
-  host_calls_[*index] = call;
-  host_bound_[*index] = 1;
+  host_.calls[*index] = call;
+  host_.bound[*index] = 1;
   return true;
 }
 
 std::vector<std::string> Engine::unbound_functions() const {
   std::vector<std::string> out;
-  for (std::size_t i = 0; i < host_.size(); ++i)
-    if (!host_bound_[i]) out.push_back(rules_->functions[i].name);
+  for (std::size_t i = 0; i < host_.functions.size(); ++i)
+    if (!host_.bound[i]) out.push_back(rules_->functions[i].name);
   return out;
 }
 
@@ -228,7 +228,7 @@ void Engine::interpret(int rule, const FactId* facts, int fact_count) {
   EvalContext context;
   context.facts = slots.data();
   context.parameters = parameters_.data();
-  context.host = host_calls_.data();
+  context.host = host_.calls.data();
   const Value* value = rp.values.data();
   const Plan::Step* step = rp.steps.data();
   const Plan::Step* const last = step + rp.steps.size();

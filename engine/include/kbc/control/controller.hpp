@@ -117,6 +117,20 @@ class Controller {
   // functions) returns false with diagnostics, and the old rule base keeps running untouched.
   bool reload(std::shared_ptr<const RuleBase> rules, Diagnostics& diagnostics);
 
+  // A second controller in this one's state, between two steps: the same rule base, plan, predictor and
+  // options (shared, immutable), its own engine state, predictor state and reports; its host functions and
+  // deadline check call the copy. Stepped on the same inputs, both give the same references bit for bit.
+  // Null when the predictor cannot copy its state (PredictorState::clone). An oracle's copy tracks the same
+  // true subsystem state until its host gives it its own (OracleState::track). Allocates: never in a step.
+  std::unique_ptr<Controller> clone() const;
+  // All that changes, as bytes (kbc/rules/state_io.hpp), for a checkpoint between two steps: the engine's
+  // state, the predictor's and the controller's own (its facts, the monitor's statistics, the reports).
+  // save_state() fails (out.error()) when the predictor cannot save its state. load_state() reads it into a
+  // controller created with the same rule base, predictor, axes and options; false (in.error() says why)
+  // when it does not fit, and the controller must then be thrown away.
+  void save_state(StateWriter& out) const;
+  bool load_state(StateReader& in);
+
   int axes() const { return axes_; }
   const AxisReport& report(int axis) const { return reports_[axis]; }
   const Engine& engine() const { return engine_; }
@@ -150,6 +164,10 @@ class Controller {
   bool bind_functions(Engine& engine, Diagnostics& diagnostics);
   Controller(std::shared_ptr<const RuleBase> rules, std::shared_ptr<const Predictor> predictor, int axes,
              const ControllerOptions& options, const Slots& slots);
+  Controller(const Controller&) = default;  // clone(): then the functions bound again
+  Controller& operator=(const Controller&) = delete;
+  template <class Archive>
+  bool visit_state(Archive& archive);  // controller_state.cpp
   double predict(const double* args, int count) noexcept;
   static double predict_call(void* self, const double* args, int count);  // predict() as a HostCall
   bool measurement_ok(double value) const;
@@ -169,7 +187,14 @@ class Controller {
 
   Engine engine_;
   std::shared_ptr<const Predictor> predictor_;
-  std::unique_ptr<PredictorState> predictor_state_;
+  // The predictor's state; a copy of the controller copies it with PredictorState::clone() (null where it cannot).
+  struct ClonedState {
+    std::unique_ptr<PredictorState> state;
+    ClonedState(std::unique_ptr<PredictorState> s) : state(std::move(s)) {}
+    ClonedState(const ClonedState& other) : state(other.state ? other.state->clone() : nullptr) {}
+    ClonedState& operator=(const ClonedState&) = delete;
+    PredictorState& operator*() const { return *state; }
+  } predictor_state_;
   int axes_;
   Slots slots_;
   std::vector<std::pair<std::string, HostFunction>> functions_;

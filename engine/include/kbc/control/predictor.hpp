@@ -13,9 +13,19 @@
 
 namespace kbc {
 
+class StateWriter;  // kbc/rules/state_io.hpp
+class StateReader;
+
 class PredictorState {
  public:
   virtual ~PredictorState() = default;
+  // A copy of this state, to run on its own (Controller::clone()); null, the default, when the predictor
+  // cannot copy what it learns.
+  virtual std::unique_ptr<PredictorState> clone() const { return nullptr; }
+  // What changes, as bytes, for a checkpoint; false, the default, when the predictor cannot. load() reads it
+  // into a state the same predictor made (make_state()); false when it does not fit.
+  virtual bool save(StateWriter& /*out*/) const { return false; }
+  virtual bool load(StateReader& /*in*/) { return false; }
 };
 
 class Predictor {

@@ -10,12 +10,19 @@
 
 namespace kbc {
 
+class StateWriter;
+class StateReader;
+
 class SubsystemState {
  public:
   virtual ~SubsystemState() = default;
   virtual std::unique_ptr<SubsystemState> clone() const = 0;
   // Copies `other` (a state of the same subsystem) into this one without allocating.
   virtual void assign(const SubsystemState& other) = 0;
+  // What changes, as bytes (kbc/rules/state_io.hpp), for a checkpoint; false, the default, when the subsystem
+  // cannot. load() reads it into a state the same subsystem made; false when it does not fit.
+  virtual bool save(StateWriter& /*out*/) const { return false; }
+  virtual bool load(StateReader& /*in*/) { return false; }
 };
 
 class Subsystem {

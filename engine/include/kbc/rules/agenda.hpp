@@ -37,6 +37,15 @@ class Agenda {
   Activation take(int index);
   const std::vector<Activation>& items() const { return items_; }
   bool contains(int rule, const FactId* facts, int count) const;
+  template <class Archive>
+  void visit_state(Archive& archive) {  // state_io.hpp
+    archive.field(items_);
+    archive.field(heaps_);
+    archive.field(heap_position_);
+    archive.field(next_);
+    archive.field(previous_);
+    archive.field(head_);
+  }
 
  private:
   friend class Engine;

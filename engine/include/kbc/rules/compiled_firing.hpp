@@ -14,7 +14,7 @@ class CompiledFiring {
   CompiledFiring(Engine& engine, const FactId* facts, double* const* fact_slots)
       : slots(fact_slots),
         parameters(engine.parameters_.data()),
-        host(engine.host_calls_.data()),
+        host(engine.host_.calls.data()),
         engine_(engine),
         facts_(facts),
         at_(fact_slots),

@@ -26,6 +26,7 @@
 #include "kbc/rules/agenda.hpp"
 #include "kbc/rules/compiled.hpp"
 #include "kbc/rules/rule_base.hpp"
+#include "kbc/rules/state_io.hpp"
 #include "kbc/rules/trace.hpp"
 #include "kbc/rules/working_memory.hpp"
 
@@ -64,11 +65,15 @@ struct RunResult {
 class Engine {
  public:
   explicit Engine(std::shared_ptr<const RuleBase> rules, EngineOptions options = {});
-  // Movable, not copyable: host_calls_ points into host_'s storage, which a move takes along.
+  // A copy is a second engine in the same state, to be run on its own: it shares the rule base and its plan
+  // (both immutable) and copies all that changes (working memory, agenda, trace, counters, parameters, the
+  // matching state). Functions bound as HostFunction are copied, and the copy calls its own; a HostCall
+  // binding and the deadline check keep their context, so a host that binds its own object binds the copy
+  // again (Controller::clone does). Copying allocates: never in a step.
+  Engine(const Engine& other);  // engine_state.cpp
+  Engine& operator=(const Engine& other);
   Engine(Engine&&) = default;
   Engine& operator=(Engine&&) = default;
-  Engine(const Engine&) = delete;
-  Engine& operator=(const Engine&) = delete;
 
   const RuleBase& rules() const { return *rules_; }
   const std::shared_ptr<const RuleBase>& rule_base() const { return rules_; }
@@ -119,6 +124,13 @@ class Engine {
   // `p.s == q.s` looks its partners up there), so that a write to it goes through the index. What
   // generate_compiled_rules() compiles writes by, and what an engine checks a compiled rule base against.
   static std::vector<std::uint32_t> indexed_slots(const RuleBase& rules);
+
+  // All that changes between two runs, as bytes (state_io.hpp), for a checkpoint: not the rule base, its plan,
+  // the options but the firing cap, nor the bindings. load_state() reads it into an engine made from the same
+  // rule base with the same options (between runs, like save_state); false (in.error() says why) when it does
+  // not fit, and the engine must then be thrown away.
+  void save_state(StateWriter& out) const;
+  bool load_state(StateReader& in);
 
  private:
   // The rule base compiled for matching (engine_plan.hpp): conditions as native comparisons where they
@@ -256,9 +268,21 @@ class Engine {
   std::vector<double> settled_parameters_;  // values at the last match
   std::vector<char> parameter_changed_;
   bool any_parameter_changed_ = false;
-  std::vector<HostFunction> host_;    // the functions bound as HostFunction (their storage: never resized)
-  std::vector<HostCall> host_calls_;  // what evaluation calls: HostCall::of(host_[i]), or a plain binding
-  std::vector<char> host_bound_;
+  // The host functions: calls[i] is what evaluation calls, HostCall::of(functions[i]) or a plain binding. A
+  // copy re-points the calls of the first kind at its own functions; a move takes the storage along.
+  struct HostBindings {
+    std::vector<HostFunction> functions;  // the functions bound as HostFunction (their storage: never resized)
+    std::vector<HostCall> calls;
+    std::vector<char> bound;
+    HostBindings() = default;
+    HostBindings(const HostBindings& other) { *this = other; }
+    HostBindings& operator=(const HostBindings& other);
+    HostBindings(HostBindings&&) = default;
+    HostBindings& operator=(HostBindings&&) = default;
+  };
+  HostBindings host_;
+  template <class Archive>
+  void visit_state(Archive& archive);  // engine_state.cpp: save_state() and load_state()
   std::vector<FactId> changed_;
   std::vector<char> is_changed_;
   std::vector<std::uint64_t> rule_firings_;

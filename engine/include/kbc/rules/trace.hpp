@@ -51,6 +51,14 @@ class Trace {
   Firing* begin_firing(const WorkingMemory& memory, int rule, const FactId* facts, int count);
   void end_firing(const WorkingMemory& memory, Firing& firing);
   void add_proof(const ProofStep& step);
+  template <class Archive>
+  void visit_state(Archive& archive) {  // state_io.hpp
+    archive.field(enabled_);
+    archive.field(firings_);
+    archive.field(values_);
+    archive.field(proofs_);
+    archive.field(dropped_);
+  }
 
  private:
   bool enabled_ = false;

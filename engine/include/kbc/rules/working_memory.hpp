@@ -33,6 +33,16 @@ class WorkingMemory {
   // writes one per fact it changed: Engine::date_writes).
   std::uint64_t stamp(FactId fact) const { return stamp_[fact]; }
   void touch(FactId fact) { stamp_[fact] = ++clock_; }
+  // What changes (state_io.hpp): the facts' values, which are live, their stamps and the free lists.
+  template <class Archive>
+  void visit_state(Archive& archive) {
+    archive.field(values_);
+    archive.field(alive_);
+    archive.field(stamp_);
+    archive.field(live_);
+    archive.field(free_);
+    archive.field(clock_);
+  }
 
  private:
   std::vector<double> values_;

@@ -37,6 +37,8 @@ class ArxServoState final : public SubsystemState {
  public:
   std::unique_ptr<SubsystemState> clone() const override { return std::make_unique<ArxServoState>(*this); }
   void assign(const SubsystemState& other) override;
+  bool save(StateWriter& out) const override;
+  bool load(StateReader& in) override;
 
   std::vector<double> y;  // y(k), y(k-1), ... (newest first)
   std::vector<double> u;  // u(k-1), u(k-2), ... (newest first)

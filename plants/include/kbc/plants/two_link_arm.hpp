@@ -72,6 +72,8 @@ class TwoLinkArmState final : public SubsystemState {
  public:
   std::unique_ptr<SubsystemState> clone() const override { return std::make_unique<TwoLinkArmState>(*this); }
   void assign(const SubsystemState& other) override { *this = static_cast<const TwoLinkArmState&>(other); }
+  bool save(StateWriter& out) const override;
+  bool load(StateReader& in) override;
 
   Eigen::Vector2d q = Eigen::Vector2d::Zero();
   Eigen::Vector2d qd = Eigen::Vector2d::Zero();

@@ -24,6 +24,11 @@ class OracleState final : public PredictorState {
   bool servo_started = false;
   std::vector<double> servo_outputs;
   void track(const SubsystemState* true_state) { truth = true_state; }
+  // A copy tracks the same truth until its host calls track() with its own.
+  std::unique_ptr<PredictorState> clone() const override;
+  // The truth is not saved: the host tracks its own again after load().
+  bool save(StateWriter& out) const override;
+  bool load(StateReader& in) override;
 };
 
 class OraclePredictor final : public Predictor {

@@ -6,6 +6,7 @@
 // an update that would leave θ or P non-finite is undone and P reset to p0 I (counted in resets()).
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,19 @@ class Rls {
   int size() const { return static_cast<int>(theta_.size()); }
   long resets() const { return resets_; }
   void reset_covariance();  // P = p0 I: relearn quickly, keeping θ
+  // What changes (θ, P, the resets), for a checkpoint (kbc/rules/state_io.hpp); the sizes must match.
+  template <class Archive>
+  void visit_state(Archive& a) {
+    std::uint64_t n = static_cast<std::uint64_t>(theta_.size());
+    a.field(n);
+    if constexpr (Archive::reading) {
+      a.expect(n, static_cast<std::size_t>(theta_.size()), "the RLS estimate");
+      if (!a.ok()) return;
+    }
+    a.bytes(theta_.data(), static_cast<std::size_t>(theta_.size()) * sizeof(double));
+    a.bytes(covariance_.data(), static_cast<std::size_t>(covariance_.size()) * sizeof(double));
+    a.field(resets_);
+  }
 
  private:
   RlsOptions options_;

@@ -82,6 +82,9 @@ class SelfTuningState final : public PredictorState {
   };
   std::vector<Axis> axes;
   std::vector<double> expected;  // the references the axes are expected to take this sample
+  std::unique_ptr<PredictorState> clone() const override { return std::make_unique<SelfTuningState>(*this); }
+  bool save(StateWriter& out) const override;
+  bool load(StateReader& in) override;
 };
 
 class SelfTuningPredictor final : public Predictor {

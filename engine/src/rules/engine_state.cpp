@@ -1,0 +1,127 @@
+// The engine's state apart from its description: copies and checkpoints (engine.hpp, state_io.hpp).
+// visit_state() names every member that changes while the engine runs; what the constructor derives from the
+// rule base and the options (the plan, the compiled rules' hooks, the goal rules' order, the templates' first
+// facts, the direct groups' layout) is made again by the constructor and not written. A member added to the
+// matching state must be added here too: the copy and checkpoint tests (test_state.cpp) compare whole runs.
+#include "kbc/rules/engine.hpp"
+
+#include "engine_plan.hpp"
+
+namespace kbc {
+
+Engine::HostBindings& Engine::HostBindings::operator=(const HostBindings& other) {
+  if (this == &other) return *this;
+  functions = other.functions;
+  calls = other.calls;
+  bound = other.bound;
+  for (std::size_t i = 0; i < calls.size(); ++i)  // a call into other's function calls this one's copy instead
+    if (i < other.functions.size() && calls[i].context == static_cast<const void*>(&other.functions[i]))
+      calls[i] = HostCall::of(functions[i]);
+  return *this;
+}
+
+// A fresh engine of the same rule base and options (every buffer reserved as the constructor reserves it),
+// sharing the plan, then other's state read into it: assigning into reserved vectors keeps their capacity,
+// which a plain member-wise copy would not (the agenda and the trace are full when their vector is).
+Engine::Engine(const Engine& other) : Engine(other.rules_, other.options_) {
+  plan_ = other.plan_;
+  host_ = other.host_;
+  deadline_expired_ = other.deadline_expired_;
+  deadline_context_ = other.deadline_context_;
+  StateWriter out;
+  other.save_state(out);
+  StateReader in(out.data().data(), out.data().size());
+  load_state(in);
+}
+
+Engine& Engine::operator=(const Engine& other) {
+  if (this != &other) *this = Engine(other);
+  return *this;
+}
+
+void Engine::save_state(StateWriter& out) const { const_cast<Engine*>(this)->visit_state(out); }
+
+bool Engine::load_state(StateReader& in) {
+  visit_state(in);
+  if (in.ok() && !proof_stack_.empty()) in.fail("a proof in progress");
+  return in.ok();
+}
+
+template <class Archive>
+void Engine::visit_state(Archive& a) {
+  // The shape first: a state of another rule base or other options is refused before anything is read into it.
+  std::array<std::uint64_t, 5> shape = {rules_->templates.size(), rules_->rules.size(), rules_->parameters.size(),
+                                        static_cast<std::uint64_t>(memory_.capacity()),
+                                        static_cast<std::uint64_t>(options_.agenda_capacity)};
+  const auto expected = shape;
+  a.field(shape);
+  if constexpr (Archive::reading) {
+    if (a.ok() && shape != expected) return a.fail("the engine's state is of another rule base or other options");
+  }
+  a.field(options_.max_firings_per_run);
+  bool tracing = trace_.enabled();
+  a.field(tracing);
+  if constexpr (Archive::reading) {
+    if (!a.ok()) return;
+    set_tracing(tracing);  // the trace's buffers reserved before its records are read into them
+  }
+  memory_.visit_state(a);
+  agenda_.visit_state(a);
+  trace_.visit_state(a);
+  a.field(parameters_);
+  a.field(settled_parameters_);
+  a.field(parameter_changed_);
+  a.field(any_parameter_changed_);
+  a.field(changed_);
+  a.field(is_changed_);
+  a.field(rule_firings_);
+  std::uint64_t proofs = proof_stack_.size();  // empty between runs: only its size
+  a.field(proofs);
+  if constexpr (Archive::reading) {
+    if (a.ok() && proofs != 0) return a.fail("a proof in progress");
+  }
+  a.field(current_firing_);
+  a.field(rejected_parameter_writes_);
+  a.field(capacity_exceeded_);
+  a.field(halted_);
+  a.field(binding_);
+  a.field(gate_);
+  a.field(inactive_);
+  a.field(pass_);
+  a.field(frozen_);
+  a.field(pass_count_);
+  a.field(open_refs_);
+  a.field(open_position_);
+  a.field(alpha_valid_);
+  a.field(alpha_true_);
+  a.field(changed_slots_);
+  a.field(nothing_);
+  a.field(instantiations_);
+  a.field(passing_);
+  a.field(passing_size_);
+  a.field(seen_generation_);
+  a.field(marked_);
+  a.field(seen_value_);
+  a.field(generation_);
+  a.field(scratch_bits_);
+  a.field(scratch_refs_);
+  a.field(equality_);
+  a.field(assert_order_);
+  a.field(assertions_);
+  a.field(direct_fact_);
+  a.field(deferring_);
+  a.field(deferred_);
+  a.field(deferred_group_);
+  a.field(direct_masks_);
+  a.field(direct_firing_);
+  a.field(direct_disturbed_);
+  a.field(direct_closed_);
+  a.field(direct_closed_of_);
+  a.field(direct_facts_);
+  a.field(direct_heap_);
+}
+
+template void Engine::visit_state(StateWriter&);
+template void Engine::visit_state(StateReader&);
+
+}  // namespace kbc
