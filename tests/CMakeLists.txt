@@ -132,6 +132,14 @@ add_test(NAME "outputs: a write that fails exits 73 or 74, never 0, a half file 
                  ${CMAKE_CURRENT_BINARY_DIR}/failed-writes)
 set_tests_properties("outputs: a write that fails exits 73 or 74, never 0, a half file or a hang" PROPERTIES TIMEOUT 300)
 
+# kbc run --checkpoint-every / --resume: the same outputs as the run never stopped; foreign, broken or missing
+# checkpoints refused with their exit codes.
+add_test(NAME "run: a run resumed from a checkpoint gives the same trace.csv and summary.json, bad checkpoints refused"
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/checkpoint_resume.sh $<TARGET_FILE:kbc_cli> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/checkpoint-resume ${KBC_HAVE_MUJOCO})
+set_tests_properties("run: a run resumed from a checkpoint gives the same trace.csv and summary.json, bad checkpoints refused"
+                     PROPERTIES TIMEOUT 300)
+
 # Fuzz targets; in normal builds they replay their committed corpus (tests/fuzz/README.md).
 add_subdirectory(fuzz)
 

@@ -38,6 +38,7 @@ target_compile_options(kbc_shipped_rules PRIVATE -ffp-contract=off)  # the inter
 add_library(kbc_scenario STATIC kbc/scenario.cpp kbc/trajectory.cpp kbc/trajectory_segments.cpp kbc/runner.cpp kbc/series_memory.cpp kbc/report.cpp kbc/rule_test.cpp kbc/explain.cpp kbc/learned.cpp kbc/scenario_plants.cpp kbc/faults.cpp kbc/watch.cpp kbc/certify.cpp)
 target_sources(kbc_scenario PRIVATE kbc/recovery.cpp kbc/run_checks.cpp)  # recovery after a fault; a run's warnings
 target_sources(kbc_scenario PRIVATE kbc/loop_check.cpp)  # what validate tells of a known loop
+target_sources(kbc_scenario PRIVATE kbc/checkpoint.cpp)  # kbc run --checkpoint-every, --resume
 target_include_directories(kbc_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/kbc)
 target_link_libraries(kbc_scenario PUBLIC kbc::kbc kbc_shipped_rules PRIVATE kbc_yaml_internal nlohmann_json::nlohmann_json kbc_warnings)
 

@@ -15,7 +15,8 @@
 #
 # A learned file (kbc run --load-learned) is checked against a scenario: its second line names it,
 # `# scenario: PATH` (relative to the case's directory), and the case runs as
-# `kbc validate PATH --learned CASE`.
+# `kbc validate PATH --learned CASE`; a case in a directory named checkpoint runs as
+# `kbc validate PATH --checkpoint CASE` (kbc run --resume's file).
 set -u
 
 if [[ $# -ne 2 || ! -x $1 || ! -d $2 ]]; then
@@ -78,7 +79,10 @@ check() {
 
   local command=(validate "$file") scenario
   scenario=$(scenario_of "$file")
-  [[ -n $scenario ]] && command=(validate "$scenario" --learned "$file")
+  if [[ -n $scenario ]]; then
+    command=(validate "$scenario" --learned "$file")
+    [[ $(basename -- "$(dirname -- "$file")") == checkpoint ]] && command=(validate "$scenario" --checkpoint "$file")
+  fi
   err=$(mktemp)
   timeout "$timeout_seconds" "$kbc" "${command[@]}" >/dev/null 2>"$err"
   status=$?

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "atomic_write.hpp"
+#include "checkpoint.hpp"
 #include "commands.hpp"
 #include "learned.hpp"
 #include "watch.hpp"
@@ -24,6 +25,8 @@ namespace {
 
 struct RunArgs {
   std::string scenario, out_dir, format = "text", save_learned, load_learned;
+  std::string checkpoint, resume;  // --checkpoint FILE (every --checkpoint-every samples), --resume FILE
+  long checkpoint_every = 0;
   std::vector<std::string> sets;
   long steps = 0;
   bool watch = false, strict = false;
@@ -55,11 +58,38 @@ int run(const RunArgs& args) {
       if (watcher) watcher->poll(c, k, std::cerr);
     };
   }
+  // Checkpoints: the file rewritten whole every checkpoint_every samples; a resumed run starts where it says.
+  const auto hash = scenario_hash(args.scenario, args.sets, args.steps);
+  const CheckpointKey key = checkpoint_key(*scenario, hash.value_or(0));
+  std::optional<Checkpoint> resume;
+  if (!args.resume.empty()) {
+    if (!(resume = read_checkpoint(args.resume, key, scenario->steps, diagnostics))) return exit_for(diagnostics);
+    options.resume = [&](RunSnapshot& snapshot, Diagnostics& d) { return restore_checkpoint(*resume, snapshot, d); };
+    spdlog::info("resuming {} at sample {}", args.resume, resume->sample);
+  }
+  WriteStatus checkpointed;
+  std::string unsaved;  // why a checkpoint could not be made
+  if (!args.checkpoint.empty())
+    options.checkpoint = [&](const RunSnapshot& snapshot) {
+      if (snapshot.cursor.next % args.checkpoint_every != 0) return true;
+      const auto contents = checkpoint_contents(key, snapshot, unsaved);
+      if (!contents) return false;
+      checkpointed = write_file_atomically(args.checkpoint, *contents);
+      return static_cast<bool>(checkpointed);
+    };
   WriteStatus saved;
   if (!args.save_learned.empty())
     options.after_run = [&](Controller& c) { saved = save_learned(args.save_learned, c, scenario->parameters); };
   auto report = run_scenario(*scenario, options, diagnostics);
   if (!report) return exit_for(diagnostics);
+  if (!unsaved.empty()) {
+    std::cerr << args.checkpoint << ": error: this run cannot be checkpointed: " << unsaved << "\n";
+    return exit_usage;
+  }
+  if (!checkpointed) {
+    std::cerr << checkpointed.message << "\n";
+    return checkpointed.code;
+  }
   if (watcher)
     std::cerr << "kbc run --watch: " << report->steps << " samples run, " << watcher->accepted() << " reloads accepted, "
               << watcher->rejected() << " rejected\n";
@@ -114,15 +144,20 @@ void add_run_command(CLI::App& app, int& exit_code) {
               "  kbc run scenarios/paper_linear_noise.yaml --out out/noise --format json\n"
               "  kbc run scenarios/paper_linear_ramp.yaml --set controller.parameters.eps=0.001 --steps 2000\n"
               "  kbc run scenarios/paper_linear_sine.yaml --strict\n"
+              "  kbc run scenarios/paper_linear_noise.yaml --checkpoint out/noise.ckpt --checkpoint-every 500\n"
+              "  kbc run scenarios/paper_linear_noise.yaml --resume out/noise.ckpt --out out/noise\n"
               "Each abnormal kind of the run (a detected fault, the firing cap or time budget hit, Xd passed through\n"
               "after the predictor's warm-up with no fault or on every sample, a fault the tracking error never\n"
               "recovered from) prints a `kbc: warning:` line on stderr; --strict then exits 1. The pass-through in\n"
               "the warm-up and the rules' counters (timeouts, bound hits) are normal and only in the summary.\n"
               "Exit codes: 0 ok; 1 --strict and the run warned, or the plant's output was not finite during the\n"
-              "controlled run (a fault: the run stopped there, the summary says where); 64 usage; 65 invalid scenario,\n"
-              "trajectory, rules or learned file (also a plant whose servo alone overflows); 66 a file is missing;\n"
-              "73 an output (--out, --save-learned) cannot be created; 74 an I/O error writing it. Each output is\n"
-              "written whole or not at all.");
+              "controlled run (a fault: the run stopped there, the summary says where); 64 usage (also a run whose\n"
+              "predictor or plant cannot be checkpointed); 65 invalid scenario, trajectory, rules, learned file or\n"
+              "checkpoint (also a plant whose servo alone overflows, a checkpoint of another rule base or scenario);\n"
+              "66 a file is missing; 73 an output (--out, --save-learned, --checkpoint) cannot be created; 74 an I/O\n"
+              "error writing it. Each output is written whole or not at all.\n"
+              "A resumed run (--resume) gives the same trace.csv and summary.json, bit for bit, as the run that was\n"
+              "never stopped; give it the same scenario, --set and --steps (a checkpoint of others is refused).");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
   cmd->add_option("--out", args->out_dir, "Write summary.json, trace.csv and the plots (plot.gp, <axis>.svg/.png) into this directory");
   cmd->add_option("--set", args->sets, "Override a scenario key: KEY.PATH=VALUE (repeatable)");
@@ -136,6 +171,16 @@ void add_run_command(CLI::App& app, int& exit_code) {
       ->check(pace_value());
   cmd->add_option("--save-learned", args->save_learned, "Save what the rules learned (facts, changed parameters) to FILE");
   cmd->add_option("--load-learned", args->load_learned, "Start from knowledge saved by --save-learned");
+  cmd->add_option("--checkpoint", args->checkpoint,
+                  "Write the run's whole state to FILE every --checkpoint-every samples (each time whole or not at all)");
+  cmd->add_option("--checkpoint-every", args->checkpoint_every, "Samples between two checkpoints (with --checkpoint)")
+      ->check(CLI::Range(1L, max_scenario_steps));
+  cmd->add_option("--resume", args->resume,
+                  "Go on from a checkpoint of this scenario (the same --set and --steps): the same outputs as the run "
+                  "that was never stopped");
+  cmd->get_option("--checkpoint")->needs("--checkpoint-every");
+  cmd->get_option("--checkpoint-every")->needs("--checkpoint");
+  cmd->get_option("--watch")->excludes("--checkpoint")->excludes("--resume");
   cmd->add_option("--format", args->format, "text or json")->check(CLI::IsMember({"text", "json"}))->capture_default_str();
   cmd->callback([args, &exit_code] { exit_code = run(*args); });
 }

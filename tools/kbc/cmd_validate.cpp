@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "certify.hpp"
+#include "checkpoint.hpp"
 #include "commands.hpp"
 #include "kbc/plants/arx_servo.hpp"
 #include "loop_check.hpp"
@@ -50,16 +51,30 @@ void warn_about_loop(const Scenario& scenario, Diagnostics& diagnostics) {
   }
 }
 
+// Whether `checkpoint` (kbc run --checkpoint) resumes a run of `scenario` (with no --set or --steps), as
+// kbc run --resume would: its header, its payload's hash, and its state read into the run (which then stops).
+bool check_checkpoint(const std::string& file, const Scenario& scenario, const std::string& checkpoint,
+                      Diagnostics& diagnostics) {
+  const CheckpointKey key = checkpoint_key(scenario, scenario_hash(file, {}, 0).value_or(0));
+  const auto read = read_checkpoint(checkpoint, key, scenario.steps, diagnostics);
+  if (!read) return false;
+  RunOptions options;
+  options.resume = [&](RunSnapshot& snapshot, Diagnostics& d) { return restore_checkpoint(*read, snapshot, d); };
+  options.checkpoint = [](const RunSnapshot&) { return false; };  // one sample: enough to know it runs
+  return run_scenario(scenario, options, diagnostics).has_value();
+}
+
 // `learned`: a learned file (kbc run --load-learned) to check against each scenario, as a run would load it.
-int validate(const std::vector<std::string>& files, const std::string& learned) {
+int validate(const std::vector<std::string>& files, const std::string& learned, const std::string& checkpoint) {
   int worst = exit_ok;
   for (const auto& file : files) {
     Diagnostics diagnostics;
     std::shared_ptr<const RuleBase> rules;
     bool ok;
     if (looks_like_rule_base(file)) {
-      if (!learned.empty()) {
-        std::cerr << "kbc validate: --learned is checked against a scenario, and " << file << " is a rule file\n";
+      if (!learned.empty() || !checkpoint.empty()) {
+        std::cerr << "kbc validate: " << (learned.empty() ? "--checkpoint" : "--learned")
+                  << " is checked against a scenario, and " << file << " is a rule file\n";
         return exit_usage;
       }
       ok = (rules = RuleBase::load_file(file, diagnostics)) != nullptr;
@@ -70,9 +85,12 @@ int validate(const std::vector<std::string>& files, const std::string& learned) 
       if (scenario && !learned.empty())
         ok = load_learned(learned, *scenario->rules, scenario->parameters, scenario->subsystem->axes(), diagnostics)
                  .has_value();
+      if (ok && !checkpoint.empty()) ok = check_checkpoint(file, *scenario, checkpoint, diagnostics);
     }
     const int code = exit_for(diagnostics);
-    if (ok) std::cout << file << (learned.empty() ? "" : " with " + learned) << ": ok\n";
+    if (ok)
+      std::cout << file << (learned.empty() ? "" : " with " + learned) << (checkpoint.empty() ? "" : " from " + checkpoint)
+                << ": ok\n";
     if (rules && certify(*rules, std::cout).failures > 0 && worst == exit_ok) worst = exit_failed;
     if (code == exit_missing || (code == exit_invalid && worst != exit_missing)) worst = code;
   }
@@ -84,13 +102,18 @@ int validate(const std::vector<std::string>& files, const std::string& learned) 
 void add_validate_command(CLI::App& app, int& exit_code) {
   auto files = std::make_shared<std::vector<std::string>>();
   auto learned = std::make_shared<std::string>();
+  auto checkpoint = std::make_shared<std::string>();
   auto* cmd = app.add_subcommand("validate", "Check rule bases and scenarios without running them");
   cmd->footer("Examples:\n  kbc validate rules/paper.yaml\n  kbc validate scenarios/*.yaml\n"
               "  kbc validate scenarios/paper_linear_sine_learned.yaml --learned out/sine.learned.yaml\n"
-              "Exit codes: 0 all valid, 64 --learned with a rule file, 65 a file is invalid, 66 a file is missing");
+              "  kbc validate scenarios/paper_linear_noise.yaml --checkpoint out/noise.ckpt\n"
+              "Exit codes: 0 all valid, 64 --learned or --checkpoint with a rule file, 65 a file is invalid (a checkpoint\n"
+              "also when it is of another rule base or scenario), 66 a file is missing");
   cmd->add_option("files", *files, "Rule or scenario files")->required();
   cmd->add_option("--learned", *learned, "Also check this learned file (kbc run --load-learned) against each scenario");
-  cmd->callback([files, learned, &exit_code] { exit_code = validate(*files, *learned); });
+  cmd->add_option("--checkpoint", *checkpoint,
+                  "Also check that this checkpoint (kbc run --checkpoint) resumes a run of each scenario");
+  cmd->callback([files, learned, checkpoint, &exit_code] { exit_code = validate(*files, *learned, *checkpoint); });
 }
 
 }  // namespace kbc::cli

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "checkpoint.hpp"
 #include "kbc/predictors/oracle.hpp"
 #include "recovery.hpp"
 #include <stdexcept>
@@ -111,7 +112,9 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
 
   std::vector<double> y(axes), r(axes), desired(axes), target(axes), seen(axes);
   // sensor_stuck: per fault and axis, the reading it holds (the last one before the fault began).
-  std::vector<double> held(scenario.faults.size() * static_cast<std::size_t>(axes), 0.0);
+  RunCursor cursor;  // where the controlled run is: all it keeps besides the controller, the plant and the report
+  std::vector<double>& held = cursor.held;
+  held.assign(scenario.faults.size() * static_cast<std::size_t>(axes), 0.0);
 
   // Baseline: the servo alone, Xr = Xd. Loading checked its first samples; an output that is not finite (or
   // beyond max_signal_magnitude) later refuses the scenario here, before the controlled run, as loading would.
@@ -134,8 +137,10 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
   // Controlled: Xr = Xd + c from the knowledge-based controller.
   auto state = plant.make_state();
   if (auto* oracle = dynamic_cast<OracleState*>(&controller->predictor_state())) oracle->track(state.get());
-  long iteration_sum = 0, firing_sum = 0, prediction_sum = 0;
-  for (long k = 0; k <= steps; ++k) {
+  long &iteration_sum = cursor.iteration_sum, &firing_sum = cursor.firing_sum, &prediction_sum = cursor.prediction_sum;
+  RunSnapshot snapshot{cursor, *controller, *state, report};
+  if (run_options.resume && !run_options.resume(snapshot, diagnostics)) return std::nullopt;
+  for (long k = cursor.next; k <= steps; ++k) {
     plant.output(*state, y.data());
     // An output that is not finite ends the controlled run: a plant fault, in the summary; the MS are over
     // the samples before it.
@@ -200,6 +205,8 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
       if (k > 0) s.max_abs_augment_change = std::max(s.max_abs_augment_change, std::fabs(s.augment[k] - s.augment[k - 1]));
     }
     plant.step(*state, r.data());
+    cursor.next = k + 1;
+    if (run_options.checkpoint && !run_options.checkpoint(snapshot)) break;
     if (k == run_options.stop_after) break;
   }
 

@@ -83,11 +83,18 @@ struct RunReport {
   Series<int> firings;           // per sample
 };
 
+struct RunSnapshot;  // checkpoint.hpp
+
 struct RunOptions {
   // Called around the controller's step of every sample (e.g. to trace one sample and explain it).
   std::function<void(long k, Controller& controller)> before_step, after_step;
   std::function<void(Controller& controller)> after_run;
   long stop_after = -1;  // end the controlled run after this sample (-1: run them all)
+  // Checkpoints (checkpoint.hpp): `checkpoint` is called between two samples of the controlled run, after
+  // each, with all the run changes (false ends the run there); `resume` sets them, before the controlled run,
+  // as a checkpoint saved them (false: the run is refused, with diagnostics).
+  std::function<bool(const RunSnapshot& snapshot)> checkpoint;
+  std::function<bool(RunSnapshot& snapshot, Diagnostics& diagnostics)> resume;
 };
 
 // Builds the controller and runs; nullopt with diagnostics if the controller cannot be built.
