@@ -24,7 +24,7 @@ namespace kbc::cli {
 namespace {
 
 struct RunArgs {
-  std::string scenario, out_dir, format = "text", save_learned, load_learned;
+  std::string scenario, out_dir, format = "text", save_learned, load_learned, window;
   std::string checkpoint, resume;  // --checkpoint FILE (every --checkpoint-every samples), --resume FILE
   long checkpoint_every = 0;
   std::vector<std::string> sets;
@@ -33,11 +33,30 @@ struct RunArgs {
   double pace = 0;  // seconds per sample; 0: as fast as it goes
 };
 
+// --window K0:K1 (whole numbers, K0 < K1), checked by CLI11 before anything runs; its end against the
+// scenario's steps once they are known.
+std::optional<PlotWindow> parse_window(const std::string& text) {
+  const auto colon = text.find(':');
+  if (colon == std::string::npos) return std::nullopt;
+  PlotWindow w;
+  for (auto [part, target] : {std::pair{text.substr(0, colon), &w.first}, std::pair{text.substr(colon + 1), &w.last}}) {
+    if (part.empty() || part.size() > 12 || part.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+    *target = std::stol(part);
+  }
+  if (w.first >= w.last) return std::nullopt;
+  return w;
+}
+
 int run(const RunArgs& args) {
   Diagnostics diagnostics;
   int failed = exit_ok;
   auto scenario = load_command_scenario(args.scenario, args.sets, args.steps, "run", diagnostics, failed);
   if (!scenario) return failed;
+  const PlotWindow window = args.window.empty() ? PlotWindow{} : *parse_window(args.window);
+  if (window.last >= scenario->steps) {
+    std::cerr << "kbc run: --window " << args.window << ": the run's samples are 0 to " << scenario->steps - 1 << "\n";
+    return exit_usage;
+  }
   std::cerr << diagnostics.format();  // warnings
   spdlog::info("scenario {}: {} steps, rule base {}", scenario->name, scenario->steps, scenario->rules->source_file);
   RunOptions options;
@@ -123,7 +142,7 @@ int run(const RunArgs& args) {
     }
     spdlog::info("wrote {}/summary.json and {}/trace.csv", args.out_dir, args.out_dir);
     // DIR/plot.gp and, with gnuplot, the figures; only the script's write can fail the run
-    const PlotOutcome plots = write_plots(args.out_dir, *report, trace.file, std::cerr);
+    const PlotOutcome plots = write_plots(args.out_dir, *report, trace.file, std::cerr, window);
     if (plots.error.code != 0) {
       std::cerr << plots.error.message << "\n";
       return plots.error.code;
@@ -142,6 +161,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
               "  kbc run scenarios/paper_linear_sine_learned.yaml --save-learned out/sine.learned.yaml\n"
               "  kbc run scenarios/paper_linear_sine_learned.yaml --load-learned out/sine.learned.yaml\n"
               "  kbc run scenarios/paper_linear_noise.yaml --out out/noise --format json\n"
+              "  kbc run scenarios/paper_linear_sine.yaml --steps 20000 --out out/long --window 19000:19999\n"
               "  kbc run scenarios/paper_linear_ramp.yaml --set controller.parameters.eps=0.001 --steps 2000\n"
               "  kbc run scenarios/paper_linear_sine.yaml --strict\n"
               "  kbc run scenarios/paper_linear_noise.yaml --checkpoint out/noise.ckpt --checkpoint-every 500\n"
@@ -151,16 +171,31 @@ void add_run_command(CLI::App& app, int& exit_code) {
               "recovered from) prints a `kbc: warning:` line on stderr; --strict then exits 1. The pass-through in\n"
               "the warm-up and the rules' counters (timeouts, bound hits) are normal and only in the summary.\n"
               "Exit codes: 0 ok; 1 --strict and the run warned, or the plant's output was not finite during the\n"
-              "controlled run (a fault: the run stopped there, the summary says where); 64 usage (also a run whose\n"
-              "predictor or plant cannot be checkpointed); 65 invalid scenario, trajectory, rules, learned file or\n"
-              "checkpoint (also a plant whose servo alone overflows, a checkpoint of another rule base or scenario);\n"
-              "66 a file is missing; 73 an output (--out, --save-learned, --checkpoint) cannot be created; 74 an I/O\n"
-              "error writing it. Each output is written whole or not at all.\n"
-              "A resumed run (--resume) gives the same trace.csv and summary.json, bit for bit, as the run that was\n"
+              "controlled run (a fault: the run stopped there, the summary says where); 64 usage (also a run whose
+"
+              "predictor or plant cannot be checkpointed); 65 invalid scenario, trajectory, rules, learned file or
+"
+              "checkpoint (also a plant whose servo alone overflows, a checkpoint of another rule base or scenario);
+"
+              "66 a file is missing; 70 internal error; 73 an output (--out, --save-learned, --checkpoint) cannot be
+"
+              "created; 74 an I/O error writing it. Each output is written whole or not at all.
+"
+              "A resumed run (--resume) gives the same trace.csv and summary.json, bit for bit, as the run that was
+"
               "never stopped; give it the same scenario, --set and --steps (a checkpoint of others is refused).");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
-  cmd->add_option("--out", args->out_dir, "Write summary.json, trace.csv and the plots (plot.gp, <axis>.svg/.png) into this directory");
-  cmd->add_option("--set", args->sets, "Override a scenario key: KEY.PATH=VALUE (repeatable)");
+  cmd->add_option("--out", args->out_dir,
+                  "Write summary.json, trace.csv and the plots (plot.csv, plot.gp, <axis>.svg/.png) into this directory");
+  cmd->add_option("--window", args->window, "Plot only the samples K0 to K1 (with --out; the trace keeps them all)")
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            return parse_window(text) ? std::string() : "must be K0:K1, whole numbers with K0 < K1, got '" + text + "'";
+          },
+          "K0:K1", "WINDOW"));
+  cmd->add_option("--set", args->sets,
+                  "Override a scenario key: KEY.PATH=VALUE (repeatable; a file named in VALUE is relative to the current "
+                  "directory, one in the scenario to the scenario file)");
   cmd->add_option("--steps", args->steps, "Number of samples (overrides the scenario's steps)")
       ->check(steps_value());
   cmd->add_flag("--strict", args->strict,
