@@ -171,18 +171,12 @@ void add_run_command(CLI::App& app, int& exit_code) {
               "recovered from) prints a `kbc: warning:` line on stderr; --strict then exits 1. The pass-through in\n"
               "the warm-up and the rules' counters (timeouts, bound hits) are normal and only in the summary.\n"
               "Exit codes: 0 ok; 1 --strict and the run warned, or the plant's output was not finite during the\n"
-              "controlled run (a fault: the run stopped there, the summary says where); 64 usage (also a run whose
-"
-              "predictor or plant cannot be checkpointed); 65 invalid scenario, trajectory, rules, learned file or
-"
-              "checkpoint (also a plant whose servo alone overflows, a checkpoint of another rule base or scenario);
-"
-              "66 a file is missing; 70 internal error; 73 an output (--out, --save-learned, --checkpoint) cannot be
-"
-              "created; 74 an I/O error writing it. Each output is written whole or not at all.
-"
-              "A resumed run (--resume) gives the same trace.csv and summary.json, bit for bit, as the run that was
-"
+              "controlled run (a fault: the run stopped there, the summary says where); 64 usage (also a run whose\n"
+              "predictor or plant cannot be checkpointed); 65 invalid scenario, trajectory, rules, learned file or\n"
+              "checkpoint (also a plant whose servo alone overflows, a checkpoint of another rule base or scenario);\n"
+              "66 a file is missing; 70 internal error; 73 an output (--out, --save-learned, --checkpoint) cannot be\n"
+              "created; 74 an I/O error writing it. Each output is written whole or not at all.\n"
+              "A resumed run (--resume) gives the same trace.csv and summary.json, bit for bit, as the run that was\n"
               "never stopped; give it the same scenario, --set and --steps (a checkpoint of others is refused).");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
   cmd->add_option("--out", args->out_dir,

@@ -106,12 +106,9 @@ void add_validate_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("validate", "Check rule bases and scenarios without running them");
   cmd->footer("Examples:\n  kbc validate rules/paper.yaml\n  kbc validate scenarios/*.yaml\n"
               "  kbc validate scenarios/paper_linear_sine_learned.yaml --learned out/sine.learned.yaml\n"
-              "  kbc validate scenarios/paper_linear_noise.yaml --checkpoint out/noise.ckpt
-"
-              "Exit codes: 0 all valid, 1 a rule moves the augment the wrong way (the certification above), 64 usage (also
-"
-              "--learned or --checkpoint with a rule file), 65 a file is invalid (a checkpoint also when it is of another
-"
+              "  kbc validate scenarios/paper_linear_noise.yaml --checkpoint out/noise.ckpt\n"
+              "Exit codes: 0 all valid, 1 a rule moves the augment the wrong way (the certification above), 64 usage (also\n"
+              "--learned or --checkpoint with a rule file), 65 a file is invalid (a checkpoint also when it is of another\n"
               "rule base or scenario), 66 a file is missing, 70 internal error");
   cmd->add_option("files", *files, "Rule or scenario files")->required();
   cmd->add_option("--learned", *learned, "Also check this learned file (kbc run --load-learned) against each scenario");
