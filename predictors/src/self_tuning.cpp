@@ -112,10 +112,24 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
     const long needed = history_needed();
     // What the model predicts from φ: X(k), or ΔX(k) = X(k) − X(k−1) with the incremental model.
     const double base = incremental() ? axis.outputs[0] : 0.0;
-    if (std::isfinite(y) && options_.outlier_gate > 0 && axis.observed >= options_.warmup && axis.history >= needed) {
+    // A reading that repeats the last one exactly stays stale while the run lasts: a stuck sensor.
+    const bool repeated = std::isfinite(y) && y == axis.last_reading;
+    if (std::isfinite(y)) axis.last_reading = y;
+    if (repeated && axis.stale > 0) {
+      ++axis.stale;
+      y = std::nan("");
+    } else if (std::isfinite(y) && options_.outlier_gate > 0 && axis.observed >= options_.warmup && axis.history >= needed) {
       const double error = y - base - regressor(s, a).dot(axis.rls.theta());
       const double scale = std::max(std::sqrt(axis.model_error_ms), 1e-6 * (1 + std::fabs(y)));
-      if (std::fabs(error) > options_.outlier_gate * scale) {
+      if (std::fabs(error) > options_.outlier_gate * scale && repeated && options_.stale_gate) {
+        // The output the model expects to move did not move at all: the sensor is stuck, not the loop
+        // changed. Nothing is learned until the reading moves again, and then the model must prove
+        // itself anew (the trust statistics restart).
+        ++axis.outliers;
+        axis.stale = 1;
+        ++axis.stale_windows;
+        y = std::nan("");
+      } else if (std::fabs(error) > options_.outlier_gate * scale) {
         ++axis.outliers;
         if (++axis.outliers_in_a_row <= options_.outlier_limit) {
           y = std::nan("");  // learned from as little as a missing measurement
@@ -126,6 +140,13 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
       } else {
         axis.outliers_in_a_row = 0;
       }
+    }
+    if (std::isfinite(y) && axis.stale > 0) {  // the stuck reading moved again: start proving the model afresh
+      axis.stale = 0;
+      axis.model_error_ms = 0.0;
+      axis.naive_error_ms = 0.0;
+      axis.proving = 0;
+      axis.on_probation = true;
     }
     if (!std::isfinite(y)) {  // a bad measurement teaches nothing, and the history must refill after it
       std::copy_backward(axis.outputs.begin(), axis.outputs.end() - 1, axis.outputs.end());
@@ -140,6 +161,7 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
       axis.model_error_ms = w * axis.model_error_ms + (1 - w) * innovation * innovation;
       axis.naive_error_ms = w * axis.naive_error_ms + (1 - w) * naive * naive;
       axis.last_innovation = innovation;
+      ++axis.proving;
     }
     std::copy_backward(axis.outputs.begin(), axis.outputs.end() - 1, axis.outputs.end());
     axis.outputs[0] = y;
@@ -252,6 +274,7 @@ bool SelfTuningPredictor::ready(const PredictorState& state, int axis_index) con
   const auto& axis = static_cast<const SelfTuningState&>(state).axes[axis_index];
   if (axis.observed < options_.warmup) return false;
   if (axis.history < history_needed()) return false;
+  if (axis.on_probation && axis.proving < parameters()) return false;
   if (!std::isfinite(axis.first_prediction) || !std::isfinite(axis.gain) || std::fabs(axis.gain) < 1e-9) return false;
   return axis.model_error_ms <= options_.trust_ratio * axis.naive_error_ms + 1e-12;
 }

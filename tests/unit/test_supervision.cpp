@@ -97,3 +97,18 @@ TEST_CASE("a loop whose delay exceeds the horizon is passed through before the s
   for (long k = 0; k < report.steps; ++k) horizon += report.axes.at(0).supervision[k] == 2;
   CHECK(horizon > report.steps / 2);
 }
+
+TEST_CASE("a stuck reading is not learned from, and the model proves itself again after it", "[supervision]") {
+  const auto report = run_case("tests/supervision/sensor_stuck.yaml");
+  INFO("improvement " << improvement(report));
+  CHECK(improvement(report) >= 2.0);
+  const auto& axis = report.axes.at(0);
+  long engaged_in_window = 0, slammed_after = 0;
+  for (long k = 200; k < 350; ++k) engaged_in_window += axis.augment[k] != 0.0;
+  for (long k = 350; k < 400; ++k) slammed_after += std::fabs(axis.augment[k]) > 25;
+  CHECK(engaged_in_window == 0);  // passed through while the reading is stuck
+  CHECK(slammed_after == 0);      // and no model learned from it drives c to the bound after
+  const auto learning = run_case("tests/supervision/sensor_stuck.yaml", {{"predictor.stale_gate", "false"}});
+  INFO("learning from the stuck window: improvement " << improvement(learning));
+  CHECK(improvement(learning) < 1.0);
+}

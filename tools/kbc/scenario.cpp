@@ -195,7 +195,7 @@ class ScenarioLoader {
     if (!in_.check_map(node, "predictor", {"type"},
                        {"horizon", "output_order", "input_order", "delay", "forgetting", "initial_covariance",
                         "covariance_limit", "iteration", "warmup", "trust_ratio", "trust_window", "outlier_gate",
-                        "outlier_limit", "coupling", "offset", "model"}))
+                        "outlier_limit", "stale_gate", "coupling", "offset", "model"}))
       return;
     auto type = type_of(node, "predictor", {"self_tuning", "oracle"});
     if (!type) return;
@@ -243,6 +243,7 @@ class ScenarioLoader {
       else if (x) st.outlier_gate = *x;
     }
     int_in("outlier_limit", 0, 1000000, st.outlier_limit);
+    if (auto g = Reader::get(node, "stale_gate")) st.stale_gate = in_.boolean(*g, "predictor.stale_gate").value_or(true);
     if (auto c = Reader::get(node, "coupling")) st.coupling = in_.boolean(*c, "predictor.coupling").value_or(false);
     if (auto o = Reader::get(node, "offset")) st.offset = in_.boolean(*o, "predictor.offset").value_or(false);
     if (st.output_order + st.input_order * (st.coupling ? axes() : 1) + (st.offset ? 1 : 0) > max_rls_parameters)

@@ -18,6 +18,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "kbc/control/predictor.hpp"
@@ -58,6 +59,12 @@ struct SelfTuningOptions {
   // `outlier_limit` samples in a row; then it is accepted as a change and P is reset to relearn. 0: off.
   double outlier_gate = 50;
   int outlier_limit = 3;
+  // Stale gate (with the outlier gate on): a reading that repeats the last one exactly while the model
+  // expected the output to move by more than the outlier gate is a stuck sensor, not a change of the
+  // loop. It and every exact repeat after it are treated as missing (nothing learned, the axis passed
+  // through); once the reading moves, the axis is trusted again only after `parameters` updates whose
+  // errors beat the naive prediction again.
+  bool stale_gate = true;
 };
 
 inline constexpr int max_history = 16;
@@ -75,6 +82,11 @@ class SelfTuningState final : public PredictorState {
     double last_innovation = 0.0;
     int outliers_in_a_row = 0;
     long outliers = 0;
+    double last_reading = std::numeric_limits<double>::quiet_NaN();  // the last finite measurement
+    long stale = 0;          // samples in a row of a stuck reading (0: none)
+    long stale_windows = 0;  // how many stuck-reading windows were found
+    bool on_probation = false;  // after a stuck window: trusted again once `proving` reaches the parameters
+    long proving = 0;           // model updates since the probation began
     // The identified model's response to the augments alone, s(k), s(k−1), ... (newest first), and the
     // augments c(k−1), c(k−2), ... = Xr − Xd: X(k) − s(k) estimates what the servo alone would give.
     std::array<double, max_history> augment_response{};
