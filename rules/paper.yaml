@@ -29,11 +29,13 @@ templates:
   # for it (surprise), the model's gain dX/dXr, the augment applied and the mean square of its change.
   # It reads back pass (1: pass Xd through this axis), direction (-1: search the other way) and state
   # (for the trace: 0 engaged, 1 disengaged because the loop did worse than the servo alone would, 2 passed
-  # through because the model's gain at the horizon is small beside its gain one sample later: gain_beyond).
+  # through because the model's gain at the horizon is small beside its gain one sample later: gain_beyond;
+  # 3 passed through because the identified model's zeros, the poles of its inverse, lie outside the
+  # circle of radius zero_limit: zero, the largest |zero|, written where the horizon equals the delay).
   # until, hold and trips belong to the rules: when to try again, how long to wait next time, how often;
   # against and against_k: for how many samples in a row, up to which, the gain had the other sign.
   monitor: {axis: 0, k: -1, error: 0, error_ms: 0, servo_error: 0, servo_ms: 0, surprise: 0, surprise_ms: 0,
-            surprise_slow_ms: 0, gain: 1, gain_beyond: 0, reversals: 0, trusted: 0, c: 0, dc_ms: 0, pass: 0, direction: 1, state: 0, until: 0, hold: 20, trips: 0,
+            surprise_slow_ms: 0, gain: 1, gain_beyond: 0, zero: 0, reversals: 0, trusted: 0, c: 0, dc_ms: 0, pass: 0, direction: 1, state: 0, until: 0, hold: 20, trips: 0,
             against: 0, against_k: -2}
 
 parameters:
@@ -65,6 +67,10 @@ parameters:
   turn_search: {default: 0, range: "[0, 1]", integer: true, doc: "1: turn the search around when the trusted gain keeps the other sign (off: a gain the model cannot tell from 0, as where the delay exceeds the horizon, may have either sign)"}
   turn_after: {default: 3, range: "[1, inf)", integer: true, doc: "samples in a row of a gain of the other sign before the search turns around"}
   horizon_ratio: {default: 0.05, range: "(0, 0.5)", doc: "pass Xd through while the model's gain at the horizon is below this times its gain one sample beyond"}
+  # The identified zeros of the first trusted samples may lie outside the unit circle for a while (a
+  # third-order loop under a second-order model: |zero| 12 falling to 1 over 20 samples), where the search
+  # still helps; a delay the model does not know shows as a zero far out (|zero| > 11 from the first).
+  zero_limit: {default: 5, range: "(0, inf)", doc: "pass Xd through while the identified model has a zero of magnitude above this (its one-step inverse is unstable; 1 is the strict test)"}
   horizon_release: {default: 0.4, range: "(0, 1)", doc: "and search again only once that ratio is back above this"}
 
 require:
@@ -138,6 +144,26 @@ rules:
       (a gain one sample on below twice the gain at the horizon, as a loop without delay beyond it has); search again
     match: {m: monitor}
     if: [m.state == 2, m.k >= m.until, abs(m.gain) >= horizon_release * abs(m.gain_beyond)]
+    then:
+      - set: {m.pass: 0, m.state: 0, m.error_ms: m.servo_ms}
+
+  - name: unstable_inverse
+    group: supervise
+    counter: supervision_zero
+    doc: >-
+      the trusted model has a zero outside the circle of radius zero_limit (a non-minimum-phase loop, or a
+      delay the model puts in a small leading coefficient β0): the reference that meets the target every
+      sample grows without bound. Pass Xd through while so
+    match: {m: monitor}
+    if: [supervise == 1, m.pass == 0, m.trusted == 1, m.zero > zero_limit]
+    then:
+      - set: {m.pass: 1, m.state: 3}
+
+  - name: inverse_stable_again
+    group: supervise
+    doc: the model's zeros lie inside the circle of radius zero_limit again; search again
+    match: {m: monitor}
+    if: [m.state == 3, m.zero <= zero_limit]
     then:
       - set: {m.pass: 0, m.state: 0, m.error_ms: m.servo_ms}
 

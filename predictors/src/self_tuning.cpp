@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -221,6 +222,46 @@ double SelfTuningPredictor::sensitivity_beyond(PredictorState& state, int axis_i
     sum += value;
   }
   return inc ? sum : y[steps];
+}
+
+namespace {
+// Whether every zero of a[0] z^n + a[1] z^(n−1) + ... + a[n] lies strictly inside the circle of radius r
+// (the Schur–Cohn–Jury reduction of the polynomial scaled by r).
+bool zeros_within(const double* coefficients, int n, double r) {
+  std::array<double, max_history> a{};
+  double scale = 1.0;
+  for (int i = 0; i <= n; ++i, scale /= r) a[i] = coefficients[i] * scale;
+  for (int m = n; m > 0; --m) {
+    if (!(std::fabs(a[m]) < std::fabs(a[0]))) return false;
+    std::array<double, max_history> reduced{};
+    for (int i = 0; i < m; ++i) reduced[i] = a[0] * a[i] - a[m] * a[m - i];
+    const double norm = std::fabs(reduced[0]);
+    if (!(norm > 0) || !std::isfinite(norm)) return false;
+    for (int i = 0; i < m; ++i) a[i] = reduced[i] / norm;
+  }
+  return true;
+}
+}  // namespace
+
+double SelfTuningPredictor::zero_radius(PredictorState& state, int axis_index) const noexcept {
+  if (options_.horizon != options_.delay) return std::nan("");
+  const auto& theta = static_cast<const SelfTuningState&>(state).axes[axis_index].rls.theta();
+  std::array<double, max_history> beta{};
+  int n = options_.input_order - 1;
+  for (int j = 0; j <= n; ++j) beta[j] = theta[options_.output_order + j];
+  while (n > 0 && beta[n] == 0.0) --n;  // trailing zeros are zeros at 0
+  if (n == 0) return 0.0;
+  if (!(std::fabs(beta[0]) > 0) || !std::isfinite(beta[0])) return std::numeric_limits<double>::infinity();
+  double high = 1.0;  // Cauchy's bound on the zeros' magnitudes
+  for (int j = 1; j <= n; ++j) high = std::max(high, 1.0 + std::fabs(beta[j] / beta[0]));
+  if (!std::isfinite(high)) return std::numeric_limits<double>::infinity();
+  double low = 0.0;
+  for (int i = 0; i < 48; ++i) {
+    const double mid = 0.5 * (low + high);
+    if (zeros_within(beta.data(), n, mid)) high = mid;
+    else low = mid;
+  }
+  return high;
 }
 
 // X̂(k+d | k) by iterating the identified one-step model with Xr held at `reference` from k on (and,

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "loop_check.hpp"
+#include "kbc/predictors/self_tuning.hpp"
 #include "runner.hpp"
 
 namespace {
@@ -57,9 +58,10 @@ TEST_CASE("the servo-alone estimate follows the servo alone: exactly with the or
 }
 
 TEST_CASE("a loop that does worse than the servo alone is passed through, and tried again later", "[supervision]") {
-  // With horizon_too_short kept out of it (a ratio no model reaches), the search harms and is stopped.
-  const auto report =
-      run_case("tests/supervision/delay_beyond_horizon.yaml", {{"controller.parameters.horizon_ratio", "1e-9"}});
+  // With horizon_too_short and unstable_inverse kept out of it (a ratio and a zero no model reaches), the
+  // search harms and is stopped.
+  const auto report = run_case("tests/supervision/delay_beyond_horizon.yaml",
+                               {{"controller.parameters.horizon_ratio", "1e-9"}, {"controller.parameters.zero_limit", "1e9"}});
   CHECK(counter(report, "supervision_disengaged") >= 1);
   CHECK(counter(report, "supervision_reengaged") >= 1);
   long supervised = 0;
@@ -111,4 +113,35 @@ TEST_CASE("a stuck reading is not learned from, and the model proves itself agai
   const auto learning = run_case("tests/supervision/sensor_stuck.yaml", {{"predictor.stale_gate", "false"}});
   INFO("learning from the stuck window: improvement " << improvement(learning));
   CHECK(improvement(learning) < 1.0);
+}
+
+TEST_CASE("an identified zero far outside the unit circle passes Xd through from the first trusted sample", "[supervision]") {
+  const auto report = run_case("tests/supervision/delay_untold.yaml");
+  INFO("improvement " << improvement(report));
+  CHECK(counter(report, "supervision_zero") >= 1);
+  CHECK(improvement(report) >= 1.0);
+  const auto& axis = report.axes.at(0);
+  for (long k = 0; k < report.steps; ++k) CHECK(std::fabs(axis.augment[k]) < 25);  // never slammed to a bound
+  const auto off = run_case("tests/supervision/delay_untold.yaml", {{"controller.parameters.zero_limit", "1e9"}});
+  INFO("without the zero test: improvement " << improvement(off));
+  CHECK(improvement(off) < 1.0);
+}
+
+TEST_CASE("zero_radius: the largest |zero| of the identified input polynomial, with horizon = delay", "[supervision]") {
+  kbc::SelfTuningOptions options;
+  options.input_order = 3;
+  const kbc::SelfTuningPredictor predictor(1, options);
+  auto state = predictor.make_state();
+  auto& rls = static_cast<kbc::SelfTuningState&>(*state).axes.at(0).rls;
+  kbc::RlsVector theta(5);
+  theta << 0.5, 0.1, 1.0, -0.5, -6.0;  // beta: z^2 - 0.5 z - 6 = (z - 2.7...)(z + 2.2...): roots (0.5 ± 4.924) / 2
+  rls.set_theta(theta);
+  CHECK(predictor.zero_radius(*state, 0) == Approx((0.5 + std::sqrt(24.25)) / 2).epsilon(1e-9));
+  theta << 0.5, 0.1, 1.0, 0.0, 0.25;  // z^2 + 0.25: |zero| 0.5
+  rls.set_theta(theta);
+  CHECK(predictor.zero_radius(*state, 0) == Approx(0.5).epsilon(1e-9));
+  options.horizon = 2;  // a held-input inverse over two samples: its poles are not these zeros
+  const kbc::SelfTuningPredictor longer(1, options);
+  auto other = longer.make_state();
+  CHECK(std::isnan(longer.zero_radius(*other, 0)));
 }

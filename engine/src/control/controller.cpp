@@ -98,6 +98,7 @@ std::optional<Controller::Slots> Controller::resolve(const RuleBase& rules, Diag
     m.surprise_ms = bind.slot(m.tpl, "monitor_surprise_ms", "surprise_ms", false);
     m.surprise_slow_ms = bind.slot(m.tpl, "monitor_surprise_slow_ms", "surprise_slow_ms", false);
     m.gain_beyond = bind.slot(m.tpl, "monitor_gain_beyond", "gain_beyond", false);
+    m.zero = bind.slot(m.tpl, "monitor_zero", "zero", false);
     m.reversals = bind.slot(m.tpl, "monitor_reversals", "reversals", false);
     m.gain = bind.slot(m.tpl, "monitor_gain", "gain", false);
     m.trusted = bind.slot(m.tpl, "monitor_trusted", "trusted", false);
@@ -347,6 +348,7 @@ void Controller::write_monitor(int axis, long k) {
     put(m.gain, reports_[axis].gain);
   }
   if (m.gain_beyond >= 0) put(m.gain_beyond, predictor_->sensitivity_beyond(*predictor_state_, axis));
+  if (m.zero >= 0) put(m.zero, predictor_->zero_radius(*predictor_state_, axis));
   const double c = reports_[axis].augment, change = c - prior_augments_[axis];
   put(m.c, c);
   mean_square(m.dc_ms, change);

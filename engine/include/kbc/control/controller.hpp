@@ -142,7 +142,7 @@ class Controller {
     // measured of the loop) and reads after (whether to pass Xd through, the search's direction).
     struct Monitor {
       int tpl = -1, axis = -1, k = -1, error = -1, error_ms = -1, servo_error = -1, servo_ms = -1, surprise = -1,
-          surprise_ms = -1, surprise_slow_ms = -1, gain = -1, gain_beyond = -1, reversals = -1, trusted = -1, c = -1, dc_ms = -1, bound_ms = -1, pass = -1, direction = -1, state = -1;
+          surprise_ms = -1, surprise_slow_ms = -1, gain = -1, gain_beyond = -1, zero = -1, reversals = -1, trusted = -1, c = -1, dc_ms = -1, bound_ms = -1, pass = -1, direction = -1, state = -1;
     } monitor;
     std::string predict_name = "predict";
   };

@@ -46,6 +46,10 @@ class Predictor {
   // dX̂(k+d+1 | k) / dXr(k), the reference held one sample beyond the horizon: beside sensitivity(), it
   // tells how much of what a reference does comes after the horizon the search sees.
   virtual double sensitivity_beyond(PredictorState& /*state*/, int /*axis*/) const noexcept { return nan_value(); }
+  // The largest magnitude of the identified model's zeros where they are the poles of the inverse the
+  // search computes (a one-step inverse: the horizon equals the model's delay). Above 1 that inverse is
+  // unstable: a search that meets its target every sample drives the reference off without bound.
+  virtual double zero_radius(PredictorState& /*state*/, int /*axis*/) const noexcept { return nan_value(); }
 
  protected:
   static double nan_value() noexcept { return std::numeric_limits<double>::quiet_NaN(); }

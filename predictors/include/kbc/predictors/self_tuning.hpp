@@ -112,6 +112,9 @@ class SelfTuningPredictor final : public Predictor {
   double servo_alone(const PredictorState& state, int axis) const noexcept override;
   double sensitivity(PredictorState& state, int axis) const noexcept override;
   double sensitivity_beyond(PredictorState& state, int axis) const noexcept override;
+  // With horizon = delay: the largest |zero| of β0 z^(nb−1) + β1 z^(nb−2) + ... (the identified input
+  // polynomial, whose zeros are the poles of the d-step inverse); NaN for a longer horizon.
+  double zero_radius(PredictorState& state, int axis) const noexcept override;
 
  private:
   void track_augment_response(SelfTuningState::Axis& axis, double applied) const;
