@@ -58,7 +58,7 @@ add_test(NAME "validate: rules/paper.yaml" COMMAND kbc_cli validate ${PROJECT_SO
 
 # The held-out suite (scenarios/heldout/, cases kbc was not tuned on; not in the per-scenario tests above):
 # every case must load. The gate, that kbc is never worse than the servo alone over a whole run on any
-# case (tools/heldout_table --check), fails today; it is added disabled and switched on with
+# case (tools/heldout_table --check), fails today (one row: arm_accurate_sensor_noise_dwell q2, 0.9998); it is added disabled and switched on with
 # -DKBC_HELDOUT_GATE=ON (label heldout; asan_slow: 46 cases, each run twice).
 file(GLOB heldout_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/heldout/*.yaml)
 add_test(NAME "validate: held-out suite" COMMAND kbc_cli validate ${heldout_files})
@@ -72,6 +72,12 @@ if(Python3_Interpreter_FOUND)
   if(NOT KBC_HELDOUT_GATE)
     set_tests_properties("heldout: kbc never worse than the servo alone (improvement >= 1 on every case)" PROPERTIES DISABLED TRUE)
   endif()
+  # The cases that were worse than the servo alone and no longer are (a stuck reading learned from; a
+  # delay the model does not know), gated by default: 4 runs, a few seconds.
+  add_test(NAME "heldout: the mended cases stay no worse than the servo alone"
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/heldout_table --kbc $<TARGET_FILE:kbc_cli> --check
+                   ${PROJECT_SOURCE_DIR}/scenarios/heldout/fault_stuck_long.yaml ${PROJECT_SOURCE_DIR}/scenarios/heldout/delay2_untold.yaml)
+  set_tests_properties("heldout: the mended cases stay no worse than the servo alone" PROPERTIES LABELS "heldout")
 endif()
 
 # YAML rule tests (kbc test), and proof that they can fail.
