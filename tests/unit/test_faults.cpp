@@ -51,14 +51,17 @@ TEST_CASE("a NaN measurement, a spike outside the output range and a NaN predict
   CHECK(report.axes[0].ms_baseline / report.axes[0].ms_kbc > 10);
 }
 
-// A sensor stuck at 15 for 200 samples, inside the output range: the search resumes 22 samples after it
-// with a model learnt from the stuck readings, and the loop swings by up to ±55 for about 20 samples more.
+// A sensor stuck at 15 for 200 samples, inside the output range. Learning from the stuck readings
+// (predictor.stale_gate: false), the search resumes 22 samples after it with a model learnt from them,
+// and the loop swings by up to ±55 for about 20 samples more; the stale gate (the default) learns
+// nothing from them, and the search resumes without a swing.
 // "Recovered" is when |X − Xd| is back at its level before the fault (within max(2 × its RMS over the 20
 // samples before, 1e-3 of max |Xd|) for 20 samples in a row), computed here from the series alone.
 TEST_CASE("recovery from a stuck sensor is when the tracking error is back at its level, not when the search resumes", "[faults][recovery]") {
   const auto report = run(source("scenarios/paper_linear_sine.yaml"),
                           {{"steps", "500"}, {"controller.output_range", "[-1000, 1000]"},
-                           {"faults", "[{kind: measurement_spike, from: 100, to: 300, value: 15}]"}});
+                           {"faults", "[{kind: measurement_spike, from: 100, to: 300, value: 15}]"},
+                           {"predictor.stale_gate", "false"}});
   REQUIRE(report.fault_outcomes.size() == 1);
   const auto& o = report.fault_outcomes[0];
   const auto& s = report.axes[0];
@@ -78,6 +81,20 @@ TEST_CASE("recovery from a stuck sensor is when the tracking error is back at it
   CHECK(o.samples_to_recover == o.recovered_at - 300);
   for (long k = o.recovered_at; k < o.recovered_at + 20; ++k) CHECK(error(k) <= band);
   CHECK(o.ms_kbc > o.ms_baseline);  // the swing counts in the MS over the fault: worse than the servo alone
+
+  const auto gated = run(source("scenarios/paper_linear_sine.yaml"),
+                         {{"steps", "500"}, {"controller.output_range", "[-1000, 1000]"},
+                          {"faults", "[{kind: measurement_spike, from: 100, to: 300, value: 15}]"}});
+  REQUIRE(gated.fault_outcomes.size() == 1);
+  const auto& g = gated.axes[0];
+  long again = 300;
+  while (g.passed_through[again]) ++again;
+  double worst = 0;
+  // From d + 1 samples after the search resumes (the first reference it chose has reached the output).
+  for (long k = again + 2; k < again + 100; ++k) worst = std::max(worst, std::fabs(g.output[k] - g.desired[k]));
+  INFO("stale gate: searched again at " << again << ", largest |X - Xd| after " << worst);
+  CHECK(worst <= band);  // no swing
+  CHECK(gated.fault_outcomes[0].ms_kbc <= gated.fault_outcomes[0].ms_baseline);
 }
 
 TEST_CASE("a measurement spike that passes the range check does not corrupt the model for good", "[faults]") {
