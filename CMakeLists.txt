@@ -88,6 +88,12 @@ if(KBC_BUILD_PYTHON)
   endif()
 endif()
 
+# Installed shared libraries find each other beside themselves (libkbc_sim.so needs libkbc_plants.so, ...):
+# a host's RUNPATH does not serve a library's own dependencies.
+if(BUILD_SHARED_LIBS AND NOT DEFINED CMAKE_INSTALL_RPATH)
+  set(CMAKE_INSTALL_RPATH "$ORIGIN")
+endif()
+
 add_subdirectory(engine)
 add_subdirectory(plants)
 add_subdirectory(predictors)

@@ -48,6 +48,7 @@ py::dict options_dict(const SelfTuningOptions& o) {
   d["offset"] = o.offset;
   d["outlier_gate"] = o.outlier_gate;
   d["outlier_limit"] = o.outlier_limit;
+  d["stale_gate"] = o.stale_gate;
   return d;
 }
 
@@ -165,7 +166,7 @@ void bind_control(py::module_& m) {
       .def(py::init([](int axes, int horizon, int output_order, int input_order, int delay, double forgetting,
                        double initial_covariance, double covariance_limit, const std::string& iteration,
                        const std::string& model, int warmup, double trust_ratio, double trust_window, bool coupling,
-                       bool offset, double outlier_gate, int outlier_limit) {
+                       bool offset, double outlier_gate, int outlier_limit, bool stale_gate) {
              SelfTuningOptions o;
              o.horizon = horizon;
              o.output_order = output_order;
@@ -183,6 +184,7 @@ void bind_control(py::module_& m) {
              o.offset = offset;
              o.outlier_gate = outlier_gate;
              o.outlier_limit = outlier_limit;
+             o.stale_gate = stale_gate;
              if (axes < 1) throw py::value_error("SelfTuningPredictor: axes must be at least 1");
              return std::make_shared<SelfTuningPredictor>(axes, o);  // std::invalid_argument: ValueError
            }),
@@ -191,7 +193,7 @@ void bind_control(py::module_& m) {
            py::arg("initial_covariance") = 1e4, py::arg("covariance_limit") = 0.0, py::arg("iteration") = "affine",
            py::arg("model") = "positional", py::arg("warmup") = 0, py::arg("trust_ratio") = 1.0,
            py::arg("trust_window") = 0.95, py::arg("coupling") = false, py::arg("offset") = false,
-           py::arg("outlier_gate") = 50.0, py::arg("outlier_limit") = 3)
+           py::arg("outlier_gate") = 50.0, py::arg("outlier_limit") = 3, py::arg("stale_gate") = true)
       .def_property_readonly("options", [](const SelfTuningPredictor& p) { return options_dict(p.options()); });
 
   py::class_<OraclePredictor, Predictor, std::shared_ptr<OraclePredictor>>(
