@@ -31,8 +31,8 @@ kbc_layer_tests(predictors kbc_predictors kbc_plants)
 if(NOT TARGET kbc_cli_support)  # the layers above are tested as the kbc program runs them, with the CLI
   return()
 endif()
-# sim, cli and bench run scenarios as the kbc program does (tests/LAYER/shipped.cpp: the shipped compiled rules,
-# plant type 'mujoco' where built).
+# sim, cli and bench run scenarios as the kbc program does (tests/support/shipped_in_use.cpp, in each of their
+# binaries: the shipped compiled rules, plant type 'mujoco' where built).
 kbc_layer_tests(sim kbc_sim kbc_cli_support kbc_yaml_internal)
 # Compiled code for sim/test_compiled.cpp: random expressions and random rule bases generated as C++ at build
 # time (tests/compiled/), which the test draws again from the same seeds and holds to the interpreter.
@@ -52,6 +52,9 @@ target_include_directories(kbc_sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/com
 kbc_layer_tests(cli kbc_sim kbc_cli_support kbc_yaml_internal)
 # Counts, not times, of kbc bench (tests/bench/test_counts.cpp): see the ctests at the end.
 kbc_layer_tests(bench kbc_bench)
+foreach(layer sim cli bench)
+  target_sources(kbc_${layer}_tests PRIVATE support/shipped_in_use.cpp)
+endforeach()
 file(GLOB unsorted_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 if(unsorted_tests)  # a branch that still adds tests under tests/unit: built until they move to their layer
   kbc_layer_tests(unit kbc_sim kbc_cli_support kbc_bench kbc_yaml_internal kbc_test_compiled)
