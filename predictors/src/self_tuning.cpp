@@ -49,6 +49,15 @@ static void visit_state(Archive& a, SelfTuningState& s) {
     a.field(x.stale_windows);
     a.field(x.on_probation);
     a.field(x.proving);
+    a.field(x.recent_innovations);  // the window trust rule's
+    a.field(x.variance);
+    a.field(x.recent_motion);
+    a.field(x.recent_desired);
+    a.field(x.recent_next);
+    a.field(x.recent_count);
+    a.field(x.recent_open);
+    a.field(x.motion_ms);
+    a.field(x.trusted);
   }
   a.field(s.expected);
   if constexpr (Archive::reading) a.expect(s.expected.size(), s.axes.size(), "the self-tuning predictor's axes");
@@ -65,6 +74,9 @@ bool SelfTuningState::load(StateReader& in) {
 }
 
 namespace {
+// A trusted model is kept at rest while its errors over the window stay below this share of the motion
+// the output showed before (over trust_window).
+constexpr double keep_share = 0.1;
 int parameters_of(int axes, const SelfTuningOptions& o) {
   return o.output_order + o.input_order * (o.coupling ? axes : 1) + (o.offset ? 1 : 0);
 }
@@ -92,6 +104,10 @@ std::vector<OptionProblem> SelfTuningPredictor::problems(int axes, const SelfTun
   if (!(o.trust_window > 0 && o.trust_window < 1)) out.push_back({"trust_window", "must be in (0, 1)"});
   if (!(o.outlier_gate >= 0) || !std::isfinite(o.outlier_gate)) out.push_back({"outlier_gate", "must be 0 (off) or greater, and finite"});
   if (o.outlier_limit < 0) out.push_back({"outlier_limit", "must be 0 or more"});
+  if (o.trust_samples < 0 || o.trust_samples > max_trust_samples)
+    out.push_back({"trust_samples", "must be between 0 (the default) and " + std::to_string(max_trust_samples)});
+  if (!(o.trust_variance > 0) || !std::isfinite(o.trust_variance)) out.push_back({"trust_variance", "must be greater than 0 and finite"});
+  if (o.trust != TrustRule::window && o.trust != TrustRule::naive) out.push_back({"trust", "must be window or naive"});
   if (!out.empty()) return out;  // the size below assumes the ranges above
   const int n = parameters_of(std::max(axes, 1), o);
   if (n > max_rls_parameters)
@@ -109,6 +125,10 @@ SelfTuningPredictor::SelfTuningPredictor(int axes, SelfTuningOptions options) : 
 int SelfTuningPredictor::history_needed() const {
   const int extra = incremental() ? 1 : 0;  // an increment reads one more sample
   return std::max(options_.output_order, options_.delay + options_.input_order) + extra;
+}
+
+int SelfTuningPredictor::trust_samples() const {
+  return options_.trust_samples > 0 ? options_.trust_samples : std::min(2 * parameters(), max_trust_samples);
 }
 
 int SelfTuningPredictor::parameters() const {
@@ -194,6 +214,8 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
       axis.naive_error_ms = 0.0;
       axis.proving = 0;
       axis.on_probation = true;
+      axis.trusted = false;  // and the window rule judges it on what comes after
+      axis.recent_count = 0;
     }
     if (!std::isfinite(y)) {  // a bad measurement teaches nothing, and the history must refill after it
       std::copy_backward(axis.outputs.begin(), axis.outputs.end() - 1, axis.outputs.end());
@@ -202,8 +224,16 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
       continue;
     }
     if (axis.observed >= needed && axis.history >= needed) {
-      const double innovation = axis.rls.update(regressor(s, a), y - base);
+      const RlsVector phi = regressor(s, a);
+      const double innovation = axis.rls.update(phi, y - base);
       const double naive = y - axis.outputs[0];
+      const int slot = axis.recent_next;  // the window rule's record of this sample
+      axis.recent_innovations[slot] = innovation;
+      axis.variance = phi.dot(axis.rls.covariance() * phi);
+      axis.recent_motion[slot] = naive * naive;
+      axis.recent_next = (slot + 1) % max_trust_samples;
+      axis.recent_count = std::min(axis.recent_count + 1, max_trust_samples);
+      axis.recent_open = true;
       const double w = options_.trust_window;
       axis.model_error_ms = w * axis.model_error_ms + (1 - w) * innovation * innovation;
       axis.naive_error_ms = w * axis.naive_error_ms + (1 - w) * naive * naive;
@@ -351,9 +381,46 @@ void SelfTuningPredictor::begin_sample(PredictorState& state, const double* nomi
   auto& s = static_cast<SelfTuningState&>(state);
   for (int a = 0; a < axes_; ++a) {
     auto& axis = s.axes[a];
+    const double desired_step = nominal[a] - axis.nominal;  // Xd(k) − Xd(k−1)
     axis.nominal = nominal[a];
     axis.first_prediction = iterate_model(s, a, nominal[a]);                    // eq. (4): X̂¹ with Xr = Xd
     axis.gain = iterate_model(s, a, nominal[a] + 1.0) - axis.first_prediction;  // exact: the model is linear
+    if (options_.trust == TrustRule::window && axis.recent_open) judge(axis, desired_step);
+  }
+}
+
+// The window rule (see self_tuning.hpp): the model's a-priori errors against the naive prediction's
+// over the last trust_samples() updates, with the naive rule's verdict kept as well; kept at rest.
+void SelfTuningPredictor::judge(SelfTuningState::Axis& axis, double desired_step) const {
+  axis.recent_open = false;
+  const int newest = (axis.recent_next + max_trust_samples - 1) % max_trust_samples;
+  axis.recent_desired[newest] = std::isfinite(desired_step) ? desired_step * desired_step : 0.0;
+  const int n = trust_samples();
+  const double w = options_.trust_window;
+  const double earlier = axis.motion_ms * n;  // the output's motion before this sample, as a window's sum
+  axis.motion_ms = w * axis.motion_ms + (1 - w) * axis.recent_motion[newest];
+  const double ratio = options_.trust_ratio;
+  const bool naive_rule = axis.model_error_ms <= ratio * axis.naive_error_ms + 1e-12;
+  if (axis.recent_count < n) {
+    axis.trusted = naive_rule;
+    return;
+  }
+  double model = 0.0, motion = 0.0, desired = 0.0;
+  for (int back = 0; back < n; ++back) {
+    const int at = (newest + max_trust_samples - back) % max_trust_samples;
+    model += axis.recent_innovations[at] * axis.recent_innovations[at];
+    motion += axis.recent_motion[at];
+    if (back > 0) desired += axis.recent_desired[at];  // Xd may have just left the rest: the output follows next
+  }
+  const double precision = 1e-9 * (1 + std::fabs(axis.outputs[0]));
+  const double floor = n * precision * precision;
+  const bool better = motion > floor && model <= ratio * motion;
+  if (!std::isfinite(model) || !std::isfinite(motion)) axis.trusted = false;
+  else if (naive_rule) axis.trusted = true;
+  else if (!axis.trusted) axis.trusted = better && axis.variance <= options_.trust_variance;
+  else {  // at rest (Xd and X still), errors small beside the motion before do not count
+    const bool resting = desired <= keep_share * earlier;
+    axis.trusted = model <= ratio * (resting ? std::max(motion, keep_share * earlier) : motion) + floor;
   }
 }
 
@@ -363,6 +430,7 @@ bool SelfTuningPredictor::ready(const PredictorState& state, int axis_index) con
   if (axis.history < history_needed()) return false;
   if (axis.on_probation && axis.proving < parameters()) return false;
   if (!std::isfinite(axis.first_prediction) || !std::isfinite(axis.gain) || std::fabs(axis.gain) < 1e-9) return false;
+  if (options_.trust == TrustRule::window) return axis.trusted;
   return axis.model_error_ms <= options_.trust_ratio * axis.naive_error_ms + 1e-12;
 }
 

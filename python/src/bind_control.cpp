@@ -49,6 +49,9 @@ py::dict options_dict(const SelfTuningOptions& o) {
   d["outlier_gate"] = o.outlier_gate;
   d["outlier_limit"] = o.outlier_limit;
   d["stale_gate"] = o.stale_gate;
+  d["trust"] = o.trust == TrustRule::window ? "window" : "naive";
+  d["trust_samples"] = o.trust_samples;
+  d["trust_variance"] = o.trust_variance;
   return d;
 }
 
@@ -166,7 +169,8 @@ void bind_control(py::module_& m) {
       .def(py::init([](int axes, int horizon, int output_order, int input_order, int delay, double forgetting,
                        double initial_covariance, double covariance_limit, const std::string& iteration,
                        const std::string& model, int warmup, double trust_ratio, double trust_window, bool coupling,
-                       bool offset, double outlier_gate, int outlier_limit, bool stale_gate) {
+                       bool offset, double outlier_gate, int outlier_limit, bool stale_gate, const std::string& trust,
+                       int trust_samples, double trust_variance) {
              SelfTuningOptions o;
              o.horizon = horizon;
              o.output_order = output_order;
@@ -185,6 +189,11 @@ void bind_control(py::module_& m) {
              o.outlier_gate = outlier_gate;
              o.outlier_limit = outlier_limit;
              o.stale_gate = stale_gate;
+             if (trust == "window") o.trust = TrustRule::window;
+             else if (trust == "naive") o.trust = TrustRule::naive;
+             else throw py::value_error("SelfTuningPredictor: trust must be 'window' or 'naive', not '" + trust + "'");
+             o.trust_samples = trust_samples;
+             o.trust_variance = trust_variance;
              if (axes < 1) throw py::value_error("SelfTuningPredictor: axes must be at least 1");
              return std::make_shared<SelfTuningPredictor>(axes, o);  // std::invalid_argument: ValueError
            }),
@@ -193,7 +202,8 @@ void bind_control(py::module_& m) {
            py::arg("initial_covariance") = 1e4, py::arg("covariance_limit") = 0.0, py::arg("iteration") = "affine",
            py::arg("model") = "positional", py::arg("warmup") = 0, py::arg("trust_ratio") = 1.0,
            py::arg("trust_window") = 0.95, py::arg("coupling") = false, py::arg("offset") = false,
-           py::arg("outlier_gate") = 50.0, py::arg("outlier_limit") = 3, py::arg("stale_gate") = true)
+           py::arg("outlier_gate") = 50.0, py::arg("outlier_limit") = 3, py::arg("stale_gate") = true,
+           py::arg("trust") = "window", py::arg("trust_samples") = 0, py::arg("trust_variance") = 0.01)
       .def_property_readonly("options", [](const SelfTuningPredictor& p) { return options_dict(p.options()); });
 
   py::class_<OraclePredictor, Predictor, std::shared_ptr<OraclePredictor>>(

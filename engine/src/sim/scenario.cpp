@@ -212,7 +212,7 @@ class ScenarioLoader {
     const bool keys_ok = in_.check_map(node, "predictor", {"type"},
                        {"horizon", "output_order", "input_order", "delay", "forgetting", "initial_covariance",
                         "covariance_limit", "iteration", "warmup", "trust_ratio", "trust_window", "outlier_gate",
-                        "outlier_limit", "stale_gate", "coupling", "offset", "model"});
+                        "outlier_limit", "stale_gate", "coupling", "offset", "model", "trust", "trust_samples", "trust_variance"});
     auto type = type_of(node, "predictor", predictor_types());  // a mistyped host type gets its did-you-mean too
     if (!type || !keys_ok) return;
     PredictorSpec& p = out_.predictor;
@@ -251,6 +251,7 @@ class ScenarioLoader {
     positive("covariance_limit", st.rls.covariance_limit, 1e15);
     positive("trust_ratio", st.trust_ratio, 1e6);
     positive("trust_window", st.trust_window, 1.0);
+    positive("trust_variance", st.trust_variance, 1e12);
     if (st.trust_window >= 1.0)
       in_.error(*Reader::get(node, "trust_window"), "predictor.trust_window must be below 1 (a window of weight 1 never forgets)");
     if (auto v = Reader::get(node, "outlier_gate")) {  // 0: off
@@ -259,6 +260,13 @@ class ScenarioLoader {
       else if (x) st.outlier_gate = *x;
     }
     int_in("outlier_limit", 0, 1000000, st.outlier_limit);
+    int_in("trust_samples", 0, max_trust_samples, st.trust_samples);
+    if (auto t = Reader::get(node, "trust")) {
+      auto s = in_.text(*t, "predictor.trust");
+      if (s && *s == "window") st.trust = TrustRule::window;
+      else if (s && *s == "naive") st.trust = TrustRule::naive;
+      else if (s) in_.error(*t, "predictor.trust must be 'window' (the model now against the servo) or 'naive' (against X(k+1) = X(k))");
+    }
     if (auto g = Reader::get(node, "stale_gate")) st.stale_gate = in_.boolean(*g, "predictor.stale_gate").value_or(true);
     if (auto c = Reader::get(node, "coupling")) st.coupling = in_.boolean(*c, "predictor.coupling").value_or(false);
     if (auto o = Reader::get(node, "offset")) st.offset = in_.boolean(*o, "predictor.offset").value_or(false);

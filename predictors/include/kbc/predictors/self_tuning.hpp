@@ -7,14 +7,29 @@
 // Later iterations of the search (i > 1) use either the exact affine increment of the identified
 // model, X̂(c) = X̂¹ + g·c (default), or the paper's eq. (6) with K_m = 1, X̂ⁱ = X̂¹·Xrⁱ/Xd, which
 // is undefined where Xd = 0: there (|Xd| < 1e-9) the affine increment is used instead.
-// An axis is passed through (Xr = Xd) until its model is trusted: `warmup` samples observed, and
-// the model's one-step error over an exponential window no larger than `trust_ratio` times that of
-// the naive prediction X̂(k+1) = X(k).
+// An axis is passed through (Xr = Xd) until its model is trusted (`warmup` samples observed, and the
+// regressor's history full). How trust is decided (`trust`):
+//   window (the default): the naive rule below, and beside it a window over the last `trust_samples`
+//     model updates: the sum of squares of the model's a-priori one-step errors (each predicted before
+//     the model learned from it) against that of the naive errors X(k) − X(k−1). An untrusted axis
+//     becomes trusted when the window's model sum is at most `trust_ratio` times the naive sum, the
+//     output moved (the naive sum above the floor of precision, (1e-9 (1 + |X|))² a sample), and the
+//     data determine the model where it is used: φᵀPφ ≤ `trust_variance` for the newest regressor (the
+//     variance the parameters' uncertainty adds to a prediction, in units of the noise's). So the errors
+//     of the identification's first samples, which the naive rule's window remembers long after, stop
+//     counting once they leave the window. A trusted axis stays trusted while the window's model sum is
+//     at most trust_ratio times the naive sum plus that floor, or, while the loop rests (Xd still over
+//     the window, its newest step aside), times a tenth of the motion the output showed before (over
+//     `trust_window`): at rest, where both errors vanish, nothing is shown against the model, and the
+//     first samples after a dwell use it.
+//   naive: the model's a-priori one-step error over an exponential window (`trust_window`) no larger
+//     than `trust_ratio` times that of the naive prediction X̂(k+1) = X(k) (which is exact at rest, so
+//     an axis stands aside on dwells; the rule before issue 23).
 // The constructor checks its options and throws std::invalid_argument naming each one out of range
 // (problems() lists them without throwing): 1 ≤ horizon ≤ 8, 1 ≤ output_order, input_order ≤ 6,
 // 1 ≤ delay ≤ min(4, horizon), at most max_rls_parameters model parameters (na + nb, plus nb per other
 // axis with `coupling`, plus 1 with `offset`), the RLS options (Rls::problems), warmup ≥ 0,
-// trust_ratio > 0, trust_window in (0, 1), outlier_gate ≥ 0, outlier_limit ≥ 0. One predictor may serve several controllers: what it learns lives in each SelfTuningState.
+// trust_ratio > 0, trust_window in (0, 1), 0 ≤ trust_samples ≤ max_trust_samples, trust_variance > 0, outlier_gate ≥ 0, outlier_limit ≥ 0. One predictor may serve several controllers: what it learns lives in each SelfTuningState.
 #pragma once
 
 #include <array>
@@ -27,6 +42,11 @@
 namespace kbc {
 
 enum class IterationRule { affine, eq6 };
+
+// How an axis's model is judged trustworthy (see above).
+enum class TrustRule { window, naive };
+
+inline constexpr int max_trust_samples = 16;
 
 // The form of each axis's one-step model. positional: the ARX above, in X and Xr. incremental: the
 // same ARX in the increments ΔX(k) = X(k) − X(k−1) and ΔXr (the CARIMA model of GPC, Clarke et al.
@@ -46,8 +66,11 @@ struct SelfTuningOptions {
   ModelForm model = ModelForm::positional;
   // 0: (na + nb) + max(na, delay + nb) (+ 1 with the incremental model): the first sample with na + nb updates
   int warmup = 0;
+  TrustRule trust = TrustRule::window;
   double trust_ratio = 1.0;
   double trust_window = 0.95;  // exponential forgetting of the trust statistics
+  int trust_samples = 0;       // the window rule's samples; 0: 2 x the model's parameters (at most max_trust_samples)
+  double trust_variance = 0.01;  // the window rule's bound on φᵀPφ for trust to begin
   // Multi-axis: each axis's model also takes the other axes' references (input_order terms each), so
   // a coupled subsystem (an arm under an inaccurate computed torque) is predicted better.
   bool coupling = false;
@@ -91,6 +114,17 @@ class SelfTuningState final : public PredictorState {
     // augments c(k−1), c(k−2), ... = Xr − Xd: X(k) − s(k) estimates what the servo alone would give.
     std::array<double, max_history> augment_response{};
     std::array<double, max_history> augments{};
+    // The window trust rule's record of the last max_trust_samples model updates (a ring, newest at
+    // recent_next − 1): each regressor φ (max_rls_parameters a row), what the model predicts from it,
+    // and the output's squared motion X(k) − X(k−1) then; that motion before, over trust_window.
+    std::array<double, max_trust_samples> recent_innovations{};
+    std::array<double, max_trust_samples> recent_motion{};
+    std::array<double, max_trust_samples> recent_desired{};  // (Xd(k) − Xd(k−1))² at the same samples
+    int recent_next = 0, recent_count = 0;
+    bool recent_open = false;  // the newest record awaits its judgement (begin_sample knows Xd(k))
+    double motion_ms = 0.0;
+    bool trusted = false;
+    double variance = 0.0;  // φᵀPφ of the newest regressor, after its update
   };
   std::vector<Axis> axes;
   std::vector<double> expected;  // the references the axes are expected to take this sample
@@ -122,6 +156,8 @@ class SelfTuningPredictor final : public Predictor {
  private:
   void track_augment_response(SelfTuningState::Axis& axis, double applied) const;
   int parameters() const;
+  int trust_samples() const;
+  void judge(SelfTuningState::Axis& axis, double desired_step) const;  // the window rule's decision, in begin_sample
   int history_needed() const;  // samples of history a regressor reads
   bool incremental() const { return options_.model == ModelForm::incremental; }  // predicts increments
   RlsVector regressor(const SelfTuningState& state, int axis) const;
