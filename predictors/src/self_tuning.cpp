@@ -58,6 +58,7 @@ static void visit_state(Archive& a, SelfTuningState& s) {
     a.field(x.recent_open);
     a.field(x.motion_ms);
     a.field(x.trusted);
+    a.field(x.last_outlier);
   }
   a.field(s.expected);
   if constexpr (Archive::reading) a.expect(s.expected.size(), s.axes.size(), "the self-tuning predictor's axes");
@@ -77,6 +78,8 @@ namespace {
 // A trusted model is kept at rest while its errors over the window stay below this share of the motion
 // the output showed before (over trust_window).
 constexpr double keep_share = 0.1;
+// Outliers within this many samples of the last ones: the model failed again (see observe).
+constexpr long outliers_again = 100;
 int parameters_of(int axes, const SelfTuningOptions& o) {
   return o.output_order + o.input_order * (o.coupling ? axes : 1) + (o.offset ? 1 : 0);
 }
@@ -198,7 +201,14 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
         y = std::nan("");
       } else if (std::fabs(error) > options_.outlier_gate * scale) {
         ++axis.outliers;
-        if (++axis.outliers_in_a_row <= options_.outlier_limit) {
+        // Under the window rule, outliers that come back soon after the last ones are the model's
+        // failure, not the data's: relearn at once (a plant change shows at every step after it).
+        const bool again = options_.trust == TrustRule::window && axis.outliers_in_a_row == 0 &&
+                           axis.last_outlier > 0 && axis.observed - axis.last_outlier <= outliers_again;
+        axis.last_outlier = axis.observed;
+        if (again) {
+          axis.rls.reset_covariance();
+        } else if (++axis.outliers_in_a_row <= options_.outlier_limit) {
           y = std::nan("");  // learned from as little as a missing measurement
         } else {
           axis.rls.reset_covariance();  // a lasting change, not an outlier: relearn quickly

@@ -21,7 +21,9 @@
 //     at most trust_ratio times the naive sum plus that floor, or, while the loop rests (Xd still over
 //     the window, its newest step aside), times a tenth of the motion the output showed before (over
 //     `trust_window`): at rest, where both errors vanish, nothing is shown against the model, and the
-//     first samples after a dwell use it.
+//     first samples after a dwell use it. Under this rule an outlier within 100 samples of the last one
+//     shows the model failing again (a plant change shows at every step after it), not the data: it is
+//     learned from at once, P reset to relearn.
 //   naive: the model's a-priori one-step error over an exponential window (`trust_window`) no larger
 //     than `trust_ratio` times that of the naive prediction X̂(k+1) = X(k) (which is exact at rest, so
 //     an axis stands aside on dwells; the rule before issue 23).
@@ -125,6 +127,7 @@ class SelfTuningState final : public PredictorState {
     double motion_ms = 0.0;
     bool trusted = false;
     double variance = 0.0;  // φᵀPφ of the newest regressor, after its update
+    long last_outlier = 0;  // `observed` at the last outlier (0: none)
   };
   std::vector<Axis> axes;
   std::vector<double> expected;  // the references the axes are expected to take this sample
