@@ -52,8 +52,9 @@ TEST_CASE("a NaN measurement, a spike outside the output range and a NaN predict
 }
 
 // A sensor stuck at 15 for 200 samples, inside the output range. Learning from the stuck readings
-// (predictor.stale_gate: false), the search resumes 22 samples after it with a model learnt from them,
-// and the loop swings by up to ±55 for about 20 samples more; the stale gate (the default) learns
+// (predictor.stale_gate: false, and trust: naive, whose gate lets the failed model on: the window rule's
+// relearns it at the recurring outliers, and the swing lasts 5 samples), the search resumes 22 samples
+// after it with a model learnt from them, and the loop swings by up to ±55 for about 20 samples more; the stale gate (the default) learns
 // nothing from them, and the search resumes without a swing.
 // "Recovered" is when |X − Xd| is back at its level before the fault (within max(2 × its RMS over the 20
 // samples before, 1e-3 of max |Xd|) for 20 samples in a row), computed here from the series alone.
@@ -61,7 +62,7 @@ TEST_CASE("recovery from a stuck sensor is when the tracking error is back at it
   const auto report = run(source("scenarios/paper_linear_sine.yaml"),
                           {{"steps", "500"}, {"controller.output_range", "[-1000, 1000]"},
                            {"faults", "[{kind: measurement_spike, from: 100, to: 300, value: 15}]"},
-                           {"predictor.stale_gate", "false"}});
+                           {"predictor.stale_gate", "false"}, {"predictor.trust", "naive"}});
   REQUIRE(report.fault_outcomes.size() == 1);
   const auto& o = report.fault_outcomes[0];
   const auto& s = report.axes[0];
