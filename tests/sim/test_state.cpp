@@ -136,6 +136,31 @@ TEST_CASE("a controller cloned at k = 150 steps on exactly as the original, and 
   }
 }
 
+TEST_CASE("a controller cloned with its host functions replaced calls the replacements, and steps on as the original",
+          "[state]") {
+  // The rules ask the operator most samples: bounds of +-0.5, bound_action 2, an operator who keeps the bound.
+  const Case asking{"paper_linear_sine", {{"controller.parameters.eps", "1e-9"}, {"controller.parameters.bound_action", "2"},
+                                          {"controller.parameters.b0", "0.5"}, {"controller.parameters.a0", "-0.5"},
+                                          {"controller.operator", "{factor: 1}"}}};
+  Loop original(asking);
+  original.run_to(150);
+  long calls = 0;
+  const double factor = original.scenario.operator_factor;  // the original's function, counted
+  auto copy = original.controller->clone({{"ask_operator", [&calls, factor](const double* a, int) {
+                                             ++calls;
+                                             return a[2] * factor;
+                                           }}});
+  REQUIRE(copy);
+  Loop clone(original, std::move(copy));
+  const long steps = original.scenario.steps;
+  const auto clone_tail = clone.run_to(steps);
+  CHECK(calls > 0);
+  const long clone_calls = calls;
+  CHECK(original.run_to(steps) == clone_tail);
+  CHECK(calls == clone_calls);  // the original still calls its own
+  CHECK_FALSE(original.controller->clone({{"nonesuch", [](const double*, int) { return 0.0; }}}));
+}
+
 TEST_CASE("a cloned controller steps without allocating, like the original", "[state][allocation]") {
   Loop original(cases()[0]);
   original.run_to(150);

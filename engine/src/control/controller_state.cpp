@@ -3,13 +3,23 @@
 // the guarded parameters) is made again by create() and not written.
 #include "kbc/control/controller.hpp"
 
+#include <algorithm>
+
 #include "kbc/rules/state_io.hpp"
 
 namespace kbc {
 
-std::unique_ptr<Controller> Controller::clone() const {
+std::unique_ptr<Controller> Controller::clone() const { return clone({}); }
+
+std::unique_ptr<Controller> Controller::clone(std::vector<std::pair<std::string, HostFunction>> functions) const {
   std::unique_ptr<Controller> copy(new Controller(*this));
   if (!copy->predictor_state_.state) return nullptr;
+  for (auto& [name, function] : functions) {
+    auto bound = std::find_if(copy->functions_.begin(), copy->functions_.end(),
+                              [&name = name](const auto& f) { return f.first == name; });
+    if (bound == copy->functions_.end()) return nullptr;
+    bound->second = std::move(function);
+  }
   Diagnostics ignored;  // the same functions bound the same way: the original's bindings succeeded
   copy->bind_functions(copy->engine_, ignored);  // predict and the guarded host functions now call the copy
   copy->arm_deadline(copy->engine_);

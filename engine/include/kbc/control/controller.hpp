@@ -120,6 +120,10 @@ class Controller {
   // Null when the predictor cannot copy its state (PredictorState::clone). An oracle's copy tracks the same
   // true subsystem state until its host gives it its own (OracleState::track). Allocates: never in a step.
   std::unique_ptr<Controller> clone() const;
+  // The same, with some of the host's functions (ControllerOptions::functions) replaced in the copy, by name:
+  // for a host whose functions call an object of its own, which gives the copy its own (the Python module's
+  // controller does). Null also when a name is not one of the controller's host functions.
+  std::unique_ptr<Controller> clone(std::vector<std::pair<std::string, HostFunction>> functions) const;
   // All that changes, as bytes (kbc/rules/state_io.hpp), for a checkpoint between two steps: the engine's
   // state, the predictor's and the controller's own (its facts, the monitor's statistics, the reports).
   // save_state() fails (out.error()) when the predictor cannot save its state. load_state() reads it into a
