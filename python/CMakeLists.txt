@@ -16,7 +16,7 @@ set(KBC_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/kbc)
 # src/bind_scenario.cpp is everything that touches the scenario layer (run, sweep, learned, explain);
 # the other files bind the public C++ API (kbc::kbc) only.
 pybind11_add_module(kbc_python MODULE src/module.cpp src/bind_rules.cpp src/bind_control.cpp src/bind_plants.cpp
-                    src/bind_scenario.cpp)
+                    src/bind_scenario.cpp src/controller_state.cpp)
 set_target_properties(kbc_python PROPERTIES OUTPUT_NAME _kbc LIBRARY_OUTPUT_DIRECTORY ${KBC_PYTHON_PACKAGE_DIR})
 target_link_libraries(kbc_python PRIVATE kbc::kbc kbc_sim kbc_shipped_rules nlohmann_json::nlohmann_json kbc_warnings)
 if(TARGET kbc_plants_mujoco)

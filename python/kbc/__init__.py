@@ -46,11 +46,15 @@ def _sets(values):
     return [(str(path), yaml_text(value)) for path, value in (values or {}).items()]
 
 
-def run(scenario, set=None, steps=None, *, save_learned=None, load_learned=None, explain=None):
+def run(scenario, set=None, steps=None, *, save_learned=None, load_learned=None, explain=None, checkpoint=None,
+        checkpoint_every=None, resume=None):
     """Runs a scenario as `kbc run SCENARIO --set PATH=VALUE ... --steps N` does; the GIL is released
     while it runs. `explain=(k, axis)` or `(k, axis, rule)` also explains sample k (kbc explain; the run
-    then stops after it), `save_learned=`/`load_learned=` are kbc run's --save-learned/--load-learned.
-    Raises kbc.LoadError with every FILE:LINE:COL: error: line when the scenario cannot run."""
+    then stops after it), `save_learned=`/`load_learned=` are kbc run's --save-learned/--load-learned,
+    `checkpoint=PATH, checkpoint_every=N` and `resume=PATH` its --checkpoint/--checkpoint-every/--resume
+    (the same files: a run resumed here or there gives the same summary and trace, bit for bit).
+    Raises kbc.LoadError with every FILE:LINE:COL: error: line when the scenario or the checkpoint to
+    resume cannot be used, OSError when a checkpoint cannot be written."""
     step, axis, why_not = -1, 0, ""
     if explain is not None:
         step, axis = int(explain[0]), int(explain[1])
@@ -60,8 +64,15 @@ def run(scenario, set=None, steps=None, *, save_learned=None, load_learned=None,
     n = 0 if steps is None else int(steps)
     if steps is not None and n < 1:
         raise ValueError(f"steps must be at least 1, got {steps}")
+    if (checkpoint is None) != (checkpoint_every is None):
+        raise ValueError("checkpoint= and checkpoint_every= go together")
+    every = 0 if checkpoint_every is None else int(checkpoint_every)
+    if checkpoint is not None and every < 1:
+        raise ValueError(f"checkpoint_every must be at least 1, got {checkpoint_every}")
+    if explain is not None and (checkpoint is not None or resume is not None):
+        raise ValueError("explain= does not go with checkpoint= or resume=")
     return RunResult(*_kbc._run(str(scenario), _sets(set), n, str(save_learned or ""), str(load_learned or ""),
-                                step, axis, why_not))
+                                step, axis, why_not, str(checkpoint or ""), every, str(resume or "")))
 
 
 def save_learned(controller, path):

@@ -66,6 +66,7 @@ const double* axis_values(const Array& values, int axes, const char* what) {
 // Fault::host_function for the sample, through the exception the controller catches.
 double ControllerHandle::call_host(PyObject* function, const double* args, int count) {
   py::gil_scoped_acquire gil;
+  ++host_calls;
   try {
     py::tuple arguments(count);
     for (int i = 0; i < count; ++i) arguments[i] = py::float_(args[i]);
@@ -77,6 +78,15 @@ double ControllerHandle::call_host(PyObject* function, const double* args, int c
   }
   ++host_errors;
   throw std::runtime_error(host_error);
+}
+
+std::vector<std::pair<std::string, HostFunction>> ControllerHandle::host_functions() {
+  std::vector<std::pair<std::string, HostFunction>> bound;
+  for (const auto& [name, callable] : functions) {
+    PyObject* function = callable.ptr();
+    bound.emplace_back(name, [this, function](const double* args, int count) { return call_host(function, args, count); });
+  }
+  return bound;
 }
 
 void ControllerHandle::PythonListener::rule_fired(const Controller& controller, long k, const Firing& firing) {
@@ -138,13 +148,9 @@ std::unique_ptr<ControllerHandle> make_controller(const RuleBaseHandle& rules, s
   if (max_firings > 0) options.engine.max_firings_per_run = max_firings;
   for (const auto& [key, value] : functions) {
     if (!PyCallable_Check(value.ptr())) throw py::type_error("Controller: functions['" + std::string(py::str(key)) + "'] is not callable");
-    handle->callables.push_back(py::reinterpret_borrow<py::object>(value));
-    PyObject* function = value.ptr();
-    ControllerHandle* self = handle.get();
-    options.functions.emplace_back(py::str(key), [self, function](const double* args, int count) {
-      return self->call_host(function, args, count);
-    });
+    handle->functions.emplace_back(py::str(key), py::reinterpret_borrow<py::object>(value));
   }
+  options.functions = handle->host_functions();
   Diagnostics diagnostics;
   handle->controller = Controller::create(rules.rules, predictor, axes, handle->initial, options, diagnostics);
   if (!handle->controller) raise_load_error(diagnostics, "Controller: error: the controller could not be built");
@@ -233,6 +239,8 @@ void bind_control(py::module_& m) {
       .def_property_readonly("host_error", [](const ControllerHandle& h) { return h.host_error; },
                              "The text of the last exception a host function raised ('' when none)")
       .def_property_readonly("host_errors", [](const ControllerHandle& h) { return h.host_errors; })
+      .def_property_readonly("host_calls", [](const ControllerHandle& h) { return h.host_calls; },
+                             "Calls of the host functions by this controller's steps so far")
       .def_property_readonly("steps", [](const ControllerHandle& h) { return h.steps; }, "step() calls so far")
       .def_property_readonly("step_seconds", [](const ControllerHandle& h) { return h.step_seconds; },
                              "Time spent in the C++ Controller::step over all step() calls (steady clock)")
@@ -292,6 +300,19 @@ void bind_control(py::module_& m) {
           "listener(event) after each step: {'kind': 'firing', 'k', 'rule', 'group', 'facts'} per firing, "
           "{'kind': 'fault', 'k', 'axis', 'fault'} per faulted axis, and with steps=True {'kind': 'step', 'k', "
           "'status'}")
+      .def("clone", &clone_controller,
+           "A second controller in this one's state, stepping on its own: the same rule base, predictor and host "
+           "functions (called by the copy's steps, counted in its host_calls), its own engine and predictor state. "
+           "Listeners are not copied, the counters start at 0; an oracle's copy reads the same plant state until "
+           "track() gives it its own")
+      .def("__copy__", &clone_controller)
+      .def("__deepcopy__", [](const ControllerHandle& h, py::object) { return clone_controller(h); }, py::arg("memo"))
+      .def("save_state", &save_controller_state,
+           "All that the controller's steps change, as bytes (engine, predictor, reports, the last step's outcome); "
+           "not the plant state an oracle tracks, the host functions or the listeners")
+      .def("load_state", &load_controller_state, py::arg("state"),
+           "Reads save_state()'s bytes of a controller made the same way (rule base, predictor, axes); kbc.LoadError "
+           "naming what does not fit, and the controller unchanged, otherwise")
       .def("remove_listener", [](ControllerHandle& h, py::object callable) {
         for (auto it = h.listeners.begin(); it != h.listeners.end(); ++it)
           if ((*it)->callable.is(callable) || (*it)->callable.equal(callable)) {

@@ -39,7 +39,13 @@ void bind_plants(py::module_& m) {
                                     std::to_string(references.size()));
             s.subsystem->step(*s.state, references.data());
           },
-          py::arg("references"), "Advances one sample with the references Xr(k) held: X(k) -> X(k+1)");
+          py::arg("references"), "Advances one sample with the references Xr(k) held: X(k) -> X(k+1)")
+      .def("copy", [](const PlantStateHandle& s) { return PlantStateHandle{s.subsystem, s.state->clone()}; },
+           "A second state of the same plant, equal to this one (its noise generators too), stepping on its own")
+      .def("__copy__", [](const PlantStateHandle& s) { return PlantStateHandle{s.subsystem, s.state->clone()}; })
+      .def("__deepcopy__", [](const PlantStateHandle& s, py::object) {
+        return PlantStateHandle{s.subsystem, s.state->clone()};
+      }, py::arg("memo"));
 
   m.def(
       "ArxServo",

@@ -13,6 +13,8 @@
 
 #include "bindings.hpp"
 #include "controller_handle.hpp"
+#include "kbc/sim/atomic_write.hpp"
+#include "kbc/sim/checkpoint.hpp"
 #include "kbc/sim/explain.hpp"
 #include "kbc/sim/learned.hpp"
 #include "kbc/sim/report.hpp"
@@ -96,17 +98,48 @@ struct RunOutcome {
   std::vector<std::string> warnings;
   std::string diagnostics;
   std::string explanation;
+  std::string write_error;  // the checkpoint could not be written: "PATH: error: ..."
+};
+
+// kbc run's --checkpoint FILE --checkpoint-every N and --resume FILE (empty paths: none).
+struct CheckpointArgs {
+  std::string path;
+  long every = 0;
+  std::string resume;
 };
 
 RunOutcome run(const std::string& path, const Texts& sets, long steps, const std::string& save_learned_path,
-               const std::string& load_learned_path, long explain_step, int explain_axis, const std::string& why_not) {
+               const std::string& load_learned_path, long explain_step, int explain_axis, const std::string& why_not,
+               const CheckpointArgs& checkpoints) {
   RunOutcome outcome;
   Diagnostics diagnostics;
   {
     py::gil_scoped_release unlocked;
     auto scenario = load_scenario(path, overrides_of(sets, steps), diagnostics);
+    // As cmd_run.cpp does: the key hashes the file, each --set PATH=VALUE and --steps, so that a checkpoint of
+    // kbc run resumes here and one written here resumes under kbc run.
+    std::vector<std::string> set_texts;
+    for (const auto& [key, value] : sets) set_texts.push_back(key + "=" + value);
+    CheckpointKey key;
+    if (scenario) key = checkpoint_key(*scenario, scenario_hash(path, set_texts, steps).value_or(0));
+    std::optional<Checkpoint> resumed;
+    if (scenario && !checkpoints.resume.empty() &&
+        !(resumed = read_checkpoint(checkpoints.resume, key, scenario->steps, diagnostics)))
+      scenario.reset();
+    WriteStatus checkpointed;
+    std::string unsaved;  // why a checkpoint could not be made
     if (scenario) {
       RunOptions options;
+      if (resumed)
+        options.resume = [&](RunSnapshot& snapshot, Diagnostics& d) { return restore_checkpoint(*resumed, snapshot, d); };
+      if (!checkpoints.path.empty())
+        options.checkpoint = [&](const RunSnapshot& snapshot) {
+          if (snapshot.cursor.next % checkpoints.every != 0) return true;
+          const auto contents = checkpoint_contents(key, snapshot, unsaved);
+          if (!contents) return false;
+          checkpointed = write_file_atomically(checkpoints.path, *contents);
+          return static_cast<bool>(checkpointed);
+        };
       std::optional<LearnedKnowledge> learned;
       if (!load_learned_path.empty()) {
         learned = load_learned(load_learned_path, *scenario->rules, scenario->parameters, scenario->subsystem->axes(),
@@ -147,11 +180,18 @@ RunOutcome run(const std::string& path, const Texts& sets, long steps, const std
       }
       if (report) {
         if (!saved) diagnostics.error({save_learned_path, 0, 0}, saved.message);
+        if (!unsaved.empty())
+          diagnostics.error({checkpoints.path, 0, 0}, "this run cannot be checkpointed: " + unsaved);
+        if (!checkpointed) outcome.write_error = checkpointed.message;
         outcome.summary_json = summary_json(*report);
         outcome.trace = trace_columns(*report);
         outcome.warnings = run_warnings(*report);
       }
     }
+  }
+  if (!outcome.write_error.empty()) {
+    PyErr_SetString(PyExc_OSError, outcome.write_error.c_str());
+    throw py::error_already_set();
   }
   if (outcome.summary_json.empty() || diagnostics.has_errors())
     raise_load_error(diagnostics, path + ": error: the scenario could not be run");
@@ -221,14 +261,16 @@ void bind_scenario(py::module_& m) {
   m.def(
       "_run",
       [](const std::string& path, const Texts& sets, long steps, const std::string& save_learned_path,
-         const std::string& load_learned_path, long explain_step, int explain_axis, const std::string& why_not) {
+         const std::string& load_learned_path, long explain_step, int explain_axis, const std::string& why_not,
+         const std::string& checkpoint, long checkpoint_every, const std::string& resume) {
         RunOutcome outcome = run(path, sets, steps, save_learned_path, load_learned_path, explain_step, explain_axis,
-                                 why_not);
+                                 why_not, {checkpoint, checkpoint_every, resume});
         return py::make_tuple(outcome.summary_json, trace_dict(outcome.trace), outcome.warnings, outcome.diagnostics,
                               outcome.explanation);
       },
       py::arg("scenario"), py::arg("sets"), py::arg("steps"), py::arg("save_learned"), py::arg("load_learned"),
-      py::arg("explain_step"), py::arg("explain_axis"), py::arg("why_not"));
+      py::arg("explain_step"), py::arg("explain_axis"), py::arg("why_not"), py::arg("checkpoint"),
+      py::arg("checkpoint_every"), py::arg("resume"));
 
   m.def(
       "_prepare_grid",

@@ -11,7 +11,7 @@ endif()
 set(python_test_environment "PYTHONPATH=${KBC_PYTHON_PACKAGE_DIR}/..;KBC_CLI=$<TARGET_FILE:kbc_cli>"
     "KBC_SOURCE_DIR=${PROJECT_SOURCE_DIR};KBC_PYTHON_LOOP=$<TARGET_FILE:kbc_python_reference_loop>;MPLBACKEND=Agg"
     "PYTHONDONTWRITEBYTECODE=1")
-foreach(name run controller sweep example)
+foreach(name run controller state sweep example)
   add_test(NAME "python: ${name}"
            COMMAND ${Python_EXECUTABLE} -m pytest -q -s -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
