@@ -42,8 +42,6 @@ const char* to_string(RunStatus status) {
 
 using detail::holds;
 using detail::Test;
-using detail::Value;
-using detail::value_of;
 
 Engine::Engine(std::shared_ptr<const RuleBase> rules, EngineOptions options)
     : rules_(std::move(rules)),
@@ -124,11 +122,6 @@ Engine::Engine(std::shared_ptr<const RuleBase> rules, EngineOptions options)
   direct_fact_.assign(memory_.capacity(), {});
   direct_masks_.assign(static_cast<std::size_t>(memory_.capacity()) * 3 * direct_words_, 0);
   direct_facts_.reserve(memory_.capacity());
-  deferred_.reserve(memory_.capacity());
-  deferring_at_.assign(base.groups.size() + 1, -1);  // [g]: g, when it is a one-word direct group
-  for (std::size_t g = 0; g < base.groups.size(); ++g)
-    if (options_.direct_groups && plan_->direct_groups[g].direct && plan_->direct_groups[g].words == 1)
-      deferring_at_[g] = static_cast<int>(g);
   direct_heap_.reserve(memory_.capacity());
   gate_.assign(base.rules.size(), 1);
   inactive_.assign(base.rules.size(), 0);
@@ -219,7 +212,7 @@ void Engine::execute(int rule, const FactId* facts, int fact_count) {
   interpret(rule, facts, fact_count);
 }
 
-// The same, by the rule's plan: each value evaluated on the expression machine.
+// The same, by the rule's plan: each value evaluated on the expression machine (evaluate()).
 void Engine::interpret(int rule, const FactId* facts, int fact_count) {
   std::array<const double*, max_patterns_per_rule> slots;  // only the first fact_count are read
   for (int i = 0; i < fact_count; ++i) slots[i] = memory_.slots(facts[i]);
@@ -229,7 +222,7 @@ void Engine::interpret(int rule, const FactId* facts, int fact_count) {
   context.facts = slots.data();
   context.parameters = parameters_.data();
   context.host = host_calls_.data();
-  const Value* value = rp.values.data();
+  const Expression* const* value = rp.values.data();
   const Plan::Step* step = rp.steps.data();
   const Plan::Step* const last = step + rp.steps.size();
   std::array<std::uint32_t, max_patterns_per_rule> written{};  // per pattern, in the current run of writes
@@ -241,7 +234,7 @@ void Engine::interpret(int rule, const FactId* facts, int fact_count) {
   };
   for (; step != last; ++step) {
     if (step->kind == ActionKind::set_slot) {  // the common case, without touching the Action
-      const double v = value_of(*value++, context);
+      const double v = evaluate(**value++, context);
       const FactId fact = facts[step->pattern];
       written[step->pattern] |= write_value(fact, memory_.slots(fact)[step->slot], step->slot, step->indexed, v);
       continue;
@@ -251,19 +244,19 @@ void Engine::interpret(int rule, const FactId* facts, int fact_count) {
     switch (action.kind) {
       case ActionKind::set_slot: break;
       case ActionKind::set_parameter: {
-        write_parameter(action.parameter, value_of(*value++, context));
+        write_parameter(action.parameter, evaluate(**value++, context));
         break;
       }
       case ActionKind::assert_fact: {
         const FactId fact = assert_fact(action.template_index);
         for (const auto& sv : action.slot_values) {
-          const Value& v = *value++;
-          if (fact != no_fact) write_slot(fact, sv.first, value_of(v, context));
+          const Expression& v = **value++;
+          if (fact != no_fact) write_slot(fact, sv.first, evaluate(v, context));
         }
         break;
       }
       case ActionKind::retract: ++value; retract(facts[action.pattern]); break;
-      case ActionKind::call: (void)value_of(*value++, context); break;
+      case ActionKind::call: (void)evaluate(**value++, context); break;
       case ActionKind::halt: ++value; halted_ = true; break;
       case ActionKind::prove: {
         ++value;
@@ -283,11 +276,8 @@ RunResult Engine::run() noexcept {
   halted_ = false;
   capacity_exceeded_ = false;
   if (trace_.enabled()) trace_.clear();
-  run_at(-1);
   settle();
   run_groups(result);
-  undefer();  // activations kept for a group the run did not reach go onto the agenda
-  deferring_ = -1;  // nothing is deferred outside a run
   if (result.status == RunStatus::finished) {
     if (capacity_exceeded_) result.status = RunStatus::capacity_exceeded;
     else if (halted_) result.status = RunStatus::halted;
@@ -298,7 +288,6 @@ RunResult Engine::run() noexcept {
 void Engine::run_groups(RunResult& result) {
   const int groups = static_cast<int>(rules_->groups.size());
   for (int group = 0; group < groups && !halted_; ++group) {
-    run_at(group);
     if (options_.direct_groups && plan_->direct_groups[group].direct) {
       if (!run_direct(group, result)) return;
       continue;

@@ -1,4 +1,4 @@
-// Compiling conditions and action values: native shapes of comparisons, all/any of them, host calls of terms.
+// Compiling conditions: native shapes of comparisons, all/any of them.
 #include "rules/engine_compiled.hpp"
 
 #include <utility>
@@ -252,51 +252,6 @@ bool same_test(const Test& a, const Test& b) {
     if (x[i].op == OpCode::constant && std::memcmp(&x[i].value, &y[i].value, sizeof(double)) != 0) return false;
   }
   return true;
-}
-
-namespace {
-
-// code[0, end) as `f(t1, ..., tn)` or `f(t1, ..., tn) op t` of terms; false otherwise.
-bool parse_call(const std::vector<Instruction>& code, int end, Value& v) {
-  int i = 0, n = 0;
-  while (i < end && code[i].op != OpCode::host) {
-    if (n == static_cast<int>(v.arguments.size())) return false;
-    i = parse_term(code, i, end, v.arguments[n++]);
-    if (i < 0) return false;
-  }
-  if (i >= end || code[i].count != n) return false;
-  v.arity = static_cast<std::uint8_t>(n);
-  v.function = code[i].index;
-  if (++i == end) return true;
-  const int j = parse_term(code, i, end, v.operand.b);
-  if (j < 0 || j + 1 != end) return false;
-  if (!is_arithmetic(code[j].op)) return false;
-  v.operand.combine = code[j].op;
-  return true;
-}
-
-}  // namespace
-
-Value compile_value(const Expression& e) {
-  const int end = static_cast<int>(e.code.size());
-  Value operand;
-  operand.code = &e;
-  operand.kind = Value::native_operand;
-  if (end > 0 && parse_operand(e.code, 0, end, operand.operand) == end) {
-    const Term& a = operand.operand.a;
-    if (operand.operand.single() && !a.abs && !a.negate) {  // the commonest values: a slot, a constant
-      if (a.kind == Term::slot) operand.kind = Value::native_slot;
-      else if (a.kind == Term::constant) operand.kind = Value::native_constant;
-    }
-    return operand;
-  }
-  Value call;
-  call.code = &e;
-  call.kind = Value::native_call;
-  if (end > 0 && parse_call(e.code, end, call)) return call;
-  Value machine;
-  machine.code = &e;
-  return machine;
 }
 
 }  // namespace kbc::detail

@@ -1,4 +1,4 @@
-// Conditions and action values compiled for matching and firing, with their inline evaluators (internal).
+// Conditions compiled for matching, with their inline evaluators (internal).
 // engine_compiled.cpp compiles them. The evaluators are inline and of internal linkage, as they were in
 // the single engine.cpp, so that the optimiser still inlines them on the hot paths of every engine_*.cpp.
 #pragma once
@@ -57,25 +57,9 @@ struct Test {
   }
 };
 
-// A value an action computes: a slot, parameter or constant, or two of them combined, natively; a
-// host function of such terms, then combined with one (`predict(n.axis, n.c) - n.target`),
-// natively; anything else on the expression machine. (A tree evaluated by recursion was tried: it
-// cost more than the machine with its top of stack in a register.)
-struct Value {
-  enum Kind : std::uint8_t { on_machine, native_operand, native_call, native_slot, native_constant };
-  Kind kind = on_machine;
-  Operand operand;                    // native_operand: the value; native_call: its b and combine apply to the result;
-                                      // native_slot, native_constant: operand.a is the plain slot or the constant
-  std::uint8_t arity = 0;             // native_call
-  std::int32_t function = 0;          // native_call: host function index
-  std::array<Term, 4> arguments{};    // native_call
-  const Expression* code = nullptr;
-};
-
 // Compiling (engine_compiled.cpp).
 Test compile_test(const Expression& e);
 bool same_test(const Test& a, const Test& b);  // the same condition, wherever its pattern sits in its rule
-Value compile_value(const Expression& e);
 
 namespace {
 
@@ -133,23 +117,6 @@ inline bool holds(const Test& t, const double* const* slots, const double* param
 
 inline bool check(const Test& t, const double* const* slots, const double* parameters) noexcept {
   return t.direct.fn ? t.direct.fn(t.direct, slots, parameters) : holds(t, slots, parameters);
-}
-
-inline double value_of(const Value& v, const EvalContext& context) noexcept {
-  switch (v.kind) {
-    case Value::native_slot: return context.facts[v.operand.a.pattern][v.operand.a.index];
-    case Value::native_constant: return v.operand.a.value;
-    case Value::native_operand: return operand_value(v.operand, context.facts, context.parameters);
-    case Value::native_call: {
-      double arguments[4];
-      for (int i = 0; i < v.arity; ++i) arguments[i] = term_value(v.arguments[i], context.facts, context.parameters);
-      const double result = context.host[v.function](arguments, v.arity);
-      if (v.operand.single()) return result;
-      return combined(v.operand.combine, result, term_value(v.operand.b, context.facts, context.parameters));
-    }
-    case Value::on_machine: break;
-  }
-  return evaluate(*v.code, context);
 }
 
 }  // namespace

@@ -19,8 +19,6 @@ std::vector<std::uint32_t> Engine::indexed_slots(const RuleBase& rules) { return
 
 void Engine::use_compiled(const RuleBase& base) {
   indexed_slots_ = indexed_slots_of(*plan_);
-  compiled_best_.assign(base.groups.size(), 0);
-  compiled_group_best_.assign(base.groups.size(), nullptr);
   compiled_alpha_.assign(base.templates.size(), nullptr);
   if (options_.compiled.empty()) return;
   const std::uint64_t fingerprint = rule_base_fingerprint(base);
@@ -45,16 +43,6 @@ void Engine::use_compiled(const RuleBase& base) {
     const CompiledTemplate& ct = compiled_->templates[t];
     if (ct.alpha && tp.small && tp.words == 1 && ct.patterns == static_cast<int>(tp.bit_ref.size()))
       compiled_alpha_[t] = ct.alpha;
-  }
-  for (std::size_t g = 0; g < base.groups.size(); ++g) {  // a direct group whose every rule has its test compiled
-    const Plan::DirectGroup& dg = plan_->direct_groups[g];
-    bool all = dg.direct;
-    for (int rule : dg.rule) all = all && compiled_rules_[rule].holds;
-    compiled_best_[g] = all;
-    if (!all || dg.words != 1 || g >= static_cast<std::size_t>(compiled_->group_count)) continue;
-    const CompiledGroup& cg = compiled_->groups[g];  // its order must be the plan's, position by position
-    if (cg.best && cg.size == static_cast<int>(dg.rule.size()) && std::equal(dg.rule.begin(), dg.rule.end(), cg.rules))
-      compiled_group_best_[g] = cg.best;
   }
 }
 

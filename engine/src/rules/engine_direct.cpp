@@ -21,7 +21,6 @@
 // activations it then removes, the firings one by one hold others, so the two may lose different ones.
 #include <algorithm>
 
-#include "kbc/rules/compiled_firing.hpp"
 #include "rules/engine_plan.hpp"
 
 namespace kbc {
@@ -32,22 +31,9 @@ namespace {
 inline std::uint64_t bit_of(int position) { return std::uint64_t{1} << (position % 64); }
 }  // namespace
 
-// A one-word group's compiled test (CompiledGroup::best), in one call, on the fact's positions `mine`
-// (those of its template) that are neither excluded nor shut; the position found becomes active.
-// `active` and `excluded` are the fact's direct_mask()s.
-inline int Engine::direct_best_one_word(CompiledBest best, FactId fact, std::uint64_t mine, std::uint64_t* active,
-                                        const std::uint64_t* excluded) {
-  const double* slots = memory_.slots(fact);
-  const double* const all[max_patterns_per_rule] = {slots, slots, slots, slots};
-  const int position = best(all, parameters_.data(), mine & ~excluded[0] & ~direct_closed_);
-  if (position >= 0) active[0] |= bit_of(position);
-  return position;
-}
-
 // The fact's best activation in the group, as a position; -1 when it has none. The outcomes of the
 // fact's own conditions (ids below 64) are kept in its DirectFact until a slot they read changes.
 int Engine::direct_best(int group, FactId fact) {
-  if (compiled_best_[group]) return direct_best_compiled(group, fact);
   const Plan::DirectGroup& g = plan_->direct_groups[group];
   const int t = memory_.template_of(fact);
   const Plan::TemplatePlan& tp = plan_->templates[t];
@@ -144,33 +130,6 @@ int Engine::direct_best(int group, FactId fact) {
   return found;
 }
 
-// The same with the rules' compiled tests (kbc/rules/compiled.hpp), which evaluate all of a rule's
-// conditions: with nothing kept between calls but the masks, a position found false is excluded until
-// the fact changes (its conditions read only the fact and parameters, and a parameter's change re-enters).
-int Engine::direct_best_compiled(int group, FactId fact) {
-  const Plan::DirectGroup& g = plan_->direct_groups[group];
-  const std::uint64_t* mine = g.of_template.data() + static_cast<std::size_t>(memory_.template_of(fact)) * g.words;
-  std::uint64_t* active = direct_mask(fact, active_mask);
-  std::uint64_t* excluded = direct_mask(fact, excluded_mask);
-  if (const CompiledBest best = compiled_group_best_[group])
-    return direct_best_one_word(best, fact, mine[0], active, excluded);
-  const double* slots = memory_.slots(fact);
-  const double* const all[max_patterns_per_rule] = {slots, slots, slots, slots};
-  const double* parameters = parameters_.data();
-  for (int w = 0; w < g.words; ++w)
-    for (std::uint64_t open = mine[w] & ~excluded[w]; open; open &= open - 1) {
-      const int position = w * 64 + __builtin_ctzll(open);
-      const std::uint64_t m = bit_of(position);
-      const int rule = g.rule[position];
-      if ((active[w] & m) || (gate_[rule] && compiled_rules_[rule].holds(all, parameters))) {
-        active[w] |= m;
-        return position;
-      }
-      excluded[w] |= m;
-    }
-  return -1;
-}
-
 bool Engine::direct_before(int group, FactId a, FactId b) const {
   const Plan::DirectGroup& g = plan_->direct_groups[group];
   const int pa = direct_fact_[a].best, pb = direct_fact_[b].best;
@@ -230,8 +189,7 @@ void Engine::direct_admit(FactId fact, int words) {
   }
 }
 
-// The group's activations, from the agenda (where they stay until they fire or settle() replaces them)
-// and those deferred for it.
+// The group's activations, from the agenda (where they stay until they fire or settle() replaces them).
 void Engine::direct_enter(int group) {
   const Plan::DirectGroup& g = plan_->direct_groups[group];
   direct_facts_.clear();
@@ -245,7 +203,6 @@ void Engine::direct_enter(int group) {
     direct_mask(fact, active_mask)[position / 64] |= bit_of(position);
     direct_mask(fact, excluded_mask)[position / 64] &= ~bit_of(position);
   }
-  take_deferred(group);
   for (FactId fact : direct_facts_) {
     direct_fact_[fact].best = direct_best(group, fact);  // >= 0: it has an activation
     if (direct_fact_[fact].best < 0) continue;
@@ -258,15 +215,9 @@ void Engine::direct_enter(int group) {
 // The matching the group's firings left waiting, and refraction for the facts it changed.
 void Engine::direct_flush(int group) {
   const Plan::DirectGroup& g = plan_->direct_groups[group];
-  for (FactId fact : direct_facts_) {  // an unchanged fact's firings were taken off the agenda as they fired
-    DirectFact& state = direct_fact_[fact];
-    if (!is_changed_[fact]) {
-      if (state.virtual_active)  // its activations that have not fired go there now
-        add_direct_activations(group, fact, state.virtual_active & ~direct_mask(fact, fired_mask)[0]);
+  for (FactId fact : direct_facts_)  // an unchanged fact's firings were taken off the agenda as they fired
+    if (!is_changed_[fact])
       for (int w = 0; w < g.words; ++w) direct_mask(fact, fired_mask)[w] = 0;
-    }
-    state.virtual_active = 0;
-  }
   settle();
   for (FactId fact : direct_facts_) {
     direct_fact_[fact].member = false;
@@ -282,77 +233,11 @@ void Engine::direct_flush(int group) {
   direct_heap_.clear();
 }
 
-// run_direct's loop for a one-word compiled group with no trace and no deadline check, while the same
-// fact stays first in the heap (a fact that just changed has the newest stamp, so it usually does until
-// its search ends; with one axis always): the same steps, with what each firing looked up (the fact's
-// masks, slots and rules) found once. It returns before a firing the cap refuses (the caller's loop
-// then stops) or when a host function has turned the trace or a deadline check on (the caller's loop
-// takes over), when another fact comes first or this one has no activation left, and after a firing
-// that disturbed the group: flushed and entered again as the caller's loop does, or, when it halted,
-// flushed only.
-Engine::AloneExit Engine::run_direct_alone(int group, CompiledBest best, RunResult& result) {
-  const Plan::DirectGroup& g = plan_->direct_groups[group];
-  const FactId fact = direct_heap_[0];
-  DirectFact& state = direct_fact_[fact];
-  const std::uint64_t mine = g.of_template[static_cast<std::size_t>(memory_.template_of(fact))];
-  std::uint64_t* const active = direct_mask(fact, active_mask);
-  std::uint64_t* const excluded = direct_mask(fact, excluded_mask);
-  double* const slots = memory_.slots(fact);
-  const double* const all[max_patterns_per_rule] = {slots, slots, slots, slots};
-  const double* const parameters = parameters_.data();
-  CompiledFiring firing(*this, &fact, &slots);  // execute()'s, for every firing on this fact
-  const bool others = direct_heap_.size() > 1;   // the heap changes only at a pop, a flush or an entry
-  for (;;) {
-    if (result.firings >= options_.max_firings_per_run) return AloneExit::cap;
-    if (trace_.enabled() || deadline_expired_) return AloneExit::again;  // a host function turned one on
-    const int position = state.best;
-    const int rule = g.rule[position];
-    direct_take(fact, state, rule);
-    const std::uint64_t stamp = memory_.stamp(fact);
-    direct_firing_ = fact;
-    if (const auto compiled = compiled_rules_[rule].fire) {  // fire() without a trace
-      ++rule_firings_[rule];
-      current_firing_ = -1;
-      compiled(firing);
-    } else {
-      fire(rule, &fact, 1);
-    }
-    direct_firing_ = no_fact;
-    ++result.firings;
-    direct_refract(active, position, memory_.stamp(fact) != stamp);
-    if (any_parameter_changed_ || halted_ || direct_disturbed_) {
-      direct_disturbed_ = false;
-      direct_flush(group);
-      if (halted_) return AloneExit::halted;
-      direct_enter(group);
-      return AloneExit::again;
-    }
-    const int next = best(all, parameters, mine & ~excluded[0] & ~direct_closed_);
-    state.best = next;
-    if (next < 0) {
-      direct_pop(group);
-      return AloneExit::again;
-    }
-    active[0] |= bit_of(next);
-    if (others) {
-      direct_sift(group, fact);
-      if (direct_heap_[0] != fact) return AloneExit::again;
-    }
-  }
-}
-
 // Fires the group until it has no activation left (true), or the run must stop (false, status set).
 bool Engine::run_direct(int group, RunResult& result) {
   const Plan::DirectGroup& g = plan_->direct_groups[group];
-  const bool keeps_outcomes = !compiled_best_[group];  // direct_best's kept outcomes (the compiled tests keep none)
-  const CompiledBest compiled_best = compiled_group_best_[group];
   direct_enter(group);
   while (!direct_heap_.empty()) {
-    if (compiled_best && !trace_.enabled() && !deadline_expired_) {
-      const AloneExit exit = run_direct_alone(group, compiled_best, result);
-      if (exit == AloneExit::halted) return true;
-      if (exit == AloneExit::again) continue;
-    }
     const FactId fact = direct_heap_[0];
     DirectFact& state = direct_fact_[fact];
     const int position = state.best;
@@ -367,26 +252,19 @@ bool Engine::run_direct(int group, RunResult& result) {
       result.status = RunStatus::deadline;
       return false;
     }
-    direct_take(fact, state, rule);
+    direct_take(fact, rule);
     const std::uint64_t stamp = memory_.stamp(fact);
-    std::uint32_t written_before = 0;
-    if (keeps_outcomes) {  // the slots this firing writes, apart from those written before
-      written_before = changed_slots_[fact];
-      changed_slots_[fact] = 0;
-    }
+    const std::uint32_t written_before = changed_slots_[fact];  // the slots this firing writes, apart from those
+    changed_slots_[fact] = 0;                                      // written before
     direct_firing_ = fact;
     fire(rule, &fact, 1);
     direct_firing_ = no_fact;
     ++result.firings;
-    std::uint32_t written = 0;
-    if (keeps_outcomes) {
-      written = changed_slots_[fact];
-      changed_slots_[fact] |= written_before;
-    }
+    const std::uint32_t written = changed_slots_[fact];
+    changed_slots_[fact] |= written_before;
     std::uint64_t* const active = direct_mask(fact, active_mask);
-    std::uint64_t* const excluded = direct_mask(fact, excluded_mask);
     const bool changed = memory_.stamp(fact) != stamp;  // then every rule may fire on it again
-    if (changed && keeps_outcomes) {
+    if (changed) {
       const auto& readers = plan_->templates[memory_.template_of(fact)].slot_readers;
       for (std::uint32_t left = written; left; left &= left - 1) {
         const auto slot = static_cast<std::size_t>(__builtin_ctz(left));
@@ -403,11 +281,7 @@ bool Engine::run_direct(int group, RunResult& result) {
       direct_enter(group);
       continue;
     }
-    const int best = compiled_best  // a one-word compiled group: its test called here, without the dispatch
-                         ? direct_best_one_word(compiled_best, fact,
-                                                g.of_template[static_cast<std::size_t>(memory_.template_of(fact))],
-                                                active, excluded)
-                         : direct_best(group, fact);
+    const int best = direct_best(group, fact);
     state.best = best;
     if (best < 0) direct_pop(group);
     else if (direct_heap_.size() > 1) direct_sift(group, fact);  // one fact (one axis) is in its place

@@ -135,9 +135,6 @@ bool Engine::reads_changed_parameter(int rule) const {
 
 void Engine::match_fact(FactId fact) {
   agenda_.remove_with_fact(fact);
-  // As the agenda's activations of it, those kept for the next group go, and those a direct group took
-  // from there are the agenda's from now on (a host's prove() may settle during the group's firing).
-  direct_fact_[fact].deferred = direct_fact_[fact].virtual_active = 0;
   const int t = memory_.template_of(fact);
   const Plan::TemplatePlan& tp = plan_->templates[t];
   const int local = local_of(fact);
@@ -148,8 +145,7 @@ void Engine::match_fact(FactId fact) {
     binding_[rf.position] = fact;
     const Plan::RulePlan& rp = plan_->rules[rf.rule];
     if (rp.patterns == 1) {  // its conditions are its own and its gate: they hold
-      if (rp.group == deferring_) defer(fact, plan_->direct_position[rf.rule]);
-      else add_activation(rf.rule);
+      add_activation(rf.rule);
       return;
     }
     char& nothing = nothing_[t][static_cast<std::size_t>(ref) * facts_per_template_ + local];

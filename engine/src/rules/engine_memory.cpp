@@ -373,7 +373,6 @@ std::uint32_t Engine::write_indexed(FactId fact, int slot, double value) {
 
 void Engine::set_parameter(int index, double value) {
   if (same_value(parameters_[index], value)) return;
-  undefer();  // the agenda as it stands before the change, for the matching that follows it
   parameters_[index] = value;
   parameter_changed_[index] = 1;
   any_parameter_changed_ = true;

@@ -8,7 +8,6 @@
 namespace kbc {
 
 using detail::compile_test;
-using detail::compile_value;
 using detail::same_test;
 using detail::Term;
 using detail::Test;
@@ -118,9 +117,9 @@ Engine::Plan::Plan(const RuleBase& base) {
       }
       rp.steps.push_back(step);
       if (action.kind == ActionKind::assert_fact)
-        for (const auto& sv : action.slot_values) rp.values.push_back(compile_value(sv.second));
+        for (const auto& sv : action.slot_values) rp.values.push_back(&sv.second);
       else
-        rp.values.push_back(compile_value(action.value));
+        rp.values.push_back(&action.value);
     }
     if (forward)
       for (int p = 0; p < n; ++p) {

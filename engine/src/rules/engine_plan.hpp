@@ -29,7 +29,7 @@ struct Engine::Plan {
     std::vector<int> ref;                           // per position: its reference in the template's plan
     std::vector<int> gate_parameters;
     int patterns = 0, salience = 0, group = 0;
-    std::vector<detail::Value> values;              // per action (an assertion: per slot), in order
+    std::vector<const Expression*> values;          // per action (an assertion: per slot), in order
     std::vector<Step> steps;                        // per action
     std::vector<int> templates, bits;               // per position: its template and pass bit
     std::vector<std::uint32_t> reads;               // per position: the slots any of the rule's conditions read there

@@ -109,7 +109,7 @@ class Engine {
   void set_tracing(bool on);
   const Trace& trace() const { return trace_; }  // the firings of the last run
   // The activations waiting to fire. Exact between runs; read by a host function during a run, it may
-  // lack those kept for the direct group the run enters next or taken by the one running (engine_defer.cpp).
+  // still hold those the running direct group has fired (engine_direct.cpp).
   const Agenda& agenda() const { return agenda_; }
   std::uint64_t firing_count(int rule) const { return rule_firings_[rule]; }
   std::uint64_t rejected_parameter_writes() const { return rejected_parameter_writes_; }
@@ -203,14 +203,9 @@ class Engine {
   // Direct groups (engine_direct.cpp): the group's activations as per-fact masks of its rules, the
   // facts in a heap by their best activation; the rest of the matching waits for direct_flush().
   bool run_direct(int group, RunResult& result);
-  enum class AloneExit { cap, again, halted };
-  AloneExit run_direct_alone(int group, CompiledBest best, RunResult& result);
   void direct_enter(int group);
   void direct_flush(int group);
   int direct_best(int group, FactId fact);
-  int direct_best_compiled(int group, FactId fact);
-  int direct_best_one_word(CompiledBest best, FactId fact, std::uint64_t mine, std::uint64_t* active,
-                           const std::uint64_t* excluded);
   bool direct_before(int group, FactId a, FactId b) const;
   void direct_sift(int group, FactId fact);
   void direct_pop(int group);
@@ -248,8 +243,6 @@ class Engine {
   std::shared_ptr<const Plan> plan_;
   const CompiledRuleBase* compiled_ = nullptr;
   const CompiledRule* compiled_rules_ = nullptr;  // compiled_->rules
-  std::vector<char> compiled_best_;               // per group: direct_best_compiled() serves it
-  std::vector<CompiledBest> compiled_group_best_; // per group: ... with this, the whole group's test compiled
   std::vector<CompiledAlpha> compiled_alpha_;     // per template: its pass bits computed by compiled code, or null
   std::vector<std::uint32_t> indexed_slots_;      // per template: bit s set when an equality index keeps slot s
   std::vector<double> parameters_;
@@ -312,38 +305,17 @@ class Engine {
   // Direct groups: per fact whether the running group has activations of it, its best position
   // (-1: none), its place in the heap and the outcomes of its own conditions (ids below 64) until a
   // slot they read changes; and its masks (direct_mask()).
-  // `deferred`: the positions of the next group's activations on it, when that group is a one-word
-  // direct group the run enters next, kept here instead of on the agenda (match_fact(); direct_enter()
-  // takes them, undefer() puts them on the agenda when the run will not get there); `virtual_active`:
-  // the positions direct_enter() took so, none of which is on the agenda while the fact is unchanged.
   struct DirectFact {
-    bool member = false, listed = false;  // listed: in deferred_
+    bool member = false;
     int best = -1, heap_at = -1;
     std::uint64_t valid = 0, value = 0;
-    std::uint64_t deferred = 0, virtual_active = 0;
   };
   std::vector<DirectFact> direct_fact_;
   void direct_admit(FactId fact, int words);  // the fact joins the running group, nothing known active
   // The activation the fact fires at `rule` leaves the agenda, where it is there: not when the fact
-  // changed since it was matched (the flush matches it again), nor when the group took it from those
-  // kept off the agenda.
-  void direct_take(FactId fact, const DirectFact& state, int rule) {
-    if (!is_changed_[fact] && !state.virtual_active) agenda_.remove(rule, &fact, 1);
-  }
-  void add_direct_activations(int group, FactId fact, std::uint64_t positions);  // onto the agenda
-  int deferring_ = -1;               // the group whose activations match_fact() defers now, or -1
-  std::vector<FactId> deferred_;     // the facts with deferred activations (DirectFact::listed)
-  int deferred_group_ = -1;          // the group they are of (deferring_ when they were deferred)
-  std::vector<int> deferring_at_;    // per group g + 1 (g from -1): the group deferred while run() is at g, or -1
-  void defer(FactId fact, int position);
-  void undefer() {                   // the deferred activations onto the agenda
-    if (!deferred_.empty()) undefer_all();
-  }
-  void undefer_all();
-  void take_deferred(int group);     // direct_enter(): the deferred activations as the group's
-  void run_at(int group) {           // run() moves to `group` (-1: before the first)
-    if (deferred_group_ != group) undefer();  // kept only for the group run() enters
-    deferring_ = deferring_at_[static_cast<std::size_t>(group + 1)];
+  // changed since it was matched (the flush matches it again).
+  void direct_take(FactId fact, int rule) {
+    if (!is_changed_[fact]) agenda_.remove(rule, &fact, 1);
   }
   std::vector<std::uint64_t> direct_masks_;
   FactId direct_firing_ = no_fact;    // the fact a direct group is firing on, while its actions run
