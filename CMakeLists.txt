@@ -62,6 +62,7 @@ if(KBC_BUILD_FUZZERS)
 endif()
 
 add_subdirectory(engine)
+add_subdirectory(codegen)  # kbc::codegen, the opt-in rules-to-C++ generator
 add_subdirectory(plants)
 add_subdirectory(predictors)
 

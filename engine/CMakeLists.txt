@@ -18,12 +18,9 @@ add_library(kbc_engine
   src/rules/engine_compiled.cpp
   src/rules/engine_compiled_rules.cpp
   src/rules/compiled_fingerprint.cpp
-  src/rules/compiled_codegen.cpp
-  src/rules/compiled_decision.cpp
   src/rules/engine_plan.cpp
   src/rules/engine_plan_direct.cpp
   src/rules/engine_direct.cpp
-  src/rules/engine_defer.cpp
   src/rules/engine_memory.cpp
   src/rules/engine_match.cpp
   src/rules/backward.cpp

@@ -12,7 +12,7 @@ target_compile_definitions(kbc_tests PRIVATE KBC_SOURCE_DIR="${PROJECT_SOURCE_DI
 # (tests/compiled/), which the test draws again from the same seeds and holds to the interpreter.
 add_executable(kbc_make_compiled_tests compiled/make_compiled_tests.cpp)
 target_include_directories(kbc_make_compiled_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit ${CMAKE_CURRENT_SOURCE_DIR}/compiled)
-target_link_libraries(kbc_make_compiled_tests PRIVATE kbc_engine kbc_warnings)
+target_link_libraries(kbc_make_compiled_tests PRIVATE kbc_codegen kbc_warnings)
 set(test_compiled_dir ${CMAKE_CURRENT_BINARY_DIR}/compiled)
 file(MAKE_DIRECTORY ${test_compiled_dir})
 add_custom_command(OUTPUT ${test_compiled_dir}/expressions.cpp ${test_compiled_dir}/random_rules.cpp
@@ -21,13 +21,14 @@ add_custom_command(OUTPUT ${test_compiled_dir}/expressions.cpp ${test_compiled_d
 add_library(kbc_test_compiled STATIC ${test_compiled_dir}/expressions.cpp ${test_compiled_dir}/random_rules.cpp)
 target_link_libraries(kbc_test_compiled PUBLIC kbc_engine)
 target_compile_options(kbc_test_compiled PRIVATE -ffp-contract=off)
-target_link_libraries(kbc_tests PRIVATE kbc_test_compiled)
+target_link_libraries(kbc_tests PRIVATE kbc_test_compiled kbc_codegen)
+# rules/paper.yaml compiled as a host compiles it (codegen/CMakeLists.txt): test_compiled.cpp's `test_paper_rules`.
+kbc_compile_rules(kbc_test_compiled ${PROJECT_SOURCE_DIR}/rules/paper.yaml test_paper_rules)
 target_include_directories(kbc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/compiled)
 catch_discover_tests(kbc_tests TEST_PREFIX "unit: " PROPERTIES TIMEOUT 120)
 
 # Every scenario runs end to end through the CLI; and gives the same trace and summary with the direct
-# groups (engine_direct.cpp) as with every group through the agenda, and with the shipped compiled rules
-# (kbc/rules/compiled.hpp) as with the interpreter: same_run KBC SCENARIO OUT OVERRIDE WHAT runs it as it
+# groups (engine_direct.cpp) as with every group through the agenda: same_run KBC SCENARIO OUT OVERRIDE WHAT runs it as it
 # is and with --set OVERRIDE, and compares.
 set(same_run [=[
 kbc=$1 scenario=$2 out=$3 override=$4 what=$5
@@ -47,13 +48,10 @@ foreach(scenario ${scenario_files})
   add_test(NAME "direct groups: ${name}"
            COMMAND sh -c "${same_run}" same_run $<TARGET_FILE:kbc_cli> ${scenario}
                    ${CMAKE_CURRENT_BINARY_DIR}/direct-groups/${name} controller.direct_groups=false "direct groups")
-  add_test(NAME "compiled rules: ${name}"
-           COMMAND sh -c "${same_run}" same_run $<TARGET_FILE:kbc_cli> ${scenario}
-                   ${CMAKE_CURRENT_BINARY_DIR}/compiled-rules/${name} controller.compiled=false "the compiled rules")
 endforeach()
-add_test(NAME "kbc compile: paper.yaml as the build compiles it, and bad input"
+add_test(NAME "kbc compile: paper.yaml as kbc_compile_rules() compiles it, and bad input"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compiled/check_kbc_compile.sh $<TARGET_FILE:kbc_cli> ${PROJECT_SOURCE_DIR}
-                 ${PROJECT_BINARY_DIR}/tools/compiled_rules/paper.cpp ${CMAKE_CURRENT_BINARY_DIR}/kbc-compile)
+                 ${CMAKE_CURRENT_BINARY_DIR}/kbc_compiled_rules/test_paper_rules.cpp ${CMAKE_CURRENT_BINARY_DIR}/kbc-compile)
 add_test(NAME "validate: rules/paper.yaml" COMMAND kbc_cli validate ${PROJECT_SOURCE_DIR}/rules/paper.yaml)
 
 # The held-out suite (scenarios/heldout/, cases kbc was not tuned on; not in the per-scenario tests above):

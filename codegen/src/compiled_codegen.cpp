@@ -1,4 +1,4 @@
-// generate_compiled_rules(): a rule base as C++ (kbc/rules/compiled.hpp).
+// generate_compiled_rules(): a rule base as C++ (kbc/codegen/codegen.hpp, kbc/rules/compiled.hpp).
 //
 // Each expression becomes a function that runs its stack program (Expression::code) with the stack
 // as local variables: the depth at every instruction is known, so stack entry i is the local s<i> and a
@@ -20,7 +20,8 @@
 #include "kbc/rules/compiled.hpp"
 #include "kbc/rules/engine.hpp"
 #include "kbc/rules/rule_base.hpp"
-#include "rules/compiled_decision.hpp"
+#include "compiled_decision.hpp"
+#include "kbc/codegen/codegen.hpp"
 
 namespace kbc {
 
@@ -151,25 +152,6 @@ void emit_expression(std::ostringstream& out, const Expression& e, const std::st
   out << "  return " << (depth[size] > 0 ? s(depth[size] - 1) : std::string("0.0")) << ";\n}\n";
 }
 
-// The agenda's order of a direct group's rules on one fact (engine_plan_direct.cpp): empty when the
-// group is not direct (a forward rule with more patterns, or actions beyond its fact and parameters).
-std::vector<int> direct_order(const RuleBase& base, int group) {
-  std::vector<int> order;
-  for (std::size_t r = 0; r < base.rules.size(); ++r) {
-    const Rule& rule = base.rules[r];
-    if (rule.is_goal_rule() || rule.group != group) continue;
-    if (rule.patterns.size() != 1) return {};
-    for (const Action& a : rule.actions)
-      if (a.kind != ActionKind::set_slot && a.kind != ActionKind::set_parameter && a.kind != ActionKind::call &&
-          a.kind != ActionKind::halt)
-        return {};
-    order.push_back(static_cast<int>(r));
-  }
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return base.rules[a].salience > base.rules[b].salience; });
-  return order;
-}
-
 // The includes and helpers, and the namespace the code goes in: anonymous, and inside it one of the
 // symbol's, so that several generated units can be concatenated into one file.
 void preamble(std::ostringstream& out, std::string_view symbol) {
@@ -290,24 +272,15 @@ std::string generate_compiled_rules(const RuleBase& base, std::string_view symbo
       << "// Fingerprint " << fingerprint << "; the engine uses this code only for a rule base with the same one.\n";
   preamble(out, symbol);
   const std::vector<std::uint32_t> indexed = Engine::indexed_slots(base);
-  std::vector<std::pair<std::string, std::string>> table;
+  std::vector<std::string> table;
   for (std::size_t i = 0; i < base.rules.size(); ++i) {
     const Rule& r = base.rules[i];
     const std::string id = "r" + std::to_string(i);
     out << "// ---- rule " << comment(r.name) << "\n\n";
-    std::string holds = "nullptr", fire = "nullptr";
-    if (r.patterns.size() > 1 && !r.is_goal_rule())  // its own conditions, for its templates' passes
+    std::string fire = "nullptr";
+    if (!r.is_goal_rule())  // its own conditions, for its templates' passes
       for (std::size_t p = 0; p < r.patterns.size(); ++p)
         for (std::size_t c : own_conditions(r, p)) emit_expression(out, r.conditions[c].test, id + "_if" + std::to_string(c));
-    if (r.patterns.size() == 1 && !r.is_goal_rule()) {
-      for (std::size_t c = 0; c < r.conditions.size(); ++c)
-        emit_expression(out, r.conditions[c].test, id + "_if" + std::to_string(c));
-      out << "bool " << id << "_holds(const double* const* S, const double* P) noexcept {\n";
-      for (std::size_t c = 0; c < r.conditions.size(); ++c)
-        out << "  if (!truthy(" << id << "_if" << c << "(S, P, nullptr))) return false;\n";
-      out << "  (void)S; (void)P;\n  return true;\n}\n\n";
-      holds = id + "_holds";
-    }
     if (compiles_actions(r)) {
       for (std::size_t a = 0; a < r.actions.size(); ++a)  // halt and prove have no value
         if (r.actions[a].kind != ActionKind::halt && r.actions[a].kind != ActionKind::prove)
@@ -359,39 +332,7 @@ std::string generate_compiled_rules(const RuleBase& base, std::string_view symbo
       out << "}\n\n";
       fire = id + "_fire";
     }
-    table.emplace_back(holds, fire);
-  }
-  std::vector<std::string> groups;
-  for (std::size_t g = 0; g < base.groups.size(); ++g) {
-    const std::vector<int> order = direct_order(base, static_cast<int>(g));
-    if (order.empty() || order.size() > 64) {
-      groups.push_back("{0, nullptr, nullptr}");
-      continue;
-    }
-    const std::string id = "g" + std::to_string(g);
-    out << "// ---- group " << comment(base.groups[g]) << ", in the agenda's order on one fact\n\n";
-    out << "const int " << id << "_rules[] = {";
-    for (std::size_t i = 0; i < order.size(); ++i) out << (i ? ", " : "") << order[i];
-    out << "};\n";
-    out << "int " << id << "_best(const double* const* S, const double* P, std::uint64_t candidates) noexcept {\n"
-        << "  (void)S; (void)P;\n";
-    SharedConditions shared;
-    bool one_template = true;  // then a fact with a candidate is of it, and every rule's conditions read it
-    for (std::size_t i = 0; i < order.size(); ++i) {
-      const Rule& r = base.rules[order[i]];
-      one_template = one_template && r.patterns[0].template_index == base.rules[order[0]].patterns[0].template_index;
-      out << "  // " << i << ": " << comment(r.name) << "\n";
-      std::vector<std::size_t> all(r.conditions.size());
-      std::iota(all.begin(), all.end(), std::size_t{0});
-      shared.add_entry(r, static_cast<std::size_t>(order[i]), all);
-    }
-    // Nearly every rule is a candidate (those that fired on the fact since it last changed and those
-    // whose gate is shut are not), so with one template its bit is tested once its conditions hold.
-    out << detail::emit_decision_tests(shared.list, detail::DecisionResult::first,
-                                       one_template ? detail::CandidateTest::after : detail::CandidateTest::before,
-                                       max_decision_nodes);
-    out << "}\n\n";
-    groups.push_back("{" + std::to_string(order.size()) + ", " + id + "_rules, " + id + "_best}");
+    table.push_back(fire);
   }
   std::vector<std::string> templates;
   for (std::size_t t = 0; t < base.templates.size(); ++t) templates.push_back(emit_template_alpha(out, base, t));
@@ -399,24 +340,19 @@ std::string generate_compiled_rules(const RuleBase& base, std::string_view symbo
   for (const auto& t : templates) out << "    " << t << ",\n";
   if (templates.empty()) out << "    {0, nullptr},\n";
   out << "};\n\n";
-  out << "const kbc::CompiledGroup groups[] = {\n";
-  for (const auto& g : groups) out << "    " << g << ",\n";
-  if (groups.empty()) out << "    {0, nullptr, nullptr},\n";
-  out << "};\n\n";
   out << "const std::uint32_t indexed_slots[] = {";
   for (std::size_t t = 0; t < indexed.size(); ++t) out << (t ? ", " : "") << indexed[t] << "u";
   if (indexed.empty()) out << "0u";
   out << "};\n\n";
   out << "const kbc::CompiledRule rules[] = {\n";
-  for (const auto& [holds, fire] : table) out << "    {" << holds << ", " << fire << "},\n";
-  if (table.empty()) out << "    {nullptr, nullptr},\n";
+  for (const auto& fire : table) out << "    {" << fire << "},\n";
+  if (table.empty()) out << "    {nullptr},\n";
   out << "};\n\n}  // namespace " << symbol << "_code\n}  // namespace\n\n";
   std::string name;  // a plain string literal: printable characters other than " and \\ only
   for (char c : base.name) name += (c < 0x20 || c == 0x7f || c == '"' || c == '\\') ? '_' : c;
   out << "extern const kbc::CompiledRuleBase " << symbol << ";\n"
       << "const kbc::CompiledRuleBase " << symbol << "{\"" << name << "\", " << fingerprint << ", "
-      << base.rules.size() << ", " << symbol << "_code::rules, " << base.groups.size() << ", " << symbol
-      << "_code::groups, " << base.templates.size() << ", " << symbol << "_code::templates, " << symbol
+      << base.rules.size() << ", " << symbol << "_code::rules, " << base.templates.size() << ", " << symbol << "_code::templates, " << symbol
       << "_code::indexed_slots};\n";
   return out.str();
 }

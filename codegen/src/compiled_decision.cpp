@@ -1,6 +1,6 @@
 // emit_decision_tests() (compiled_decision.hpp): a node per (entry, known outcomes), written once with a
 // label, reached by goto; the plain tests when there would be too many.
-#include "rules/compiled_decision.hpp"
+#include "compiled_decision.hpp"
 
 #include <cstdint>
 #include <map>

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "kbc/rules/compiled.hpp"
+#include "kbc/codegen/codegen.hpp"
 #include "kbc/rules/rule_base.hpp"
 #include "random_expressions.hpp"
 #include "random_rule_base.hpp"

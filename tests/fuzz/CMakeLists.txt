@@ -7,9 +7,12 @@ if(NOT TARGET kbc_scenario)  # the scenario layer is built with the CLI
   return()
 endif()
 
+# rules/paper.yaml compiled (codegen/CMakeLists.txt): fuzz_common.hpp runs its mutants compiled and interpreted.
+add_library(kbc_fuzz_paper STATIC)
+kbc_compile_rules(kbc_fuzz_paper ${PROJECT_SOURCE_DIR}/rules/paper.yaml fuzz_paper_rules)
 foreach(name rules expression scenario learned_csv)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
-  target_link_libraries(fuzz_${name} PRIVATE kbc::kbc kbc_shipped_rules kbc_warnings)
+  target_link_libraries(fuzz_${name} PRIVATE kbc::kbc kbc_fuzz_paper kbc_warnings)
   if(KBC_BUILD_FUZZERS)
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   else()

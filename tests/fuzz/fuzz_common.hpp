@@ -12,9 +12,10 @@
 #include <string>
 #include <vector>
 
+#include "kbc/rules/compiled.hpp"
 #include "kbc/rules/engine.hpp"
 #include "kbc/rules/rule_base.hpp"
-#include "shipped_rules.hpp"
+extern const kbc::CompiledRuleBase fuzz_paper_rules;  // tests/fuzz/CMakeLists.txt: rules/paper.yaml compiled
 
 namespace kbc::fuzz {
 
@@ -36,7 +37,7 @@ inline constexpr std::size_t max_input_bytes = 64 * 1024;
 inline std::vector<double> exercise_one_engine(const std::shared_ptr<const RuleBase>& rules, bool direct_groups,
                                                bool compiled = false) {
   EngineOptions options;
-  if (compiled) options.compiled = shipped_compiled_rules();
+  if (compiled) options.compiled = {&fuzz_paper_rules};
   options.facts_per_template = 4;
   options.agenda_capacity = 64;
   options.max_firings_per_run = 16;
@@ -98,7 +99,7 @@ inline bool same_transcript(const std::vector<double>& a, const std::vector<doub
 
 // The engine with its direct groups and with every group through the agenda must do the same
 // (compared bit for bit, NaN included): a difference is a finding. So must a rule base that has the
-// fingerprint of a rule file compiled into kbc (a mutant of rules/paper.yaml whose names, docs or
+// fingerprint of rules/paper.yaml compiled (a mutant of it whose names, docs or
 // parameter defaults changed) run compiled and interpreted.
 inline void exercise_engine(const std::shared_ptr<const RuleBase>& rules, const char* target) {
   static const bool skip = std::getenv("KBC_FUZZ_NO_ENGINE") != nullptr;
@@ -109,7 +110,7 @@ inline void exercise_engine(const std::shared_ptr<const RuleBase>& rules, const 
     std::abort();
   }
   EngineOptions with_shipped;
-  with_shipped.compiled = shipped_compiled_rules();
+  with_shipped.compiled = {&fuzz_paper_rules};
   if (!Engine(rules, with_shipped).compiled()) return;
   if (!same_transcript(exercise_one_engine(rules, true, true), direct) ||
       !same_transcript(exercise_one_engine(rules, false, true), direct)) {

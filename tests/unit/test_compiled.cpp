@@ -2,7 +2,8 @@
 // run was generated at build time by tests/compiled/make_compiled_tests.cpp from the same seeds this file
 // draws from: 4000 random expressions held to evaluate_reference() bit for bit, and 60 random rule bases
 // run side by side with the interpreter. Then the seam itself: a rule base is run compiled only when its
-// fingerprint matches, and the shipped rules/paper.yaml is.
+// fingerprint matches, as rules/paper.yaml compiled by the CMake function kbc_compile_rules() does; and the
+// CLI's scenarios compile nothing.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <fstream>
@@ -13,14 +14,14 @@
 #include <vector>
 
 #include "engine_fixtures.hpp"
-#include "kbc/rules/compiled.hpp"
+#include "kbc/codegen/codegen.hpp"
 #include "random_expressions.hpp"
 #include "random_rule_base.hpp"
 #include "scenario.hpp"
-#include "shipped_rules.hpp"
 #include "test_compiled_seeds.hpp"
 
 extern const kbc::CompiledExpression kbc_test_expressions[];
+extern const kbc::CompiledRuleBase test_paper_rules;  // tests/CMakeLists.txt: kbc_compile_rules(... rules/paper.yaml ...)
 extern const char* const kbc_test_expression_texts[];
 extern const int kbc_test_expression_compiled;
 extern const kbc::CompiledRuleBase* const kbc_test_random_rules[];
@@ -180,7 +181,7 @@ TEST_CASE("a compiled random rule base fires what the interpreter fires, with di
     engine_test::Bench interpreted(text, options(true, false, cap, code));
     engine_test::Bench compiled(text, options(true, true, cap, code));
     engine_test::Bench compiled_agenda(text, options(false, true, cap, code));
-    engine_test::Bench untraced(text, options(true, true, cap, code));  // the direct groups' untraced fast path
+    engine_test::Bench untraced(text, options(true, true, cap, code));
     REQUIRE(interpreted.engine.compiled() == nullptr);
     REQUIRE(compiled.engine.compiled() == code);  // the fingerprint matched: this is the compiled code's rule base
     REQUIRE(compiled_agenda.engine.compiled() == code);
@@ -220,7 +221,7 @@ TEST_CASE("a compiled random rule base fires what the interpreter fires, with di
     }
     multiword += plain && seed % 10 == 0;
     parameter_changes += interpreted.engine.parameter(0) != 1 || interpreted.engine.parameter(1) != 0;
-    // A group's or template's decision tree over fewer distinct conditions than its rules test (each
+    // A template's decision tree over fewer distinct conditions than its patterns test (each
     // tested once on a path): what the shared-condition bases are for.
     shared_outcomes += trees_with_shared_conditions(kbc::generate_compiled_rules(interpreted.engine.rules(), "x")) > 0;
   }
@@ -327,13 +328,13 @@ TEST_CASE("a pass bit retested after a parameter change reads the slots as they 
   require_same(*interpreted, {}, *compiled_agenda, {});
 }
 
-TEST_CASE("a group too wide for a decision tree is compiled as plain tests and fires what the interpreter fires",
+TEST_CASE("a template too wide for a decision tree is compiled as plain tests and fires what the interpreter fires",
           "[compiled][engine]") {
   ThreeWays w(4);  // "wide"
   auto& [interpreted, compiled, compiled_agenda] = w.all;
   const std::string code = kbc::generate_compiled_rules(interpreted->engine.rules(), "wide");
-  CHECK(code.find("int g0_best(") != std::string::npos);  // the group is compiled...
-  CHECK(code.find("a decision tree of") == std::string::npos);  // ...and the template too, without trees
+  CHECK(code.find("t0_alpha(") != std::string::npos);  // the template is compiled...
+  CHECK(code.find("a decision tree of") == std::string::npos);  // ...without a tree
   const int t = interpreted->tpl("t");
   kbc::FactId facts[3] = {kbc::no_fact, kbc::no_fact, kbc::no_fact};
   for (auto* b : w.all) {
@@ -393,8 +394,7 @@ TEST_CASE("the engine runs compiled code only for a rule base with its fingerpri
   const std::string paper = read(std::string(KBC_SOURCE_DIR) + "/rules/paper.yaml");
   REQUIRE_FALSE(paper.empty());
   kbc::EngineOptions with_shipped;
-  with_shipped.compiled = kbc::shipped_compiled_rules();
-  REQUIRE_FALSE(with_shipped.compiled.empty());
+  with_shipped.compiled = {&test_paper_rules};
 
   SECTION("rules/paper.yaml as shipped, and with only its docs and comments changed") {
     engine_test::Bench shipped(paper, with_shipped);
@@ -466,15 +466,15 @@ TEST_CASE("the engine runs compiled code only for a rule base with its fingerpri
   }
 }
 
-TEST_CASE("a scenario runs the shipped compiled rules unless controller.compiled is false", "[compiled][scenario]") {
+TEST_CASE("a scenario's engine interprets its rules, the shipped ones too: the CLI compiles nothing", "[compiled][scenario]") {
   const std::string path = std::string(KBC_SOURCE_DIR) + "/scenarios/paper_linear_sine.yaml";
   kbc::Diagnostics diagnostics;
-  auto on = kbc::load_scenario(path, {}, diagnostics);
-  auto off = kbc::load_scenario(path, {{"controller.compiled", "false"}}, diagnostics);
+  auto scenario = kbc::load_scenario(path, {}, diagnostics);
   INFO(diagnostics.format());
-  REQUIRE(on);
-  REQUIRE(off);
-  kbc::Engine compiled(on->rules, on->controller.engine), interpreted(off->rules, off->controller.engine);
-  REQUIRE(compiled.compiled() != nullptr);
-  CHECK(interpreted.compiled() == nullptr);
+  REQUIRE(scenario);
+  CHECK(scenario->controller.engine.compiled.empty());
+  kbc::Engine engine(scenario->rules, scenario->controller.engine);
+  CHECK(engine.compiled() == nullptr);
+  kbc::Diagnostics rejected;
+  CHECK_FALSE(kbc::load_scenario(path, {{"controller.compiled", "true"}}, rejected));  // no such key any more
 }

@@ -3,7 +3,7 @@
 #include <cctype>
 
 #include "atomic_write.hpp"
-#include "kbc/rules/compiled.hpp"
+#include "kbc/codegen/codegen.hpp"
 #include "kbc/rules/rule_base.hpp"
 
 namespace kbc::cli {

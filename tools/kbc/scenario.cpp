@@ -1,6 +1,5 @@
 // Scenario loading: strict keys, located errors, relative paths resolved against the scenario file.
 #include "scenario.hpp"
-#include "shipped_rules.hpp"
 #include "scenario_plants.hpp"
 #include "trajectory_segments.hpp"
 
@@ -369,11 +368,8 @@ class ScenarioLoader {
   }
 
   void controller(const YAML::Node& node) {
-    if (!in_.check_map(node, "controller", {"rules"}, {"parameters", "max_firings", "direct_groups", "compiled", "operator", "output_range", "time_budget"}))
+    if (!in_.check_map(node, "controller", {"rules"}, {"parameters", "max_firings", "direct_groups", "operator", "output_range", "time_budget"}))
       return;
-    out_.controller.engine.compiled = shipped_compiled_rules();  // the engine takes the one for its rules, if any
-    if (auto compiled = Reader::get(node, "compiled"))
-      if (auto v = in_.boolean(*compiled, "controller.compiled"); v && !*v) out_.controller.engine.compiled.clear();
     if (auto direct = Reader::get(node, "direct_groups"))
       if (auto v = in_.boolean(*direct, "controller.direct_groups")) out_.controller.engine.direct_groups = *v;
     if (auto budget = Reader::get(node, "time_budget")) {
