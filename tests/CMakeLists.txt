@@ -10,8 +10,9 @@ target_link_libraries(kbc_test_main PUBLIC Catch2::Catch2)
 # The allocation hook (replaced operator new and malloc): an object library, so that a program that links it
 # always gets the replacement. The CLI defines it when it is built; the tests need it without the CLI too.
 if(NOT TARGET kbc_alloc_counter)
-  add_library(kbc_alloc_counter OBJECT ${PROJECT_SOURCE_DIR}/tools/alloc_counter/alloc_counter.cpp)
-  target_include_directories(kbc_alloc_counter PUBLIC ${PROJECT_SOURCE_DIR}/tools/alloc_counter)
+  add_library(kbc_alloc_counter OBJECT ${PROJECT_SOURCE_DIR}/tools/bench/alloc_counter/alloc_counter.cpp)
+  target_include_directories(kbc_alloc_counter PUBLIC ${PROJECT_SOURCE_DIR}/tools/bench/alloc_counter
+                             PRIVATE ${PROJECT_SOURCE_DIR}/engine/src/sim)  # address_sanitizer.hpp
 endif()
 function(kbc_layer_tests layer)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
@@ -27,10 +28,12 @@ if(TARGET kbc_plants_mujoco)
   target_link_libraries(kbc_plants_tests PRIVATE kbc_plants_mujoco)
 endif()
 kbc_layer_tests(predictors kbc_predictors kbc_plants)
-if(NOT TARGET kbc_scenario)  # the scenario layer and everything above it are built with the CLI
+if(NOT TARGET kbc_cli_support)  # the layers above are tested as the kbc program runs them, with the CLI
   return()
 endif()
-kbc_layer_tests(sim kbc_scenario kbc_yaml_internal)
+# sim, cli and bench run scenarios as the kbc program does (tests/LAYER/shipped.cpp: the shipped compiled rules,
+# plant type 'mujoco' where built).
+kbc_layer_tests(sim kbc_sim kbc_cli_support kbc_yaml_internal)
 # Compiled code for sim/test_compiled.cpp: random expressions and random rule bases generated as C++ at build
 # time (tests/compiled/), which the test draws again from the same seeds and holds to the interpreter.
 add_executable(kbc_make_compiled_tests compiled/make_compiled_tests.cpp)
@@ -45,15 +48,15 @@ add_library(kbc_test_compiled STATIC ${test_compiled_dir}/expressions.cpp ${test
 target_link_libraries(kbc_test_compiled PUBLIC kbc_engine)
 target_compile_options(kbc_test_compiled PRIVATE -ffp-contract=off)
 target_link_libraries(kbc_sim_tests PRIVATE kbc_test_compiled kbc_codegen)
-# rules/paper.yaml compiled as a host compiles it (codegen/CMakeLists.txt): test_compiled.cpp's `test_paper_rules`.
+# rules/paper.yaml compiled as a host compiles it (engine/codegen/CMakeLists.txt): test_compiled.cpp's `test_paper_rules`.
 kbc_compile_rules(kbc_test_compiled ${PROJECT_SOURCE_DIR}/rules/paper.yaml test_paper_rules)
 target_include_directories(kbc_sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/compiled)
-kbc_layer_tests(cli kbc_scenario)
+kbc_layer_tests(cli kbc_sim kbc_cli_support kbc_yaml_internal)
 # Counts, not times, of kbc bench (tests/bench/test_counts.cpp): see the ctests at the end.
-kbc_layer_tests(bench kbc_bench)
+kbc_layer_tests(bench kbc_bench kbc_cli_support)
 file(GLOB unsorted_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 if(unsorted_tests)  # a branch that still adds tests under tests/unit: built until they move to their layer
-  kbc_layer_tests(unit kbc_scenario kbc_bench kbc_yaml_internal kbc_test_compiled)
+  kbc_layer_tests(unit kbc_sim kbc_cli_support kbc_bench kbc_yaml_internal kbc_test_compiled)
   target_include_directories(kbc_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/compiled)
 endif()
 
@@ -86,7 +89,7 @@ add_test(NAME "validate: rules/paper.yaml" COMMAND kbc_cli validate ${PROJECT_SO
 
 # The held-out suite (scenarios/heldout/, cases kbc was not tuned on; not in the per-scenario tests above):
 # every case must load. The gate, that kbc is never worse than the servo alone over a whole run on any
-# case (tools/heldout_table --check), fails today; it is added disabled and switched on with
+# case (tools/heldout_table --check), fails today (one row: arm_accurate_sensor_noise_dwell q2, 0.9998); it is added disabled and switched on with
 # -DKBC_HELDOUT_GATE=ON (label heldout; asan_slow: 46 cases, each run twice).
 file(GLOB heldout_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/heldout/*.yaml)
 add_test(NAME "validate: held-out suite" COMMAND kbc_cli validate ${heldout_files})
@@ -100,6 +103,12 @@ if(Python3_Interpreter_FOUND)
   if(NOT KBC_HELDOUT_GATE)
     set_tests_properties("heldout: kbc never worse than the servo alone (improvement >= 1 on every case)" PROPERTIES DISABLED TRUE)
   endif()
+  # The cases that were worse than the servo alone and no longer are (a stuck reading learned from; a
+  # delay the model does not know), gated by default: 4 runs, a few seconds.
+  add_test(NAME "heldout: the mended cases stay no worse than the servo alone"
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/heldout_table --kbc $<TARGET_FILE:kbc_cli> --check
+                   ${PROJECT_SOURCE_DIR}/scenarios/heldout/fault_stuck_long.yaml ${PROJECT_SOURCE_DIR}/scenarios/heldout/delay2_untold.yaml)
+  set_tests_properties("heldout: the mended cases stay no worse than the servo alone" PROPERTIES LABELS "heldout")
 endif()
 
 # YAML rule tests (kbc test), and proof that they can fail.
@@ -116,8 +125,19 @@ if(KBC_INSTALL AND NOT KBC_BUILD_FUZZERS)
            COMMAND ${CMAKE_COMMAND} -DKBC_BUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/host
                    -DHOST_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/host -DGENERATOR=${CMAKE_GENERATOR}
                    -DBUILD_TYPE=$<CONFIG> "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}" "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
-                   "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}" -P ${CMAKE_CURRENT_SOURCE_DIR}/host/run_host_test.cmake)
+                   "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}" "-DPYTHON_EXECUTABLE=${Python_EXECUTABLE}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/host/run_host_test.cmake)
   set_tests_properties("host: install and build against the package" PROPERTIES TIMEOUT 300)
+endif()
+# BUILD_SHARED_LIBS: a second, Debug build of the libraries alone as shared libraries, installed, and
+# tests/host and the pkg-config host linked against it once (host/run_shared_test.cmake). Its own build
+# directory; with a compiler launcher (ccache) a rerun costs little.
+if(KBC_INSTALL AND NOT KBC_BUILD_FUZZERS AND NOT BUILD_SHARED_LIBS AND TARGET kbc_cli)
+  add_test(NAME "host: shared libraries (BUILD_SHARED_LIBS)"
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/host-shared
+                   -DGENERATOR=${CMAKE_GENERATOR} -DKBC_PROGRAM=$<TARGET_FILE:kbc_cli>
+                   "-DCOMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}" -P ${CMAKE_CURRENT_SOURCE_DIR}/host/run_shared_test.cmake)
+  set_tests_properties("host: shared libraries (BUILD_SHARED_LIBS)" PROPERTIES TIMEOUT 1800)
 endif()
 
 # kbc run --out's figures: rendered with gnuplot when it is on PATH; without it, a warning, the data and the
@@ -159,6 +179,14 @@ add_test(NAME "outputs: a write that fails exits 73 or 74, never 0, a half file 
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/failed_writes.sh $<TARGET_FILE:kbc_cli> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/failed-writes)
 set_tests_properties("outputs: a write that fails exits 73 or 74, never 0, a half file or a hang" PROPERTIES TIMEOUT 300)
+
+# kbc run --checkpoint-every / --resume: the same outputs as the run never stopped; foreign, broken or missing
+# checkpoints refused with their exit codes.
+add_test(NAME "run: a run resumed from a checkpoint gives the same trace.csv and summary.json, bad checkpoints refused"
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/checkpoint_resume.sh $<TARGET_FILE:kbc_cli> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/checkpoint-resume ${KBC_HAVE_MUJOCO})
+set_tests_properties("run: a run resumed from a checkpoint gives the same trace.csv and summary.json, bad checkpoints refused"
+                     PROPERTIES TIMEOUT 300)
 
 # Fuzz targets; in normal builds they replay their committed corpus (tests/fuzz/README.md).
 add_subdirectory(fuzz)
@@ -217,7 +245,7 @@ add_test(NAME "cli: kbc --help and every subcommand's help lead with examples"
 # The bad-input corpus: every file is refused with the documented exit code and FILE:LINE:COL lines.
 add_subdirectory(bad)
 
-# Counts, not times (tools/kbc/bench*.cpp): after warm-up the control step allocates nothing, its
+# Counts, not times (tools/bench/src/bench*.cpp): after warm-up the control step allocates nothing, its
 # firings and iterations stay within their bounds and equal a hand-written search's, on the paper's
 # scenarios, with several axes and with rules that never match; and the check can fail.
 foreach(name paper_linear_sine paper_linear_step paper_linear_ramp paper_linear_parabola paper_linear_noise
@@ -238,3 +266,13 @@ add_test(NAME "counts: the issue's oracle sine, 8 axes, 100x irrelevant rules"
                  --no-runner --check)
 add_test(NAME "counts: the check fails when the rules decide differently"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/check_fails.sh $<TARGET_FILE:kbc_cli> ${PROJECT_SOURCE_DIR})
+
+# The repository explains itself: every relative Markdown link resolves (file and heading), no file points
+# outside the repository, README.md stays at most 400 lines, and a listing in a Markdown file is its file
+# (tools/check_docs); the "Your first rule" walk-through of rules/README.md runs as written.
+if(Python3_Interpreter_FOUND)
+  add_test(NAME "docs: links resolve, nothing outside the repository, README.md at most 400 lines"
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_docs ${PROJECT_SOURCE_DIR})
+endif()
+add_test(NAME "docs: the walk-through of rules/README.md, your first rule"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/walkthrough.sh $<TARGET_FILE:kbc_cli> ${PROJECT_SOURCE_DIR})

@@ -3,8 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
+
+#include "kbc/rules/state_io.hpp"
 
 namespace kbc {
 
@@ -16,6 +19,50 @@ double term(const Series& x, int i, bool incremental) {
   return incremental ? x[i] - x[i + 1] : x[i];
 }
 }  // namespace
+
+template <class Archive>
+static void visit_state(Archive& a, SelfTuningState& s) {
+  std::uint64_t axes = s.axes.size();
+  a.field(axes);
+  if constexpr (Archive::reading) {
+    a.expect(axes, s.axes.size(), "the self-tuning predictor's axes");
+    if (!a.ok()) return;
+  }
+  for (SelfTuningState::Axis& x : s.axes) {
+    x.rls.visit_state(a);
+    a.field(x.outputs);
+    a.field(x.references);
+    a.field(x.observed);
+    a.field(x.history);
+    a.field(x.model_error_ms);
+    a.field(x.naive_error_ms);
+    a.field(x.nominal);
+    a.field(x.first_prediction);
+    a.field(x.gain);
+    a.field(x.last_innovation);
+    a.field(x.outliers_in_a_row);
+    a.field(x.outliers);
+    a.field(x.augment_response);
+    a.field(x.augments);
+    a.field(x.last_reading);  // the stale gate's
+    a.field(x.stale);
+    a.field(x.stale_windows);
+    a.field(x.on_probation);
+    a.field(x.proving);
+  }
+  a.field(s.expected);
+  if constexpr (Archive::reading) a.expect(s.expected.size(), s.axes.size(), "the self-tuning predictor's axes");
+}
+
+bool SelfTuningState::save(StateWriter& out) const {
+  visit_state(out, const_cast<SelfTuningState&>(*this));
+  return true;
+}
+
+bool SelfTuningState::load(StateReader& in) {
+  visit_state(in, *this);
+  return in.ok();
+}
 
 namespace {
 int parameters_of(int axes, const SelfTuningOptions& o) {
@@ -112,10 +159,24 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
     const long needed = history_needed();
     // What the model predicts from φ: X(k), or ΔX(k) = X(k) − X(k−1) with the incremental model.
     const double base = incremental() ? axis.outputs[0] : 0.0;
-    if (std::isfinite(y) && options_.outlier_gate > 0 && axis.observed >= options_.warmup && axis.history >= needed) {
+    // A reading that repeats the last one exactly stays stale while the run lasts: a stuck sensor.
+    const bool repeated = std::isfinite(y) && y == axis.last_reading;
+    if (std::isfinite(y)) axis.last_reading = y;
+    if (repeated && axis.stale > 0) {
+      ++axis.stale;
+      y = std::nan("");
+    } else if (std::isfinite(y) && options_.outlier_gate > 0 && axis.observed >= options_.warmup && axis.history >= needed) {
       const double error = y - base - regressor(s, a).dot(axis.rls.theta());
       const double scale = std::max(std::sqrt(axis.model_error_ms), 1e-6 * (1 + std::fabs(y)));
-      if (std::fabs(error) > options_.outlier_gate * scale) {
+      if (std::fabs(error) > options_.outlier_gate * scale && repeated && options_.stale_gate) {
+        // The output the model expects to move did not move at all: the sensor is stuck, not the loop
+        // changed. Nothing is learned until the reading moves again, and then the model must prove
+        // itself anew (the trust statistics restart).
+        ++axis.outliers;
+        axis.stale = 1;
+        ++axis.stale_windows;
+        y = std::nan("");
+      } else if (std::fabs(error) > options_.outlier_gate * scale) {
         ++axis.outliers;
         if (++axis.outliers_in_a_row <= options_.outlier_limit) {
           y = std::nan("");  // learned from as little as a missing measurement
@@ -126,6 +187,13 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
       } else {
         axis.outliers_in_a_row = 0;
       }
+    }
+    if (std::isfinite(y) && axis.stale > 0) {  // the stuck reading moved again: start proving the model afresh
+      axis.stale = 0;
+      axis.model_error_ms = 0.0;
+      axis.naive_error_ms = 0.0;
+      axis.proving = 0;
+      axis.on_probation = true;
     }
     if (!std::isfinite(y)) {  // a bad measurement teaches nothing, and the history must refill after it
       std::copy_backward(axis.outputs.begin(), axis.outputs.end() - 1, axis.outputs.end());
@@ -140,6 +208,7 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
       axis.model_error_ms = w * axis.model_error_ms + (1 - w) * innovation * innovation;
       axis.naive_error_ms = w * axis.naive_error_ms + (1 - w) * naive * naive;
       axis.last_innovation = innovation;
+      ++axis.proving;
     }
     std::copy_backward(axis.outputs.begin(), axis.outputs.end() - 1, axis.outputs.end());
     axis.outputs[0] = y;
@@ -201,6 +270,46 @@ double SelfTuningPredictor::sensitivity_beyond(PredictorState& state, int axis_i
   return inc ? sum : y[steps];
 }
 
+namespace {
+// Whether every zero of a[0] z^n + a[1] z^(n−1) + ... + a[n] lies strictly inside the circle of radius r
+// (the Schur–Cohn–Jury reduction of the polynomial scaled by r).
+bool zeros_within(const double* coefficients, int n, double r) {
+  std::array<double, max_history> a{};
+  double scale = 1.0;
+  for (int i = 0; i <= n; ++i, scale /= r) a[i] = coefficients[i] * scale;
+  for (int m = n; m > 0; --m) {
+    if (!(std::fabs(a[m]) < std::fabs(a[0]))) return false;
+    std::array<double, max_history> reduced{};
+    for (int i = 0; i < m; ++i) reduced[i] = a[0] * a[i] - a[m] * a[m - i];
+    const double norm = std::fabs(reduced[0]);
+    if (!(norm > 0) || !std::isfinite(norm)) return false;
+    for (int i = 0; i < m; ++i) a[i] = reduced[i] / norm;
+  }
+  return true;
+}
+}  // namespace
+
+double SelfTuningPredictor::zero_radius(PredictorState& state, int axis_index) const noexcept {
+  if (options_.horizon != options_.delay) return std::nan("");
+  const auto& theta = static_cast<const SelfTuningState&>(state).axes[axis_index].rls.theta();
+  std::array<double, max_history> beta{};
+  int n = options_.input_order - 1;
+  for (int j = 0; j <= n; ++j) beta[j] = theta[options_.output_order + j];
+  while (n > 0 && beta[n] == 0.0) --n;  // trailing zeros are zeros at 0
+  if (n == 0) return 0.0;
+  if (!(std::fabs(beta[0]) > 0) || !std::isfinite(beta[0])) return std::numeric_limits<double>::infinity();
+  double high = 1.0;  // Cauchy's bound on the zeros' magnitudes
+  for (int j = 1; j <= n; ++j) high = std::max(high, 1.0 + std::fabs(beta[j] / beta[0]));
+  if (!std::isfinite(high)) return std::numeric_limits<double>::infinity();
+  double low = 0.0;
+  for (int i = 0; i < 48; ++i) {
+    const double mid = 0.5 * (low + high);
+    if (zeros_within(beta.data(), n, mid)) high = mid;
+    else low = mid;
+  }
+  return high;
+}
+
 // X̂(k+d | k) by iterating the identified one-step model with Xr held at `reference` from k on (and,
 // with coupling, the other axes' references held at what they are expected to take). The incremental
 // model predicts ΔX̂(k+step) from the increments and adds it to X̂(k+step−1).
@@ -252,6 +361,7 @@ bool SelfTuningPredictor::ready(const PredictorState& state, int axis_index) con
   const auto& axis = static_cast<const SelfTuningState&>(state).axes[axis_index];
   if (axis.observed < options_.warmup) return false;
   if (axis.history < history_needed()) return false;
+  if (axis.on_probation && axis.proving < parameters()) return false;
   if (!std::isfinite(axis.first_prediction) || !std::isfinite(axis.gain) || std::fabs(axis.gain) < 1e-9) return false;
   return axis.model_error_ms <= options_.trust_ratio * axis.naive_error_ms + 1e-12;
 }

@@ -3,11 +3,11 @@
 # With KBC_BUILD_FUZZERS (clang, the `fuzz` preset) they are libFuzzer programs; otherwise (gcc, every
 # normal build) each gets replay_main.cpp. Either way `ctest` runs each one once on its committed
 # corpus, so every seed and every past finding stays a regression test.
-if(NOT TARGET kbc_scenario)  # the scenario layer is built with the CLI
+if(NOT TARGET kbc_cli_support)  # the shipped compiled rules are built with the CLI
   return()
 endif()
 
-# rules/paper.yaml compiled (codegen/CMakeLists.txt): fuzz_common.hpp runs its mutants compiled and interpreted.
+# rules/paper.yaml compiled (engine/codegen/CMakeLists.txt): fuzz_common.hpp runs its mutants compiled and interpreted.
 add_library(kbc_fuzz_paper STATIC)
 kbc_compile_rules(kbc_fuzz_paper ${PROJECT_SOURCE_DIR}/rules/paper.yaml fuzz_paper_rules)
 foreach(name rules expression scenario learned_csv)
@@ -24,6 +24,6 @@ foreach(name rules expression scenario learned_csv)
   set_tests_properties("fuzz corpus: ${name}" PROPERTIES LABELS fuzz TIMEOUT 300)
 endforeach()
 foreach(name scenario learned_csv)
-  target_link_libraries(fuzz_${name} PRIVATE kbc_scenario)
+  target_link_libraries(fuzz_${name} PRIVATE kbc_cli_support kbc_yaml_internal)
   target_compile_definitions(fuzz_${name} PRIVATE KBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()

@@ -17,7 +17,7 @@
 #include "kbc/codegen/codegen.hpp"
 #include "random_expressions.hpp"
 #include "random_rule_base.hpp"
-#include "scenario.hpp"
+#include "kbc/sim/scenario.hpp"
 #include "test_compiled_seeds.hpp"
 
 extern const kbc::CompiledExpression kbc_test_expressions[];
@@ -469,12 +469,12 @@ TEST_CASE("the engine runs compiled code only for a rule base with its fingerpri
 TEST_CASE("a scenario's engine interprets its rules, the shipped ones too: the CLI compiles nothing", "[compiled][scenario]") {
   const std::string path = std::string(KBC_SOURCE_DIR) + "/scenarios/paper_linear_sine.yaml";
   kbc::Diagnostics diagnostics;
-  auto scenario = kbc::load_scenario(path, {}, diagnostics);
+  auto scenario = kbc::sim::load_scenario(path, {}, diagnostics);
   INFO(diagnostics.format());
   REQUIRE(scenario);
   CHECK(scenario->controller.engine.compiled.empty());
   kbc::Engine engine(scenario->rules, scenario->controller.engine);
   CHECK(engine.compiled() == nullptr);
   kbc::Diagnostics rejected;
-  CHECK_FALSE(kbc::load_scenario(path, {{"controller.compiled", "true"}}, rejected));  // no such key any more
+  CHECK_FALSE(kbc::sim::load_scenario(path, {{"controller.compiled", "true"}}, rejected));  // no such key any more
 }

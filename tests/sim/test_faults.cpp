@@ -9,23 +9,23 @@
 #include <sstream>
 
 #include "kbc/predictors/rls.hpp"
-#include "runner.hpp"
+#include "kbc/sim/runner.hpp"
 
 namespace {
 std::string source(const std::string& path) { return std::string(KBC_SOURCE_DIR) + "/" + path; }
 
-kbc::RunReport run(const std::string& scenario, const std::vector<kbc::Override>& overrides = {}) {
+kbc::sim::RunReport run(const std::string& scenario, const std::vector<kbc::sim::Override>& overrides = {}) {
   kbc::Diagnostics d;
-  auto s = kbc::load_scenario(scenario, overrides, d);
+  auto s = kbc::sim::load_scenario(scenario, overrides, d);
   INFO(d.format());
   REQUIRE(s);
-  auto r = kbc::run_scenario(*s, {}, d);
+  auto r = kbc::sim::run_scenario(*s, {}, d);
   INFO(d.format());
   REQUIRE(r);
   return *r;
 }
 
-void check_outcomes(const kbc::RunReport& report) {
+void check_outcomes(const kbc::sim::RunReport& report) {
   REQUIRE(!report.fault_outcomes.empty());
   for (const auto& o : report.fault_outcomes) {
     INFO(o.spec.kind << " at " << o.spec.from << ": MS " << o.ms_kbc << " vs servo alone " << o.ms_baseline
@@ -51,14 +51,17 @@ TEST_CASE("a NaN measurement, a spike outside the output range and a NaN predict
   CHECK(report.axes[0].ms_baseline / report.axes[0].ms_kbc > 10);
 }
 
-// A sensor stuck at 15 for 200 samples, inside the output range: the search resumes 22 samples after it
-// with a model learnt from the stuck readings, and the loop swings by up to ±55 for about 20 samples more.
+// A sensor stuck at 15 for 200 samples, inside the output range. Learning from the stuck readings
+// (predictor.stale_gate: false), the search resumes 22 samples after it with a model learnt from them,
+// and the loop swings by up to ±55 for about 20 samples more; the stale gate (the default) learns
+// nothing from them, and the search resumes without a swing.
 // "Recovered" is when |X − Xd| is back at its level before the fault (within max(2 × its RMS over the 20
 // samples before, 1e-3 of max |Xd|) for 20 samples in a row), computed here from the series alone.
 TEST_CASE("recovery from a stuck sensor is when the tracking error is back at its level, not when the search resumes", "[faults][recovery]") {
   const auto report = run(source("scenarios/paper_linear_sine.yaml"),
                           {{"steps", "500"}, {"controller.output_range", "[-1000, 1000]"},
-                           {"faults", "[{kind: measurement_spike, from: 100, to: 300, value: 15}]"}});
+                           {"faults", "[{kind: measurement_spike, from: 100, to: 300, value: 15}]"},
+                           {"predictor.stale_gate", "false"}});
   REQUIRE(report.fault_outcomes.size() == 1);
   const auto& o = report.fault_outcomes[0];
   const auto& s = report.axes[0];
@@ -78,6 +81,20 @@ TEST_CASE("recovery from a stuck sensor is when the tracking error is back at it
   CHECK(o.samples_to_recover == o.recovered_at - 300);
   for (long k = o.recovered_at; k < o.recovered_at + 20; ++k) CHECK(error(k) <= band);
   CHECK(o.ms_kbc > o.ms_baseline);  // the swing counts in the MS over the fault: worse than the servo alone
+
+  const auto gated = run(source("scenarios/paper_linear_sine.yaml"),
+                         {{"steps", "500"}, {"controller.output_range", "[-1000, 1000]"},
+                          {"faults", "[{kind: measurement_spike, from: 100, to: 300, value: 15}]"}});
+  REQUIRE(gated.fault_outcomes.size() == 1);
+  const auto& g = gated.axes[0];
+  long again = 300;
+  while (g.passed_through[again]) ++again;
+  double worst = 0;
+  // From d + 1 samples after the search resumes (the first reference it chose has reached the output).
+  for (long k = again + 2; k < again + 100; ++k) worst = std::max(worst, std::fabs(g.output[k] - g.desired[k]));
+  INFO("stale gate: searched again at " << again << ", largest |X - Xd| after " << worst);
+  CHECK(worst <= band);  // no swing
+  CHECK(gated.fault_outcomes[0].ms_kbc <= gated.fault_outcomes[0].ms_baseline);
 }
 
 TEST_CASE("a measurement spike that passes the range check does not corrupt the model for good", "[faults]") {
@@ -141,13 +158,13 @@ TEST_CASE("RLS that would diverge is reset: the last finite estimate is kept and
 
 TEST_CASE("a per-sample time budget read from the host's clock is never exceeded: past it the best c so far is used", "[faults][deadline]") {
   kbc::Diagnostics d;
-  auto scenario = kbc::load_scenario(source("scenarios/paper_linear_sine.yaml"), {}, d);
+  auto scenario = kbc::sim::load_scenario(source("scenarios/paper_linear_sine.yaml"), {}, d);
   REQUIRE(scenario);
   // A clock that advances one unit per reading: a budget of 6 allows about six firings per sample.
   auto ticks = std::make_shared<double>(0.0);
   scenario->controller.clock = [ticks] { return *ticks += 1.0; };
   scenario->controller.time_budget = 6;
-  auto report = kbc::run_scenario(*scenario, {}, d);
+  auto report = kbc::sim::run_scenario(*scenario, {}, d);
   INFO(d.format());
   REQUIRE(report);
   REQUIRE(report->fault_counts.count("deadline") == 1);
@@ -159,13 +176,13 @@ TEST_CASE("a per-sample time budget read from the host's clock is never exceeded
   CHECK(report->axes[0].ms_baseline / report->axes[0].ms_kbc > 2.69);
 
   scenario->controller.time_budget = 1e9;  // a budget that is never reached changes nothing
-  auto relaxed = kbc::run_scenario(*scenario, {}, d);
+  auto relaxed = kbc::sim::run_scenario(*scenario, {}, d);
   REQUIRE(relaxed);
   CHECK(relaxed->fault_counts.count("deadline") == 0);
 }
 
 TEST_CASE("RLS windup: a forgetting factor of 0.8 under a mostly constant reference with noise does not make the loop worse", "[faults][rls]") {
-  const std::vector<kbc::Override> windup = {{"predictor.forgetting", "0.8"},
+  const std::vector<kbc::sim::Override> windup = {{"predictor.forgetting", "0.8"},
                                              {"trajectory", "{type: step, amplitude: 10, period: 1000}"},
                                              {"steps", "2000"}};
   const auto guarded = run(source("scenarios/paper_linear_noise.yaml"), windup);

@@ -93,8 +93,8 @@ struct ControllerOptions {
 //   every sample: c->step({k, X, Xd, Xd_ahead}, Xr); then c->report(axis), c->engine().trace().
 // Everything is allocated by create(); step() never allocates, locks, logs or throws. A controller is
 // used by one thread at a time; several controllers may share one rule base and one predictor.
-// To reload a rule base, load it and create a new controller, and switch between two samples only if
-// both succeeded (the new one's predictor state starts afresh).
+// To change the rule base between two samples, reload() it (what carries over: rules/README.md, "Editing
+// a rule base while it runs").
 class Controller {
  public:
   // Builds a controller for `axes` axes; nullptr with diagnostics when the rule base's `controller:`
@@ -110,12 +110,23 @@ class Controller {
   // kbc. The status and report(axis).passed_through say so.
   StepStatus step(const SampleInput& input, double* references) noexcept;
 
-  // Replaces the rule base between two steps (live reload). Facts whose template the new rule base
-  // still has move over with the slots it still has, per-axis roles included; parameters keep their
-  // current values where the new ranges admit them and the edit left their default alone. On any
-  // problem (bindings, parameters, host
-  // functions) returns false with diagnostics, and the old rule base keeps running untouched.
+  // Replaces the rule base between two steps (live reload; the behaviour: rules/README.md, "Editing a
+  // rule base while it runs"). On any problem returns false with diagnostics, the old one kept untouched.
   bool reload(std::shared_ptr<const RuleBase> rules, Diagnostics& diagnostics);
+
+  // A second controller in this one's state, between two steps: the same rule base, plan, predictor and
+  // options (shared, immutable), its own engine state, predictor state and reports; its host functions and
+  // deadline check call the copy. Stepped on the same inputs, both give the same references bit for bit.
+  // Null when the predictor cannot copy its state (PredictorState::clone). An oracle's copy tracks the same
+  // true subsystem state until its host gives it its own (OracleState::track). Allocates: never in a step.
+  std::unique_ptr<Controller> clone() const;
+  // All that changes, as bytes (kbc/rules/state_io.hpp), for a checkpoint between two steps: the engine's
+  // state, the predictor's and the controller's own (its facts, the monitor's statistics, the reports).
+  // save_state() fails (out.error()) when the predictor cannot save its state. load_state() reads it into a
+  // controller created with the same rule base, predictor, axes and options; false (in.error() says why)
+  // when it does not fit, and the controller must then be thrown away.
+  void save_state(StateWriter& out) const;
+  bool load_state(StateReader& in);
 
   int axes() const { return axes_; }
   const AxisReport& report(int axis) const { return reports_[axis]; }
@@ -142,7 +153,7 @@ class Controller {
     // measured of the loop) and reads after (whether to pass Xd through, the search's direction).
     struct Monitor {
       int tpl = -1, axis = -1, k = -1, error = -1, error_ms = -1, servo_error = -1, servo_ms = -1, surprise = -1,
-          surprise_ms = -1, surprise_slow_ms = -1, gain = -1, gain_beyond = -1, reversals = -1, trusted = -1, c = -1, dc_ms = -1, bound_ms = -1, pass = -1, direction = -1, state = -1;
+          surprise_ms = -1, surprise_slow_ms = -1, gain = -1, gain_beyond = -1, zero = -1, reversals = -1, trusted = -1, c = -1, dc_ms = -1, bound_ms = -1, pass = -1, direction = -1, state = -1;
     } monitor;
     std::string predict_name = "predict";
   };
@@ -150,6 +161,10 @@ class Controller {
   bool bind_functions(Engine& engine, Diagnostics& diagnostics);
   Controller(std::shared_ptr<const RuleBase> rules, std::shared_ptr<const Predictor> predictor, int axes,
              const ControllerOptions& options, const Slots& slots);
+  Controller(const Controller&) = default;  // clone(): then the functions bound again
+  Controller& operator=(const Controller&) = delete;
+  template <class Archive>
+  bool visit_state(Archive& archive);  // controller_state.cpp
   double predict(const double* args, int count) noexcept;
   static double predict_call(void* self, const double* args, int count);  // predict() as a HostCall
   bool measurement_ok(double value) const;
@@ -169,7 +184,14 @@ class Controller {
 
   Engine engine_;
   std::shared_ptr<const Predictor> predictor_;
-  std::unique_ptr<PredictorState> predictor_state_;
+  // The predictor's state; a copy of the controller copies it with PredictorState::clone() (null where it cannot).
+  struct ClonedState {
+    std::unique_ptr<PredictorState> state;
+    ClonedState(std::unique_ptr<PredictorState> s) : state(std::move(s)) {}
+    ClonedState(const ClonedState& other) : state(other.state ? other.state->clone() : nullptr) {}
+    ClonedState& operator=(const ClonedState&) = delete;
+    PredictorState& operator*() const { return *state; }
+  } predictor_state_;
   int axes_;
   Slots slots_;
   std::vector<std::pair<std::string, HostFunction>> functions_;

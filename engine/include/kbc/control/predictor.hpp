@@ -13,9 +13,32 @@
 
 namespace kbc {
 
+class SubsystemState;
+
+// What a predictor may watch of the run besides the measurements it is given: the true subsystem's state,
+// which whoever steps the subsystem hands over once (the oracle predicts from a copy of it). The state must
+// outlive the controller's use of it.
+class PlantObserver {
+ public:
+  virtual ~PlantObserver() = default;
+  virtual void track(const SubsystemState* true_state) = 0;
+};
+
+class StateWriter;  // kbc/rules/state_io.hpp
+class StateReader;
+
 class PredictorState {
  public:
   virtual ~PredictorState() = default;
+  // The observer this state offers, or nullptr: most predictors need only the measurements.
+  virtual PlantObserver* plant_observer() noexcept { return nullptr; }
+  // A copy of this state, to run on its own (Controller::clone()); null, the default, when the predictor
+  // cannot copy what it learns.
+  virtual std::unique_ptr<PredictorState> clone() const { return nullptr; }
+  // What changes, as bytes, for a checkpoint; false, the default, when the predictor cannot. load() reads it
+  // into a state the same predictor made (make_state()); false when it does not fit.
+  virtual bool save(StateWriter& /*out*/) const { return false; }
+  virtual bool load(StateReader& /*in*/) { return false; }
 };
 
 class Predictor {
@@ -46,6 +69,10 @@ class Predictor {
   // dX̂(k+d+1 | k) / dXr(k), the reference held one sample beyond the horizon: beside sensitivity(), it
   // tells how much of what a reference does comes after the horizon the search sees.
   virtual double sensitivity_beyond(PredictorState& /*state*/, int /*axis*/) const noexcept { return nan_value(); }
+  // The largest magnitude of the identified model's zeros where they are the poles of the inverse the
+  // search computes (a one-step inverse: the horizon equals the model's delay). Above 1 that inverse is
+  // unstable: a search that meets its target every sample drives the reference off without bound.
+  virtual double zero_radius(PredictorState& /*state*/, int /*axis*/) const noexcept { return nan_value(); }
 
  protected:
   static double nan_value() noexcept { return std::numeric_limits<double>::quiet_NaN(); }
