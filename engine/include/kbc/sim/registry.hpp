@@ -46,9 +46,9 @@ struct PredictorContext {
 using PredictorFactory = std::function<std::shared_ptr<const Predictor>(const PredictorContext&)>;
 void register_predictor(const std::string& type, PredictorFactory factory);
 
-// Compiled rule bases (kbc compile, kbc_compile_rules()) offered to every controller a scenario builds
-// (unless its controller.compiled is false): the engine runs the one made from the scenario's rule base and
-// interprets any other. The kbc program registers the shipped rules/*.yaml; by default there are none.
+// Compiled rule bases (kbc compile, kbc_compile_rules() of kbc::codegen) offered to every controller a scenario
+// builds: the engine runs the one made from the scenario's rule base and interprets any other. By default there
+// are none (the kbc program registers none: it interprets every rule base); a host opts in.
 void register_compiled_rules(std::vector<const CompiledRuleBase*> compiled);
 std::vector<const CompiledRuleBase*> compiled_rules();
 
