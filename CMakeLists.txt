@@ -95,6 +95,7 @@ if(BUILD_SHARED_LIBS AND NOT DEFINED CMAKE_INSTALL_RPATH)
 endif()
 
 add_subdirectory(engine)
+add_subdirectory(engine/codegen)  # kbc::codegen, the opt-in rules-to-C++ generator
 add_subdirectory(plants)
 add_subdirectory(predictors)
 

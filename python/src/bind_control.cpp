@@ -134,7 +134,6 @@ std::unique_ptr<ControllerHandle> make_controller(const RuleBaseHandle& rules, s
   handle->predictor = predictor;
   handle->initial = parameters_from(*rules.rules, parameters, "Controller(parameters=...)");
   ControllerOptions options;
-  options.engine.compiled = shipped_rules();
   if (max_firings > 0) options.engine.max_firings_per_run = max_firings;
   for (const auto& [key, value] : functions) {
     if (!PyCallable_Check(value.ptr())) throw py::type_error("Controller: functions['" + std::string(py::str(key)) + "'] is not callable");

@@ -15,7 +15,6 @@
 #include <string>
 #include <vector>
 
-#include "shipped_rules.hpp"
 
 namespace {
 
@@ -66,7 +65,6 @@ int main(int argc, char** argv) {
     auto predictor = std::make_shared<kbc::SelfTuningPredictor>(kAxes, predictor_options);
     kbc::ControllerOptions options;
     options.functions.emplace_back("ask_operator", ask_operator);
-    options.engine.compiled = kbc::shipped_compiled_rules();  // as the Python module's controllers
     auto controller = kbc::Controller::create(rules, predictor, kAxes, parameters, options, diagnostics);
     if (!controller) {
       std::fputs(diagnostics.format().c_str(), stderr);
