@@ -4,7 +4,7 @@
 # prefix (KBC_INSTALL_PYTHONDIR). _kbc is the compiled part; the pure-Python part (sweeps on Dask, the
 # result objects) is kbc/*.py, copied beside it.
 # The static libraries linked into the module (a shared object) must be position-independent code.
-set(kbc_module_libraries kbc_engine kbc_plants kbc_predictors kbc_shipped_rules kbc_sim)
+set(kbc_module_libraries kbc_engine kbc_plants kbc_predictors kbc_sim)
 if(TARGET kbc_plants_mujoco)
   list(APPEND kbc_module_libraries kbc_plants_mujoco kbc_sim_mujoco)
 endif()
@@ -18,7 +18,7 @@ set(KBC_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/kbc)
 pybind11_add_module(kbc_python MODULE src/module.cpp src/bind_rules.cpp src/bind_control.cpp src/bind_plants.cpp
                     src/bind_scenario.cpp src/controller_state.cpp)
 set_target_properties(kbc_python PROPERTIES OUTPUT_NAME _kbc LIBRARY_OUTPUT_DIRECTORY ${KBC_PYTHON_PACKAGE_DIR})
-target_link_libraries(kbc_python PRIVATE kbc::kbc kbc_sim kbc_shipped_rules nlohmann_json::nlohmann_json kbc_warnings)
+target_link_libraries(kbc_python PRIVATE kbc::kbc kbc_sim nlohmann_json::nlohmann_json kbc_warnings)
 if(TARGET kbc_plants_mujoco)
   target_link_libraries(kbc_python PRIVATE kbc_sim_mujoco)  # plant type 'mujoco', as the kbc program has it
 endif()

@@ -1,7 +1,7 @@
 # The Python tests (pytest), one ctest test per file, run with the module of this build.
 # The C++ loop test_controller.py is compared with: the same host loop in C++.
 add_executable(kbc_python_reference_loop reference_loop.cpp)
-target_link_libraries(kbc_python_reference_loop PRIVATE kbc::kbc kbc_shipped_rules kbc_warnings)
+target_link_libraries(kbc_python_reference_loop PRIVATE kbc::kbc kbc_warnings)
 
 execute_process(COMMAND ${Python_EXECUTABLE} -c "import pytest" RESULT_VARIABLE pytest_missing OUTPUT_QUIET ERROR_QUIET)
 if(NOT pytest_missing EQUAL 0)

@@ -109,9 +109,6 @@ void Engine::visit_state(Archive& a) {
   a.field(assert_order_);
   a.field(assertions_);
   a.field(direct_fact_);
-  a.field(deferring_);
-  a.field(deferred_);
-  a.field(deferred_group_);
   a.field(direct_masks_);
   a.field(direct_firing_);
   a.field(direct_disturbed_);
