@@ -152,6 +152,13 @@ void load_controller_state(ControllerHandle& h, const std::string& bytes) {
   const std::string payload = payload_of(h, bytes);
   auto fresh = h.controller->clone(h.host_functions());  // the same configuration; its state is replaced
   if (!fresh) refuse("the predictor '" + h.predictor->name() + "' cannot load a state");
+  // The listeners move to the copy before its state is read: ControllerEvents turns tracing on, which empties
+  // the trace (the last step's firings, that the state brings).
+  std::unique_ptr<ControllerEvents> events;
+  if (h.events) {
+    events = std::make_unique<ControllerEvents>(*fresh);
+    for (auto& listener : h.listeners) events->add(*listener);
+  }
   StateReader in(payload.data(), payload.size());
   fresh->load_state(in);
   LastStep last;
@@ -161,13 +168,8 @@ void load_controller_state(ControllerHandle& h, const std::string& bytes) {
   // Tracing is the handle's configuration (trace=True, listeners), not the state's.
   const bool tracing = h.controller->engine().trace().enabled();
   if (fresh->engine().trace().enabled() != tracing) fresh->engine().set_tracing(tracing);
-  const bool delivering = h.events != nullptr;
-  h.events.reset();  // it refers to the controller replaced
+  h.events = std::move(events);  // before the controller it refers to goes
   h.controller = std::move(fresh);
-  if (delivering) {
-    h.events = std::make_unique<ControllerEvents>(*h.controller);
-    for (auto& listener : h.listeners) h.events->add(*listener);
-  }
   h.status = last.status;
   h.last_k = last.k;
   h.references = std::move(last.references);

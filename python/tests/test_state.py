@@ -186,6 +186,29 @@ def test_a_state_saved_at_150_loads_into_a_fresh_controller_that_steps_on_exactl
         assert not np.array_equal(unloaded.run_to(STEPS)[0], fresh_rest[0])
 
 
+def test_a_loaded_controller_explains_its_last_step_and_keeps_its_listeners(rules):
+    def traced():
+        loop = make_loop(rules, "sine", "self_tuning")
+        loop.controller = kbc.Controller(rules, kbc.SelfTuningPredictor(horizon=1), parameters=SCENARIO_PARAMETERS,
+                                         functions={"ask_operator": max}, trace=True)
+        return loop
+
+    original = traced()
+    original.run_to(CUT)
+    fresh = traced()
+    events = []
+    fresh.controller.add_listener(events.append, steps=True)
+    fresh.controller.load_state(original.controller.save_state())
+    assert fresh.controller.explain(0) == original.controller.explain(0)  # the last step's inputs came along
+    assert fresh.controller.firings == original.controller.firings
+    fresh.plant, fresh.k = original.plant.copy(), CUT
+    fresh.run_to(CUT + 10)
+    original.run_to(CUT + 10)
+    last = [e["rule"] for e in events if e["k"] == CUT + 9 and e["kind"] == "firing"]
+    assert last and last == fresh.controller.firings == original.controller.firings  # the listener still hears
+    assert events[-1] == {"kind": "step", "k": CUT + 9, "status": original.controller.status}
+
+
 def fnv1a(data):
     h = 0xcbf29ce484222325
     for byte in data:
