@@ -23,6 +23,8 @@ double evaluate_reference(const Expression& expression, const EvalContext& conte
   const int size = static_cast<int>(expression.code.size());
   for (int pc = 0; pc < size; ++pc) {
     const Instruction& in = code[pc];
+    // (unformatted: one operation a line)
+    // clang-format off
     switch (in.op) {
       case OpCode::constant: stack[++top] = in.value; break;
       case OpCode::slot: stack[++top] = context.facts[in.count][in.index]; break;
@@ -65,9 +67,12 @@ double evaluate_reference(const Expression& expression, const EvalContext& conte
         break;
     }
   }
+  // clang-format on
   return top >= 0 ? stack[top] : 0.0;
 }
 
+// (unformatted: the machine's macros and its operations as a table, one a line)
+// clang-format off
 // The accumulator machine. Each operation is written once below, between OP(name) and NEXT; with GCC or
 // clang they are labels reached by computed goto (one indirect jump per instruction, no bounds check),
 // otherwise cases of a switch. Invariant: with d values on the stack, the top is `acc` and the other
@@ -199,6 +204,8 @@ double evaluate(const Expression& expression, const EvalContext& context) noexce
   }
 #endif
 }
+
+// clang-format on
 
 #undef REVERSED
 #undef BINARY

@@ -11,6 +11,8 @@
 
 namespace kbc {
 
+// (unformatted: the opcodes in groups of a kind, one line each)
+// clang-format off
 enum class OpCode : std::uint8_t {
   constant, slot, parameter,
   negate, logical_not, truth,
@@ -19,6 +21,7 @@ enum class OpCode : std::uint8_t {
   jump, jump_if_false, and_jump, or_jump,
   builtin, host,
 };
+// clang-format on
 
 enum class Builtin : std::uint8_t { abs, min, max, sign, sqrt, exp, log, clamp, pow, floor, ceil };
 
@@ -37,6 +40,8 @@ struct Instruction {
 // (acc = popped op acc). load_* set acc on an empty stack, push_* push acc first; *_pop variants pop
 // the next value into acc where the plain ones leave an empty stack. Listed once here so the enum and
 // the evaluator's dispatch table cannot disagree.
+// (unformatted: a table)
+// clang-format off
 #define KBC_FUSED_OPS(X)                                                                                   \
   X(load_slot) X(load_parameter) X(load_constant) X(push_slot) X(push_parameter) X(push_constant)          \
   X(negate) X(logical_not) X(truth)                                                                        \
@@ -56,6 +61,7 @@ struct Instruction {
   X(jump) X(jump_if_false) X(jump_if_false_pop) X(and_jump) X(and_jump_pop) X(or_jump) X(or_jump_pop)      \
   X(abs) X(sign) X(sqrt) X(exp) X(log) X(floor) X(ceil) X(min2) X(max2) X(clamp) X(builtin)                \
   X(host) X(host_empty_stack) X(end)
+// clang-format on
 
 #define KBC_FUSED_OP_NAME(name) name,
 enum class FusedOp : std::uint8_t { KBC_FUSED_OPS(KBC_FUSED_OP_NAME) };
