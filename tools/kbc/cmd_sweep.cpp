@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "kbc/sim/atomic_write.hpp"
+#include "kbc/sim/checkpoint.hpp"
 #include "commands.hpp"
 #include "kbc/sim/sweep.hpp"
 #include "yaml/yaml_reader.hpp"
@@ -23,6 +24,8 @@ struct SweepArgs {
   std::string scenario, out_dir, format = "text";
   std::vector<std::string> grids, sets;
   long steps = 0;
+  long from = -1;      // --from K: every point continues one run from sample K
+  std::string resume;  // --resume FILE: every point continues the run a checkpoint saved
   unsigned jobs = 0;
 };
 
@@ -121,6 +124,37 @@ int sweep(const SweepArgs& args) {
 
   SweepOptions options;
   options.overrides = *overrides;
+  // Mid-run: the scenario run once to sample K (or read from a checkpoint), each point from a copy of that state.
+  if (args.from >= 0 || !args.resume.empty()) {
+    const char* option = args.from >= 0 ? "--from" : "--resume";
+    for (const auto& name : not_settable_mid_run(grid)) {
+      std::cerr << "kbc sweep: --grid " << name << ": with " << option
+                << " a grid may only set controller parameters (they can change in the middle of a run); '" << name
+                << "' is not one of the rule base's parameters: sweep it without " << option << "\n";
+      return exit_usage;
+    }
+    if (args.from >= base->steps) {
+      std::cerr << "kbc sweep: --from " << args.from << ": the run's samples are 0 to " << base->steps - 1 << "\n";
+      return exit_usage;
+    }
+    if (args.from >= 0) {
+      std::string error;
+      int code = exit_ok;
+      Diagnostics d;
+      options.start = run_to_sample(*base, args.from, d, error, code);
+      if (!options.start) {
+        std::cerr << (code == exit_usage || code == exit_failed ? args.scenario + ": error: " : "") << error
+                  << (code == exit_usage || code == exit_failed ? "\n" : "");
+        return code;
+      }
+    } else {
+      const auto hash = scenario_hash(args.scenario, args.sets, args.steps);
+      Diagnostics d;
+      auto checkpoint = read_checkpoint(args.resume, checkpoint_key(*base, hash.value_or(0)), base->steps, d);
+      if (!checkpoint) return exit_for(d);
+      options.start = SweepStart{checkpoint->sample, std::move(checkpoint)};
+    }
+  }
   options.jobs = args.jobs > 0 ? args.jobs : std::max(1u, std::thread::hardware_concurrency());
   options.jobs = static_cast<unsigned>(std::min<std::size_t>(options.jobs, total));
   SweepTable labels;
@@ -128,8 +162,10 @@ int sweep(const SweepArgs& args) {
   auto progress = std::make_shared<Progress>(::isatty(STDERR_FILENO) == 1, &labels);
   options.progress = [progress](std::size_t done, std::size_t n, const SweepPoint& p) { (*progress)(done, n, p); };
 
-  std::fprintf(stderr, "kbc sweep: %zu points of %s on %u thread%s\n", total, base->name.c_str(), options.jobs,
+  std::fprintf(stderr, "kbc sweep: %zu points of %s on %u thread%s", total, base->name.c_str(), options.jobs,
                options.jobs == 1 ? "" : "s");
+  if (options.start) std::fprintf(stderr, ", each from sample %ld", options.start->sample);
+  std::fputc('\n', stderr);
   const auto start = std::chrono::steady_clock::now();
   const SweepTable table = run_sweep(args.scenario, grid, options);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -188,14 +224,23 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
       "--jobs 2 --out out/sweep\n"
       "  kbc sweep scenarios/paper_linear_noise.yaml --grid predictor.type=self_tuning,oracle --grid N=5,10,60 "
       "--format json\n"
+      "  kbc sweep scenarios/paper_linear_noise.yaml --from 1500 --grid K=0.3:0.9:0.1 --grid eps=0.001,0.01\n"
+      "  kbc sweep scenarios/paper_linear_noise.yaml --resume out/noise.ckpt --grid K=0.3:0.9:0.1\n"
       "A NAME that is a parameter of the rule base sets controller.parameters.NAME; any other NAME is a scenario\n"
       "KEY.PATH. Points run in parallel, the table is in grid order (the first --grid varies slowest) and is the\n"
       "same whatever --jobs. Best by MS: the smallest sum over the axes of MS kbc; by iterations: the fewest\n"
       "iterations per sample. A grid has at most 100000 points. A point whose run went wrong (as kbc run warns:\n"
       "a fault, the firing cap, ...) gets `kbc: warning: point N (...)` lines on stderr.\n"
-      "Exit codes: 0 ok, 64 usage (also a --grid or --set value the scenario refuses), 65 a point's scenario\n"
-      "file is invalid, 66 a file is missing, 70 internal error (also a point that failed inside kbc), 73 an output\n"
-      "cannot be created, 74 an I/O error writing it");
+      "--from K runs the scenario (with --set) once to sample K; each point goes on from its own copy of that\n"
+      "state with its grid values set there, so only controller parameters may be swept. --resume FILE does the\n"
+      "same from a checkpoint of kbc run (the same scenario, --set and --steps). A point whose values are the\n"
+      "scenario's gives that run's MS bit for bit; --from 0 gives the points of the sweep without it.\n"
+      "Exit codes: 0 ok, 1 the run stopped before --from K (the plant's output was not finite), 64 usage (also a\n"
+      "--grid or --set value the scenario refuses, a --grid that is no parameter with --from or --resume, --from\n"
+      "beyond the run, a run that cannot be saved mid-run), 65 a point's scenario file or the checkpoint is\n"
+      "invalid (also a checkpoint of another scenario, --set, --steps or rule base), 66 a file is missing, 70\n"
+      "internal error (also a point that failed inside kbc), 73 an output cannot be created, 74 an I/O error\n"
+      "writing it");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
   cmd->add_option("--grid", args->grids, "NAME=start:stop:step or NAME=v1,v2,... (repeatable; the cartesian product)")
       ->required()
@@ -205,6 +250,13 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
       ->allow_extra_args(false);
   cmd->add_option("--steps", args->steps, "Number of samples (overrides the scenario's steps)")
       ->check(steps_value());
+  cmd->add_option("--from", args->from,
+                  "Run the scenario once to sample K; each point continues from a copy of that state, its controller "
+                  "parameters set there")
+      ->check(CLI::Range(0L, max_scenario_steps));
+  cmd->add_option("--resume", args->resume,
+                  "As --from, from a checkpoint of kbc run --checkpoint (the same scenario, --set and --steps)")
+      ->excludes("--from");
   cmd->add_option("--out", args->out_dir, "Write sweep.csv and sweep.json into this directory");
   cmd->add_option("--format", args->format, "text or json")->check(CLI::IsMember({"text", "json"}))->capture_default_str();
   cmd->callback([args, &exit_code] { exit_code = sweep(*args); });

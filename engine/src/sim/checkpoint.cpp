@@ -100,7 +100,9 @@ CheckpointKey checkpoint_key(const Scenario& scenario, std::uint64_t scenario_ha
   return {rule_base_fingerprint(*scenario.rules), scenario_hash};
 }
 
-std::optional<std::string> checkpoint_contents(const CheckpointKey& key, const RunSnapshot& snapshot, std::string& error) {
+namespace {
+
+std::optional<std::string> payload_of(const RunSnapshot& snapshot, std::string& error) {
   StateWriter out;
   visit_cursor(out, snapshot.cursor);
   snapshot.controller.save_state(out);
@@ -110,7 +112,25 @@ std::optional<std::string> checkpoint_contents(const CheckpointKey& key, const R
     error = out.error();
     return std::nullopt;
   }
-  const std::string& payload = out.data();
+  return out.data();
+}
+
+}  // namespace
+
+std::optional<Checkpoint> checkpoint_in_memory(const RunSnapshot& snapshot, const std::string& where, std::string& error) {
+  auto payload = payload_of(snapshot, error);
+  if (!payload) return std::nullopt;
+  Checkpoint checkpoint;
+  checkpoint.path = where;
+  checkpoint.sample = snapshot.cursor.next;
+  checkpoint.payload = std::move(*payload);
+  return checkpoint;
+}
+
+std::optional<std::string> checkpoint_contents(const CheckpointKey& key, const RunSnapshot& snapshot, std::string& error) {
+  const auto saved = payload_of(snapshot, error);
+  if (!saved) return std::nullopt;
+  const std::string& payload = *saved;
   std::string text = "kbc checkpoint " + std::to_string(checkpoint_format_version) + "\nrules " + hex(key.rules) +
                      "\nscenario " + hex(key.scenario) + "\nsample " + std::to_string(snapshot.cursor.next) +
                      "\npayload " + std::to_string(payload.size()) + " " +

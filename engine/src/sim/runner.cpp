@@ -171,7 +171,9 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
       }
     }
     const double* measured = seen.data();
-    const StepStatus status = controller->step({k, measured, desired.data(), target.data()}, r.data());
+    const SampleInput input{k, measured, desired.data(), target.data()};
+    if (run_options.about_to_step) run_options.about_to_step(input, *controller);
+    const StepStatus status = controller->step(input, r.data());
     if (run_options.after_step) run_options.after_step(k, *controller);
     if (status == StepStatus::firing_cap) ++report.firing_cap_samples;
     if (status == StepStatus::fault) ++report.fault_samples;

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include "kbc/sim/run_checks.hpp"
@@ -19,6 +20,8 @@
 namespace kbc::sim {
 
 namespace {
+
+const std::string parameter_prefix = "controller.parameters.";
 
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t");
@@ -60,9 +63,22 @@ void run_point(const std::string& scenario_path, const std::vector<GridAxis>& gr
   Diagnostics diagnostics;
   auto scenario = load_scenario(scenario_path, overrides, diagnostics);
   std::optional<RunReport> report;
+  RunOptions run;
+  // Mid-run: this point's own copy of the start's state (restored before its controlled loop, never in a
+  // step), then its grid values, which the loaded scenario checked, set in the engine there.
+  if (options.start)
+    run.resume = [&](RunSnapshot& snapshot, Diagnostics& d) {
+      if (options.start->state && !restore_checkpoint(*options.start->state, snapshot, d)) return false;
+      for (const GridAxis& axis : grid) {
+        const auto index = scenario->rules->find_parameter(axis.path.substr(parameter_prefix.size()));
+        if (!index) throw std::logic_error("--grid " + axis.name + " is no controller parameter");
+        snapshot.controller.engine().set_parameter(*index, scenario->parameters[*index].value);
+      }
+      return true;
+    };
   if (scenario) {
     scenario_name = scenario->name;
-    report = run_scenario(*scenario, {}, diagnostics);
+    report = run_scenario(*scenario, run, diagnostics);
   }
   point.diagnostics = diagnostics.format();
   if (!report) {
@@ -200,9 +216,52 @@ Override grid_override(const GridAxis& axis, const std::string& value) {
   return {axis.path, value, "--grid " + axis.name + "=" + value};
 }
 
+std::vector<std::string> not_settable_mid_run(const std::vector<GridAxis>& grid) {
+  std::vector<std::string> names;
+  for (const GridAxis& axis : grid)
+    if (axis.path.rfind(parameter_prefix, 0) != 0 || axis.path.size() == parameter_prefix.size() ||
+        axis.path.find('.', parameter_prefix.size()) != std::string::npos)
+      names.push_back(axis.name);
+  return names;
+}
+
+std::optional<SweepStart> run_to_sample(const Scenario& scenario, long sample, Diagnostics& diagnostics,
+                                        std::string& error, int& code) {
+  SweepStart start;
+  start.sample = sample;
+  if (sample == 0) return start;  // each point's own fresh run
+  RunOptions options;
+  std::string unsaved;
+  options.checkpoint = [&](const RunSnapshot& snapshot) {
+    if (snapshot.cursor.next < sample) return true;
+    start.state = checkpoint_in_memory(snapshot, scenario.file + " (its run before sample " +
+                                                     std::to_string(sample) + ")", unsaved);
+    return false;  // the run ends here
+  };
+  const auto report = run_scenario(scenario, options, diagnostics);
+  if (!report) {
+    code = diagnostics.failure() == LoadFailure::missing ? 66 : 65;
+    error = diagnostics.format();
+    return std::nullopt;
+  }
+  if (!unsaved.empty()) {
+    code = 64;
+    error = "this run cannot be continued mid-run: " + unsaved;
+    return std::nullopt;
+  }
+  if (!start.state) {
+    code = 1;
+    error = "the run stopped at sample " + std::to_string(report->plant_fault.sample) + ", before sample " +
+            std::to_string(sample) + ": the plant's output was not finite";
+    return std::nullopt;
+  }
+  return start;
+}
+
 SweepTable run_sweep(const std::string& scenario_path, const std::vector<GridAxis>& grid, const SweepOptions& options) {
   SweepTable table;
   table.file = scenario_path;
+  table.from = options.start ? options.start->sample : -1;
   table.grid = grid;
   const std::size_t total = grid_points(grid);
   table.points.resize(total);
@@ -260,7 +319,9 @@ std::string point_label(const SweepTable& table, const SweepPoint& point) {
 
 void print_sweep_table(std::ostream& out, const SweepTable& table) {
   out << "sweep of " << (table.scenario.empty() ? table.file : table.scenario) << ": " << table.points.size()
-      << " points\n";
+      << " points";
+  if (table.from >= 0) out << ", each continuing one run from sample " << table.from;
+  out << "\n";
   std::vector<std::size_t> widths;
   std::string header;
   char cell[128];
@@ -340,6 +401,7 @@ std::string sweep_json(const SweepTable& table) {
   json j;
   j["scenario"] = table.scenario;
   j["file"] = table.file;
+  if (table.from >= 0) j["from_sample"] = table.from;
   j["grid"] = json::array();
   for (const auto& g : table.grid) {
     json values = json::array();

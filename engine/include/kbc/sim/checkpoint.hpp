@@ -65,6 +65,10 @@ struct Checkpoint {
 std::optional<Checkpoint> read_checkpoint(const std::string& path, const CheckpointKey& key, long steps,
                                           Diagnostics& diagnostics);
 
+// The same state kept in memory, not written (kbc sweep --from K): a Checkpoint of `snapshot` whose path is
+// `where` (for the errors of restore_checkpoint()); nullopt with the reason in `error` as checkpoint_contents().
+std::optional<Checkpoint> checkpoint_in_memory(const RunSnapshot& snapshot, const std::string& where, std::string& error);
+
 // Reads the payload into a run's snapshot (RunOptions::resume); false with diagnostics when it does not fit.
 bool restore_checkpoint(const Checkpoint& checkpoint, RunSnapshot& snapshot, Diagnostics& diagnostics);
 

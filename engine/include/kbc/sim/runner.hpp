@@ -88,6 +88,9 @@ struct RunSnapshot;  // checkpoint.hpp
 struct RunOptions {
   // Called around the controller's step of every sample (e.g. to trace one sample and explain it).
   std::function<void(long k, Controller& controller)> before_step, after_step;
+  // Called just before the controller's step of every sample, after before_step, with what it is given (the
+  // measurement after the injected faults): e.g. to step a clone of the controller on the same input.
+  std::function<void(const SampleInput& input, Controller& controller)> about_to_step;
   std::function<void(Controller& controller)> after_run;
   long stop_after = -1;  // end the controlled run after this sample (-1: run them all)
   // Checkpoints (checkpoint.hpp): `checkpoint` is called between two samples of the controlled run, after

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "kbc/rules/rule_base.hpp"
+#include "kbc/sim/checkpoint.hpp"
 #include "kbc/sim/scenario.hpp"
 
 namespace kbc::sim {
@@ -62,9 +63,27 @@ struct SweepPoint {
   std::vector<std::string> warnings;  // what made the point's run abnormal (run_checks.hpp)
 };
 
+// A sweep from the middle of a run (kbc sweep --from K, --resume FILE): the state of one run of the scenario as
+// given (with --set) before sample `sample`. Each point restores its own copy of it, sets its grid's controller
+// parameters there and runs on: its samples before K are that run's, its values act from K. No state for K = 0.
+struct SweepStart {
+  long sample = 0;
+  std::optional<Checkpoint> state;
+};
+
+// Only a controller parameter can change in the middle of a run: the names of the grid's other axes.
+std::vector<std::string> not_settable_mid_run(const std::vector<GridAxis>& grid);
+
+// The start at sample K of `scenario` (0 <= K < steps), its run stepped once up to there. nullopt with the
+// reason in `error` and the exit code in `code`: 64 when its predictor or plant cannot save its state, 1 when
+// the run stopped before K (the plant's output was not finite), or the controller's diagnostics' code.
+std::optional<SweepStart> run_to_sample(const Scenario& scenario, long sample, Diagnostics& diagnostics,
+                                        std::string& error, int& code);
+
 struct SweepTable {
   std::string scenario;  // its name
   std::string file;
+  long from = -1;  // the sample each point continued from (SweepStart), -1: from sample 0, each on its own
   std::vector<GridAxis> grid;
   std::vector<SweepPoint> points;  // in grid order: the first axis varies slowest
   std::optional<std::size_t> best_by_ms;          // smallest MS, then fewer iterations, then grid order
@@ -74,6 +93,7 @@ struct SweepTable {
 struct SweepOptions {
   unsigned jobs = 1;
   std::vector<Override> overrides;  // --set, applied before the grid's values
+  std::optional<SweepStart> start;  // a mid-run sweep (every grid axis a controller parameter)
   // Called (serialised, from the worker threads) after each point finishes.
   std::function<void(std::size_t done, std::size_t total, const SweepPoint& point)> progress;
 };
