@@ -229,14 +229,19 @@ std::optional<SweepStart> run_to_sample(const Scenario& scenario, long sample, D
                                         std::string& error, int& code) {
   SweepStart start;
   start.sample = sample;
-  if (sample == 0) return start;  // each point's own fresh run
   RunOptions options;
   std::string unsaved;
+  const std::string where = scenario.file + " (its run before sample " + std::to_string(sample) + ")";
+  // K = 0 too: the state the run starts from, so that every point goes the same way (restored, then its values).
+  options.resume = [&](RunSnapshot& snapshot, Diagnostics&) {
+    if (sample == 0) start.state = checkpoint_in_memory(snapshot, where, unsaved);
+    return true;
+  };
   options.checkpoint = [&](const RunSnapshot& snapshot) {
+    if (start.state || !unsaved.empty()) return false;  // the run ends here
     if (snapshot.cursor.next < sample) return true;
-    start.state = checkpoint_in_memory(snapshot, scenario.file + " (its run before sample " +
-                                                     std::to_string(sample) + ")", unsaved);
-    return false;  // the run ends here
+    start.state = checkpoint_in_memory(snapshot, where, unsaved);
+    return false;
   };
   const auto report = run_scenario(scenario, options, diagnostics);
   if (!report) {

@@ -65,7 +65,8 @@ struct SweepPoint {
 
 // A sweep from the middle of a run (kbc sweep --from K, --resume FILE): the state of one run of the scenario as
 // given (with --set) before sample `sample`. Each point restores its own copy of it, sets its grid's controller
-// parameters there and runs on: its samples before K are that run's, its values act from K. No state for K = 0.
+// parameters there and runs on: its samples before K are that run's, its values act from K (for K = 0 the state
+// is the run's before its first sample).
 struct SweepStart {
   long sample = 0;
   std::optional<Checkpoint> state;
