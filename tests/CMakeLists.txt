@@ -193,6 +193,14 @@ add_test(NAME "run: a run resumed from a checkpoint gives the same trace.csv and
 set_tests_properties("run: a run resumed from a checkpoint gives the same trace.csv and summary.json, bad checkpoints refused"
                      PROPERTIES TIMEOUT 300)
 
+# kbc explain and kbc sweep from the middle of a run (--step lists, --what-if on a clone, --resume, --from): the
+# explanations and MS as without them, the refusals with their exit codes.
+add_test(NAME "midrun: explain several samples, --what-if on a clone, --resume; sweep --from and --resume"
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/midrun.sh $<TARGET_FILE:kbc_cli> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/midrun ${KBC_HAVE_MUJOCO})
+set_tests_properties("midrun: explain several samples, --what-if on a clone, --resume; sweep --from and --resume"
+                     PROPERTIES TIMEOUT 300)
+
 # Fuzz targets; in normal builds they replay their committed corpus (tests/fuzz/README.md).
 add_subdirectory(fuzz)
 
