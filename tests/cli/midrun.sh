@@ -34,6 +34,12 @@ awk '/^what if /{skip=1} /^$/{skip=0} !skip' "$work/what_if.txt" | cmp - "$work/
   fail "--what-if changed the run's explanations"
 real=$(grep '^reference:' "$work/what_if.txt" | sed -n 1p) what_if=$(grep '^reference:' "$work/what_if.txt" | sed -n 2p)
 [ -n "$what_if" ] && [ "$real" != "$what_if" ] || fail "the what-if's search is the run's: $real"
+# The same on the arm with the oracle, whose clone reads the same true plant state as the run's controller.
+arm="$source/scenarios/paper_robot_inaccurate_sine.yaml"
+expect 0 "explain the arm" explain "$arm" --set predictor.type=oracle --step 100,200 && keep arm.txt
+expect 0 "explain the arm --what-if" explain "$arm" --set predictor.type=oracle --step 100,200 --what-if K=0.3
+awk '/^what if /{skip=1} /^$/{skip=0} !skip' "$work/out" | cmp - "$work/arm.txt" ||
+  fail "--what-if changed the run's explanations of the arm with the oracle"
 echo "explain --what-if: the run's explanations of samples 150 and 250 unchanged; at 150 $real, what if: $what_if"
 # --resume: from a checkpoint at sample 1500, sample 1600 as replayed from 0 (and why a rule did not fire).
 expect 0 "kbc run --checkpoint" run "$noise" --checkpoint "$work/noise.ckpt" --checkpoint-every 1500
