@@ -18,8 +18,9 @@
 #include "kbc/sim/report.hpp"
 #include "kbc/sim/run_checks.hpp"
 #include "kbc/sim/runner.hpp"
-#include "shipped_rules.hpp"
-#include "use_shipped.hpp"
+#ifdef KBC_HAVE_MUJOCO
+#include "mujoco_plant.hpp"
+#endif
 #include "kbc/sim/sweep.hpp"
 
 namespace kbc::python {
@@ -214,10 +215,10 @@ std::string run_points(const std::string& path, const std::vector<GridAxis>& gri
 
 }  // namespace
 
-std::vector<const CompiledRuleBase*> shipped_rules() { return shipped_compiled_rules(); }
-
 void bind_scenario(py::module_& m) {
-  use_shipped_rules_and_plants();  // scenarios run as under the kbc program
+#ifdef KBC_HAVE_MUJOCO
+  use_mujoco_arm();  // plant type 'mujoco', as the kbc program has it
+#endif
   m.def(
       "_run",
       [](const std::string& path, const Texts& sets, long steps, const std::string& save_learned_path,

@@ -47,10 +47,6 @@ struct ControllerHandle;
 // Parameter values by name over the rule base's defaults; KeyError for a name it does not declare.
 std::vector<ParameterValue> parameters_from(const RuleBase& rules, const py::dict& values, const std::string& where);
 
-// The rule bases of rules/*.yaml compiled into the module: a controller runs one for the very rule base it
-// came from (bit for bit what the interpreter computes), as the CLI's do.
-std::vector<const CompiledRuleBase*> shipped_rules();
-
 void bind_rules(py::module_& m);
 void bind_plants(py::module_& m);
 void bind_control(py::module_& m);
