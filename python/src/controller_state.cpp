@@ -63,7 +63,9 @@ void visit_last_step(Archive& a, LastStep& last, std::size_t axes) {
   }
 }
 
-std::uint64_t fingerprint_of(const ControllerHandle& h) { return rule_base_fingerprint(h.controller->engine().rules()); }
+std::uint64_t fingerprint_of(const ControllerHandle& h) {
+  return rule_base_fingerprint(h.controller->engine().rules());
+}
 
 [[noreturn]] void refuse(const std::string& why) {
   throw LoadError("load_state: error: " + why + " (the controller is unchanged)");
