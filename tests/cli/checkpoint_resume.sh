@@ -25,6 +25,12 @@ resume_case() {
   expect 0 "$name: with checkpoints" run "$scenario" "$@" --out "$work/$name/checkpointed" \
     --checkpoint "$work/$name.ckpt" --checkpoint-every "$every"
   same "$work/$name/whole" "$work/$name/checkpointed"
+  # The file holds the state and nothing else: a second process (other addresses) writes the same bytes, so no
+  # padding of a struct written whole carries what its memory held before.
+  expect 0 "$name: with checkpoints, again" run "$scenario" "$@" --out "$work/$name/again" \
+    --checkpoint "$work/$name.again.ckpt" --checkpoint-every "$every"
+  cmp "$work/$name.ckpt" "$work/$name.again.ckpt" >/dev/null ||
+    fail "$name: two runs wrote checkpoints that differ in $(cmp -l "$work/$name.ckpt" "$work/$name.again.ckpt" | wc -l) bytes"
   sample=$(sed -n 's/^sample //p' "$work/$name.ckpt")
   [ "$sample" = "$every" ] || fail "$name: the checkpoint is at sample '$sample', expected $every"
   expect 0 "$name: resumed" run "$scenario" "$@" --resume "$work/$name.ckpt" --out "$work/$name/resumed"

@@ -173,7 +173,7 @@ void Engine::direct_pop(int group) {
 void Engine::direct_admit(FactId fact, int words) {
   DirectFact& state = direct_fact_[fact];
   if (state.member) return;
-  state.member = true;
+  state.member = 1;
   state.valid = state.value = 0;
   direct_facts_.push_back(fact);
   std::uint64_t* const active = direct_mask(fact, active_mask);
@@ -220,7 +220,7 @@ void Engine::direct_flush(int group) {
       for (int w = 0; w < g.words; ++w) direct_mask(fact, fired_mask)[w] = 0;
   settle();
   for (FactId fact : direct_facts_) {
-    direct_fact_[fact].member = false;
+    direct_fact_[fact].member = 0;
     direct_fact_[fact].heap_at = -1;
     const std::uint64_t* fired = direct_mask(fact, fired_mask);
     for (int w = 0; w < g.words; ++w)

@@ -21,8 +21,8 @@ payload() { tail -c +"$((header_bytes + 1))" "$tmp/good.ckpt"; }
 
 printf 'trace.csv\n' | write checkpoint_not_a_checkpoint "65 :3:1: error: not a kbc checkpoint"
 # The header's errors come before its payload is read: those cases need none.
-header | sed '1s/.*/kbc checkpoint 2/' |
-  write checkpoint_format_version "65 :3:16: error: checkpoint format version '2'"
+header | sed '1s/.*/kbc checkpoint 99/' |
+  write checkpoint_format_version "65 :3:16: error: checkpoint format version '99'"
 header | sed '2s/.*/rules 0123456789abcdef/' |
   write checkpoint_other_rule_base "65 :4:7: error: the checkpoint is of another rule base"
 header | sed '3s/.*/scenario 0123456789abcdef/' |

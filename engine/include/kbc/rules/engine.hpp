@@ -322,18 +322,27 @@ class Engine {
   std::uint32_t generation_ = 0;
   std::vector<std::uint64_t> scratch_bits_;
   std::vector<int> scratch_refs_;
-  struct IndexEntry { double value; std::uint64_t order; FactId fact; };
+  // Written whole into a checkpoint (state_io.hpp): no padding, which would carry whatever its memory held before.
+  struct IndexEntry {
+    double value;
+    std::uint64_t order;
+    FactId fact;
+    std::int32_t unused = 0;
+  };
+  static_assert(sizeof(IndexEntry) == 2 * sizeof(std::uint64_t) + 2 * sizeof(std::int32_t));
   std::vector<std::vector<IndexEntry>> equality_;  // per equality index: live facts by (slot value, assertion order)
   std::vector<std::uint64_t> assert_order_;        // per fact
   std::uint64_t assertions_ = 0;
   // Direct groups: per fact whether the running group has activations of it, its best position
   // (-1: none), its place in the heap and the outcomes of its own conditions (ids below 64) until a
   // slot they read changes; and its masks (direct_mask()).
-  struct DirectFact {
-    bool member = false;
-    int best = -1, heap_at = -1;
+  struct DirectFact {  // written whole like IndexEntry: no padding
     std::uint64_t valid = 0, value = 0;
+    std::int32_t best = -1, heap_at = -1;
+    std::int32_t member = 0;  // 0 or 1
+    std::int32_t unused = 0;
   };
+  static_assert(sizeof(DirectFact) == 2 * sizeof(std::uint64_t) + 4 * sizeof(std::int32_t));
   std::vector<DirectFact> direct_fact_;
   void direct_admit(FactId fact, int words);  // the fact joins the running group, nothing known active
   // The activation the fact fires at `rule` leaves the agenda, where it is there: not when the fact
