@@ -13,4 +13,4 @@ target_link_libraries(kbc_alloc_counter PRIVATE kbc_warnings)
 add_library(kbc_bench STATIC src/bench.cpp src/bench_measure.cpp src/bench_stats.cpp src/bench_replicated.cpp
   src/bench_irrelevant.cpp src/bench_report.cpp src/bench_hand.cpp src/bench_realtime.cpp)
 target_include_directories(kbc_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/alloc_counter)
-target_link_libraries(kbc_bench PUBLIC kbc_sim kbc_shipped_rules PRIVATE kbc_warnings)
+target_link_libraries(kbc_bench PUBLIC kbc_sim PRIVATE kbc_warnings)
