@@ -293,3 +293,11 @@ if(Python3_Interpreter_FOUND)
 endif()
 add_test(NAME "docs: the walk-through of rules/README.md, your first rule"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/walkthrough.sh $<TARGET_FILE:kbc_cli> ${PROJECT_SOURCE_DIR})
+
+# Habits: the C++ sources are formatted with the repository's .clang-format (tools/format --check lists any that
+# is not; tools/format rewrites them). Needs clang-format (tools/setup installs it) and a git checkout.
+find_program(KBC_CLANG_FORMAT NAMES clang-format-14 clang-format)
+if(KBC_CLANG_FORMAT AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
+  add_test(NAME "style: every C++ source is formatted with .clang-format (tools/format --check)"
+           COMMAND ${CMAKE_COMMAND} -E env CLANG_FORMAT=${KBC_CLANG_FORMAT} ${PROJECT_SOURCE_DIR}/tools/format --check)
+endif()

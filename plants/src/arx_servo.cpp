@@ -88,7 +88,7 @@ void ArxServo::step(SubsystemState& state, const double* references) const {
   auto& s = static_cast<ArxServoState&>(state);
   const double fed_back = model_.sensor.active() ? s.y[0] + model_.sensor.at(s.sample, 0) : s.y[0];
   const double u_now = model_.kp * (references[0] - fed_back);  // u(k)
-  shift_in(s.u, u_now);  // u(k) becomes the newest
+  shift_in(s.u, u_now);                                         // u(k) becomes the newest
   const ArxCoefficientChange* change = nullptr;
   for (const auto& c : model_.changes)  // a few at most: the last one reached applies
     if (s.sample >= c.at) change = &c;

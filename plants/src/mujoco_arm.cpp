@@ -67,8 +67,7 @@ MujocoArm::MujocoArm(const std::string& mjcf_path, ComputedTorqueServo servo, do
     require(m->actuator_trntype[j] == mjTRN_JOINT && m->actuator_trnid[2 * j] == j,
             "actuator " + std::to_string(j) + " must drive joint " + std::to_string(j));
     require(m->actuator_gaintype[j] == mjGAIN_FIXED && m->actuator_gainprm[j * mjNGAIN] == 1.0 &&
-                m->actuator_biastype[j] == mjBIAS_NONE && m->actuator_gear[6 * j] == 1.0 &&
-                !m->actuator_ctrllimited[j],
+                m->actuator_biastype[j] == mjBIAS_NONE && m->actuator_gear[6 * j] == 1.0 && !m->actuator_ctrllimited[j],
             "actuator " + std::to_string(j) + " must be a motor with gear 1 and no control limits");
     const char* name = mj_id2name(m, mjOBJ_JOINT, j);
     joint_names_[static_cast<std::size_t>(j)] = name != nullptr ? name : "q" + std::to_string(j + 1);

@@ -122,7 +122,11 @@ Eigen::Vector2d computed_torque(const ComputedTorqueServo& servo, const Eigen::V
 
 TwoLinkArmServo::TwoLinkArmServo(ArmModel plant, ComputedTorqueServo servo, double sample_time, int substeps,
                                  const Eigen::Vector2d& initial_q, SensorNoise sensor)
-    : plant_(plant), servo_(servo), sample_time_(sample_time), substeps_(substeps), initial_q_(initial_q),
+    : plant_(plant),
+      servo_(servo),
+      sample_time_(sample_time),
+      substeps_(substeps),
+      initial_q_(initial_q),
       sensor_(sensor) {
   validate(plant_);
   validate(servo_.model);

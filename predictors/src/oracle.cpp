@@ -43,7 +43,8 @@ bool OracleState::load(StateReader& in) { return visit_state(in, *this) && in.ok
 OraclePredictor::OraclePredictor(std::shared_ptr<const Subsystem> subsystem, int horizon)
     : subsystem_(std::move(subsystem)), horizon_(horizon) {
   if (!subsystem_) throw std::invalid_argument("invalid oracle predictor: it needs the subsystem it predicts");
-  if (horizon_ < 1 || horizon_ > 8) throw std::invalid_argument("invalid oracle predictor: horizon must be between 1 and 8");
+  if (horizon_ < 1 || horizon_ > 8)
+    throw std::invalid_argument("invalid oracle predictor: horizon must be between 1 and 8");
 }
 
 std::unique_ptr<PredictorState> OraclePredictor::make_state() const {

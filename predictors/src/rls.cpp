@@ -21,7 +21,8 @@ std::vector<OptionProblem> Rls::problems(int parameters, const RlsOptions& optio
 
 std::string describe_problems(const std::string& what, const std::vector<OptionProblem>& problems) {
   std::string text = what + ":";
-  for (std::size_t i = 0; i < problems.size(); ++i) text += (i ? "; " : " ") + problems[i].key + " " + problems[i].message;
+  for (std::size_t i = 0; i < problems.size(); ++i)
+    text += (i ? "; " : " ") + problems[i].key + " " + problems[i].message;
   return text;
 }
 

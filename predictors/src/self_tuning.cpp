@@ -93,7 +93,8 @@ const SelfTuningOptions& checked(int axes, const SelfTuningOptions& options) {
 std::vector<OptionProblem> SelfTuningPredictor::problems(int axes, const SelfTuningOptions& o) {
   std::vector<OptionProblem> out;
   auto range = [&](const char* key, int value, int low, int high) {
-    if (value < low || value > high) out.push_back({key, "must be between " + std::to_string(low) + " and " + std::to_string(high)});
+    if (value < low || value > high)
+      out.push_back({key, "must be between " + std::to_string(low) + " and " + std::to_string(high)});
   };
   if (axes < 1) out.push_back({"axes", "the subsystem must have at least one axis"});
   range("horizon", o.horizon, 1, 8);
@@ -103,24 +104,29 @@ std::vector<OptionProblem> SelfTuningPredictor::problems(int axes, const SelfTun
   if (o.delay >= 1 && o.horizon >= 1 && o.delay > o.horizon)
     out.push_back({"delay", std::to_string(o.delay) + " exceeds horizon " + std::to_string(o.horizon)});
   if (o.warmup < 0) out.push_back({"warmup", "must be 0 (the default) or more"});
-  if (!(o.trust_ratio > 0) || !std::isfinite(o.trust_ratio)) out.push_back({"trust_ratio", "must be greater than 0 and finite"});
+  if (!(o.trust_ratio > 0) || !std::isfinite(o.trust_ratio))
+    out.push_back({"trust_ratio", "must be greater than 0 and finite"});
   if (!(o.trust_window > 0 && o.trust_window < 1)) out.push_back({"trust_window", "must be in (0, 1)"});
-  if (!(o.outlier_gate >= 0) || !std::isfinite(o.outlier_gate)) out.push_back({"outlier_gate", "must be 0 (off) or greater, and finite"});
+  if (!(o.outlier_gate >= 0) || !std::isfinite(o.outlier_gate))
+    out.push_back({"outlier_gate", "must be 0 (off) or greater, and finite"});
   if (o.outlier_limit < 0) out.push_back({"outlier_limit", "must be 0 or more"});
   if (o.trust_samples < 0 || o.trust_samples > max_trust_samples)
     out.push_back({"trust_samples", "must be between 0 (the default) and " + std::to_string(max_trust_samples)});
-  if (!(o.trust_variance > 0) || !std::isfinite(o.trust_variance)) out.push_back({"trust_variance", "must be greater than 0 and finite"});
+  if (!(o.trust_variance > 0) || !std::isfinite(o.trust_variance))
+    out.push_back({"trust_variance", "must be greater than 0 and finite"});
   if (o.trust != TrustRule::window && o.trust != TrustRule::naive) out.push_back({"trust", "must be window or naive"});
   if (!out.empty()) return out;  // the size below assumes the ranges above
   const int n = parameters_of(std::max(axes, 1), o);
   if (n > max_rls_parameters)
     out.push_back({"output_order", "output_order + input_order (x axes with coupling) + offset must be at most " +
-                                       std::to_string(max_rls_parameters) + " parameters; these options need " + std::to_string(n)});
+                                       std::to_string(max_rls_parameters) + " parameters; these options need " +
+                                       std::to_string(n)});
   for (const auto& p : Rls::problems(std::min(n, max_rls_parameters), o.rls)) out.push_back(p);
   return out;
 }
 
-SelfTuningPredictor::SelfTuningPredictor(int axes, SelfTuningOptions options) : axes_(axes), options_(checked(axes, options)) {
+SelfTuningPredictor::SelfTuningPredictor(int axes, SelfTuningOptions options)
+    : axes_(axes), options_(checked(axes, options)) {
   // Default: the first sample at which the RLS has had as many updates as it has parameters.
   if (options_.warmup <= 0) options_.warmup = options_.output_order + options_.input_order + history_needed();
 }
@@ -163,7 +169,8 @@ RlsVector SelfTuningPredictor::regressor(const SelfTuningState& state, int axis_
   if (options_.coupling)
     for (int other = 0; other < axes_; ++other)
       if (other != axis_index)
-        for (int j = 0; j < options_.input_order; ++j) phi[at++] = term(state.axes[other].references, options_.delay - 1 + j, inc);
+        for (int j = 0; j < options_.input_order; ++j)
+          phi[at++] = term(state.axes[other].references, options_.delay - 1 + j, inc);
   if (options_.offset) phi[at] = 1.0;
   return phi;
 }
@@ -188,7 +195,8 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
     if (repeated && axis.stale > 0) {
       ++axis.stale;
       y = std::nan("");
-    } else if (std::isfinite(y) && options_.outlier_gate > 0 && axis.observed >= options_.warmup && axis.history >= needed) {
+    } else if (std::isfinite(y) && options_.outlier_gate > 0 && axis.observed >= options_.warmup &&
+               axis.history >= needed) {
       const double error = y - base - regressor(s, a).dot(axis.rls.theta());
       const double scale = std::max(std::sqrt(axis.model_error_ms), 1e-6 * (1 + std::fabs(y)));
       if (std::fabs(error) > options_.outlier_gate * scale && repeated && options_.stale_gate) {

@@ -87,7 +87,8 @@ std::vector<std::pair<std::string, HostFunction>> ControllerHandle::host_functio
   std::vector<std::pair<std::string, HostFunction>> bound;
   for (const auto& [name, callable] : functions) {
     PyObject* function = callable.ptr();
-    bound.emplace_back(name, [this, function](const double* args, int count) { return call_host(function, args, count); });
+    bound.emplace_back(name,
+                       [this, function](const double* args, int count) { return call_host(function, args, count); });
   }
   return bound;
 }
@@ -149,7 +150,8 @@ std::unique_ptr<ControllerHandle> make_controller(const RuleBaseHandle& rules, s
   ControllerOptions options;
   if (max_firings > 0) options.engine.max_firings_per_run = max_firings;
   for (const auto& [key, value] : functions) {
-    if (!PyCallable_Check(value.ptr())) throw py::type_error("Controller: functions['" + std::string(py::str(key)) + "'] is not callable");
+    if (!PyCallable_Check(value.ptr()))
+      throw py::type_error("Controller: functions['" + std::string(py::str(key)) + "'] is not callable");
     handle->functions.emplace_back(py::str(key), py::reinterpret_borrow<py::object>(value));
   }
   options.functions = handle->host_functions();
@@ -245,28 +247,33 @@ void bind_control(py::module_& m) {
       .def_property_readonly("axes", [](const ControllerHandle& h) { return h.controller->axes(); })
       .def_property_readonly("status", [](const ControllerHandle& h) { return std::string(to_string(h.status)); })
       .def_property_readonly("warnings", [](const ControllerHandle& h) { return h.warnings; })
-      .def_property_readonly("host_error", [](const ControllerHandle& h) { return h.host_error; },
-                             "The text of the last exception a host function raised ('' when none)")
+      .def_property_readonly(
+          "host_error", [](const ControllerHandle& h) { return h.host_error; },
+          "The text of the last exception a host function raised ('' when none)")
       .def_property_readonly("host_errors", [](const ControllerHandle& h) { return h.host_errors; })
-      .def_property_readonly("host_calls", [](const ControllerHandle& h) { return h.host_calls; },
-                             "Calls of the host functions by this controller's steps so far")
-      .def_property_readonly("steps", [](const ControllerHandle& h) { return h.steps; }, "step() calls so far")
-      .def_property_readonly("step_seconds", [](const ControllerHandle& h) { return h.step_seconds; },
-                             "Time spent in the C++ Controller::step over all step() calls (steady clock)")
+      .def_property_readonly(
+          "host_calls", [](const ControllerHandle& h) { return h.host_calls; },
+          "Calls of the host functions by this controller's steps so far")
+      .def_property_readonly(
+          "steps", [](const ControllerHandle& h) { return h.steps; }, "step() calls so far")
+      .def_property_readonly(
+          "step_seconds", [](const ControllerHandle& h) { return h.step_seconds; },
+          "Time spent in the C++ Controller::step over all step() calls (steady clock)")
       .def_property_readonly("last_firings", [](const ControllerHandle& h) { return h.controller->last_firings(); })
-      .def_property_readonly("firings",
-                             [](const ControllerHandle& h) {
-                               std::vector<std::string> names;
-                               const Engine& engine = h.controller->engine();
-                               for (const Firing& f : engine.trace().firings())
-                                 names.push_back(engine.rules().rules[f.rule].name);
-                               return names;
-                             },
-                             "The rules fired in the last step, in order (with trace=True or a listener)")
+      .def_property_readonly(
+          "firings",
+          [](const ControllerHandle& h) {
+            std::vector<std::string> names;
+            const Engine& engine = h.controller->engine();
+            for (const Firing& f : engine.trace().firings()) names.push_back(engine.rules().rules[f.rule].name);
+            return names;
+          },
+          "The rules fired in the last step, in order (with trace=True or a listener)")
       .def(
           "report",
           [](const ControllerHandle& h, int axis) {
-            if (axis < 0 || axis >= h.controller->axes()) throw py::index_error("report: no axis " + std::to_string(axis));
+            if (axis < 0 || axis >= h.controller->axes())
+              throw py::index_error("report: no axis " + std::to_string(axis));
             return report_dict(h.controller->report(axis));
           },
           py::arg("axis") = 0, "What the last step did on one axis: reference, augment, iterations, fault, ...")
@@ -315,22 +322,26 @@ void bind_control(py::module_& m) {
            "Listeners are not copied, the counters start at 0; an oracle's copy reads the same plant state until "
            "track() gives it its own")
       .def("__copy__", &clone_controller)
-      .def("__deepcopy__", [](const ControllerHandle& h, py::object) { return clone_controller(h); }, py::arg("memo"))
+      .def(
+          "__deepcopy__", [](const ControllerHandle& h, py::object) { return clone_controller(h); }, py::arg("memo"))
       .def("save_state", &save_controller_state,
            "All that the controller's steps change, as bytes (engine, predictor, reports, the last step's outcome); "
            "not the plant state an oracle tracks, the host functions or the listeners")
       .def("load_state", &load_controller_state, py::arg("state"),
            "Reads save_state()'s bytes of a controller made the same way (rule base, predictor, axes); kbc.LoadError "
            "naming what does not fit, and the controller unchanged, otherwise")
-      .def("remove_listener", [](ControllerHandle& h, py::object callable) {
-        for (auto it = h.listeners.begin(); it != h.listeners.end(); ++it)
-          if ((*it)->callable.is(callable) || (*it)->callable.equal(callable)) {
-            h.events->remove(**it);
-            h.listeners.erase(it);
-            return;
-          }
-        throw py::value_error("remove_listener: not a listener of this controller");
-      }, py::arg("listener"));
+      .def(
+          "remove_listener",
+          [](ControllerHandle& h, py::object callable) {
+            for (auto it = h.listeners.begin(); it != h.listeners.end(); ++it)
+              if ((*it)->callable.is(callable) || (*it)->callable.equal(callable)) {
+                h.events->remove(**it);
+                h.listeners.erase(it);
+                return;
+              }
+            throw py::value_error("remove_listener: not a listener of this controller");
+          },
+          py::arg("listener"));
 }
 
 }  // namespace kbc::python

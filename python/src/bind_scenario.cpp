@@ -132,7 +132,9 @@ RunOutcome run(const std::string& path, const Texts& sets, long steps, const std
     if (scenario) {
       RunOptions options;
       if (resumed)
-        options.resume = [&](RunSnapshot& snapshot, Diagnostics& d) { return restore_checkpoint(*resumed, snapshot, d); };
+        options.resume = [&](RunSnapshot& snapshot, Diagnostics& d) {
+          return restore_checkpoint(*resumed, snapshot, d);
+        };
       if (!checkpoints.path.empty())
         options.checkpoint = [&](const RunSnapshot& snapshot) {
           if (snapshot.cursor.next % checkpoints.every != 0) return true;
@@ -169,7 +171,8 @@ RunOutcome run(const std::string& path, const Texts& sets, long steps, const std
           options.after_step = [&](long k, Controller& c) {
             if (k != explain_step) return;
             std::ostringstream out;
-            ExplainRequest request{k, explain_axis, why_not.empty() ? std::nullopt : std::optional<std::string>(why_not)};
+            ExplainRequest request{k, explain_axis,
+                                   why_not.empty() ? std::nullopt : std::optional<std::string>(why_not)};
             explain_sample(out, c, request, s.subsystem->axis_name(explain_axis), s.trajectory->value(explain_axis, k),
                            s.trajectory->value(explain_axis, k + s.predictor.horizon), c.last_output(explain_axis));
             outcome.explanation = out.str();
@@ -211,7 +214,8 @@ py::dict trace_dict(const std::vector<Column>& columns) {
 
 // The grid as the sweep runs it, its names resolved against the scenario's rule base and every value
 // checked on its own (as kbc sweep does before it runs anything).
-std::vector<GridAxis> prepare_grid(const std::string& path, const std::vector<std::pair<std::string, std::vector<std::string>>>& axes,
+std::vector<GridAxis> prepare_grid(const std::string& path,
+                                   const std::vector<std::pair<std::string, std::vector<std::string>>>& axes,
                                    const Texts& sets, long steps) {
   std::vector<GridAxis> grid;
   for (const auto& [name, values] : axes) {
@@ -230,7 +234,8 @@ std::vector<GridAxis> prepare_grid(const std::string& path, const std::vector<st
       resolve_grid_paths(grid, *base->rules);
       std::set<std::string> paths;
       for (const auto& axis : grid)
-        if (!paths.insert(axis.path).second) diagnostics.error({"grid", 0, 0}, axis.name + " sets " + axis.path + " twice");
+        if (!paths.insert(axis.path).second)
+          diagnostics.error({"grid", 0, 0}, axis.name + " sets " + axis.path + " twice");
       for (const auto& axis : grid)
         for (const auto& value : axis.values) {
           std::vector<Override> one = overrides;
@@ -240,7 +245,8 @@ std::vector<GridAxis> prepare_grid(const std::string& path, const std::vector<st
         }
     }
   }
-  if (diagnostics.has_errors()) raise_load_error(diagnostics, path + ": error: the sweep's scenario could not be loaded");
+  if (diagnostics.has_errors())
+    raise_load_error(diagnostics, path + ": error: the sweep's scenario could not be loaded");
   return grid;
 }
 
@@ -286,8 +292,9 @@ void bind_scenario(py::module_& m) {
   // The whole grid on `jobs` threads (kbc sweep's table as JSON), or, with single-valued axes, one point.
   m.def(
       "_sweep_json",
-      [](const std::string& path, const std::vector<std::tuple<std::string, std::string, std::vector<std::string>>>& axes,
-         const Texts& sets, long steps, unsigned jobs) {
+      [](const std::string& path,
+         const std::vector<std::tuple<std::string, std::string, std::vector<std::string>>>& axes, const Texts& sets,
+         long steps, unsigned jobs) {
         std::vector<GridAxis> grid;
         for (const auto& [name, resolved, values] : axes) grid.push_back({name, resolved, values});
         return run_points(path, grid, sets, steps, jobs);
@@ -307,7 +314,8 @@ void bind_scenario(py::module_& m) {
       [](ControllerHandle& h, const std::string& path) {
         Diagnostics diagnostics;
         std::vector<ParameterValue> current = h.initial;
-        for (std::size_t i = 0; i < current.size(); ++i) current[i].value = h.controller->engine().parameter(static_cast<int>(i));
+        for (std::size_t i = 0; i < current.size(); ++i)
+          current[i].value = h.controller->engine().parameter(static_cast<int>(i));
         auto knowledge = load_learned(path, *h.rules, current, h.controller->axes(), diagnostics);
         if (!knowledge) raise_load_error(diagnostics, path + ": error: not a learned file for this rule base");
         apply_learned(*knowledge, *h.controller);

@@ -31,7 +31,8 @@ struct ControllerHandle {
 
   std::shared_ptr<const RuleBase> rules;
   std::shared_ptr<const Predictor> predictor;
-  std::vector<std::pair<std::string, py::object>> functions;  // the host functions by name, alive as long as the controller
+  std::vector<std::pair<std::string, py::object>>
+      functions;                        // the host functions by name, alive as long as the controller
   std::vector<ParameterValue> initial;  // the parameters it started with (what save_learned compares to)
   std::unique_ptr<Controller> controller;
   std::vector<std::unique_ptr<PythonListener>> listeners;

@@ -84,8 +84,9 @@ TEST_CASE("the control step allocates nothing after warm-up and decides as the h
 TEST_CASE("the issue's sine: amplitude 10, period 100, oracle: about 10 iterations and 17 firings per step",
           "[counts]") {
   kbc::Diagnostics d;
-  auto s = kbc::sim::load_scenario(source("scenarios/paper_linear_sine.yaml"),
-                              {{"predictor.type", "oracle"}, {"trajectory.amplitude", "10"}, {"trajectory.period", "100"}}, d);
+  auto s = kbc::sim::load_scenario(
+      source("scenarios/paper_linear_sine.yaml"),
+      {{"predictor.type", "oracle"}, {"trajectory.amplitude", "10"}, {"trajectory.period", "100"}}, d);
   REQUIRE(s);
   const auto r = bench(*s, 2000);
   check_paper_counts(r);

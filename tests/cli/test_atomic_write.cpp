@@ -100,7 +100,7 @@ TEST_CASE("an output is created or replaced whole, a link in its place is replac
   fs::remove(link);
   fs::create_symlink("/dev/zero", link);
   CHECK_FALSE(kbc::sim::is_written_file(link, through.file));  // a link is never the written file
-  CHECK(entries(dir) == 3);  // summary.json, victim, trace.csv: no temporaries
+  CHECK(entries(dir) == 3);                                    // summary.json, victim, trace.csv: no temporaries
 }
 
 TEST_CASE("an output whose directory is missing cannot be created, 73, and nothing is left", "[atomic_write]") {
@@ -108,7 +108,8 @@ TEST_CASE("an output whose directory is missing cannot be created, 73, and nothi
   const kbc::sim::WriteStatus status = kbc::sim::write_file_atomically(dir + "/no/such/file.yaml", "x");
   CHECK(status.code == 73);
   const std::string path = dir + "/no/such/file.yaml";
-  CHECK(status.message.rfind(path + ": error: cannot create its temporary " + dir + "/no/such/.file.yaml.kbc-", 0) == 0);
+  CHECK(status.message.rfind(path + ": error: cannot create its temporary " + dir + "/no/such/.file.yaml.kbc-", 0) ==
+        0);
   CHECK(status.message.find(std::strerror(ENOENT)) != std::string::npos);
   CHECK(entries(dir) == 0);
 }

@@ -1,15 +1,15 @@
 // Text from a scenario or a plant (names) reaches the gnuplot script of `kbc run --out` only as an inert
 // single-quoted literal: it can neither end the line nor leave the literal. (tests/cli/plot_injection.sh
 // runs the same payloads through kbc and the real gnuplot.)
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <optional>
 #include <sstream>
 
-#include "plots.hpp"
 #include "kbc/sim/report.hpp"
 #include "kbc/sim/scenario.hpp"
+#include "plots.hpp"
 
 namespace {
 
@@ -233,7 +233,7 @@ TEST_CASE("plot.csv of a long run has at most max_plot_rows rows per axis and ke
   CHECK(data_rows(csv) <= kbc::max_plot_rows);
   CHECK(data_rows(csv) >= kbc::max_plot_rows / 2);
   // The one sample whose error is 5, whose augment is -7 and whose search took 60 iterations is in it.
-  CHECK(csv.find(",60,-7,5,") == std::string::npos);  // minimum row and maximum row, not one row with all
+  CHECK(csv.find(",60,-7,5,") == std::string::npos);   // minimum row and maximum row, not one row with all
   CHECK(csv.find(",60,0.1,5,") != std::string::npos);  // the maximum of its bucket: iterations, augment, error
   CHECK(csv.find(",3,-7,") != std::string::npos);      // the minimum of its bucket: the augment's -7
   // A short run, or a window of one: every sample, exactly.

@@ -27,7 +27,8 @@ TEST_CASE("kbc run --watch: a valid edit takes effect at the next sample, an inv
   const std::string rules_path = dir + "/rules/paper.yaml";
   const std::string original = read(std::string(KBC_SOURCE_DIR) + "/rules/paper.yaml");
   std::ofstream(rules_path) << original;
-  std::ofstream(dir + "/scenarios/sine.yaml") << read(std::string(KBC_SOURCE_DIR) + "/scenarios/paper_linear_sine.yaml");
+  std::ofstream(dir + "/scenarios/sine.yaml")
+      << read(std::string(KBC_SOURCE_DIR) + "/scenarios/paper_linear_sine.yaml");
 
   kbc::Diagnostics d;
   auto scenario = kbc::sim::load_scenario(dir + "/scenarios/sine.yaml", {{"steps", "300"}}, d);
@@ -44,7 +45,8 @@ TEST_CASE("kbc run --watch: a valid edit takes effect at the next sample, an inv
       std::ofstream(rules_path) << edited;
       experience_before_reload = c.engine().slot(c.learned_facts()[0], 2);
     }
-    if (k == 200) std::ofstream(rules_path) << original.substr(0, original.size() / 2) << "\n  - [unclosed\n";  // invalid
+    if (k == 200)
+      std::ofstream(rules_path) << original.substr(0, original.size() / 2) << "\n  - [unclosed\n";  // invalid
     watcher.poll(c, k, messages);
     if (k == 101) experience_after_reload = c.engine().slot(c.learned_facts()[0], 2);
     stepped.push_back(k);
@@ -81,7 +83,8 @@ TEST_CASE("a reload whose bindings do not fit is refused and leaves the running 
   REQUIRE(scenario);
   auto broken = kbc::RuleBase::load_string(
       "templates: {node: {x: 0}}\ncontroller: {sample: node, answer: node}\nrules:\n"
-      "  - {name: r, match: {n: node}, then: [set: {n.x: 1}]}\n", "broken.yaml", d);
+      "  - {name: r, match: {n: node}, then: [set: {n.x: 1}]}\n",
+      "broken.yaml", d);
   REQUIRE(broken);
   kbc::sim::RunOptions options;
   bool refused = false;

@@ -2,8 +2,8 @@
 // sequence of reloads (rules removed, added, renamed), each count under the name it was earned by,
 // and they add up to the firings; the watcher loads only a complete, settled file and says when the
 // file is gone.
-#include <catch2/catch.hpp>
 #include <unistd.h>
+#include <catch2/catch.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -69,7 +69,10 @@ TEST_CASE("rule counts stay per rule name across reloads that remove, add and re
   const std::string added = removed + done_rule;
   const std::string renamed_too = renamed(added, "converged", "converged_within_eps");
   const std::map<long, std::shared_ptr<const kbc::RuleBase>> reloads = {
-      {60, rules_from(removed)}, {120, rules_from(added)}, {180, rules_from(renamed_too)}, {240, rules_from(removed)}};  // it ends on fewer rules than it started
+      {60, rules_from(removed)},
+      {120, rules_from(added)},
+      {180, rules_from(renamed_too)},
+      {240, rules_from(removed)}};  // it ends on fewer rules than it started
 
   // What fired, read independently from each sample's trace, under the name and counter of the rule
   // base that ran it: the agenda's firings, and the goal rules that backward chaining fired (the
@@ -119,8 +122,9 @@ TEST_CASE("rule counts stay per rule name across reloads that remove, add and re
   CHECK(report->rules_fired.at("converged_within_eps") > 0);
   CHECK(report->rules_fired.at("note_search_done") == 120);
   CHECK(report->counters.at("searches_done") == 120);
-  const std::uint64_t by_rule = std::accumulate(report->rules_fired.begin(), report->rules_fired.end(), std::uint64_t{0},
-                                                [](std::uint64_t sum, const auto& entry) { return sum + entry.second; });
+  const std::uint64_t by_rule =
+      std::accumulate(report->rules_fired.begin(), report->rules_fired.end(), std::uint64_t{0},
+                      [](std::uint64_t sum, const auto& entry) { return sum + entry.second; });
   const std::uint64_t firings = std::accumulate(report->firings.begin(), report->firings.end(), std::uint64_t{0});
   CHECK(proved > 0);
   CHECK(by_rule == firings + proved);
@@ -169,14 +173,14 @@ TEST_CASE("the watcher loads a rule file only once it is complete and unchanged 
     REQUIRE(kbc::RuleBase::load_string(prefix, "prefix.yaml", d));
   }
   w.write(prefix);
-  CHECK_FALSE(w.poll_at(0.0, 10));  // a change seen: recorded, not loaded
-  CHECK_FALSE(w.poll_at(0.05, 11)); // unchanged, but not yet for the settle time
-  w.write(edited);                  // the rest arrives
-  CHECK_FALSE(w.poll_at(0.2, 12));  // changed again: waits once more
+  CHECK_FALSE(w.poll_at(0.0, 10));   // a change seen: recorded, not loaded
+  CHECK_FALSE(w.poll_at(0.05, 11));  // unchanged, but not yet for the settle time
+  w.write(edited);                   // the rest arrives
+  CHECK_FALSE(w.poll_at(0.2, 12));   // changed again: waits once more
   CHECK_FALSE(w.poll_at(0.25, 13));
   CHECK(w.watcher->accepted() == 0);
-  CHECK(w.running("timeout"));      // the prefix never ran
-  CHECK(w.poll_at(0.35, 14));       // complete and settled
+  CHECK(w.running("timeout"));  // the prefix never ran
+  CHECK(w.poll_at(0.35, 14));   // complete and settled
   CHECK(w.watcher->accepted() == 1);
   CHECK(w.running("note_search_done"));
   CHECK(w.running("timeout"));
@@ -201,13 +205,15 @@ TEST_CASE("the watcher loads a rule file only once it is complete and unchanged 
   CHECK(w.watcher->rejected() == 0);
 }
 
-TEST_CASE("the watcher reports a deleted rule file once, keeps the old rules, and loads the file when it is back", "[reload]") {
+TEST_CASE("the watcher reports a deleted rule file once, keeps the old rules, and loads the file when it is back",
+          "[reload]") {
   WatchedCopy w;
   std::filesystem::remove(w.path);
   CHECK_FALSE(w.poll_at(0.0, 5));
   CHECK_FALSE(w.poll_at(1.0, 6));
   const std::string said = w.messages.str();
-  CHECK_THAT(said, Catch::Contains(w.path + ": deleted or unreadable before sample 5; the previous rule base keeps running"));
+  CHECK_THAT(said,
+             Catch::Contains(w.path + ": deleted or unreadable before sample 5; the previous rule base keeps running"));
   CHECK(said.find("deleted") == said.rfind("deleted"));  // once
   CHECK(w.running("timeout"));
   CHECK(w.controller->engine().rules().rules.size() == w.scenario->rules->rules.size());

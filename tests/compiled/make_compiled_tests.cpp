@@ -1,6 +1,7 @@
 // Writes the compiled code that tests/sim/test_compiled.cpp holds to the interpreter, into OUT_DIR:
 //   expressions.cpp   4000 random expressions and the fixed ones (random_expressions.hpp) compiled, with their texts;
-//   random_rules.cpp  the random rule bases of seeds 1..random_seeds + shared_seeds and the fixed ones (random_rule_base.hpp).
+//   random_rules.cpp  the random rule bases of seeds 1..random_seeds + shared_seeds and the fixed ones
+//   (random_rule_base.hpp).
 // The test draws the same expressions and rule bases from the same seeds and finds these by fingerprint.
 #include <fstream>
 #include <iostream>

@@ -21,8 +21,7 @@ using kbc_test::Rng;
 
 struct Pair {
   engine_test::Bench agenda, direct;
-  Pair(const std::string& text, int cap)
-      : agenda(text, options(false, cap)), direct(text, options(true, cap)) {
+  Pair(const std::string& text, int cap) : agenda(text, options(false, cap)), direct(text, options(true, cap)) {
     agenda.engine.set_tracing(true);
     direct.engine.set_tracing(true);
   }
@@ -33,7 +32,6 @@ struct Pair {
     return o;
   }
 };
-
 
 }  // namespace
 
@@ -121,8 +119,10 @@ TEST_CASE("a direct group fires what the agenda fires, in the same order, on ran
 TEST_CASE("a direct group's changes reach a later group's join", "[engine][direct]") {
   engine_test::Bench bench(
       "kbc: 1\nname: g\ntemplates:\n  t: {a: 0}\ngroups: [one, two]\nrules:\n"
-      "  - name: single\n    group: one\n    match: {x: t}\n    if: [x.a < 3]\n    then:\n      - set: {x.a: \"x.a + 1\"}\n"
-      "  - name: join\n    group: two\n    match: {x: t, y: t}\n    if: [x.a < y.a]\n    then:\n      - set: {x.a: y.a}\n");
+      "  - name: single\n    group: one\n    match: {x: t}\n    if: [x.a < 3]\n    then:\n      - set: {x.a: \"x.a + "
+      "1\"}\n"
+      "  - name: join\n    group: two\n    match: {x: t, y: t}\n    if: [x.a < y.a]\n    then:\n      - set: {x.a: "
+      "y.a}\n");
   bench.engine.set_tracing(true);
   const kbc::FactId f = bench.add("t", {{"a", 0}});
   bench.add("t", {{"a", 5}});
@@ -183,7 +183,8 @@ rules:
 
 // A host function that writes another fact, retracts one or asserts one while a direct group fires:
 // the group re-matches everything then, as the agenda does after every firing.
-TEST_CASE("a host function that changes other facts during a direct group's firing is matched as the agenda would", "[engine][direct]") {
+TEST_CASE("a host function that changes other facts during a direct group's firing is matched as the agenda would",
+          "[engine][direct]") {
   const std::string text = R"yaml(
 kbc: 1
 name: meddling_host
@@ -236,7 +237,8 @@ rules:
   }
 }
 
-TEST_CASE("activations kept for the next direct group meet a parameter change as the agenda's would", "[engine][direct]") {
+TEST_CASE("activations kept for the next direct group meet a parameter change as the agenda's would",
+          "[engine][direct]") {
   // `mark` makes `later` hold on the fact while the first group runs, so the engine keeps that
   // activation for the second group (a one-word direct group); `shut` then changes P, under which
   // `later` no longer holds, and halts before the second group: the agenda must not keep it.
@@ -324,8 +326,9 @@ ProofMidFiring prove_mid_firing(const std::string& text, Setup setup, int runs) 
 // Found by a review: a host function that proves a goal settles in the middle of a direct group's firing.
 TEST_CASE("a host function that proves a goal during a direct group's firing leaves what the agenda would",
           "[engine][direct]") {
-  const std::string head = "kbc: 1\nname: proof\ntemplates:\n  t: {x: 0, y: 0}\nfunctions:\n  pr: {args: 1}\n"
-                           "goals:\n  ok: {args: [t]}\ngroups: [d]\nrules:\n";
+  const std::string head =
+      "kbc: 1\nname: proof\ntemplates:\n  t: {x: 0, y: 0}\nfunctions:\n  pr: {args: 1}\n"
+      "goals:\n  ok: {args: [t]}\ngroups: [d]\nrules:\n";
   const std::string quiet_goal = "  - name: yes\n    concludes: ok\n    match: {n: t}\n    then: [call: pr(-1)]\n";
   const auto one_fact = [](engine_test::Bench& b) { return b.add("t"); };
   SECTION("the fact's activations, which the group took from those kept for it, are the agenda's after the proof") {
@@ -341,7 +344,8 @@ TEST_CASE("a host function that proves a goal during a direct group's firing lea
     match: {f: t}
     if: [f.x < 1]
     then: [call: pr(-1)]
-)yaml", one_fact, 2);
+)yaml",
+                                      one_fact, 2);
     CHECK(out.firings[1] == out.firings[0]);
     CHECK(out.agenda[1] == out.agenda[0]);
   }
@@ -358,12 +362,14 @@ TEST_CASE("a host function that proves a goal during a direct group's firing lea
     match: {f: t}
     if: [f.x >= 2]
     then: [call: pr(-1)]
-)yaml", one_fact, 2);
+)yaml",
+                                      one_fact, 2);
     CHECK(out.firings[1] == out.firings[0]);
     CHECK(out.agenda[1] == out.agenda[0]);
   }
   SECTION("a goal rule that writes another fact of the group is matched before that fact fires") {
-    const auto out = prove_mid_firing(head + R"yaml(
+    const auto out = prove_mid_firing(
+        head + R"yaml(
   - name: yes
     concludes: ok
     match: {n: t}
@@ -373,7 +379,13 @@ TEST_CASE("a host function that proves a goal during a direct group's firing lea
     match: {f: t}
     if: [f.x < 1]
     then: [set: {f.y: 1}, call: pr(f.y)]
-)yaml", [](engine_test::Bench& b) { const kbc::FactId h = b.add("t"); b.add("t"); return h; }, 1);
+)yaml",
+        [](engine_test::Bench& b) {
+          const kbc::FactId h = b.add("t");
+          b.add("t");
+          return h;
+        },
+        1);
     CHECK(out.firings[1] == out.firings[0]);
   }
 }

@@ -185,7 +185,8 @@ rules:
     match: {n: item}
     then:
       - set: {n.x: n.x + 1}
-)yaml", options);
+)yaml",
+              options);
   const auto item = bench.add("item");
   auto result = bench.engine.run();
   CHECK(result.status == kbc::RunStatus::firing_cap);
@@ -215,7 +216,8 @@ rules:
     if: n.x < 5
     then:
       - set: {n.x: n.x + 1}
-)yaml", options);
+)yaml",
+              options);
   const auto item = bench.add("item");
   const auto result = bench.engine.run();
   CHECK(bench.get(item, "x") == 5);
@@ -245,7 +247,8 @@ rules:
     match: {n: item}
     then:
       - call: note(2)
-)yaml", options);
+)yaml",
+              options);
   bench.add("item", {{"id", 1}});
   bench.add("item", {{"id", 2}});
   CHECK(bench.run_notes() == Notes{{1}, {1}, {2}});

@@ -96,9 +96,8 @@ struct Search {
 
   Search() {
     // X̂ = 0.5 + 0.8 c on axis 0, -1 + 1.5 c on axis 1: every target in reach has a root in (a0, b0).
-    bench.engine.bind_function("predict", [](const double* args, int) {
-      return args[0] == 0 ? 0.5 + 0.8 * args[1] : -1.0 + 1.5 * args[1];
-    });
+    bench.engine.bind_function(
+        "predict", [](const double* args, int) { return args[0] == 0 ? 0.5 + 0.8 * args[1] : -1.0 + 1.5 * args[1]; });
     for (int axis = 0; axis < 2; ++axis) {
       samples[axis] = bench.add("sample", {{"axis", axis}});
       nodes[axis] = bench.add("node", {{"axis", axis}});

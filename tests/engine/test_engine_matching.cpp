@@ -64,7 +64,8 @@ TEST_CASE("a host function bound as a plain function (HostCall) is called as a H
   Bench bench(single_pattern);
   std::vector<double> seen;
   auto record = [](void* context, const double* args, int count) {
-    static_cast<std::vector<double>*>(context)->insert(static_cast<std::vector<double>*>(context)->end(), args, args + count);
+    static_cast<std::vector<double>*>(context)->insert(static_cast<std::vector<double>*>(context)->end(), args,
+                                                       args + count);
     return 0.0;
   };
   std::string why;

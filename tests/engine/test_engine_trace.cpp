@@ -33,14 +33,14 @@ rules:
 // Slot `slot` of the `position`-th fact of `firing`, before (after = false) or after its actions.
 double traced_value(const Bench& bench, const kbc::Firing& firing, int position, int slot, bool after) {
   std::size_t at = firing.values;
-  for (int i = 0; i < position; ++i) at += 2 * static_cast<std::size_t>(bench.engine.memory().slot_count(firing.facts[i]));
+  for (int i = 0; i < position; ++i)
+    at += 2 * static_cast<std::size_t>(bench.engine.memory().slot_count(firing.facts[i]));
   const int n = bench.engine.memory().slot_count(firing.facts[position]);
   return bench.engine.trace().values().at(at + (after ? n : 0) + slot);
 }
 }  // namespace
 
-TEST_CASE("with tracing on, each firing is recorded in order with the rule and the matched facts",
-          "[engine][trace]") {
+TEST_CASE("with tracing on, each firing is recorded in order with the rule and the matched facts", "[engine][trace]") {
   Bench bench(traced);
   bench.engine.set_tracing(true);
   const auto sample = bench.add("sample", {{"target", 3}});
@@ -130,7 +130,8 @@ rules:
     match: {n: item}
     then:
       - set: {n.id: n.id}
-)yaml", options);
+)yaml",
+              options);
   bench.engine.set_tracing(true);
   for (int i = 0; i < 5; ++i) bench.add("item", {{"id", i}});
   CHECK(bench.engine.run().firings == 5);

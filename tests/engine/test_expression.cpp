@@ -45,7 +45,7 @@ class TestNames final : public kbc::NameResolver {
 
 struct Evaluator {
   TestNames names;
-  double slots[2] = {0.0, 0.0};  // n.x, n.y
+  double slots[2] = {0.0, 0.0};        // n.x, n.y
   double parameters[2] = {2.0, 10.0};  // gain, limit
   int calls = 0;
   kbc::HostFunction host[2] = {
@@ -93,7 +93,8 @@ std::string nested(const std::string& open, const std::string& inner, const std:
 
 }  // namespace
 
-TEST_CASE("a square is x * x, correctly rounded, whether written x ^ 2, pow(x, 2) or with a parameter 2", "[expression]") {
+TEST_CASE("a square is x * x, correctly rounded, whether written x ^ 2, pow(x, 2) or with a parameter 2",
+          "[expression]") {
   // For this x glibc's pow(x, 2) is one unit in the last place off x * x (as for about 1 argument in
   // 1200, uniform on (-100, 100)): the rules' learned mean squares would differ from C++'s
   // std::pow(x, 2), which compilers turn into x * x.
@@ -173,10 +174,10 @@ TEST_CASE("and, or and not are the same operators as &&, || and !, with && bindi
   CHECK(eval("!0") == 1);
   CHECK(eval("not 3") == 0);
   CHECK(eval("!3") == 0);
-  CHECK(eval("1 || 0 && 0") == 1);    // 1 || (0 && 0); (1 || 0) && 0 would be 0
+  CHECK(eval("1 || 0 && 0") == 1);  // 1 || (0 && 0); (1 || 0) && 0 would be 0
   CHECK(eval("1 or 0 and 0") == 1);
-  CHECK(eval("!1 == 0") == 1);        // (!1) == 0
-  CHECK(eval("not 1 < 2") == 1);      // (not 1) < 2; not (1 < 2) would be 0
+  CHECK(eval("!1 == 0") == 1);    // (!1) == 0
+  CHECK(eval("not 1 < 2") == 1);  // (not 1) < 2; not (1 < 2) would be 0
 }
 
 TEST_CASE("the right side of && and || is not evaluated when the left side decides", "[expression]") {

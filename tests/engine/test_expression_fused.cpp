@@ -6,9 +6,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <iterator>
 #include <limits>
 #include <optional>
-#include <iterator>
 #include <random>
 #include <sstream>
 #include <string>
@@ -20,9 +20,9 @@
 namespace {
 
 using kbc_test::Generator;
-using kbc_test::Names;
 using kbc_test::input_sets;
 using kbc_test::Inputs;
+using kbc_test::Names;
 using kbc_test::same_bits;
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
@@ -105,32 +105,100 @@ TEST_CASE("the fused program gives the reference machine's result for every inst
   }
   for (const std::string text : {
            // the paper's action values (rules/paper.yaml), with a.x, b.y... for its slots
-           "a.y - (a.y - a.z) * p", "a.x + (a.y - a.x) * p", "b.z + (b.x == -1 ? 1 : 0)", "h2(a.x, a.z) - b.y",
+           "a.y - (a.y - a.z) * p",
+           "a.x + (a.y - a.x) * p",
+           "b.z + (b.x == -1 ? 1 : 0)",
+           "h2(a.x, a.z) - b.y",
            "clamp(b.x + (b.y < b.z ? a.z : 0), p + q, r - q)",
            "b.x >= 2 ? b.y + ((a.z - b.z) ^ 2 - b.y) * max(p, 1 / (b.x - 1)) : 0",
            // unary operators and truth
-           "-a.x", "!a.x", "not b.y", "- -a.z", "!!p", "-(a.x * b.y)", "+a.x",
+           "-a.x",
+           "!a.x",
+           "not b.y",
+           "- -a.z",
+           "!!p",
+           "-(a.x * b.y)",
+           "+a.x",
            // builtins: every one, min and max with 2 to 8 arguments
-           "abs(a.x)", "sign(a.y)", "sign(b.z)", "sqrt(b.x)", "exp(a.z)", "log(b.x)", "floor(a.x)", "ceil(a.y)",
-           "clamp(a.x, a.y, a.z)", "clamp(p, -1, 1)", "pow(a.x, b.y)", "pow(2, p)", "min(a.x, a.y)", "max(a.x, a.y)",
-           "min(p, q, r)", "max(a.x, b.y, 3, p)", "min(a.x, a.y, a.z, b.x, b.y, b.z, p, q)",
-           "max(a.x, a.y, a.z, b.x, b.y, b.z, p, q)", "min(1 + a.x, 2)", "max(a.x, -0)", "min(-0, 0)", "max(0, -0)",
+           "abs(a.x)",
+           "sign(a.y)",
+           "sign(b.z)",
+           "sqrt(b.x)",
+           "exp(a.z)",
+           "log(b.x)",
+           "floor(a.x)",
+           "ceil(a.y)",
+           "clamp(a.x, a.y, a.z)",
+           "clamp(p, -1, 1)",
+           "pow(a.x, b.y)",
+           "pow(2, p)",
+           "min(a.x, a.y)",
+           "max(a.x, a.y)",
+           "min(p, q, r)",
+           "max(a.x, b.y, 3, p)",
+           "min(a.x, a.y, a.z, b.x, b.y, b.z, p, q)",
+           "max(a.x, a.y, a.z, b.x, b.y, b.z, p, q)",
+           "min(1 + a.x, 2)",
+           "max(a.x, -0)",
+           "min(-0, 0)",
+           "max(0, -0)",
            // host functions: no arguments on an empty stack and above values, and as arguments
-           "h0()", "h0() + 1", "1 + h0()", "a.x - h0()", "h1(h0())", "h3(a.x, h0(), b.z)", "h2(h1(a.x), h1(b.y))",
-           "a.x ? h1(1) : h1(2)", "h0() ? h0() : h1(h0())", "max(h0(), h1(p), 2)", "p - h2(a.x, q) * r",
+           "h0()",
+           "h0() + 1",
+           "1 + h0()",
+           "a.x - h0()",
+           "h1(h0())",
+           "h3(a.x, h0(), b.z)",
+           "h2(h1(a.x), h1(b.y))",
+           "a.x ? h1(1) : h1(2)",
+           "h0() ? h0() : h1(h0())",
+           "max(h0(), h1(p), 2)",
+           "p - h2(a.x, q) * r",
            // ternaries, nested either way, at the bottom of the stack and above values
-           "a.x ? a.y : a.z", "1 + (a.x ? 2 : 3)", "(a.x ? 2 : 3) + 1", "a.x ? b.x ? 1 : 2 : b.y ? 3 : 4",
-           "a.x ? 1 : b.x ? 2 : b.y ? 3 : 4", "(a.x < p ? a.y : b.y) * (b.z >= q ? 1 : -1)",
-           "p - (a.x ? q : r)", "min(a.x ? 1 : 2, b.x ? 3 : 4)",
+           "a.x ? a.y : a.z",
+           "1 + (a.x ? 2 : 3)",
+           "(a.x ? 2 : 3) + 1",
+           "a.x ? b.x ? 1 : 2 : b.y ? 3 : 4",
+           "a.x ? 1 : b.x ? 2 : b.y ? 3 : 4",
+           "(a.x < p ? a.y : b.y) * (b.z >= q ? 1 : -1)",
+           "p - (a.x ? q : r)",
+           "min(a.x ? 1 : 2, b.x ? 3 : 4)",
            // && and || short-circuit to 0 and 1, at the bottom of the stack and above values
-           "a.x && h1(a.y)", "a.x || h1(a.y)", "b.y && h1(1) || h1(2)", "1 + (a.x && b.y)", "2 * (a.x || b.y)",
-           "(a.x > 0 && a.y < 0) || (b.x == b.y && !b.z)", "a.x and b.y or not p", "(a.x || b.x) ? h1(p) : h1(q)",
-           "a.x != a.x", "a.x == a.x", "p != p ? 1 : 2", "r < 1 / 0 && 1",
+           "a.x && h1(a.y)",
+           "a.x || h1(a.y)",
+           "b.y && h1(1) || h1(2)",
+           "1 + (a.x && b.y)",
+           "2 * (a.x || b.y)",
+           "(a.x > 0 && a.y < 0) || (b.x == b.y && !b.z)",
+           "a.x and b.y or not p",
+           "(a.x || b.x) ? h1(p) : h1(q)",
+           "a.x != a.x",
+           "a.x == a.x",
+           "p != p ? 1 : 2",
+           "r < 1 / 0 && 1",
            // NaN and infinities made inside the expression
-           "0 / 0", "1 / 0", "-1 / 0", "(0 / 0) == (0 / 0)", "(0 / 0) != 1", "sqrt(-1) < 1", "log(0)", "1 % 0",
-           "(1 / 0) - (1 / 0)", "!(0 / 0)", "(0 / 0) ? 1 : 2", "(0 / 0) && 1", "(0 / 0) || 0", "sign(0 / 0)",
-           "min(0 / 0, 1)", "min(1, 0 / 0)", "max(0 / 0, 1)", "max(1, 0 / 0)", "clamp(0 / 0, 0, 1)",
-           "clamp(2, 0 / 0, 1)", "2 ^ 1024", "(-8) ^ (1 / 3)",
+           "0 / 0",
+           "1 / 0",
+           "-1 / 0",
+           "(0 / 0) == (0 / 0)",
+           "(0 / 0) != 1",
+           "sqrt(-1) < 1",
+           "log(0)",
+           "1 % 0",
+           "(1 / 0) - (1 / 0)",
+           "!(0 / 0)",
+           "(0 / 0) ? 1 : 2",
+           "(0 / 0) && 1",
+           "(0 / 0) || 0",
+           "sign(0 / 0)",
+           "min(0 / 0, 1)",
+           "min(1, 0 / 0)",
+           "max(0 / 0, 1)",
+           "max(1, 0 / 0)",
+           "clamp(0 / 0, 0, 1)",
+           "clamp(2, 0 / 0, 1)",
+           "2 ^ 1024",
+           "(-8) ^ (1 / 3)",
        })
     check_same(text);
 }
@@ -150,7 +218,8 @@ TEST_CASE("the fused program matches the reference machine at the stack and nest
   for (int i = 0; i < 40; ++i) left_heavy = "(p + a.z) / (" + left_heavy + " - 1)";
   check_same(left_heavy);
   std::string ternaries = "a.x";
-  for (int i = 0; i < 23; ++i) ternaries = "(b.x > " + std::to_string(i) + " ? " + ternaries + " : a.z + " + std::to_string(i) + ")";
+  for (int i = 0; i < 23; ++i)
+    ternaries = "(b.x > " + std::to_string(i) + " ? " + ternaries + " : a.z + " + std::to_string(i) + ")";
   check_same(ternaries);
 }
 
@@ -180,18 +249,19 @@ TEST_CASE("a slot, parameter or constant operand is fused into the operation tha
     return out;
   };
   // n.b - (n.b - n.c) * K: load, subtract a slot, multiply by a parameter, subtract from a slot
-  CHECK(ops(check_same("a.y - (a.y - a.z) * p")) ==
-        std::vector<FusedOp>{FusedOp::load_slot, FusedOp::subtract_slot, FusedOp::multiply_parameter,
-                             FusedOp::rsubtract_slot, FusedOp::end});
+  CHECK(ops(check_same("a.y - (a.y - a.z) * p")) == std::vector<FusedOp>{FusedOp::load_slot, FusedOp::subtract_slot,
+                                                                         FusedOp::multiply_parameter,
+                                                                         FusedOp::rsubtract_slot, FusedOp::end});
   // 2 < x is x > 2
   CHECK(ops(check_same("2 < a.x + 1")) ==
         std::vector<FusedOp>{FusedOp::load_slot, FusedOp::add_constant, FusedOp::greater_constant, FusedOp::end});
   // a leaf left of a host call is read before the call, as in the reference program
   CHECK(ops(check_same("a.x - h1(p)")) == std::vector<FusedOp>{FusedOp::load_slot, FusedOp::push_parameter,
-                                                                FusedOp::host, FusedOp::subtract, FusedOp::end});
+                                                               FusedOp::host, FusedOp::subtract, FusedOp::end});
 }
 
-TEST_CASE("an expression built by hand, without a fused program, runs on the reference machine", "[expression][fused]") {
+TEST_CASE("an expression built by hand, without a fused program, runs on the reference machine",
+          "[expression][fused]") {
   kbc::Expression expression;
   CHECK(kbc::evaluate(expression, kbc::EvalContext{}) == 0.0);
   expression.code = {{kbc::OpCode::constant, 0, 0, 2.5}, {kbc::OpCode::constant, 0, 0, 4.0}, {kbc::OpCode::multiply}};

@@ -4,7 +4,8 @@
 
 #include "paper_fixture.hpp"
 
-TEST_CASE("new_sample + start_at_root: a new sample resets the node to the root ([a0, b0], c = 0) and predicts there", "[paper]") {
+TEST_CASE("new_sample + start_at_root: a new sample resets the node to the root ([a0, b0], c = 0) and predicts there",
+          "[paper]") {
   PaperSearch s;
   s.y0 = 1.0;
   s.gain = 2.0;

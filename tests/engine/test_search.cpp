@@ -6,7 +6,8 @@
 
 #include "paper_fixture.hpp"
 
-TEST_CASE("the search ends within eps of the closed-form root c* = (Xd(k+d) - y0) / g of an affine predictor", "[search]") {
+TEST_CASE("the search ends within eps of the closed-form root c* = (Xd(k+d) - y0) / g of an affine predictor",
+          "[search]") {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> y0s(-20, 20), gains(0.2, 2.0), targets(-20, 20), ks(0.05, 0.95);
   int checked = 0;
@@ -47,8 +48,7 @@ TEST_CASE("each step of the search is shorter than the one before (eq. (12)) for
     std::vector<double> c = {0.0};
     for (double v : s.node_after_each("c", {"increase", "decrease"})) c.push_back(v);
     INFO("K = " << K << ", " << c.size() - 1 << " iterations");
-    for (std::size_t i = 2; i < c.size(); ++i)
-      CHECK(std::fabs(c[i] - c[i - 1]) < std::fabs(c[i - 1] - c[i - 2]));
+    for (std::size_t i = 2; i < c.size(); ++i) CHECK(std::fabs(c[i] - c[i - 1]) < std::fabs(c[i - 1] - c[i - 2]));
   }
 }
 

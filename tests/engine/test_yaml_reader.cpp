@@ -75,7 +75,8 @@ TEST_CASE("a duplicate key written as an alias is refused like any duplicate key
 }
 
 TEST_CASE("a number too small to represent is refused, not read as 0 or a subnormal", "[yaml]") {
-  const std::string why = ", which is too small to represent (write 0, or a magnitude of at least 2.2250738585072014e-308)";
+  const std::string why =
+      ", which is too small to represent (write 0, or a magnitude of at least 2.2250738585072014e-308)";
   CHECK(number_errors("x: 1e-400\n") == "in.yaml:1:4: error: x must be a number, got '1e-400'" + why + "\n");
   CHECK(number_errors("x: -1e-310\n") == "in.yaml:1:4: error: x must be a number, got '-1e-310'" + why + "\n");
   CHECK(number_errors("x: 4.9e-324\n").find("too small") != std::string::npos);
@@ -87,11 +88,13 @@ TEST_CASE("a number too small to represent is refused, not read as 0 or a subnor
     CHECK(number_errors(std::string("x: ") + zero + "\n", &v).empty());
     CHECK(v == 0.0);
   }
-  CHECK(number_errors("x: 1e400\n").find("must be a finite number, got '1e400', which is too large") != std::string::npos);
+  CHECK(number_errors("x: 1e400\n").find("must be a finite number, got '1e400', which is too large") !=
+        std::string::npos);
   // The same in expressions: 1e-400 there is not 0 either.
   kbc::Diagnostics d;
-  const char* rules = "templates:\n  s: {a: 0}\ngroups: [main]\nrules:\n  - name: r\n    match: {n: s}\n"
-                      "    if: n.a < 1e-400\n    then: [set: {n.a: 1e-310}]\n";
+  const char* rules =
+      "templates:\n  s: {a: 0}\ngroups: [main]\nrules:\n  - name: r\n    match: {n: s}\n"
+      "    if: n.a < 1e-400\n    then: [set: {n.a: 1e-310}]\n";
   CHECK_FALSE(kbc::RuleBase::load_string(rules, "r.yaml", d));
   CHECK(d.format().find("r.yaml:7:15: error: rule 'r' condition: number '1e-400' is too small") != std::string::npos);
   CHECK(d.format().find("number '1e-310' is too small to represent") != std::string::npos);
@@ -106,7 +109,8 @@ TEST_CASE("a number too small to represent is refused, not read as 0 or a subnor
 TEST_CASE("a whole number too large says so", "[yaml]") {
   const auto integer = [](kbc::yaml::Reader& r, const YAML::Node& n) { CHECK_FALSE(r.integer(n, "x")); };
   CHECK(read_value("x: 99999999999999999999\n", "x", integer) ==
-        "in.yaml:1:4: error: x must be a whole number from -9e+15 to 9e+15, got '99999999999999999999', which is too large\n");
+        "in.yaml:1:4: error: x must be a whole number from -9e+15 to 9e+15, got '99999999999999999999', which is too "
+        "large\n");
   CHECK(read_value("x: 2.5\n", "x", integer) == "in.yaml:1:4: error: x must be a whole number, got '2.5'\n");
 }
 

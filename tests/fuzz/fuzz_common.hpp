@@ -31,9 +31,9 @@ inline constexpr std::size_t max_input_bytes = 64 * 1024;
 
 // Runs a loaded rule base for a few firings: one fact per template with its default slots, every
 // declared host function bound, then every goal proved once with those facts, then a changed slot
-// in each fact and a changed parameter, and another run, then every slot set to 0, -1 or 1 and a third. Returns what happened (statuses, firings,
-// the rules and facts of every traced firing, every live fact's slots, the parameters), so that
-// two engines can be compared. Set KBC_FUZZ_NO_ENGINE=1 to skip it.
+// in each fact and a changed parameter, and another run, then every slot set to 0, -1 or 1 and a third. Returns what
+// happened (statuses, firings, the rules and facts of every traced firing, every live fact's slots, the parameters), so
+// that two engines can be compared. Set KBC_FUZZ_NO_ENGINE=1 to skip it.
 inline std::vector<double> exercise_one_engine(const std::shared_ptr<const RuleBase>& rules, bool direct_groups,
                                                bool compiled = false) {
   EngineOptions options;

@@ -18,12 +18,15 @@
 namespace {
 
 constexpr std::array<std::string_view, 4> variables{"s", "n", "x", "e"};
-constexpr std::array<std::string_view, 20> slots{"axis", "k", "desired", "target", "a", "b", "c", "e", "iter", "best_c",
-                                                 "best_e", "done", "asked", "dir", "turns", "learned", "ea", "eb",
-                                                 "count", "last_c"};
-constexpr std::array<std::string_view, 12> parameters{"K", "eps", "a0", "b0", "N", "delta", "bound_action", "widen",
-                                                      "a_limit", "b_limit", "K_low", "K_high"};
-struct Host { std::string_view name; int arity; };
+constexpr std::array<std::string_view, 20> slots{"axis",  "k",       "desired", "target", "a",     "b",     "c",
+                                                 "e",     "iter",    "best_c",  "best_e", "done",  "asked", "dir",
+                                                 "turns", "learned", "ea",      "eb",     "count", "last_c"};
+constexpr std::array<std::string_view, 12> parameters{
+    "K", "eps", "a0", "b0", "N", "delta", "bound_action", "widen", "a_limit", "b_limit", "K_low", "K_high"};
+struct Host {
+  std::string_view name;
+  int arity;
+};
 constexpr std::array<Host, 3> hosts{{{"predict", 2}, {"ask_operator", 3}, {"now", 0}}};
 
 class Names : public kbc::NameResolver {
@@ -31,9 +34,15 @@ class Names : public kbc::NameResolver {
   explicit Names(bool host_calls) : host_calls_(host_calls) {}
   std::optional<SlotRef> slot(std::string_view variable, std::string_view slot, std::string& error) const override {
     const auto v = std::find(variables.begin(), variables.end(), variable);
-    if (v == variables.end()) { error = "unknown variable '" + std::string(variable) + "'"; return std::nullopt; }
+    if (v == variables.end()) {
+      error = "unknown variable '" + std::string(variable) + "'";
+      return std::nullopt;
+    }
     const auto s = std::find(slots.begin(), slots.end(), slot);
-    if (s == slots.end()) { error = "no slot '" + std::string(slot) + "'"; return std::nullopt; }
+    if (s == slots.end()) {
+      error = "no slot '" + std::string(slot) + "'";
+      return std::nullopt;
+    }
     return SlotRef{static_cast<int>(v - variables.begin()), static_cast<int>(s - slots.begin())};
   }
   std::optional<int> parameter(std::string_view name) const override {
@@ -49,7 +58,8 @@ class Names : public kbc::NameResolver {
   bool host_calls_allowed() const override { return host_calls_; }
   std::vector<std::string> names() const override {
     std::vector<std::string> out(parameters.begin(), parameters.end());
-    for (auto v : variables) for (auto s : slots) out.push_back(std::string(v) + "." + std::string(s));
+    for (auto v : variables)
+      for (auto s : slots) out.push_back(std::string(v) + "." + std::string(s));
     return out;
   }
 
@@ -83,7 +93,8 @@ void compile_and_run(std::string_view text, bool host_calls) {
   // Values that make comparisons, NaN handling and division interesting.
   std::array<std::array<double, kbc::max_slots_per_template>, variables.size()> facts{};
   for (std::size_t v = 0; v < facts.size(); ++v)
-    for (std::size_t s = 0; s < facts[v].size(); ++s) facts[v][s] = static_cast<double>(v) - static_cast<double>(s) * 0.5;
+    for (std::size_t s = 0; s < facts[v].size(); ++s)
+      facts[v][s] = static_cast<double>(v) - static_cast<double>(s) * 0.5;
   facts[3][7] = std::numeric_limits<double>::quiet_NaN();
   std::array<const double*, variables.size()> fact_ptrs{};
   for (std::size_t v = 0; v < facts.size(); ++v) fact_ptrs[v] = facts[v].data();

@@ -61,7 +61,7 @@ kbc::sim::Scenario load_fixed(const char* relative) {
 
 const std::vector<kbc::sim::Scenario>& scenarios() {
   static const std::vector<kbc::sim::Scenario> all = {load_fixed("scenarios/paper_linear_sine_learned.yaml"),
-                                                 load_fixed("scenarios/paper_robot_accurate_sine.yaml")};
+                                                      load_fixed("scenarios/paper_robot_accurate_sine.yaml")};
   return all;
 }
 
@@ -85,14 +85,18 @@ void learned(const std::string& path, const kbc::sim::Scenario& scenario) {
     for (std::size_t s = 0; s < fact.size(); ++s)
       if (!t.admits(static_cast<int>(s), fact[s])) finding("a learned slot value outside its range");
     const double axis = axis_slot ? fact[static_cast<std::size_t>(*axis_slot)] : static_cast<double>(i);
-    if (!(axis >= 0 && axis < axes) || seen[static_cast<std::size_t>(axis)]) finding("a learned fact for a bad or repeated axis");
+    if (!(axis >= 0 && axis < axes) || seen[static_cast<std::size_t>(axis)])
+      finding("a learned fact for a bad or repeated axis");
     seen[static_cast<std::size_t>(axis)] = true;
   }
   kbc::sim::RunOptions options;
-  options.before_step = [&](long k, kbc::Controller& c) { if (k == 0) kbc::sim::apply_learned(*knowledge, c); };
+  options.before_step = [&](long k, kbc::Controller& c) {
+    if (k == 0) kbc::sim::apply_learned(*knowledge, c);
+  };
   options.stop_after = 3;
   kbc::Diagnostics run;
-  if (!kbc::sim::run_scenario(scenario, options, run)) finding("the run with learned knowledge failed: " + run.format());
+  if (!kbc::sim::run_scenario(scenario, options, run))
+    finding("the run with learned knowledge failed: " + run.format());
 }
 
 void csv(const std::string& path, const std::vector<std::string>& axes, double sample_time) {

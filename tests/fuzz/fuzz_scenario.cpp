@@ -80,11 +80,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     {
       std::ofstream out(path, std::ios::binary | std::ios::trunc);
       out.write(text.data(), static_cast<std::streamsize>(text.size()));
-      if (!out) { std::fprintf(stderr, "fuzz_scenario: cannot write %s\n", path.c_str()); std::abort(); }
+      if (!out) {
+        std::fprintf(stderr, "fuzz_scenario: cannot write %s\n", path.c_str());
+        std::abort();
+      }
     }
     kbc::Diagnostics diagnostics;
     auto scenario = kbc::sim::load_scenario(path.string(), overrides_in(text), diagnostics);
-    if (!scenario && !diagnostics.has_errors()) kbc::fuzz::exception_finding("fuzz_scenario", "no scenario and no error");
+    if (!scenario && !diagnostics.has_errors())
+      kbc::fuzz::exception_finding("fuzz_scenario", "no scenario and no error");
     (void)diagnostics.format();
     if (scenario) kbc::fuzz::exercise_engine(scenario->rules, "fuzz_scenario");
   } catch (const std::exception& e) {

@@ -123,7 +123,7 @@ std::vector<double> run(std::unique_ptr<kbc::Controller>& controller, const std:
         }
       }
       const kbc::StepStatus status = controller->step({k, y, xd, target}, xr);  // never throws
-      if (k == 100) {  // what the rules did in this sample
+      if (k == 100) {                                                           // what the rules did in this sample
         const kbc::Engine& engine = controller->engine();
         std::printf("k = %ld: step %s, %d firings:", k, kbc::to_string(status), controller->last_firings());
         for (const kbc::Firing& f : engine.trace().firings())

@@ -72,7 +72,8 @@ int main(int argc, char** argv) {
     typo.push_back({"plant.type", "lagg"});
     const bool refused = !kbc::sim::load_scenario(scenario_path, typo, diagnostics);
     const bool suggested = diagnostics.format().find("did you mean 'lag'") != std::string::npos;
-    std::printf("plant type 'lagg': %s\n", refused && suggested ? "refused, did you mean 'lag'" : "NOT REFUSED AS EXPECTED");
+    std::printf("plant type 'lagg': %s\n",
+                refused && suggested ? "refused, did you mean 'lag'" : "NOT REFUSED AS EXPECTED");
     if (!refused || !suggested) {
       std::fputs(diagnostics.format().c_str(), stderr);
       return 1;

@@ -5,8 +5,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include <catch2/catch.hpp>
 #include <Eigen/Eigenvalues>
+#include <catch2/catch.hpp>
 
 #include "alloc_counter.hpp"
 #include "kbc/plants/two_link_arm.hpp"
@@ -31,8 +31,7 @@ ArmModel heavy_outer_link() {
   return model;
 }
 
-std::vector<Eigen::Vector2d> step_response(const TwoLinkArmServo& arm, const Eigen::Vector2d& reference,
-                                           int samples) {
+std::vector<Eigen::Vector2d> step_response(const TwoLinkArmServo& arm, const Eigen::Vector2d& reference, int samples) {
   auto state = arm.make_state();
   std::vector<Eigen::Vector2d> q;
   double out[2];
@@ -82,7 +81,8 @@ TEST_CASE("two-link arm: the paper's model has H(0) = [28.5 7.7; 7.7 2.7]", "[ar
   CHECK(max_abs(kbc::inertia(ArmModel::paper(), Eigen::Vector2d::Zero()) - expected) < 1e-12);
 }
 
-TEST_CASE("two-link arm: H(q) is symmetric positive definite and matches 18.5 + 10 cos q2, 2.7 + 5 cos q2, 2.7", "[arm]") {
+TEST_CASE("two-link arm: H(q) is symmetric positive definite and matches 18.5 + 10 cos q2, 2.7 + 5 cos q2, 2.7",
+          "[arm]") {
   const ArmModel model = ArmModel::paper();
   std::mt19937_64 random(7);
   std::uniform_real_distribution<double> angle(-kPi, kPi);
@@ -121,8 +121,8 @@ TEST_CASE("two-link arm: G is the gradient of the potential energy and c is what
     Eigen::Matrix2d h_dot = Eigen::Matrix2d::Zero();
     for (int j = 0; j < 2; ++j) {
       const Eigen::Vector2d dq = step * Eigen::Vector2d::Unit(j);
-      gradient[j] = (kbc::mechanical_energy(model, q + dq, zero) - kbc::mechanical_energy(model, q - dq, zero)) /
-                    (2 * step);
+      gradient[j] =
+          (kbc::mechanical_energy(model, q + dq, zero) - kbc::mechanical_energy(model, q - dq, zero)) / (2 * step);
       const Eigen::Matrix2d dh = (kbc::inertia(model, q + dq) - kbc::inertia(model, q - dq)) / (2 * step);
       kinetic_gradient[j] = 0.5 * qd.dot(dh * qd);
       h_dot += dh * qd[j];
@@ -148,8 +148,7 @@ TEST_CASE("two-link arm: a freely swinging arm (tau = 0) conserves energy to RK4
     return worst / std::abs(start);
   };
   const double coarse = drift(5), fine = drift(10);
-  WARN("relative energy drift over 5 s: h = 2 ms " << coarse << ", h = 1 ms " << fine << ", ratio "
-                                                   << coarse / fine);
+  WARN("relative energy drift over 5 s: h = 2 ms " << coarse << ", h = 1 ms " << fine << ", ratio " << coarse / fine);
   CHECK(fine < 1e-6);
   CHECK(coarse / fine > 10.0);
 }
@@ -174,8 +173,8 @@ TEST_CASE("two-link arm: with an accurate servo model each joint error follows e
     }
   }
   WARN("accurate model, max |e/e0 - model| over 1 s: vs the held-acceleration (sampled) law "
-       << versus_sampled << ", vs the continuous law " << versus_continuous
-       << " (the two laws differ by " << sampled_vs_continuous << ")");
+       << versus_sampled << ", vs the continuous law " << versus_continuous << " (the two laws differ by "
+       << sampled_vs_continuous << ")");
   // Held τ cancels H, c and G exactly only at the sample instants. Within a sample q moves by up to
   // |q̇| T ≈ 0.06 rad (peak |q̇| ≈ ωn e0 / e), which changes G, c and H q̈ by about 1 % of Ĥ Kp e, so the
   // arm may leave the sampled law by up to 1e-2 of the step (measured: 4.3e-3).
@@ -212,10 +211,9 @@ TEST_CASE("two-link arm: with H-hat 30 % heavy in m2 and I2 the step response de
   // Kp Ĥ e = G - Ĝ at rest.
   const Eigen::Vector2d settled = reference - bad[samples];
   const Eigen::Matrix2d h_hat = kbc::inertia(inaccurate_servo.model, bad[samples]);
-  const Eigen::Vector2d predicted = (accurate_servo.kp * h_hat)
-                                        .inverse() *
-                                    (kbc::gravity_torque(ArmModel::paper(), bad[samples]) -
-                                     kbc::gravity_torque(inaccurate_servo.model, bad[samples]));
+  const Eigen::Vector2d predicted =
+      (accurate_servo.kp * h_hat).inverse() * (kbc::gravity_torque(ArmModel::paper(), bad[samples]) -
+                                               kbc::gravity_torque(inaccurate_servo.model, bad[samples]));
   WARN("max |e/e0 - sampled law|: accurate " << good_gap << ", inaccurate " << bad_gap
                                              << "; inaccurate steady-state error " << settled.transpose()
                                              << " rad (predicted " << predicted.transpose() << ")");

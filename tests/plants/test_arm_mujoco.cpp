@@ -20,7 +20,8 @@ constexpr double kPi = 3.14159265358979323846;
 
 }  // namespace
 
-TEST_CASE("two-link arm on MuJoCo: MuJoCo's H and qfrc_bias equal the analytic H and c + G at 1000 random states", "[arm][mujoco]") {
+TEST_CASE("two-link arm on MuJoCo: MuJoCo's H and qfrc_bias equal the analytic H and c + G at 1000 random states",
+          "[arm][mujoco]") {
   const kbc::MujocoArm mujoco(kArmFile, kbc::ComputedTorqueServo{});
   const kbc::ArmModel model = kbc::ArmModel::paper();
   auto scratch = mujoco.make_state();
@@ -40,7 +41,9 @@ TEST_CASE("two-link arm on MuJoCo: MuJoCo's H and qfrc_bias equal the analytic H
   CHECK(worst_bias < 1e-10);
 }
 
-TEST_CASE("two-link arm on MuJoCo: under the same servo MuJoCo and the analytic RK4 plant follow the same 2 s trajectory", "[arm][mujoco]") {
+TEST_CASE(
+    "two-link arm on MuJoCo: under the same servo MuJoCo and the analytic RK4 plant follow the same 2 s trajectory",
+    "[arm][mujoco]") {
   // Ten 1 ms RK4 steps per 10 ms sample on both sides, τ held over the sample; sine references on both joints.
   // Once with the accurate servo model and once with the inaccurate one, whose closed loop is coupled.
   for (const bool accurate : {true, false}) {
@@ -103,7 +106,8 @@ TEST_CASE("two-link arm on MuJoCo: a cloned MuJoCo state replays the run", "[arm
   CHECK(a[1] == c[1]);
 }
 
-TEST_CASE("two-link arm on MuJoCo: MujocoArm rejects a missing file and a sample time that is not whole timesteps", "[arm][mujoco]") {
+TEST_CASE("two-link arm on MuJoCo: MujocoArm rejects a missing file and a sample time that is not whole timesteps",
+          "[arm][mujoco]") {
   CHECK_THROWS_AS(kbc::MujocoArm(kArmFile + ".missing", kbc::ComputedTorqueServo{}), std::runtime_error);
   CHECK_THROWS_AS(kbc::MujocoArm(kArmFile, kbc::ComputedTorqueServo{}, 0.0105), std::invalid_argument);
 }

@@ -63,7 +63,8 @@ TEST_CASE("listeners get each step's firings and faults after the step, without 
     double y = 0, xr = 0;
     plant.measure(*state, &y);
     if (k == 120) y = std::nan("");  // a bad measurement: the measurement fault
-    const double t = static_cast<double>(k), xd = 20 * std::sin(2 * M_PI * t / 60), target = 20 * std::sin(2 * M_PI * (t + 1) / 60);
+    const double t = static_cast<double>(k), xd = 20 * std::sin(2 * M_PI * t / 60),
+                 target = 20 * std::sin(2 * M_PI * (t + 1) / 60);
     const kbc::StepStatus status = controller->step({k, &y, &xd, &target}, &xr);
     listener.rules.clear();
     {
@@ -83,7 +84,7 @@ TEST_CASE("listeners get each step's firings and faults after the step, without 
   CHECK(listener.firings == fired);
   CHECK(fired > 200);
   CHECK(second.firings == listener.firings);  // every listener, in the order added
-  REQUIRE(!listener.faults.empty());  // the bad measurement's sample first; none before it
+  REQUIRE(!listener.faults.empty());          // the bad measurement's sample first; none before it
   CHECK(listener.faults[0] == std::make_pair(120L, kbc::Fault::measurement));
   CHECK(events.dropped() == 0);
   events.remove(second);

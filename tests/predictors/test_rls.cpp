@@ -3,11 +3,11 @@
 #include <cmath>
 #include <random>
 
+#include "hand_set_model.hpp"
 #include "kbc/plants/arx_servo.hpp"
 #include "kbc/predictors/oracle.hpp"
 #include "kbc/predictors/rls.hpp"
 #include "kbc/predictors/self_tuning.hpp"
-#include "hand_set_model.hpp"
 #include "paper_loop.hpp"
 
 namespace {
@@ -35,7 +35,10 @@ TEST_CASE("RLS recovers the closed-loop ARX coefficients of the linear example f
     }
     const double r = reference(rng);
     loop.step(*state, &r);
-    y_prev2 = y_prev; y_prev = y; r_prev2 = r_prev; r_prev = r;
+    y_prev2 = y_prev;
+    y_prev = y;
+    r_prev2 = r_prev;
+    r_prev = r;
   }
   const auto expected = closed_loop_coefficients();
   for (int i = 0; i < 4; ++i) CHECK(rls.theta()[i] == Approx(expected[i]).margin(1e-7));
@@ -56,7 +59,8 @@ TEST_CASE("RLS with forgetting < 1 and a constant regressor keeps its covariance
   CHECK(rls.theta()[0] + rls.theta()[1] == Approx(2.0).margin(1e-9));
 }
 
-TEST_CASE("the self-tuning predictor predicts the next output exactly once identified, and is affine in the reference", "[predictor]") {
+TEST_CASE("the self-tuning predictor predicts the next output exactly once identified, and is affine in the reference",
+          "[predictor]") {
   kbc::ArxServo loop(paper_loop());
   auto plant = loop.make_state();
   kbc::SelfTuningOptions options;
@@ -76,7 +80,8 @@ TEST_CASE("the self-tuning predictor predicts the next output exactly once ident
   });
 }
 
-TEST_CASE("eq. (6) scales the first prediction by Xr/Xd and falls back to the affine increment where Xd = 0", "[predictor]") {
+TEST_CASE("eq. (6) scales the first prediction by Xr/Xd and falls back to the affine increment where Xd = 0",
+          "[predictor]") {
   kbc::SelfTuningOptions options;
   options.iteration = kbc::IterationRule::eq6;
   options.warmup = 1;

@@ -41,7 +41,9 @@ bool all_trusted(const std::vector<bool>& trusted, int from, int to) {
 }
 }  // namespace
 
-TEST_CASE("by default a model identified on a step is trusted on the dwell after it, before the next step (window rule)", "[predictor][trust]") {
+TEST_CASE(
+    "by default a model identified on a step is trusted on the dwell after it, before the next step (window rule)",
+    "[predictor][trust]") {
   const auto window = trusted_on_dwells(kbc::SelfTuningOptions{}.trust);
   // The first step identifies the loop (noise-free, exactly ARX(2, 2)); once its errors have left the
   // window and the data determine it (φᵀPφ ≤ 0.01), the model is trusted, and stays so while the loop

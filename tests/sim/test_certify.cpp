@@ -25,7 +25,9 @@ kbc::sim::Certificate certify_text(const std::string& text, std::string& output)
 }
 }  // namespace
 
-TEST_CASE("rules/paper.yaml is certified: K in (0, 1), eps > 0, a0 < 0 < b0, and increase/decrease move c the right way", "[certify]") {
+TEST_CASE(
+    "rules/paper.yaml is certified: K in (0, 1), eps > 0, a0 < 0 < b0, and increase/decrease move c the right way",
+    "[certify]") {
   std::string out;
   const auto c = certify_text(paper(), out);
   INFO(out);
@@ -42,7 +44,8 @@ TEST_CASE("a search rule that moves c the wrong way fails the certificate", "[ce
   std::string text = paper();
   const std::string right = "if: [n.done == 0, n.e < 0, abs(n.e) > eps, n.iter < N]";
   REQUIRE(text.find(right) != std::string::npos);
-  text.replace(text.find(right), right.size(), "if: [n.done == 0, n.e > 0, abs(n.e) > eps, n.iter < N]");  // increase on e > 0
+  text.replace(text.find(right), right.size(),
+               "if: [n.done == 0, n.e > 0, abs(n.e) > eps, n.iter < N]");  // increase on e > 0
   std::string out;
   const auto c = certify_text(text, out);
   INFO(out);

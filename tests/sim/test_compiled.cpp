@@ -15,13 +15,14 @@
 
 #include "engine_fixtures.hpp"
 #include "kbc/codegen/codegen.hpp"
+#include "kbc/sim/scenario.hpp"
 #include "random_expressions.hpp"
 #include "random_rule_base.hpp"
-#include "kbc/sim/scenario.hpp"
 #include "test_compiled_seeds.hpp"
 
 extern const kbc::CompiledExpression kbc_test_expressions[];
-extern const kbc::CompiledRuleBase test_paper_rules;  // tests/CMakeLists.txt: kbc_compile_rules(... rules/paper.yaml ...)
+extern const kbc::CompiledRuleBase
+    test_paper_rules;  // tests/CMakeLists.txt: kbc_compile_rules(... rules/paper.yaml ...)
 extern const char* const kbc_test_expression_texts[];
 extern const int kbc_test_expression_compiled;
 extern const kbc::CompiledRuleBase* const kbc_test_random_rules[];
@@ -81,7 +82,6 @@ kbc::EngineOptions options(bool direct, bool compiled, int cap, const kbc::Compi
   if (compiled) o.compiled = {code};
   return o;
 }
-
 
 // `b` in the state `a` is in: firings and their order, host calls, slots, stamps, parameters, agenda.
 // (Without a trace in `b`, the firings are compared as counts per rule.)
@@ -245,7 +245,8 @@ TEST_CASE("a compiled fixed rule base fires what the interpreter fires (a one-wo
   }
   for (int run = 0; run < 4; ++run) {
     INFO("run " << run);
-    const kbc::RunResult ri = interpreted->engine.run(), rc = compiled->engine.run(), ra = compiled_agenda->engine.run();
+    const kbc::RunResult ri = interpreted->engine.run(), rc = compiled->engine.run(),
+                         ra = compiled_agenda->engine.run();
     CHECK(ri.status == kbc::RunStatus::finished);  // refraction ends the group, not the cap
     require_same(*interpreted, ri, *compiled, rc);
     require_same(*interpreted, ri, *compiled_agenda, ra);
@@ -253,8 +254,9 @@ TEST_CASE("a compiled fixed rule base fires what the interpreter fires (a one-wo
   }
 }
 
-TEST_CASE("a host function that turns the trace or a deadline check on inside a compiled group is obeyed at the next firing",
-          "[compiled][engine]") {
+TEST_CASE(
+    "a host function that turns the trace or a deadline check on inside a compiled group is obeyed at the next firing",
+    "[compiled][engine]") {
   for (const bool deadline : {false, true}) {
     INFO((deadline ? "deadline check" : "trace") << " turned on by the third firing");
     ThreeWays w(1);  // "switches"
@@ -270,7 +272,8 @@ TEST_CASE("a host function that turns the trace or a deadline check on inside a 
       });
       b->engine.assert_fact(b->tpl("t"));
     }
-    const kbc::RunResult ri = interpreted->engine.run(), rc = compiled->engine.run(), ra = compiled_agenda->engine.run();
+    const kbc::RunResult ri = interpreted->engine.run(), rc = compiled->engine.run(),
+                         ra = compiled_agenda->engine.run();
     CHECK(ri.status == (deadline ? kbc::RunStatus::deadline : kbc::RunStatus::finished));
     CHECK(ri.firings == (deadline ? 3 : 6));
     if (!deadline) CHECK(interpreted->engine.trace().firings().size() == 3);  // the three after the switch
@@ -313,7 +316,7 @@ TEST_CASE("a pass bit retested after a parameter change reads the slots as they 
     const kbc::FactId x = b->add("t", {{"id", 1}, {"a", 5}});
     const kbc::FactId y = b->add("u", {{"id", 1}});
     const int P = b->param("P");
-    b->engine.run();  // pair fires: note(0)
+    b->engine.run();                // pair fires: note(0)
     b->engine.set_parameter(P, 1);  // x's pass bit retested: both own conditions hold
     b->engine.run();
     b->engine.set_slot(x, b->slot_of(x, "b"), 5);  // x no longer passes
@@ -333,7 +336,7 @@ TEST_CASE("a template too wide for a decision tree is compiled as plain tests an
   ThreeWays w(4);  // "wide"
   auto& [interpreted, compiled, compiled_agenda] = w.all;
   const std::string code = kbc::generate_compiled_rules(interpreted->engine.rules(), "wide");
-  CHECK(code.find("t0_alpha(") != std::string::npos);  // the template is compiled...
+  CHECK(code.find("t0_alpha(") != std::string::npos);           // the template is compiled...
   CHECK(code.find("a decision tree of") == std::string::npos);  // ...without a tree
   const int t = interpreted->tpl("t");
   kbc::FactId facts[3] = {kbc::no_fact, kbc::no_fact, kbc::no_fact};
@@ -350,7 +353,8 @@ TEST_CASE("a template too wide for a decision tree is compiled as plain tests an
       b->engine.set_slot(f, 1, run / 6 % 6 - 1);
       b->engine.set_slot(f, 2, run / 36 % 4);
     }
-    const kbc::RunResult ri = interpreted->engine.run(), rc = compiled->engine.run(), ra = compiled_agenda->engine.run();
+    const kbc::RunResult ri = interpreted->engine.run(), rc = compiled->engine.run(),
+                         ra = compiled_agenda->engine.run();
     require_same(*interpreted, ri, *compiled, rc);
     require_same(*interpreted, ri, *compiled_agenda, ra);
     firings += ri.firings;
@@ -365,7 +369,7 @@ TEST_CASE("a compiled action writes an equality-indexed slot through the index, 
   ThreeWays w(5);  // "rekey"
   auto& [interpreted, compiled, compiled_agenda] = w.all;
   const std::string code = kbc::generate_compiled_rules(interpreted->engine.rules(), "rekey");
-  CHECK(code.find("f.set_slot(0, 0, 0, ") != std::string::npos);  // x.id: the join's index keeps it
+  CHECK(code.find("f.set_slot(0, 0, 0, ") != std::string::npos);    // x.id: the join's index keeps it
   CHECK(code.find("f.set_unindexed(0, 1, ") != std::string::npos);  // x.x: no index does
   CHECK(kbc::Engine::indexed_slots(interpreted->engine.rules()) == std::vector<std::uint32_t>{1u, 1u});
   for (auto* b : w.all) {
@@ -374,7 +378,7 @@ TEST_CASE("a compiled action writes an equality-indexed slot through the index, 
     std::vector<kbc::FactId> u;
     for (int id = 0; id <= 5; ++id) u.push_back(b->add("u", {{"id", id}, {"v", 10 + id}}));
     const kbc::FactId x = b->add("t", {{"id", 0}});
-    b->engine.run();  // move fires three times (id 0 -> 3), then pair finds u 3
+    b->engine.run();        // move fires three times (id 0 -> 3), then pair finds u 3
     b->set(u[3], "v", 23);  // u 3 changed: its join finds x in t's index of id, under 3
     b->engine.run();
     b->set(u[0], "v", 20);  // ... and no longer under 0
@@ -408,8 +412,9 @@ TEST_CASE("the engine runs compiled code only for a rule base with its fingerpri
     CHECK(code.templates[node].patterns == 15);
     CHECK(code.templates[node].alpha != nullptr);
     CHECK(code.templates[shipped.tpl("sample")].alpha == nullptr);  // no own conditions
-    const std::string redocumented = replaced(replaced(paper, "doc: keep the augment", "doc: remember the augment"),
-                                              "# Written by the controller", "# Written, every sample, by the controller");
+    const std::string redocumented =
+        replaced(replaced(paper, "doc: keep the augment", "doc: remember the augment"), "# Written by the controller",
+                 "# Written, every sample, by the controller");
     REQUIRE(redocumented != paper);
     engine_test::Bench edited(redocumented, with_shipped);
     CHECK(edited.engine.compiled() == shipped.engine.compiled());
@@ -466,7 +471,8 @@ TEST_CASE("the engine runs compiled code only for a rule base with its fingerpri
   }
 }
 
-TEST_CASE("a scenario's engine interprets its rules, the shipped ones too: the CLI compiles nothing", "[compiled][scenario]") {
+TEST_CASE("a scenario's engine interprets its rules, the shipped ones too: the CLI compiles nothing",
+          "[compiled][scenario]") {
   const std::string path = std::string(KBC_SOURCE_DIR) + "/scenarios/paper_linear_sine.yaml";
   kbc::Diagnostics diagnostics;
   auto scenario = kbc::sim::load_scenario(path, {}, diagnostics);

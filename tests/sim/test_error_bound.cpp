@@ -30,7 +30,8 @@ TEST_CASE("eq. (10) holds on a search that ended within eps of the desired outpu
   CHECK(b.rms_prediction_error == Approx(0.496));
 }
 
-TEST_CASE("a search that stopped outside eps (a timeout) can break eq. (10), and the report shows by how much", "[eq10]") {
+TEST_CASE("a search that stopped outside eps (a timeout) can break eq. (10), and the report shows by how much",
+          "[eq10]") {
   auto r = one_sample(1.0, 1.5, 1.3);  // X̂ - Xd = 0.3 > eps: e_p = 0.2, e_t = 0.5 > 0.2 + 0.01
   kbc::sim::check_error_bound(r, 1, 0.01);
   const auto& b = r.axes[0].error_bound;

@@ -13,21 +13,24 @@ std::string explain(long step, std::optional<std::string> why_not = std::nullopt
   std::ostringstream out;
   kbc::sim::RunOptions options;
   options.stop_after = step;
-  options.before_step = [&](long k, kbc::Controller& c) { if (k == step) c.engine().set_tracing(true); };
+  options.before_step = [&](long k, kbc::Controller& c) {
+    if (k == step) c.engine().set_tracing(true);
+  };
   options.after_step = [&](long k, kbc::Controller& c) {
     if (k != step) return;
     kbc::sim::ExplainRequest request;
     request.step = step;
     request.why_not = why_not;
-    kbc::sim::explain_sample(out, c, request, "y", scenario->trajectory->value(0, k), scenario->trajectory->value(0, k + 1),
-                        c.last_output(0));
+    kbc::sim::explain_sample(out, c, request, "y", scenario->trajectory->value(0, k),
+                             scenario->trajectory->value(0, k + 1), c.last_output(0));
   };
   REQUIRE(kbc::sim::run_scenario(*scenario, options, d));
   return out.str();
 }
 }  // namespace
 
-TEST_CASE("explain lists a sample's firings with the values their conditions saw, the proof and the reference", "[explain]") {
+TEST_CASE("explain lists a sample's firings with the values their conditions saw, the proof and the reference",
+          "[explain]") {
   const std::string text = explain(150);
   CHECK_THAT(text, Catch::Contains("1. new_sample  [group start, salience 0]"));
   CHECK_THAT(text, Catch::Contains("because n.k != s.k  (n.k = 149, s.k = 150)"));
@@ -53,12 +56,15 @@ TEST_CASE("explain before the predictor is trusted says the sample was passed th
 
 TEST_CASE("why-not for a goal rule says which rule proved the goal first", "[explain]") {
   kbc::Diagnostics d;
-  auto scenario = kbc::sim::load_scenario(std::string(KBC_SOURCE_DIR) + "/scenarios/paper_linear_sine_learned.yaml", {}, d);
+  auto scenario =
+      kbc::sim::load_scenario(std::string(KBC_SOURCE_DIR) + "/scenarios/paper_linear_sine_learned.yaml", {}, d);
   REQUIRE(scenario);
   std::ostringstream out;
   kbc::sim::RunOptions options;
   options.stop_after = 150;
-  options.before_step = [&](long k, kbc::Controller& c) { if (k == 150) c.engine().set_tracing(true); };
+  options.before_step = [&](long k, kbc::Controller& c) {
+    if (k == 150) c.engine().set_tracing(true);
+  };
   options.after_step = [&](long k, kbc::Controller& c) {
     if (k != 150) return;
     kbc::sim::ExplainRequest request;

@@ -1,8 +1,8 @@
 // Faults inside the loop: each is detected, the controller falls back to the servo as it was (Xd
 // passed through), reports it, and resumes when the fault clears. MS over the fault is compared with
 // the servo alone over the same samples.
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -42,7 +42,8 @@ void check_outcomes(const kbc::sim::RunReport& report) {
 }
 }  // namespace
 
-TEST_CASE("a NaN measurement, a spike outside the output range and a NaN prediction each fall back and recover", "[faults]") {
+TEST_CASE("a NaN measurement, a spike outside the output range and a NaN prediction each fall back and recover",
+          "[faults]") {
   const auto report = run(source("scenarios/paper_linear_faults.yaml"));
   CHECK(report.fault_counts.at("measurement") == 5 + 2);
   CHECK(report.fault_counts.at("predictor") == 5);
@@ -54,15 +55,18 @@ TEST_CASE("a NaN measurement, a spike outside the output range and a NaN predict
 // A sensor stuck at 15 for 200 samples, inside the output range. Learning from the stuck readings
 // (predictor.stale_gate: false, and trust: naive, whose gate lets the failed model on: the window rule's
 // relearns it at the recurring outliers, and the swing lasts 5 samples), the search resumes 22 samples
-// after it with a model learnt from them, and the loop swings by up to ±55 for about 20 samples more; the stale gate (the default) learns
-// nothing from them, and the search resumes without a swing.
-// "Recovered" is when |X − Xd| is back at its level before the fault (within max(2 × its RMS over the 20
-// samples before, 1e-3 of max |Xd|) for 20 samples in a row), computed here from the series alone.
-TEST_CASE("recovery from a stuck sensor is when the tracking error is back at its level, not when the search resumes", "[faults][recovery]") {
+// after it with a model learnt from them, and the loop swings by up to ±55 for about 20 samples more; the stale gate
+// (the default) learns nothing from them, and the search resumes without a swing. "Recovered" is when |X − Xd| is back
+// at its level before the fault (within max(2 × its RMS over the 20 samples before, 1e-3 of max |Xd|) for 20 samples in
+// a row), computed here from the series alone.
+TEST_CASE("recovery from a stuck sensor is when the tracking error is back at its level, not when the search resumes",
+          "[faults][recovery]") {
   const auto report = run(source("scenarios/paper_linear_sine.yaml"),
-                          {{"steps", "500"}, {"controller.output_range", "[-1000, 1000]"},
+                          {{"steps", "500"},
+                           {"controller.output_range", "[-1000, 1000]"},
                            {"faults", "[{kind: measurement_spike, from: 100, to: 300, value: 15}]"},
-                           {"predictor.stale_gate", "false"}, {"predictor.trust", "naive"}});
+                           {"predictor.stale_gate", "false"},
+                           {"predictor.trust", "naive"}});
   REQUIRE(report.fault_outcomes.size() == 1);
   const auto& o = report.fault_outcomes[0];
   const auto& s = report.axes[0];
@@ -76,7 +80,8 @@ TEST_CASE("recovery from a stuck sensor is when the tracking error is back at it
   long swing_end = resumed;  // the last sample outside the band after the search resumed
   for (long k = resumed; k < resumed + 100; ++k)
     if (error(k) > band) swing_end = k;
-  INFO("searched again at " << resumed << ", outside the band until " << swing_end << ", recovered_at " << o.recovered_at);
+  INFO("searched again at " << resumed << ", outside the band until " << swing_end << ", recovered_at "
+                            << o.recovered_at);
   CHECK(swing_end > resumed + 10);  // the swing this test is about
   CHECK(o.recovered_at == swing_end + 1);
   CHECK(o.samples_to_recover == o.recovered_at - 300);
@@ -84,7 +89,8 @@ TEST_CASE("recovery from a stuck sensor is when the tracking error is back at it
   CHECK(o.ms_kbc > o.ms_baseline);  // the swing counts in the MS over the fault: worse than the servo alone
 
   const auto gated = run(source("scenarios/paper_linear_sine.yaml"),
-                         {{"steps", "500"}, {"controller.output_range", "[-1000, 1000]"},
+                         {{"steps", "500"},
+                          {"controller.output_range", "[-1000, 1000]"},
                           {"faults", "[{kind: measurement_spike, from: 100, to: 300, value: 15}]"}});
   REQUIRE(gated.fault_outcomes.size() == 1);
   const auto& g = gated.axes[0];
@@ -101,28 +107,31 @@ TEST_CASE("recovery from a stuck sensor is when the tracking error is back at it
 TEST_CASE("a measurement spike that passes the range check does not corrupt the model for good", "[faults]") {
   // Without an output range, 1e6 reaches the predictor: its outlier gate refuses to learn from it and
   // treats it as a missing measurement, so Xd is passed through until the history refills.
-  const auto report = run(source("scenarios/paper_linear_faults.yaml"),
-                          {{"controller.output_range", "[-1e300, 1e300]"}});
+  const auto report =
+      run(source("scenarios/paper_linear_faults.yaml"), {{"controller.output_range", "[-1e300, 1e300]"}});
   CHECK(report.axes[0].ms_baseline / report.axes[0].ms_kbc > 2.69);
   bool searched_at_end = false;
-  for (long k = report.steps - 20; k < report.steps; ++k) searched_at_end = searched_at_end || !report.axes[0].passed_through[k];
+  for (long k = report.steps - 20; k < report.steps; ++k)
+    searched_at_end = searched_at_end || !report.axes[0].passed_through[k];
   CHECK(searched_at_end);
 }
 
 TEST_CASE("a host callback that throws is caught inside the step: that sample passes Xd through", "[faults]") {
-  const auto report = run(source("scenarios/paper_linear_narrow_bounds.yaml"),
-                          {{"controller.parameters.bound_action", "2"},
-                           {"faults", "[{kind: host_throw, from: 0, to: 400}]"}});
+  const auto report =
+      run(source("scenarios/paper_linear_narrow_bounds.yaml"),
+          {{"controller.parameters.bound_action", "2"}, {"faults", "[{kind: host_throw, from: 0, to: 400}]"}});
   REQUIRE(report.fault_counts.count("host_function") == 1);
   CHECK(report.fault_counts.at("host_function") > 0);
   CHECK(report.operator_requests == 0);  // every call threw
   const auto& axis = report.axes[0];
   for (long k = 0; k < report.steps; ++k)
-    if (!axis.faults.empty() && axis.faults[k] == kbc::Fault::host_function) CHECK(axis.reference[k] == axis.desired[k]);
+    if (!axis.faults.empty() && axis.faults[k] == kbc::Fault::host_function)
+      CHECK(axis.reference[k] == axis.desired[k]);
   CHECK(axis.ms_kbc <= axis.ms_baseline);
 }
 
-TEST_CASE("a rule base that would fire forever stops at the firing cap and the best augment so far is used", "[faults]") {
+TEST_CASE("a rule base that would fire forever stops at the firing cap and the best augment so far is used",
+          "[faults]") {
   // A copy of rules/paper.yaml with one more rule that keeps changing the node it matches.
   std::ifstream in(source("rules/paper.yaml"));
   std::stringstream text;
@@ -157,7 +166,8 @@ TEST_CASE("RLS that would diverge is reset: the last finite estimate is kept and
   CHECK(rls.covariance().trace() == Approx(2e10));
 }
 
-TEST_CASE("a per-sample time budget read from the host's clock is never exceeded: past it the best c so far is used", "[faults][deadline]") {
+TEST_CASE("a per-sample time budget read from the host's clock is never exceeded: past it the best c so far is used",
+          "[faults][deadline]") {
   kbc::Diagnostics d;
   auto scenario = kbc::sim::load_scenario(source("scenarios/paper_linear_sine.yaml"), {}, d);
   REQUIRE(scenario);
@@ -182,10 +192,11 @@ TEST_CASE("a per-sample time budget read from the host's clock is never exceeded
   CHECK(relaxed->fault_counts.count("deadline") == 0);
 }
 
-TEST_CASE("RLS windup: a forgetting factor of 0.8 under a mostly constant reference with noise does not make the loop worse", "[faults][rls]") {
-  const std::vector<kbc::sim::Override> windup = {{"predictor.forgetting", "0.8"},
-                                             {"trajectory", "{type: step, amplitude: 10, period: 1000}"},
-                                             {"steps", "2000"}};
+TEST_CASE(
+    "RLS windup: a forgetting factor of 0.8 under a mostly constant reference with noise does not make the loop worse",
+    "[faults][rls]") {
+  const std::vector<kbc::sim::Override> windup = {
+      {"predictor.forgetting", "0.8"}, {"trajectory", "{type: step, amplitude: 10, period: 1000}"}, {"steps", "2000"}};
   const auto guarded = run(source("scenarios/paper_linear_noise.yaml"), windup);
   INFO("MS " << guarded.axes[0].ms_kbc << " vs servo alone " << guarded.axes[0].ms_baseline);
   CHECK(guarded.axes[0].ms_kbc < guarded.axes[0].ms_baseline / 5);  // the default trace bound holds P at p0 n
@@ -215,8 +226,8 @@ TEST_CASE("predict with an axis that is no axis of the controller answers NaN, s
     REQUIRE(at != std::string::npos);
     text.replace(at, root.size(), std::string("n.e: predict(") + axis + ", 0) - n.target");
     std::ofstream(dir + "/rules.yaml") << text;
-    const auto report = run(source("scenarios/paper_linear_sine.yaml"),
-                            {{"controller.rules", dir + "/rules.yaml"}, {"steps", "60"}});
+    const auto report =
+        run(source("scenarios/paper_linear_sine.yaml"), {{"controller.rules", dir + "/rules.yaml"}, {"steps", "60"}});
     const auto& a = report.axes[0];
     int searched = 0;
     for (long k = 0; k < report.steps; ++k) searched += a.reference[k] != a.desired[k];

@@ -4,11 +4,11 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "hand_set_model.hpp"
 #include "kbc/plants/arx_servo.hpp"
 #include "kbc/predictors/self_tuning.hpp"
-#include "hand_set_model.hpp"
-#include "paper_loop.hpp"
 #include "kbc/sim/runner.hpp"
+#include "paper_loop.hpp"
 
 namespace {
 
@@ -37,7 +37,8 @@ double worst_prediction_error(kbc::ModelForm model, double offset, int horizon =
 
 }  // namespace
 
-TEST_CASE("the incremental model predicts a loop with a constant output offset exactly; the positional ARX does not", "[predictor]") {
+TEST_CASE("the incremental model predicts a loop with a constant output offset exactly; the positional ARX does not",
+          "[predictor]") {
   CHECK(worst_prediction_error(kbc::ModelForm::incremental, 3.0) < 1e-6);
   CHECK(worst_prediction_error(kbc::ModelForm::incremental, 3.0, 2) < 1e-6);  // iterated d = 2 steps
   CHECK(worst_prediction_error(kbc::ModelForm::incremental, 0.0) < 1e-6);
@@ -46,7 +47,8 @@ TEST_CASE("the incremental model predicts a loop with a constant output offset e
   CHECK(worst_prediction_error(kbc::ModelForm::positional, 3.0) > 1e-2);
 }
 
-TEST_CASE("the incremental model sums the predicted increments onto X(k) and is affine in the reference", "[predictor]") {
+TEST_CASE("the incremental model sums the predicted increments onto X(k) and is affine in the reference",
+          "[predictor]") {
   kbc::SelfTuningOptions options;
   options.model = kbc::ModelForm::incremental;
   options.warmup = 1;
@@ -71,10 +73,12 @@ TEST_CASE("the incremental model sums the predicted increments onto X(k) and is 
   CHECK(two.predict(*state2, 0, 4.0) == Approx(2.0 + first_increment + 0.5 * first_increment));
 }
 
-TEST_CASE("the incremental model's default warm-up waits one sample more: an increment reads one more output", "[predictor]") {
+TEST_CASE("the incremental model's default warm-up waits one sample more: an increment reads one more output",
+          "[predictor]") {
   kbc::SelfTuningOptions incremental;
   incremental.model = kbc::ModelForm::incremental;
-  CHECK(kbc::SelfTuningPredictor(1, incremental).options().warmup == kbc::SelfTuningPredictor(1, {}).options().warmup + 1);
+  CHECK(kbc::SelfTuningPredictor(1, incremental).options().warmup ==
+        kbc::SelfTuningPredictor(1, {}).options().warmup + 1);
 }
 
 TEST_CASE("predictor.model selects the model form in a scenario", "[predictor][scenario]") {

@@ -41,7 +41,8 @@ TEST_CASE("what the rules learned in one run is saved and, loaded, starts the ne
   INFO(d.format());
   REQUIRE(knowledge);
   REQUIRE(knowledge->facts.size() == 1);
-  for (std::size_t s = 0; s < saved_values.size(); ++s) CHECK(knowledge->facts[0][s] == saved_values[s]);  // exact round trip
+  for (std::size_t s = 0; s < saved_values.size(); ++s)
+    CHECK(knowledge->facts[0][s] == saved_values[s]);  // exact round trip
 
   kbc::sim::RunOptions load;
   double count_at_start = -1;
@@ -73,22 +74,33 @@ TEST_CASE("parameters the rules changed are saved with the learned facts", "[lea
   const int K = *scenario->rules->find_parameter("K");
   bool found = false;
   for (const auto& [p, v] : knowledge->parameters)
-    if (p == K) { found = true; CHECK(v == final_K); }
+    if (p == K) {
+      found = true;
+      CHECK(v == final_K);
+    }
   CHECK(found);
 }
 
 TEST_CASE("a learned file that does not fit the rule base is rejected with located errors", "[learned]") {
   const auto scenario = learned_sine();
-  struct Case { const char* name; const char* text; const char* message; };
+  struct Case {
+    const char* name;
+    const char* text;
+    const char* message;
+  };
   const Case cases[] = {
-      {"other_rules.yaml", "kbc_learned: 1\nrule_base: other\nfacts: []\n", ":2:12: error: learned with rule base 'other'"},
+      {"other_rules.yaml", "kbc_learned: 1\nrule_base: other\nfacts: []\n",
+       ":2:12: error: learned with rule base 'other'"},
       {"slots.yaml", "kbc_learned: 1\ntemplate: experience\nslots: [axis, k]\nfacts:\n  - [0, 1]\n",
        ":3:8: error: slots do not fit template 'experience'"},
       {"axis.yaml",
-       "kbc_learned: 1\ntemplate: experience\nslots: [axis, k, count, last_c, last_dc, err_hold, err_trend]\nfacts:\n  - [3, 1, 1, 1, 1, 1, 1]\n",
+       "kbc_learned: 1\ntemplate: experience\nslots: [axis, k, count, last_c, last_dc, err_hold, err_trend]\nfacts:\n  "
+       "- [3, 1, 1, 1, 1, 1, 1]\n",
        ":5:5: error: learned fact for axis 3"},
-      {"parameter.yaml", "kbc_learned: 1\nparameters: {K: 1.5}\nfacts: []\n", ":2:17: error: parameter K = 1.5 is outside its range (0, 1)"},
-      {"unknown.yaml", "kbc_learned: 1\nparameters: {Kay: 0.5}\nfacts: []\n", ":2:14: error: the rule base has no parameter 'Kay'"},
+      {"parameter.yaml", "kbc_learned: 1\nparameters: {K: 1.5}\nfacts: []\n",
+       ":2:17: error: parameter K = 1.5 is outside its range (0, 1)"},
+      {"unknown.yaml", "kbc_learned: 1\nparameters: {Kay: 0.5}\nfacts: []\n",
+       ":2:14: error: the rule base has no parameter 'Kay'"},
       {"nan.yaml", "kbc_learned: 1\nparameters: {K: .nan}\nfacts: []\n", "must be a finite number"},
   };
   for (const auto& c : cases) {
@@ -100,15 +112,23 @@ TEST_CASE("a learned file that does not fit the rule base is rejected with locat
     CHECK(d.failure() == kbc::LoadFailure::invalid);
   }
   kbc::Diagnostics missing;
-  CHECK_FALSE(kbc::sim::load_learned("/tmp/kbc_test_no_such_file.yaml", *scenario.rules, scenario.parameters, 1, missing));
+  CHECK_FALSE(
+      kbc::sim::load_learned("/tmp/kbc_test_no_such_file.yaml", *scenario.rules, scenario.parameters, 1, missing));
   CHECK(missing.failure() == kbc::LoadFailure::missing);
 }
 
-TEST_CASE("a learned file is held to the checks a scenario's values get: ranges, requirements, slot ranges, one fact per axis",
-          "[learned]") {
+TEST_CASE(
+    "a learned file is held to the checks a scenario's values get: ranges, requirements, slot ranges, one fact per "
+    "axis",
+    "[learned]") {
   const auto scenario = learned_sine();
-  const std::string header = "kbc_learned: 1\ntemplate: experience\nslots: [axis, k, count, last_c, last_dc, err_hold, err_trend]\n";
-  struct Case { const char* name; std::string text; const char* message; };
+  const std::string header =
+      "kbc_learned: 1\ntemplate: experience\nslots: [axis, k, count, last_c, last_dc, err_hold, err_trend]\n";
+  struct Case {
+    const char* name;
+    std::string text;
+    const char* message;
+  };
   const Case cases[] = {
       // a0 = 50 is inside a0's range (any number) but not below b0 = 30: the run would start with a0 > b0.
       {"a0_above_b0.yaml", "kbc_learned: 1\nparameters: {a0: 50}\nfacts: []\n",

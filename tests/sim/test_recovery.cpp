@@ -29,7 +29,8 @@ Constructed constructed(double swing_amplitude) {
 }
 }  // namespace
 
-TEST_CASE("recovery after a fault: the error back within twice its RMS before it, for W samples in a row", "[faults][recovery]") {
+TEST_CASE("recovery after a fault: the error back within twice its RMS before it, for W samples in a row",
+          "[faults][recovery]") {
   const Constructed c = constructed(3.0);
   const auto r = kbc::sim::tracking_recovery(c.output.data(), c.desired.data(), samples, from, to);
   double sum = 0;
@@ -46,7 +47,8 @@ TEST_CASE("recovery after a fault: the error back within twice its RMS before it
   CHECK(std::fabs(c.output[r.recovered_at - 1] - c.desired[r.recovered_at - 1]) > r.threshold);
 }
 
-TEST_CASE("recovery after a fault: immediate when there is no swing, never when the error stays larger", "[faults][recovery]") {
+TEST_CASE("recovery after a fault: immediate when there is no swing, never when the error stays larger",
+          "[faults][recovery]") {
   const Constructed calm = constructed(0.0);
   CHECK(kbc::sim::tracking_recovery(calm.output.data(), calm.desired.data(), samples, from, to).recovered_at == to);
   Constructed worse = constructed(0.0);
@@ -58,7 +60,9 @@ TEST_CASE("recovery after a fault: immediate when there is no swing, never when 
   // NaN errors are outside the band; a fault at k = 0 has no level before it: the floor alone.
   Constructed nan_after = constructed(0.0);
   nan_after.output[to] = std::nan("");
-  CHECK(kbc::sim::tracking_recovery(nan_after.output.data(), nan_after.desired.data(), samples, from, to).recovered_at == to + 1);
+  CHECK(
+      kbc::sim::tracking_recovery(nan_after.output.data(), nan_after.desired.data(), samples, from, to).recovered_at ==
+      to + 1);
   const auto at_start = kbc::sim::tracking_recovery(calm.output.data(), calm.desired.data(), samples, 0, 10);
   CHECK(at_start.level == 0);
   CHECK(at_start.threshold == Approx(1e-3 * 20));
@@ -78,7 +82,8 @@ TEST_CASE("a fault's outcome keeps when the search resumed apart from when the l
     while (s.passed_through[resumed]) ++resumed;
     CHECK(o.search_resumed_at == resumed);
     CHECK(o.samples_to_resume == resumed - o.spec.to);
-    const auto r = kbc::sim::tracking_recovery(s.output.data(), s.desired.data(), report->steps + 1, o.spec.from, o.spec.to);
+    const auto r =
+        kbc::sim::tracking_recovery(s.output.data(), s.desired.data(), report->steps + 1, o.spec.from, o.spec.to);
     CHECK(o.recovered_at == r.recovered_at);
     CHECK(o.recovery_threshold == r.threshold);
     CHECK(o.recovered_at >= o.spec.to);

@@ -3,12 +3,12 @@
 // fault, passed through, and the controller asserts the fact afresh; a rule that sets a parameter
 // outside its range or against a `require:` check makes that sample a fault, passed through, and the
 // parameters go back to the values the sample began with. The guarded samples allocate nothing.
-#include <catch2/catch.hpp>
 #include <unistd.h>
+#include <catch2/catch.hpp>
 
-#include <filesystem>
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -46,7 +46,8 @@ kbc::sim::Scenario scenario_with_rules(const std::string& rules_text) {
   std::filesystem::create_directories(dir);
   std::ofstream(dir + "/rules.yaml") << rules_text;
   kbc::Diagnostics d;
-  auto scenario = kbc::sim::load_scenario(source("scenarios/paper_linear_sine.yaml"), {{"controller.rules", dir + "/rules.yaml"}}, d);
+  auto scenario = kbc::sim::load_scenario(source("scenarios/paper_linear_sine.yaml"),
+                                          {{"controller.rules", dir + "/rules.yaml"}}, d);
   INFO(d.format());
   REQUIRE(scenario);
   return *scenario;
@@ -79,8 +80,12 @@ std::string at_sample_150(const std::string& name, const std::string& action) {
 }
 }  // namespace
 
-TEST_CASE("a rule that retracts a fact the controller binds is refused when the file loads, at the retract", "[rules][safety]") {
-  struct Case { const char* pattern; const char* binding; };
+TEST_CASE("a rule that retracts a fact the controller binds is refused when the file loads, at the retract",
+          "[rules][safety]") {
+  struct Case {
+    const char* pattern;
+    const char* binding;
+  };
   const Case c = GENERATE(Case{"{n: node}", "controller.answer"}, Case{"{n: sample}", "controller.sample"},
                           Case{"{n: experience}", "controller.learned"});
   const std::string text = paper_with("  - name: drop\n    group: learn\n    match: " + std::string(c.pattern) +
@@ -90,8 +95,8 @@ TEST_CASE("a rule that retracts a fact the controller binds is refused when the 
   INFO(d.format());
   CHECK(!rules);
   const std::size_t variable = text.find("retract: n") + std::string("retract: ").size();
-  CHECK_THAT(d.format(), Catch::Contains("paper_drop.yaml" + location_at(text, variable) +
-                                         " error: rule 'drop': retract of 'n'"));
+  CHECK_THAT(d.format(),
+             Catch::Contains("paper_drop.yaml" + location_at(text, variable) + " error: rule 'drop': retract of 'n'"));
   CHECK_THAT(d.format(), Catch::Contains(c.binding));
 }
 
@@ -106,7 +111,9 @@ TEST_CASE("a rule may still retract facts of templates the controller does not b
   CHECK(!d.has_errors());
 }
 
-TEST_CASE("a bound fact the host retracts makes that sample a fault passed through, and the controller asserts it afresh", "[safety]") {
+TEST_CASE(
+    "a bound fact the host retracts makes that sample a fault passed through, and the controller asserts it afresh",
+    "[safety]") {
   const std::string which = GENERATE(as<std::string>{}, "node", "sample", "experience");
   kbc::Diagnostics d;
   auto scenario = kbc::sim::load_scenario(source("scenarios/paper_linear_sine.yaml"), {}, d);
@@ -129,12 +136,19 @@ TEST_CASE("a bound fact the host retracts makes that sample a fault passed throu
   CHECK(report->axes[0].ms_kbc < report->axes[0].ms_baseline);
 }
 
-TEST_CASE("a rule that breaks a parameter's premise makes that sample a fault, passed through, and the parameters are restored", "[safety]") {
-  struct Case { const char* action; const char* parameter; double restored; };
-  const Case c = GENERATE(Case{"set: {a0: 50}", "a0", -30},    // require: a0 < b0, a0 < 0 < b0
-                          Case{"set: {K: 0.95}", "K", 0.6},    // in its range (0, 1); require: K <= K_high
-                          Case{"set: {K: 2}", "K", 0.6},       // outside its range: the engine refuses the write
-                          Case{"set: {N: 0.5}", "N", 60});     // not a whole number
+TEST_CASE(
+    "a rule that breaks a parameter's premise makes that sample a fault, passed through, and the parameters are "
+    "restored",
+    "[safety]") {
+  struct Case {
+    const char* action;
+    const char* parameter;
+    double restored;
+  };
+  const Case c = GENERATE(Case{"set: {a0: 50}", "a0", -30},  // require: a0 < b0, a0 < 0 < b0
+                          Case{"set: {K: 0.95}", "K", 0.6},  // in its range (0, 1); require: K <= K_high
+                          Case{"set: {K: 2}", "K", 0.6},     // outside its range: the engine refuses the write
+                          Case{"set: {N: 0.5}", "N", 60});   // not a whole number
   double after_run = 0;
   kbc::sim::RunOptions options;
   options.after_run = [&](kbc::Controller& controller) {
@@ -155,13 +169,15 @@ TEST_CASE("kbc explain and the summary name the fault", "[safety][explain]") {
   const kbc::sim::Scenario scenario = scenario_with_rules(paper_with(at_sample_150("sabotage", "set: {a0: 50}")));
   std::ostringstream explained;
   kbc::sim::RunOptions options;  // as kbc explain --step 150 runs it
-  options.before_step = [&](long k, kbc::Controller& c) { if (k == 150) c.engine().set_tracing(true); };
+  options.before_step = [&](long k, kbc::Controller& c) {
+    if (k == 150) c.engine().set_tracing(true);
+  };
   options.after_step = [&](long k, kbc::Controller& c) {
     if (k != 150) return;
     kbc::sim::ExplainRequest request;
     request.step = k;
-    kbc::sim::explain_sample(explained, c, request, "y", scenario.trajectory->value(0, k), scenario.trajectory->value(0, k + 1),
-                        c.last_output(0));
+    kbc::sim::explain_sample(explained, c, request, "y", scenario.trajectory->value(0, k),
+                             scenario.trajectory->value(0, k + 1), c.last_output(0));
   };
   kbc::Diagnostics d;
   const auto report = kbc::sim::run_scenario(scenario, options, d);
@@ -181,10 +197,12 @@ TEST_CASE("the rules' own parameter changes that keep the premises are no fault"
   CHECK(report.fault_samples == 0);
 }
 
-TEST_CASE("the guarded samples allocate nothing: a retracted bound fact and a broken premise, each sample", "[safety][allocation]") {
+TEST_CASE("the guarded samples allocate nothing: a retracted bound fact and a broken premise, each sample",
+          "[safety][allocation]") {
   // Every tenth sample a rule breaks a0's premise; every tenth (shifted by five) the host retracts the node.
-  const std::string rule = "  - name: sabotage\n    group: learn\n    match: {s: sample}\n    if: s.k % 10 == 0\n"
-                           "    then:\n      - set: {a0: 50}\n";
+  const std::string rule =
+      "  - name: sabotage\n    group: learn\n    match: {s: sample}\n    if: s.k % 10 == 0\n"
+      "    then:\n      - set: {a0: 50}\n";
   std::size_t allocations = 0;
   long guarded_samples = 0;
   kbc::sim::RunOptions options;

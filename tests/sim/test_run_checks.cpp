@@ -15,7 +15,8 @@ kbc::sim::RunReport one_axis(long steps, const std::vector<std::pair<long, long>
   r.axes.resize(1);
   auto& s = r.axes[0];
   s.name = "y";
-  for (auto* v : {&s.desired, &s.reference, &s.output, &s.baseline_output, &s.augment, &s.predicted_error, &s.predicted_output})
+  for (auto* v :
+       {&s.desired, &s.reference, &s.output, &s.baseline_output, &s.augment, &s.predicted_error, &s.predicted_output})
     v->assign(steps + 1, 0.0);
   s.iterations.assign(steps + 1, 0);
   s.passed_through.assign(steps + 1, 0);
@@ -48,7 +49,9 @@ TEST_CASE("run warnings: the warm-up, flickers and all, is normal, a pass-throug
   CHECK(kbc::sim::run_warnings(never)[0].find("never trusted on y") != std::string::npos);
 }
 
-TEST_CASE("run warnings: faults, the firing cap and a fault not recovered from each warn, and the summary shows their counts", "[run_checks]") {
+TEST_CASE(
+    "run warnings: faults, the firing cap and a fault not recovered from each warn, and the summary shows their counts",
+    "[run_checks]") {
   auto r = one_axis(300, {{0, 6}, {100, 105}});
   r.axes[0].faults.assign(301, kbc::Fault::none);
   for (long k = 100; k < 105; ++k) r.axes[0].faults[k] = kbc::Fault::measurement;
@@ -64,16 +67,19 @@ TEST_CASE("run warnings: faults, the firing cap and a fault not recovered from e
   r.fault_outcomes.push_back(o);  // recovered_at -1: never
   const auto warnings = kbc::sim::run_warnings(r);
   REQUIRE(warnings.size() == 3);
-  CHECK(warnings[0] == "measurements refused (NaN, infinite or outside controller.output_range) on 5 of 300 "
-                       "axis-samples; Xd passed through");
-  CHECK(warnings[1] == "the rules hit the firing cap (controller.max_firings) on 97 of 300 axis-samples; the best "
-                       "augment so far was used");
+  CHECK(warnings[0] ==
+        "measurements refused (NaN, infinite or outside controller.output_range) on 5 of 300 "
+        "axis-samples; Xd passed through");
+  CHECK(warnings[1] ==
+        "the rules hit the firing cap (controller.max_firings) on 97 of 300 axis-samples; the best "
+        "augment so far was used");
   CHECK(warnings[2].find("never came back") != std::string::npos);
   CHECK(kbc::sim::passthrough_breakdown(r).fault == 5);
   std::ostringstream text;
   kbc::sim::print_summary_table(text, r);
   INFO(text.str());
-  CHECK(text.str().find("passed through 11 axis-samples: 6 in the predictor's warm-up, 5 with a fault, 0 after") != std::string::npos);
+  CHECK(text.str().find("passed through 11 axis-samples: 6 in the predictor's warm-up, 5 with a fault, 0 after") !=
+        std::string::npos);
   CHECK(text.str().find("firing cap or time budget hit on 97 samples, engine faults on 0 samples; faults "
                         "(axis-samples): measurement 5, runaway 97") != std::string::npos);
   CHECK(text.str().find("rule counters: step_limits 2, timeouts 3; operator asked 0 times") != std::string::npos);

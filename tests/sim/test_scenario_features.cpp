@@ -1,8 +1,8 @@
 // The scenario features that held-out cases are written with: plant changes, a noisy sensor shared by
 // the servo and kbc, sensor faults on what kbc reads, trajectories from pieces, and the trace's
 // per-axis model columns.
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <sstream>
 
@@ -84,11 +84,13 @@ TEST_CASE("a plant change replaces the coefficients from its sample on, in both 
 TEST_CASE("a plant change's orders must match the plant's", "[features]") {
   CHECK_THROWS_AS(kbc::ArxServo(kbc::ArxServoModel{{0.5}, {1.0}, 1.0, 0, 1, 0, {}, {{3, {0.5, 0.1}, {1.0}}}}),
                   std::invalid_argument);
-  CHECK_THROWS_AS(kbc::ArxServo(kbc::ArxServoModel{{0.5}, {1.0}, 1.0, 0, 1, 0, {}, {{3, {0.4}, {1.0}}, {3, {0.3}, {1.0}}}}),
-                  std::invalid_argument);
+  CHECK_THROWS_AS(
+      kbc::ArxServo(kbc::ArxServoModel{{0.5}, {1.0}, 1.0, 0, 1, 0, {}, {{3, {0.4}, {1.0}}, {3, {0.3}, {1.0}}}}),
+      std::invalid_argument);
 }
 
-TEST_CASE("sensor noise enters the servo's feedback and kbc's reading alike; MS stays on the true output", "[features]") {
+TEST_CASE("sensor noise enters the servo's feedback and kbc's reading alike; MS stays on the true output",
+          "[features]") {
   const auto clean = run(sine), noisy = run(sine, {{"sensor", "{noise: {std: 0.1, seed: 4}}"}});
   const auto &c = clean.axes[0], &n = noisy.axes[0];
   const kbc::SensorNoise noise{0.1, 4};
@@ -114,7 +116,8 @@ TEST_CASE("sensor noise enters the servo's feedback and kbc's reading alike; MS 
 
 TEST_CASE("the arm's servo computes its torque from the noisy joint angles it measures", "[features]") {
   const kbc::SensorNoise noise{0.01, 2};
-  const kbc::TwoLinkArmServo clean(kbc::ArmModel::paper(), {}, 0.01), noisy(kbc::ArmModel::paper(), {}, 0.01, 10, {0, 0}, noise);
+  const kbc::TwoLinkArmServo clean(kbc::ArmModel::paper(), {}, 0.01),
+      noisy(kbc::ArmModel::paper(), {}, 0.01, 10, {0, 0}, noise);
   auto a = clean.make_state(), b = noisy.make_state();
   const double r[2] = {0.3, -0.2};
   double qa[2], qb[2], mb[2];
@@ -138,9 +141,11 @@ TEST_CASE("the arm's servo computes its torque from the noisy joint angles it me
 }
 
 TEST_CASE("sensor faults change only what kbc reads: stuck, stuck at a value, biased, saturated", "[features]") {
-  const auto report = run(sine, {{"faults", "[{kind: sensor_stuck, from: 100, to: 110}, {kind: sensor_stuck, from: 150, to: 155, value: 3},"
-                                            " {kind: sensor_bias, from: 200, to: 210, value: 2.5},"
-                                            " {kind: sensor_saturate, from: 250, to: 300, low: -12, high: 12}]"}});
+  const auto report =
+      run(sine, {{"faults",
+                  "[{kind: sensor_stuck, from: 100, to: 110}, {kind: sensor_stuck, from: 150, to: 155, value: 3},"
+                  " {kind: sensor_bias, from: 200, to: 210, value: 2.5},"
+                  " {kind: sensor_saturate, from: 250, to: 300, low: -12, high: 12}]"}});
   const auto& a = report.axes[0];
   for (long k = 100; k < 110; ++k) CHECK(a.measured[k] == a.output[99]);
   CHECK(a.measured[110] == a.output[110]);
@@ -176,11 +181,12 @@ TEST_CASE("a fault kind is parsed once and keeps its name", "[features]") {
 }
 
 TEST_CASE("a trajectory of pieces: hold, ramp, move from rest to rest, sine, chirp", "[features]") {
-  const auto s = load(sine, {{"trajectory", "{type: segments, initial: 2, pieces: ["
-                                            "{type: hold, samples: 10}, {type: ramp, samples: 20, to: 12},"
-                                            "{type: move, samples: 40, to: -8}, {type: hold, samples: 5, value: 1},"
-                                            "{type: sine, samples: 30, amplitude: 3, period: 12},"
-                                            "{type: chirp, samples: 100, amplitude: 2, f0: 0.01, f1: 0.2}]}"}});
+  const auto s = load(sine, {{"trajectory",
+                              "{type: segments, initial: 2, pieces: ["
+                              "{type: hold, samples: 10}, {type: ramp, samples: 20, to: 12},"
+                              "{type: move, samples: 40, to: -8}, {type: hold, samples: 5, value: 1},"
+                              "{type: sine, samples: 30, amplitude: 3, period: 12},"
+                              "{type: chirp, samples: 100, amplitude: 2, f0: 0.01, f1: 0.2}]}"}});
   const kbc::sim::Trajectory& t = *s.trajectory;
   CHECK(t.length() == -1);
   CHECK(t.value(0, 0) == 2);
@@ -211,8 +217,9 @@ TEST_CASE("a trajectory of pieces: hold, ramp, move from rest to rest, sine, chi
 TEST_CASE("a move by velocity and acceleration limits keeps to them and lasts as long as they need", "[features]") {
   // 10 at most 0.5 per unit time, 0.05 per unit time squared, sample time 2: 10 + 20 = 30 time units.
   const auto s = load(sine, {{"sample_time", "2"},
-                             {"trajectory", "{type: segments, pieces: [{type: move, to: 10, velocity: 0.5, acceleration: 0.05},"
-                                            " {type: hold, samples: 3, value: 4}]}"}});
+                             {"trajectory",
+                              "{type: segments, pieces: [{type: move, to: 10, velocity: 0.5, acceleration: 0.05},"
+                              " {type: hold, samples: 3, value: 4}]}"}});
   const kbc::sim::Trajectory& t = *s.trajectory;
   for (long k = 0; k < 14; ++k) {
     CHECK((t.value(0, k + 1) - t.value(0, k)) / 2 <= 0.5 + 1e-12);
@@ -225,17 +232,21 @@ TEST_CASE("a move by velocity and acceleration limits keeps to them and lasts as
 
 TEST_CASE("per-axis trajectories mix pieces and formulas on the arm", "[features]") {
   const auto s = load(source("scenarios/paper_robot_accurate_sine.yaml"),
-                      {{"trajectory", "{q1: {type: segments, pieces: [{type: ramp, samples: 10, to: 1}]},"
-                                      " q2: {type: sine, amplitude: 0.4, period: 2}}"}});
+                      {{"trajectory",
+                        "{q1: {type: segments, pieces: [{type: ramp, samples: 10, to: 1}]},"
+                        " q2: {type: sine, amplitude: 0.4, period: 2}}"}});
   CHECK(s.trajectory->value(0, 5) == Approx(0.5));
   CHECK(s.trajectory->value(0, 50) == 1);
   CHECK(s.trajectory->value(1, 50) == Approx(0.4 * std::sin(2 * M_PI * 0.5 / 2)));
   CHECK(errors(source("scenarios/paper_robot_accurate_sine.yaml"),
-               {{"trajectory", "{q1: {type: segments, pieces: [{type: ramp, samples: 0, to: 1}]}, q2: {type: sine, amplitude: 1, period: 2}}"}})
+               {{"trajectory",
+                 "{q1: {type: segments, pieces: [{type: ramp, samples: 0, to: 1}]}, q2: {type: sine, amplitude: 1, "
+                 "period: 2}}"}})
             .find("trajectory.q1.pieces[0].samples must be between 1") != std::string::npos);
 }
 
-TEST_CASE("the trace keeps its first columns and adds what kbc read, the model's gain and whether it was trusted", "[features]") {
+TEST_CASE("the trace keeps its first columns and adds what kbc read, the model's gain and whether it was trusted",
+          "[features]") {
   const auto report = run(sine);
   std::ostringstream csv;
   kbc::sim::write_trace_csv(csv, report);

@@ -1,8 +1,8 @@
 // What a scenario reads besides its own keys: CSV trajectories matched to the axes by their header, and
 // trajectories and plants whose values a run would square are refused at load when they overflow; a plant
 // whose output stops being finite during the controlled run is a reported fault, never a blank figure.
-#include <catch2/catch.hpp>
 #include <unistd.h>
+#include <catch2/catch.hpp>
 
 #include <filesystem>
 
@@ -56,7 +56,8 @@ TEST_CASE("a CSV trajectory's columns go to the axes their header names, in any 
   REQUIRE(scenario);
   REQUIRE(scenario->subsystem->axis_name(0) == "q1");
   for (long k = 0; k <= 11; ++k) {
-    CHECK(scenario->trajectory->value(0, k) == Approx(0.5 + 0.01 * static_cast<double>(k)));  // q1, not the first column
+    CHECK(scenario->trajectory->value(0, k) ==
+          Approx(0.5 + 0.01 * static_cast<double>(k)));  // q1, not the first column
     CHECK(scenario->trajectory->value(1, k) == Approx(-0.01 * static_cast<double>(k)));
   }
 }
@@ -77,33 +78,41 @@ TEST_CASE("a t column must be k times the sample time", "[scenario][csv]") {
 
 TEST_CASE("a trajectory is checked over the samples the run reads, with --steps and --set applied", "[scenario]") {
   // A ramp of slope 1e97 reaches 9e97 at k = 9 and 1e101 at k = 10000.
-  const std::string path = write("ramp.yaml", "steps: 9\n"
-                                              "plant: {type: arx, a: [0.45181, 0.47546], b: [-0.04560, -0.00404]}\n"
-                                              "servo: {type: proportional, kp: -20.9}\n"
-                                              "trajectory: {type: ramp, slope: 1e97}\n"
-                                              "predictor: {type: self_tuning, horizon: 1}\n"
-                                              "controller: {rules: " + source("rules/paper.yaml") + "}\n");
+  const std::string path = write("ramp.yaml",
+                                 "steps: 9\n"
+                                 "plant: {type: arx, a: [0.45181, 0.47546], b: [-0.04560, -0.00404]}\n"
+                                 "servo: {type: proportional, kp: -20.9}\n"
+                                 "trajectory: {type: ramp, slope: 1e97}\n"
+                                 "predictor: {type: self_tuning, horizon: 1}\n"
+                                 "controller: {rules: " +
+                                     source("rules/paper.yaml") + "}\n");
   kbc::Diagnostics fine;
   auto scenario = kbc::sim::load_scenario(path, {}, fine);
   INFO(fine.format());
   REQUIRE_FALSE(fine.has_errors());
   kbc::Diagnostics longer;
   CHECK_FALSE(kbc::sim::load_scenario(path, {{"steps", "10000"}}, longer));
-  CHECK_THAT(longer.format(),
-             Catch::Contains(path + ":4:13: error: trajectory: its values over the 10001 samples the run reads reach 1.0000000000000001e+101"));
+  CHECK_THAT(
+      longer.format(),
+      Catch::Contains(
+          path +
+          ":4:13: error: trajectory: its values over the 10001 samples the run reads reach 1.0000000000000001e+101"));
   kbc::Diagnostics further;  // the horizon counts too: 2 more samples
   CHECK_FALSE(kbc::sim::load_scenario(path, {{"steps", "10000"}, {"predictor.horizon", "3"}}, further));
   CHECK_THAT(further.format(), Catch::Contains("over the 10003 samples"));
 }
 
-TEST_CASE("a plant whose servo alone overflows after the samples loading checks is refused when the run starts", "[scenario]") {
+TEST_CASE("a plant whose servo alone overflows after the samples loading checks is refused when the run starts",
+          "[scenario]") {
   // X(k) = 1.01 X(k-1), X(0) = 1: beyond 1e100 at k = 23141, after the 10000 samples loading simulates.
-  const std::string path = write("growing.yaml", "steps: 30000\n"
-                                                 "plant: {type: arx, a: [1.01], b: [0], initial_output: 1}\n"
-                                                 "servo: {type: proportional, kp: -20.9}\n"
-                                                 "trajectory: {type: step, amplitude: 1}\n"
-                                                 "predictor: {type: self_tuning, horizon: 1}\n"
-                                                 "controller: {rules: " + source("rules/paper.yaml") + "}\n");
+  const std::string path = write("growing.yaml",
+                                 "steps: 30000\n"
+                                 "plant: {type: arx, a: [1.01], b: [0], initial_output: 1}\n"
+                                 "servo: {type: proportional, kp: -20.9}\n"
+                                 "trajectory: {type: step, amplitude: 1}\n"
+                                 "predictor: {type: self_tuning, horizon: 1}\n"
+                                 "controller: {rules: " +
+                                     source("rules/paper.yaml") + "}\n");
   kbc::Diagnostics d;
   auto scenario = kbc::sim::load_scenario(path, {}, d);
   INFO(d.format());
@@ -121,7 +130,8 @@ namespace {
 // baseline's first) outputs +inf on axis 0 from sample `from` on.
 class DivergesInTheControlledRun final : public kbc::Subsystem {
  public:
-  DivergesInTheControlledRun(std::shared_ptr<const kbc::Subsystem> inner, long from) : inner_(std::move(inner)), from_(from) {}
+  DivergesInTheControlledRun(std::shared_ptr<const kbc::Subsystem> inner, long from)
+      : inner_(std::move(inner)), from_(from) {}
   int axes() const override { return inner_->axes(); }
   std::string axis_name(int axis) const override { return inner_->axis_name(axis); }
   std::unique_ptr<kbc::SubsystemState> make_state() const override {
@@ -186,6 +196,7 @@ TEST_CASE("a plant output that is not finite in the controlled run is a fault in
   CHECK(y.ms_kbc == Approx(kbc::sim::mean_square_error(y.output, y.desired, 1, 150)));
   std::ostringstream text;
   kbc::sim::print_summary_table(text, *report);
-  CHECK_THAT(text.str(), Catch::Contains("fault: the plant's output on y was not finite (or beyond +-1e100) at k = 150"));
+  CHECK_THAT(text.str(),
+             Catch::Contains("fault: the plant's output on y was not finite (or beyond +-1e100) at k = 150"));
   CHECK_THAT(kbc::sim::summary_json(*report), Catch::Contains("\"plant_fault\": {\n    \"sample\": 150"));
 }

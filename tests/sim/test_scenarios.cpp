@@ -8,7 +8,8 @@
 namespace {
 kbc::sim::RunReport run(const std::string& name, const std::vector<kbc::sim::Override>& overrides = {}) {
   kbc::Diagnostics diagnostics;
-  auto scenario = kbc::sim::load_scenario(std::string(KBC_SOURCE_DIR) + "/scenarios/" + name + ".yaml", overrides, diagnostics);
+  auto scenario =
+      kbc::sim::load_scenario(std::string(KBC_SOURCE_DIR) + "/scenarios/" + name + ".yaml", overrides, diagnostics);
   INFO(diagnostics.format());
   REQUIRE(scenario);
   auto report = kbc::sim::run_scenario(*scenario, {}, diagnostics);
@@ -18,9 +19,10 @@ kbc::sim::RunReport run(const std::string& name, const std::vector<kbc::sim::Ove
 }
 }  // namespace
 
-TEST_CASE("every paper_linear scenario with the self-tuning predictor improves MS by at least the paper's 2.69", "[scenario]") {
-  for (const char* name : {"paper_linear_step", "paper_linear_ramp", "paper_linear_parabola", "paper_linear_sine",
-                           "paper_linear_noise"}) {
+TEST_CASE("every paper_linear scenario with the self-tuning predictor improves MS by at least the paper's 2.69",
+          "[scenario]") {
+  for (const char* name :
+       {"paper_linear_step", "paper_linear_ramp", "paper_linear_parabola", "paper_linear_sine", "paper_linear_noise"}) {
     const auto report = run(name);
     REQUIRE(report.predictor == "self_tuning");
     const auto& axis = report.axes.at(0);
@@ -32,9 +34,10 @@ TEST_CASE("every paper_linear scenario with the self-tuning predictor improves M
   }
 }
 
-TEST_CASE("the oracle predictor tracks the sine to within eps: MS of order eps^2, and identical on every run", "[scenario]") {
-  const std::vector<kbc::sim::Override> oracle = {{"predictor.type", "oracle"}, {"trajectory.amplitude", "10"},
-                                             {"trajectory.period", "100"}, {"steps", "20000"}};
+TEST_CASE("the oracle predictor tracks the sine to within eps: MS of order eps^2, and identical on every run",
+          "[scenario]") {
+  const std::vector<kbc::sim::Override> oracle = {
+      {"predictor.type", "oracle"}, {"trajectory.amplitude", "10"}, {"trajectory.period", "100"}, {"steps", "20000"}};
   const auto first = run("paper_linear_sine", oracle);
   const auto second = run("paper_linear_sine", oracle);
   const auto& axis = first.axes.at(0);
@@ -44,7 +47,8 @@ TEST_CASE("the oracle predictor tracks the sine to within eps: MS of order eps^2
   CHECK(first.passthrough_samples == 0);
 }
 
-TEST_CASE("with noise in the plant the controlled MS after warm-up stays near the minimum-variance bound sigma^2", "[scenario]") {
+TEST_CASE("with noise in the plant the controlled MS after warm-up stays near the minimum-variance bound sigma^2",
+          "[scenario]") {
   const auto report = run("paper_linear_noise");
   const double sigma2 = 0.1 * 0.1;
   const auto& axis = report.axes.at(0);
@@ -53,7 +57,8 @@ TEST_CASE("with noise in the plant the controlled MS after warm-up stays near th
   CHECK(axis.ms_kbc_after_warmup <= 1.5 * sigma2);
 }
 
-TEST_CASE("the search never makes the servo worse while the predictor is untrusted: those samples pass Xd through", "[scenario]") {
+TEST_CASE("the search never makes the servo worse while the predictor is untrusted: those samples pass Xd through",
+          "[scenario]") {
   const auto report = run("paper_linear_sine");
   const auto& axis = report.axes.at(0);
   REQUIRE(axis.warmup_samples > 0);
@@ -69,7 +74,8 @@ TEST_CASE("the two-link arm: every joint of every robot scenario improves on the
       REQUIRE(report.axes.size() == 2);
       for (const auto& axis : report.axes) {
         const double improvement = axis.ms_baseline / axis.ms_kbc;
-        INFO(name << " " << axis.name << ": MS " << axis.ms_baseline << " -> " << axis.ms_kbc << " (x" << improvement << ")");
+        INFO(name << " " << axis.name << ": MS " << axis.ms_baseline << " -> " << axis.ms_kbc << " (x" << improvement
+                  << ")");
         CHECK(improvement > 1.5);
         const bool smooth = std::string(trajectory) != "step";
         // The paper's factors: x32 with the accurate model, x9.2 with the inaccurate one, on every joint.
@@ -79,7 +85,8 @@ TEST_CASE("the two-link arm: every joint of every robot scenario improves on the
   }
 }
 
-TEST_CASE("the oracle of a two-link arm predicts each joint with the other at its expected reference", "[scenario][robot]") {
+TEST_CASE("the oracle of a two-link arm predicts each joint with the other at its expected reference",
+          "[scenario][robot]") {
   const auto report = run("paper_robot_inaccurate_ramp", {{"predictor.type", "oracle"}});
   for (const auto& axis : report.axes) {
     INFO(axis.name << ": MS " << axis.ms_baseline << " -> " << axis.ms_kbc);

@@ -48,13 +48,14 @@ class GainServo final : public kbc::Subsystem {
 };
 
 void register_gain_plant() {
-  kbc::sim::register_plant("test_gain", {"proportional"}, [](const kbc::sim::PlantContext& c) -> std::shared_ptr<const kbc::Subsystem> {
-    if (!c.plant.check_keys("plant", {"type", "gain"}, {})) return nullptr;
-    const auto gain = c.plant.get("gain")->number("plant.gain");
-    if (!gain) return nullptr;
-    if (*gain == 0) throw std::invalid_argument("a gain of 0 cuts the loop");
-    return std::make_shared<GainServo>(*gain);
-  });
+  kbc::sim::register_plant("test_gain", {"proportional"},
+                           [](const kbc::sim::PlantContext& c) -> std::shared_ptr<const kbc::Subsystem> {
+                             if (!c.plant.check_keys("plant", {"type", "gain"}, {})) return nullptr;
+                             const auto gain = c.plant.get("gain")->number("plant.gain");
+                             if (!gain) return nullptr;
+                             if (*gain == 0) throw std::invalid_argument("a gain of 0 cuts the loop");
+                             return std::make_shared<GainServo>(*gain);
+                           });
 }
 
 // Trusted only once the run handed it the plant state; predicts X(k+1) = g Xr(k) from the plant it was
@@ -74,7 +75,9 @@ class ProbePredictor final : public kbc::Predictor {
   std::unique_ptr<kbc::PredictorState> make_state() const override { return std::make_unique<ProbeState>(); }
   void observe(kbc::PredictorState&, const double*, const double*) const override {}
   void begin_sample(kbc::PredictorState&, const double*) const override {}
-  bool ready(const kbc::PredictorState& s, int) const override { return static_cast<const ProbeState&>(s).truth != nullptr; }
+  bool ready(const kbc::PredictorState& s, int) const override {
+    return static_cast<const ProbeState&>(s).truth != nullptr;
+  }
   double predict(kbc::PredictorState&, int, double reference) const noexcept override { return gain_ * reference; }
 
  private:
@@ -113,39 +116,45 @@ TEST_CASE("a host's plant type is among the known types: did you mean, and locat
   const std::string path = write_scenario("gain_typo.yaml", gain_scenario);
   {
     kbc::Diagnostics diagnostics;
-    CHECK_FALSE(kbc::sim::load_scenario(path, {{"controller.rules", rules_file()}, {"plant.type", "test_gian"}}, diagnostics));
+    CHECK_FALSE(
+        kbc::sim::load_scenario(path, {{"controller.rules", rules_file()}, {"plant.type", "test_gian"}}, diagnostics));
     CHECK_THAT(diagnostics.format(), Catch::Contains("unknown type 'test_gian' (did you mean 'test_gain'?)"));
     CHECK_THAT(diagnostics.format(), Catch::Contains("arx, two_link_arm, mujoco") && Catch::Contains("test_gain"));
   }
   {  // the factory's own check, at the value's line and column in the file
-    const std::string bad = write_scenario("gain_bad.yaml", std::string(gain_scenario).replace(
-                                                                 std::string(gain_scenario).find("gain: 0.5"), 9, "gain: abc"));
+    const std::string bad = write_scenario(
+        "gain_bad.yaml",
+        std::string(gain_scenario).replace(std::string(gain_scenario).find("gain: 0.5"), 9, "gain: abc"));
     kbc::Diagnostics diagnostics;
     CHECK_FALSE(kbc::sim::load_scenario(bad, {{"controller.rules", rules_file()}}, diagnostics));
     CHECK_THAT(diagnostics.format(), Catch::Contains(bad + ":2:32: error: plant.gain"));
   }
   {  // an exception from the factory: an error at plant:
-    const std::string zero = write_scenario("gain_zero.yaml", std::string(gain_scenario).replace(
-                                                                   std::string(gain_scenario).find("gain: 0.5"), 9, "gain: 0.0"));
+    const std::string zero = write_scenario(
+        "gain_zero.yaml",
+        std::string(gain_scenario).replace(std::string(gain_scenario).find("gain: 0.5"), 9, "gain: 0.0"));
     kbc::Diagnostics diagnostics;
     CHECK_FALSE(kbc::sim::load_scenario(zero, {{"controller.rules", rules_file()}}, diagnostics));
     CHECK_THAT(diagnostics.format(), Catch::Contains(zero + ":2:8: error: plant: a gain of 0 cuts the loop"));
   }
   {  // a servo type the plant does not take
     kbc::Diagnostics diagnostics;
-    CHECK_FALSE(kbc::sim::load_scenario(path, {{"controller.rules", rules_file()}, {"servo.type", "computed_torque"}}, diagnostics));
-    CHECK_THAT(diagnostics.format(), Catch::Contains("does not fit plant type 'test_gain' (test_gain takes proportional)"));
+    CHECK_FALSE(kbc::sim::load_scenario(path, {{"controller.rules", rules_file()}, {"servo.type", "computed_torque"}},
+                                        diagnostics));
+    CHECK_THAT(diagnostics.format(),
+               Catch::Contains("does not fit plant type 'test_gain' (test_gain takes proportional)"));
   }
 }
 
 TEST_CASE("a host's predictor type gets its node and, offering a PlantObserver, the true plant state", "[sim]") {
   register_gain_plant();
-  kbc::sim::register_predictor("test_probe", [](const kbc::sim::PredictorContext& c) -> std::shared_ptr<const kbc::Predictor> {
-    if (!c.predictor.check_keys("predictor", {"type", "gain"}, {})) return nullptr;
-    const auto gain = c.predictor.get("gain")->number("predictor.gain");
-    if (!gain) return nullptr;
-    return std::make_shared<ProbePredictor>(*gain);
-  });
+  kbc::sim::register_predictor("test_probe",
+                               [](const kbc::sim::PredictorContext& c) -> std::shared_ptr<const kbc::Predictor> {
+                                 if (!c.predictor.check_keys("predictor", {"type", "gain"}, {})) return nullptr;
+                                 const auto gain = c.predictor.get("gain")->number("predictor.gain");
+                                 if (!gain) return nullptr;
+                                 return std::make_shared<ProbePredictor>(*gain);
+                               });
   std::string text = gain_scenario;
   text.replace(text.find("predictor: {type: self_tuning, horizon: 1}"), 42, "predictor: {type: test_probe, gain: 0.5}");
   const std::string path = write_scenario("probe.yaml", text);
@@ -164,6 +173,7 @@ TEST_CASE("a host's predictor type gets its node and, offering a PlantObserver, 
   const auto types = kbc::sim::predictor_types();
   CHECK(std::find(types.begin(), types.end(), "test_probe") != types.end());
   kbc::Diagnostics typo;
-  CHECK_FALSE(kbc::sim::load_scenario(path, {{"controller.rules", rules_file()}, {"predictor.type", "test_prob"}}, typo));
+  CHECK_FALSE(
+      kbc::sim::load_scenario(path, {{"controller.rules", rules_file()}, {"predictor.type", "test_prob"}}, typo));
   CHECK_THAT(typo.format(), Catch::Contains("did you mean 'test_probe'?"));
 }

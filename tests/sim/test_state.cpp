@@ -13,10 +13,10 @@
 #include <sstream>
 
 #include "alloc_counter.hpp"
-#include "kbc/sim/checkpoint.hpp"
 #include "engine_fixtures.hpp"
 #include "kbc/predictors/oracle.hpp"
 #include "kbc/rules/state_io.hpp"
+#include "kbc/sim/checkpoint.hpp"
 #include "kbc/sim/report.hpp"
 #include "kbc/sim/runner.hpp"
 
@@ -36,14 +36,15 @@ struct Loop {
 
   explicit Loop(const Case& c) {
     kbc::Diagnostics diagnostics;
-    auto loaded = kbc::sim::load_scenario(std::string(KBC_SOURCE_DIR) + "/scenarios/" + c.scenario + ".yaml", c.overrides,
-                                     diagnostics);
+    auto loaded = kbc::sim::load_scenario(std::string(KBC_SOURCE_DIR) + "/scenarios/" + c.scenario + ".yaml",
+                                          c.overrides, diagnostics);
     INFO(diagnostics.format());
     REQUIRE(loaded);
     scenario = std::move(*loaded);
     kbc::ControllerOptions options = scenario.controller;
     if (scenario.rules->find_function("ask_operator"))
-      options.functions.emplace_back("ask_operator", [f = scenario.operator_factor](const double* a, int) { return a[2] * f; });
+      options.functions.emplace_back("ask_operator",
+                                     [f = scenario.operator_factor](const double* a, int) { return a[2] * f; });
     controller = kbc::Controller::create(scenario.rules, kbc::sim::make_predictor(scenario), scenario.subsystem->axes(),
                                          scenario.parameters, options, diagnostics);
     INFO(diagnostics.format());
@@ -139,9 +140,12 @@ TEST_CASE("a controller cloned at k = 150 steps on exactly as the original, and 
 TEST_CASE("a controller cloned with its host functions replaced calls the replacements, and steps on as the original",
           "[state]") {
   // The rules ask the operator most samples: bounds of +-0.5, bound_action 2, an operator who keeps the bound.
-  const Case asking{"paper_linear_sine", {{"controller.parameters.eps", "1e-9"}, {"controller.parameters.bound_action", "2"},
-                                          {"controller.parameters.b0", "0.5"}, {"controller.parameters.a0", "-0.5"},
-                                          {"controller.operator", "{factor: 1}"}}};
+  const Case asking{"paper_linear_sine",
+                    {{"controller.parameters.eps", "1e-9"},
+                     {"controller.parameters.bound_action", "2"},
+                     {"controller.parameters.b0", "0.5"},
+                     {"controller.parameters.a0", "-0.5"},
+                     {"controller.operator", "{factor: 1}"}}};
   Loop original(asking);
   original.run_to(150);
   long calls = 0;
@@ -271,15 +275,17 @@ std::string outputs(const kbc::sim::RunReport& report) {
 }
 }  // namespace
 
-TEST_CASE("a run stopped at a checkpoint at k = 150 and resumed from its file gives the same summary and trace, bit "
-          "for bit, as the run never stopped", "[state][checkpoint]") {
+TEST_CASE(
+    "a run stopped at a checkpoint at k = 150 and resumed from its file gives the same summary and trace, bit "
+    "for bit, as the run never stopped",
+    "[state][checkpoint]") {
   const std::string dir = "/tmp/kbc_test_state_" + std::to_string(::getpid());
   REQUIRE(std::system(("mkdir -p " + dir).c_str()) == 0);
   for (const Case& c : cases()) {
     INFO(name_of(c));
     kbc::Diagnostics diagnostics;
-    auto scenario = kbc::sim::load_scenario(std::string(KBC_SOURCE_DIR) + "/scenarios/" + c.scenario + ".yaml", c.overrides,
-                                       diagnostics);
+    auto scenario = kbc::sim::load_scenario(std::string(KBC_SOURCE_DIR) + "/scenarios/" + c.scenario + ".yaml",
+                                            c.overrides, diagnostics);
     REQUIRE(scenario);
     const auto whole = kbc::sim::run_scenario(*scenario, {}, diagnostics);
     REQUIRE(whole);

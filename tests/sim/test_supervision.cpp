@@ -46,12 +46,14 @@ TEST_CASE("on the shipped sine the supervision rules never fire: the run is the 
   for (long k = 0; k < on.steps; ++k) CHECK(on.axes.at(0).supervision[k] == 0);
 }
 
-TEST_CASE("the servo-alone estimate follows the servo alone: exactly with the oracle, closely with the model", "[supervision]") {
+TEST_CASE("the servo-alone estimate follows the servo alone: exactly with the oracle, closely with the model",
+          "[supervision]") {
   for (const char* predictor : {"oracle", "self_tuning"}) {
     const auto report = run_case("scenarios/paper_linear_sine.yaml", {{"predictor.type", predictor}});
     const auto& s = report.axes.at(0);
     double worst = 0;
-    for (long k = 20; k < report.steps; ++k) worst = std::max(worst, std::fabs(s.servo_alone[k] - s.baseline_output[k]));
+    for (long k = 20; k < report.steps; ++k)
+      worst = std::max(worst, std::fabs(s.servo_alone[k] - s.baseline_output[k]));
     INFO(predictor << ": largest |servo_alone - baseline| " << worst);
     CHECK(worst <= (std::string(predictor) == "oracle" ? 1e-9 : 0.05));
   }
@@ -60,8 +62,9 @@ TEST_CASE("the servo-alone estimate follows the servo alone: exactly with the or
 TEST_CASE("a loop that does worse than the servo alone is passed through, and tried again later", "[supervision]") {
   // With horizon_too_short and unstable_inverse kept out of it (a ratio and a zero no model reaches), the
   // search harms and is stopped.
-  const auto report = run_case("tests/supervision/delay_beyond_horizon.yaml",
-                               {{"controller.parameters.horizon_ratio", "1e-9"}, {"controller.parameters.zero_limit", "1e9"}});
+  const auto report =
+      run_case("tests/supervision/delay_beyond_horizon.yaml",
+               {{"controller.parameters.horizon_ratio", "1e-9"}, {"controller.parameters.zero_limit", "1e9"}});
   CHECK(counter(report, "supervision_disengaged") >= 1);
   CHECK(counter(report, "supervision_reengaged") >= 1);
   long supervised = 0;
@@ -115,7 +118,8 @@ TEST_CASE("a stuck reading is not learned from, and the model proves itself agai
   CHECK(improvement(learning) < 1.0);
 }
 
-TEST_CASE("an identified zero far outside the unit circle passes Xd through from the first trusted sample", "[supervision]") {
+TEST_CASE("an identified zero far outside the unit circle passes Xd through from the first trusted sample",
+          "[supervision]") {
   const auto report = run_case("tests/supervision/delay_untold.yaml");
   INFO("improvement " << improvement(report));
   CHECK(counter(report, "supervision_zero") >= 1);

@@ -77,9 +77,10 @@ TEST_CASE("a sweep from sample 0 gives exactly the points of the sweep run from 
   CHECK(plain.points[0].ms_kbc != plain.points[3].ms_kbc);  // the values matter
 }
 
-TEST_CASE("a sweep from sample 700: the scenario's own values give its run bit for bit, another value the run "
-          "whose parameter changed at 700",
-          "[sweep][state]") {
+TEST_CASE(
+    "a sweep from sample 700: the scenario's own values give its run bit for bit, another value the run "
+    "whose parameter changed at 700",
+    "[sweep][state]") {
   const Scenario base = loaded();
   const std::vector<GridAxis> grid{axis("K=0.3,0.6", base)};  // the scenario's K is 0.6
   const SweepTable table = sweep_from(700, grid);
@@ -97,7 +98,9 @@ TEST_CASE("a sweep from sample 700: the scenario's own values give its run bit f
   // K = 0.3 from sample 700: the run of the scenario as it is, K set to 0.3 in its engine before sample 700.
   RunOptions changed;
   const int k_index = *base.rules->find_parameter("K");
-  changed.before_step = [&](long k, kbc::Controller& c) { if (k == 700) c.engine().set_parameter(k_index, 0.3); };
+  changed.before_step = [&](long k, kbc::Controller& c) {
+    if (k == 700) c.engine().set_parameter(k_index, 0.3);
+  };
   const auto changed_run = run_scenario(base, changed, diagnostics);
   REQUIRE(changed_run);
   CHECK(table.points[0].ms_kbc == changed_run->axes[0].ms_kbc);
@@ -116,8 +119,7 @@ TEST_CASE("a sweep from sample 700 gives the same table with 1 and 2 threads", "
 
 TEST_CASE("a sweep from a sample is refused for a grid that is not of controller parameters", "[sweep]") {
   const Scenario base = loaded();
-  CHECK(not_settable_mid_run({axis("K=0.5", base), axis("eps=0.01", base),
-                              axis("controller.parameters.N=10", base)})
+  CHECK(not_settable_mid_run({axis("K=0.5", base), axis("eps=0.01", base), axis("controller.parameters.N=10", base)})
             .empty());
   CHECK(not_settable_mid_run({axis("K=0.5", base), axis("predictor.type=oracle", base), axis("steps=100", base)}) ==
         std::vector<std::string>{"predictor.type", "steps"});

@@ -71,7 +71,9 @@ struct Bench {
     for (const auto& [name, value] : slots) engine.set_slot(fact, slot_of(fact, name), value);
     return fact;
   }
-  void set(kbc::FactId fact, const std::string& slot, double value) { engine.set_slot(fact, slot_of(fact, slot), value); }
+  void set(kbc::FactId fact, const std::string& slot, double value) {
+    engine.set_slot(fact, slot_of(fact, slot), value);
+  }
   double get(kbc::FactId fact, const std::string& slot) const { return engine.slot(fact, slot_of(fact, slot)); }
   void set_param(const std::string& name, double value) { engine.set_parameter(param(name), value); }
   std::uint64_t fired(const std::string& rule_name) const { return engine.firing_count(rule(rule_name)); }
@@ -102,7 +104,8 @@ inline std::string firings(const kbc::Engine& engine) {
 // The agenda's activations as (rule, first fact, second fact or -1), sorted.
 inline std::vector<std::tuple<int, kbc::FactId, kbc::FactId>> agenda_of(const kbc::Engine& engine) {
   std::vector<std::tuple<int, kbc::FactId, kbc::FactId>> out;
-  for (const auto& a : engine.agenda().items()) out.emplace_back(a.rule, a.facts[0], a.fact_count > 1 ? a.facts[1] : -1);
+  for (const auto& a : engine.agenda().items())
+    out.emplace_back(a.rule, a.facts[0], a.fact_count > 1 ? a.facts[1] : -1);
   std::sort(out.begin(), out.end());
   return out;
 }

@@ -6,7 +6,8 @@
 
 #include "kbc/predictors/self_tuning.hpp"
 
-inline kbc::SelfTuningState::Axis& hand_set_model(kbc::PredictorState& state, double a1, double a2, double b1, double b2) {
+inline kbc::SelfTuningState::Axis& hand_set_model(kbc::PredictorState& state, double a1, double a2, double b1,
+                                                  double b2) {
   auto& axis = static_cast<kbc::SelfTuningState&>(state).axes[0];
   kbc::RlsVector theta(4);
   theta << a1, a2, b1, b2;

@@ -40,7 +40,8 @@ void drive_paper_loop(const kbc::ArxServo& loop, kbc::SubsystemState& plant, con
 }
 
 // The loop's output `steps` samples after `plant` with the reference held at `reference`, on a copy.
-inline double output_ahead(const kbc::ArxServo& loop, const kbc::SubsystemState& plant, double reference, int steps = 1) {
+inline double output_ahead(const kbc::ArxServo& loop, const kbc::SubsystemState& plant, double reference,
+                           int steps = 1) {
   auto copy = plant.clone();
   for (int i = 0; i < steps; ++i) loop.step(*copy, &reference);
   double y = 0;

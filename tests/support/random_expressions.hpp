@@ -3,11 +3,11 @@
 // and the grammar they come from.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <cmath>
-#include <limits>
 #include <iterator>
+#include <limits>
 #include <optional>
 #include <random>
 #include <string>
@@ -42,7 +42,8 @@ inline const std::vector<Inputs>& input_sets() {
       {{{-3.0, 3.0, 2.0}, {-2.0, 2.0, 4.0}}, {1.0, 0.0, -0.5}},
       // Full mantissas, where a last-bit difference shows (x * x and the library's pow(x, 2) differ
       // for 0x1.6a99d363d9f8ap+0).
-      {{{0x1.6a99d363d9f8ap+0, 3.4596631506985247, 0.7390851332151607}, {-2.718281828459045, 1e-310, 12345.678901234567}},
+      {{{0x1.6a99d363d9f8ap+0, 3.4596631506985247, 0.7390851332151607},
+        {-2.718281828459045, 1e-310, 12345.678901234567}},
        {0.30000000000000004, 1.4142135623730951, -0.5772156649015329}},
   };
   static const bool with_random = [] {  // and a few drawn at random, with 53-bit mantissas
@@ -65,12 +66,32 @@ inline const std::vector<Inputs>& input_sets() {
 // does (pow(x, 2) as x * x, exp and log of constants folded), with the sums and products of full
 // mantissas: the random ones are followed by these.
 inline const std::vector<std::string>& fixed_expressions() {
-  static const std::vector<std::string> list{
-      "a.x ^ 2", "a.x ^ -1", "a.y ^ 3", "a.x ^ 0.5", "pow(a.x, 2)", "pow(b.y, -1)", "pow(a.z, 2) - a.z * a.z",
-      "exp(3.4596631506985247)", "log(3.4596631506985247)", "pow(1.7, 3.3)", "exp(a.x)", "log(a.y) - 0.1",
-      "(a.x - b.x) ^ 2 - p", "a.x * 0.1 + b.y * 0.7", "a.x / 3", "sqrt(2) * a.x", "a.x % 0.3", "0.1 + 0.2 - p",
-      "a.x * a.y + a.z", "a.x * a.y - b.x * b.y", "(a.x + 1e-16) - a.x", "-(a.x - a.y)", "a.x * 1 + 0",
-      "clamp(a.x * q, r, p) ^ 2", "exp(log(a.y))", "p ^ q"};
+  static const std::vector<std::string> list{"a.x ^ 2",
+                                             "a.x ^ -1",
+                                             "a.y ^ 3",
+                                             "a.x ^ 0.5",
+                                             "pow(a.x, 2)",
+                                             "pow(b.y, -1)",
+                                             "pow(a.z, 2) - a.z * a.z",
+                                             "exp(3.4596631506985247)",
+                                             "log(3.4596631506985247)",
+                                             "pow(1.7, 3.3)",
+                                             "exp(a.x)",
+                                             "log(a.y) - 0.1",
+                                             "(a.x - b.x) ^ 2 - p",
+                                             "a.x * 0.1 + b.y * 0.7",
+                                             "a.x / 3",
+                                             "sqrt(2) * a.x",
+                                             "a.x % 0.3",
+                                             "0.1 + 0.2 - p",
+                                             "a.x * a.y + a.z",
+                                             "a.x * a.y - b.x * b.y",
+                                             "(a.x + 1e-16) - a.x",
+                                             "-(a.x - a.y)",
+                                             "a.x * 1 + 0",
+                                             "clamp(a.x * q, r, p) ^ 2",
+                                             "exp(log(a.y))",
+                                             "p ^ q"};
   return list;
 }
 
@@ -93,7 +114,8 @@ class Names final : public kbc::NameResolver {
     return std::nullopt;
   }
   std::optional<HostRef> host_function(std::string_view name) const override {
-    if (name.size() == 2 && name[0] == 'h' && name[1] >= '0' && name[1] <= '3') return HostRef{name[1] - '0', name[1] - '0'};
+    if (name.size() == 2 && name[0] == 'h' && name[1] >= '0' && name[1] <= '3')
+      return HostRef{name[1] - '0', name[1] - '0'};
     return std::nullopt;
   }
   bool host_calls_allowed() const override { return true; }
@@ -109,7 +131,9 @@ class Generator {
     if (depth <= 0 || pick(4) == 0) return leaf();
     switch (pick(9)) {
       case 0: return unary_op() + "(" + expression(depth - 1) + ")";
-      case 1: case 2: case 3: return "(" + expression(depth - 1) + " " + binary_op() + " " + expression(depth - 1) + ")";
+      case 1:
+      case 2:
+      case 3: return "(" + expression(depth - 1) + " " + binary_op() + " " + expression(depth - 1) + ")";
       case 4: return "(" + expression(depth - 1) + " " + binary_op() + " " + leaf() + ")";
       case 5: return "(" + leaf() + " " + binary_op() + " " + expression(depth - 1) + ")";
       case 6: return "(" + expression(depth - 1) + " ? " + expression(depth - 1) + " : " + expression(depth - 1) + ")";
@@ -121,7 +145,7 @@ class Generator {
  private:
   int pick(int n) { return static_cast<int>(random_() % static_cast<std::uint32_t>(n)); }
   std::string leaf() {
-    static const char* const leaves[] = {"a.x", "a.y", "a.z", "b.x", "b.y", "b.z", "p",   "q",    "r",
+    static const char* const leaves[] = {"a.x", "a.y", "a.z", "b.x", "b.y", "b.z",   "p",    "q",     "r",
                                          "0",   "1",   "2",   "0.5", "3",   "1e308", "true", "false", "1e-300"};
     return leaves[pick(static_cast<int>(std::size(leaves)))];
   }
@@ -138,10 +162,22 @@ class Generator {
     std::string name;
     int args = 0;
     switch (pick(6)) {
-      case 0: name = one[pick(7)]; args = 1; break;
-      case 1: name = pick(2) ? "min" : "max"; args = 2 + (pick(3) == 0 ? pick(7) : 0); break;
-      case 2: name = "clamp"; args = 3; break;
-      case 3: name = "pow"; args = 2; break;
+      case 0:
+        name = one[pick(7)];
+        args = 1;
+        break;
+      case 1:
+        name = pick(2) ? "min" : "max";
+        args = 2 + (pick(3) == 0 ? pick(7) : 0);
+        break;
+      case 2:
+        name = "clamp";
+        args = 3;
+        break;
+      case 3:
+        name = "pow";
+        args = 2;
+        break;
       default: args = pick(4); name = "h" + std::to_string(args);
     }
     std::string text = name + "(";

@@ -32,10 +32,10 @@ inline std::string condition(Rng& rng, bool on_t) {
     case 1: return s + " >= " + r;
     case 2: return "abs(" + s + " - " + r + ") <= 1";
     case 3: return s + " + " + r + " > P";
-    case 4: return "P > " + std::to_string(pick(rng, 0, 3));       // a gate
+    case 4: return "P > " + std::to_string(pick(rng, 0, 3));  // a gate
     case 5: return s + " == 1 || " + r + " == 2";
     case 6: return s + " != " + r;
-    case 7: return "(" + s + " > 0 ? " + r + " : 1) < Q + 2";        // on the expression machine
+    case 7: return "(" + s + " > 0 ? " + r + " : 1) < Q + 2";  // on the expression machine
     default: return s + " > -1";
   }
 }
@@ -99,8 +99,9 @@ inline std::string random_rule_base(Rng& rng, int rules, const ConditionPool* po
       out << "    if:\n";
       const std::vector<std::string>* from = pool ? (on_t ? &pool->t : &pool->u) : nullptr;
       for (int c = 0; c < conditions; ++c) {
-        const std::string text = from ? (*from)[static_cast<std::size_t>(pick(rng, 0, static_cast<int>(from->size()) - 1))]
-                                      : condition(rng, on_t);
+        const std::string text =
+            from ? (*from)[static_cast<std::size_t>(pick(rng, 0, static_cast<int>(from->size()) - 1))]
+                 : condition(rng, on_t);
         out << "      - \"" << text << "\"\n";
       }
     }

@@ -65,13 +65,13 @@ void add_bench_command(CLI::App& app, int& exit_code) {
       "  kbc bench scenarios/paper_linear_sine.yaml --axes 8 --no-runner\n"
       "  kbc bench scenarios/paper_linear_sine.yaml --irrelevant 100 --no-runner\n"
       "  kbc bench scenarios/paper_linear_step.yaml --check\n"
-      "  kbc bench scenarios/paper_linear_sine.yaml --set predictor.type=oracle --steps 1000000 --realtime --no-runner\n"
+      "  kbc bench scenarios/paper_linear_sine.yaml --set predictor.type=oracle --steps 1000000 --realtime "
+      "--no-runner\n"
       "Exit codes: 0 ok, 1 --check failed, 64 usage, 65 an invalid scenario or rule file (also a --dump that\n"
       "cannot be written), 66 a file is missing, 70 internal error");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
   cmd->add_option("--set", args->sets, "Override a scenario key: KEY.PATH=VALUE (repeatable)");
-  cmd->add_option("--steps", args->steps, "Number of samples (overrides the scenario's steps)")
-      ->check(steps_value());
+  cmd->add_option("--steps", args->steps, "Number of samples (overrides the scenario's steps)")->check(steps_value());
   cmd->add_option("--warmup", args->warmup, "Steps run before measuring (default min(100, steps/10))")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--axes", args->axes, "Run that many independent copies of the subsystem's axes")
@@ -87,7 +87,9 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--realtime", args->realtime,
                 "Measure locked in memory (mlockall), pinned to one CPU, under SCHED_FIFO; needs root or CAP_SYS_NICE");
   cmd->add_flag("--check", args->check, "Exit 1 unless the counts hold (0 allocations, bounds, agreement)");
-  cmd->add_option("--format", args->format, "text or json")->check(CLI::IsMember({"text", "json"}))->capture_default_str();
+  cmd->add_option("--format", args->format, "text or json")
+      ->check(CLI::IsMember({"text", "json"}))
+      ->capture_default_str();
   cmd->callback([args, &exit_code] { exit_code = bench(*args); });
 }
 

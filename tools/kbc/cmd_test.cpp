@@ -32,9 +32,10 @@ int test(const std::vector<std::string>& files) {
 void add_test_command(CLI::App& app, int& exit_code) {
   auto files = std::make_shared<std::vector<std::string>>();
   auto* cmd = app.add_subcommand("test", "Run YAML rule tests: given facts, expect these firings and slot values");
-  cmd->footer("Examples:\n  kbc test tests/rules/*.yaml\n"
-              "Exit codes: 0 all passed, 1 a test failed, 64 usage, 65 an invalid test file, 66 a missing one, 70 internal\n"
-              "error");
+  cmd->footer(
+      "Examples:\n  kbc test tests/rules/*.yaml\n"
+      "Exit codes: 0 all passed, 1 a test failed, 64 usage, 65 an invalid test file, 66 a missing one, 70 internal\n"
+      "error");
   cmd->add_option("files", *files, "Rule test files")->required();
   cmd->callback([files, &exit_code] { exit_code = test(*files); });
 }

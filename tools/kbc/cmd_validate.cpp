@@ -4,12 +4,12 @@
 #include <iostream>
 #include <memory>
 
-#include "kbc/sim/certify.hpp"
-#include "kbc/sim/checkpoint.hpp"
 #include "commands.hpp"
 #include "kbc/plants/arx_servo.hpp"
-#include "kbc/sim/loop_check.hpp"
+#include "kbc/sim/certify.hpp"
+#include "kbc/sim/checkpoint.hpp"
 #include "kbc/sim/learned.hpp"
+#include "kbc/sim/loop_check.hpp"
 
 namespace kbc::cli {
 
@@ -89,8 +89,8 @@ int validate(const std::vector<std::string>& files, const std::string& learned, 
     }
     const int code = exit_for(diagnostics);
     if (ok)
-      std::cout << file << (learned.empty() ? "" : " with " + learned) << (checkpoint.empty() ? "" : " from " + checkpoint)
-                << ": ok\n";
+      std::cout << file << (learned.empty() ? "" : " with " + learned)
+                << (checkpoint.empty() ? "" : " from " + checkpoint) << ": ok\n";
     if (rules && certify(*rules, std::cout).failures > 0 && worst == exit_ok) worst = exit_failed;
     if (code == exit_missing || (code == exit_invalid && worst != exit_missing)) worst = code;
   }
@@ -104,12 +104,13 @@ void add_validate_command(CLI::App& app, int& exit_code) {
   auto learned = std::make_shared<std::string>();
   auto checkpoint = std::make_shared<std::string>();
   auto* cmd = app.add_subcommand("validate", "Check rule bases and scenarios without running them");
-  cmd->footer("Examples:\n  kbc validate rules/paper.yaml\n  kbc validate scenarios/*.yaml\n"
-              "  kbc validate scenarios/paper_linear_sine_learned.yaml --learned out/sine.learned.yaml\n"
-              "  kbc validate scenarios/paper_linear_noise.yaml --checkpoint out/noise.ckpt\n"
-              "Exit codes: 0 all valid, 1 a rule moves the augment the wrong way (the certification above), 64 usage (also\n"
-              "--learned or --checkpoint with a rule file), 65 a file is invalid (a checkpoint also when it is of another\n"
-              "rule base or scenario), 66 a file is missing, 70 internal error");
+  cmd->footer(
+      "Examples:\n  kbc validate rules/paper.yaml\n  kbc validate scenarios/*.yaml\n"
+      "  kbc validate scenarios/paper_linear_sine_learned.yaml --learned out/sine.learned.yaml\n"
+      "  kbc validate scenarios/paper_linear_noise.yaml --checkpoint out/noise.ckpt\n"
+      "Exit codes: 0 all valid, 1 a rule moves the augment the wrong way (the certification above), 64 usage (also\n"
+      "--learned or --checkpoint with a rule file), 65 a file is invalid (a checkpoint also when it is of another\n"
+      "rule base or scenario), 66 a file is missing, 70 internal error");
   cmd->add_option("files", *files, "Rule or scenario files")->required();
   cmd->add_option("--learned", *learned, "Also check this learned file (kbc run --load-learned) against each scenario");
   cmd->add_option("--checkpoint", *checkpoint,

@@ -2,9 +2,9 @@
 
 #include <cctype>
 
-#include "kbc/sim/atomic_write.hpp"
 #include "kbc/codegen/codegen.hpp"
 #include "kbc/rules/rule_base.hpp"
+#include "kbc/sim/atomic_write.hpp"
 
 namespace kbc::cli {
 

@@ -11,6 +11,7 @@ namespace kbc::cli {
 // either the whole new file or untouched). Diagnostics go to `errors`. Returns 0, 64 (SYMBOL not a C++
 // identifier), 65 (RULES invalid), 66 (RULES missing), 73 (OUT cannot be created) or 74 (an I/O error
 // writing it).
-int compile_rule_file(const std::string& rules, const std::string& out, const std::string& symbol, std::ostream& errors);
+int compile_rule_file(const std::string& rules, const std::string& out, const std::string& symbol,
+                      std::ostream& errors);
 
 }  // namespace kbc::cli

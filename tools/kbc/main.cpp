@@ -43,8 +43,8 @@ int main(int argc, char** argv) {
   CLI::App app{"kbc: hierarchical knowledge-based control (a rule engine that modifies a servo's reference)"};
   app.formatter(std::make_shared<ExamplesFirst>());  // before the subcommands, which inherit it
   const std::string build_type = *KBC_BUILD_TYPE ? KBC_BUILD_TYPE : "none";
-  app.set_version_flag("--version", std::string("kbc ") + KBC_VERSION + "\ncommit " + kbc_git_commit +
-                                        "\nbuild type " + build_type);
+  app.set_version_flag("--version",
+                       std::string("kbc ") + KBC_VERSION + "\ncommit " + kbc_git_commit + "\nbuild type " + build_type);
   app.require_subcommand(1);
   app.footer(
       "Examples:\n"

@@ -9,11 +9,11 @@
 
 #include <algorithm>
 #include <array>
-#include <optional>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -47,8 +47,14 @@ std::pair<double, double> tracking_range(const AxisSeries& s, PlotWindow window)
 // The columns of plot.csv after k, at sample k of one axis.
 constexpr int plot_columns = 8;
 std::array<double, plot_columns> plot_row(const AxisSeries& s, long k) {
-  return {s.desired[k],     s.reference[k], s.output[k], s.baseline_output[k], static_cast<double>(s.iterations[k]),
-          s.augment[k],     std::fabs(s.output[k] - s.desired[k]), std::fabs(s.baseline_output[k] - s.desired[k])};
+  return {s.desired[k],
+          s.reference[k],
+          s.output[k],
+          s.baseline_output[k],
+          static_cast<double>(s.iterations[k]),
+          s.augment[k],
+          std::fabs(s.output[k] - s.desired[k]),
+          std::fabs(s.baseline_output[k] - s.desired[k])};
 }
 
 void write_plot_row(std::ostream& out, long k, const std::array<double, plot_columns>& row) {
@@ -102,8 +108,8 @@ std::string gnuplot_string(const std::string& text) {
 std::string file_stem(const std::string& axis_name) {
   std::string out;
   for (char c : axis_name) {
-    const bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
-                      c == '_' || c == '.';
+    const bool keep =
+        (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_' || c == '.';
     out += keep ? c : '_';
   }
   if (out.empty() || out.front() == '.') out.insert(out.begin(), '_');
@@ -204,13 +210,13 @@ std::string gnuplot_script(const RunReport& report, PlotWindow window) {
     const auto errors = error_range(s, window);
     const double improvement = s.ms_kbc > 0 ? s.ms_baseline / s.ms_kbc : INFINITY;
     const std::string rows = "data index " + std::to_string(a);
-    const std::string title = report.scenario + ", axis " + s.name + ": MS baseline " + number(s.ms_baseline) +
-                              ", MS kbc " + number(s.ms_kbc) +
-                              (std::isfinite(improvement) ? " (improvement " + number(improvement, "%.3g") + "x)" : "") +
-                              (window.first > 0 || window.last < report.steps - 1
-                                   ? "; samples " + std::to_string(window.first) + " to " + std::to_string(window.last)
-                                   : "") +
-                              (bucket > 1 ? "; each line the minimum and maximum per " + std::to_string(bucket) + " samples" : "");
+    const std::string title =
+        report.scenario + ", axis " + s.name + ": MS baseline " + number(s.ms_baseline) + ", MS kbc " +
+        number(s.ms_kbc) + (std::isfinite(improvement) ? " (improvement " + number(improvement, "%.3g") + "x)" : "") +
+        (window.first > 0 || window.last < report.steps - 1
+             ? "; samples " + std::to_string(window.first) + " to " + std::to_string(window.last)
+             : "") +
+        (bucket > 1 ? "; each line the minimum and maximum per " + std::to_string(bucket) + " samples" : "");
     gp << "\n# axis " << gnuplot_string(s.name) << "\n"
        << "do for [ext in 'svg png'] {\n"
           "  if (ext eq 'svg') {\n"
@@ -349,7 +355,8 @@ PlotOutcome write_plots(const std::string& dir, const RunReport& report, const W
     }
     const int status = run_gnuplot(gnuplot, script);
     if (status != 0) {
-      warnings << "kbc: warning: gnuplot " << script << " failed (" << (status < 0 ? "cannot run" : "status " + std::to_string(status))
+      warnings << "kbc: warning: gnuplot " << script << " failed ("
+               << (status < 0 ? "cannot run" : "status " + std::to_string(status))
                << "); the data and the script are in " << dir << "\n";
       return outcome;
     }

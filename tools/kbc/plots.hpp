@@ -61,9 +61,9 @@ struct PlotOutcome {
 
 // Writes DIR/plot.csv and DIR/plot.gp (write_file_atomically; a failure is outcome.error) and, when gnuplot is
 // on $PATH, runs it (its output goes to stderr) to render the figures. `trace` is DIR/trace.csv as written from
-// `report`: gnuplot runs only if DIR/trace.csv, DIR/plot.csv and DIR/plot.gp are still the regular files just written and
-// no figure's path is a link, FIFO or device. Rendering never fails the run: without gnuplot, or when it
-// is refused or fails, a warning goes to `warnings` and the data and the script stay for later.
+// `report`: gnuplot runs only if DIR/trace.csv, DIR/plot.csv and DIR/plot.gp are still the regular files just written
+// and no figure's path is a link, FIFO or device. Rendering never fails the run: without gnuplot, or when it is refused
+// or fails, a warning goes to `warnings` and the data and the script stay for later.
 PlotOutcome write_plots(const std::string& dir, const sim::RunReport& report, const sim::WrittenFile& trace,
                         std::ostream& warnings, PlotWindow window = {});
 

@@ -60,7 +60,8 @@ bool RuleWatcher::poll(Controller& controller, long sample, std::ostream& diagno
     return true;
   }
   ++rejected_;
-  diagnostics << d.format() << path_ << ": edit rejected before sample " << sample << "; the previous rule base keeps running\n";
+  diagnostics << d.format() << path_ << ": edit rejected before sample " << sample
+              << "; the previous rule base keeps running\n";
   return false;
 }
 

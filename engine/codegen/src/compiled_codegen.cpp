@@ -17,11 +17,11 @@
 #include <sstream>
 #include <vector>
 
+#include "compiled_decision.hpp"
+#include "kbc/codegen/codegen.hpp"
 #include "kbc/rules/compiled.hpp"
 #include "kbc/rules/engine.hpp"
 #include "kbc/rules/rule_base.hpp"
-#include "compiled_decision.hpp"
-#include "kbc/codegen/codegen.hpp"
 
 namespace kbc {
 
@@ -78,12 +78,30 @@ void emit_expression(std::ostringstream& out, const Expression& e, const std::st
     depth[pc] = d;
     const Instruction& in = code[pc];
     switch (in.op) {
-      case OpCode::constant: case OpCode::slot: case OpCode::parameter: ++d; break;
-      case OpCode::negate: case OpCode::logical_not: case OpCode::truth: break;
-      case OpCode::builtin: case OpCode::host: d -= in.count - 1; break;
-      case OpCode::jump: target[in.index] = 1; depth[in.index] = d; d = -1; break;
-      case OpCode::jump_if_false: --d; target[in.index] = 1; depth[in.index] = d; break;
-      case OpCode::and_jump: case OpCode::or_jump: target[in.index] = 1; depth[in.index] = d; --d; break;
+      case OpCode::constant:
+      case OpCode::slot:
+      case OpCode::parameter: ++d; break;
+      case OpCode::negate:
+      case OpCode::logical_not:
+      case OpCode::truth: break;
+      case OpCode::builtin:
+      case OpCode::host: d -= in.count - 1; break;
+      case OpCode::jump:
+        target[in.index] = 1;
+        depth[in.index] = d;
+        d = -1;
+        break;
+      case OpCode::jump_if_false:
+        --d;
+        target[in.index] = 1;
+        depth[in.index] = d;
+        break;
+      case OpCode::and_jump:
+      case OpCode::or_jump:
+        target[in.index] = 1;
+        depth[in.index] = d;
+        --d;
+        break;
       default: --d; break;  // the binary operations
     }
     deepest = std::max(deepest, d);
@@ -131,9 +149,14 @@ void emit_expression(std::ostringstream& out, const Expression& e, const std::st
       case OpCode::not_equal: binary("A != B && !std::isnan(A) && !std::isnan(B) ? 1.0 : 0.0"); break;
       case OpCode::jump: out << "goto L" << in.index << ";"; break;
       case OpCode::jump_if_false: out << "if (!truthy(" << top << ")) goto L" << in.index << ";"; break;
-      case OpCode::and_jump: out << "if (!truthy(" << top << ")) { " << top << " = 0.0; goto L" << in.index << "; }"; break;
-      case OpCode::or_jump: out << "if (truthy(" << top << ")) { " << top << " = 1.0; goto L" << in.index << "; }"; break;
-      case OpCode::builtin: case OpCode::host: {
+      case OpCode::and_jump:
+        out << "if (!truthy(" << top << ")) { " << top << " = 0.0; goto L" << in.index << "; }";
+        break;
+      case OpCode::or_jump:
+        out << "if (truthy(" << top << ")) { " << top << " = 1.0; goto L" << in.index << "; }";
+        break;
+      case OpCode::builtin:
+      case OpCode::host: {
         const int n = in.count, first = t - n;
         out << "{ const double a[] = {";
         for (int i = 0; i < n; ++i) out << (i ? ", " : "") << s(first + i);
@@ -141,8 +164,7 @@ void emit_expression(std::ostringstream& out, const Expression& e, const std::st
         out << "}; " << s(first) << " = ";
         if (in.op == OpCode::builtin)
           out << "kbc::call_builtin(kbc::Builtin::" << builtin_name(in.index) << ", a, " << n << "); }";
-        else
-          out << "H[" << in.index << "](a, " << n << "); }";
+        else out << "H[" << in.index << "](a, " << n << "); }";
         break;
       }
     }
@@ -159,7 +181,8 @@ void preamble(std::ostringstream& out, std::string_view symbol) {
       << "#include \"kbc/rules/builtins.hpp\"\n#include \"kbc/rules/compiled_firing.hpp\"\n\n"
       << "// The interpreter's arithmetic, operation by operation: no fast math, no fused multiply-add.\n"
       << "#if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__)\n"
-      << "#error \"compiled kbc rules must be built without -ffast-math (their results would differ from the interpreter's)\"\n"
+      << "#error \"compiled kbc rules must be built without -ffast-math (their results would differ from the "
+         "interpreter's)\"\n"
       << "#endif\n"
       << "#if defined(__clang__)\n#pragma STDC FP_CONTRACT OFF\n"
       << "#elif defined(__GNUC__)\n#pragma GCC optimize(\"fp-contract=off\")\n#endif\n\n"
@@ -195,7 +218,8 @@ struct SharedConditions {
       std::string key = code.str();
       key.erase(0, key.find('\n') + 1);  // the comment: its source text
       const auto [at, added] = ids.emplace(std::move(key), static_cast<int>(list.tests.size()));
-      if (added) list.tests.push_back("truthy(r" + std::to_string(rule) + "_if" + std::to_string(c) + "(S, P, nullptr))");
+      if (added)
+        list.tests.push_back("truthy(r" + std::to_string(rule) + "_if" + std::to_string(c) + "(S, P, nullptr))");
       entry.push_back(at->second);
     }
     list.entries.push_back(std::move(entry));
@@ -205,7 +229,10 @@ struct SharedConditions {
 // Per template the function computing its patterns' own conditions (CompiledAlpha), with the table
 // entry `{patterns, function}`; `{count, nullptr}` when there are more than 64.
 std::string emit_template_alpha(std::ostringstream& out, const RuleBase& base, std::size_t t) {
-  struct Own { std::size_t rule, pattern; std::vector<std::size_t> conditions; };
+  struct Own {
+    std::size_t rule, pattern;
+    std::vector<std::size_t> conditions;
+  };
   std::vector<Own> patterns;
   for (std::size_t r = 0; r < base.rules.size(); ++r) {
     const Rule& rule = base.rules[r];
@@ -225,8 +252,8 @@ std::string emit_template_alpha(std::ostringstream& out, const RuleBase& base, s
       << "  (void)S; (void)P;\n  std::uint64_t passes = 0;\n";
   SharedConditions shared;
   for (std::size_t i = 0; i < patterns.size(); ++i) {
-    out << "  // pattern " << i << ": " << comment(base.rules[patterns[i].rule].name) << ", pattern " << patterns[i].pattern
-        << "\n";
+    out << "  // pattern " << i << ": " << comment(base.rules[patterns[i].rule].name) << ", pattern "
+        << patterns[i].pattern << "\n";
     shared.add_entry(base.rules[patterns[i].rule], patterns[i].rule, patterns[i].conditions);
   }
   // The candidates first: they are the patterns whose bands the fact is in (and not a gated-off rule's).
@@ -280,13 +307,15 @@ std::string generate_compiled_rules(const RuleBase& base, std::string_view symbo
     std::string fire = "nullptr";
     if (!r.is_goal_rule())  // its own conditions, for its templates' passes
       for (std::size_t p = 0; p < r.patterns.size(); ++p)
-        for (std::size_t c : own_conditions(r, p)) emit_expression(out, r.conditions[c].test, id + "_if" + std::to_string(c));
+        for (std::size_t c : own_conditions(r, p))
+          emit_expression(out, r.conditions[c].test, id + "_if" + std::to_string(c));
     if (compiles_actions(r)) {
       for (std::size_t a = 0; a < r.actions.size(); ++a)  // halt and prove have no value
         if (r.actions[a].kind != ActionKind::halt && r.actions[a].kind != ActionKind::prove)
           emit_expression(out, r.actions[a].value, id + "_do" + std::to_string(a));
       out << "void " << id << "_fire(kbc::CompiledFiring& f) noexcept {\n"
-          << "  const double* const* S = f.slots;\n  const double* P = f.parameters;\n  const kbc::HostCall* H = f.host;\n"
+          << "  const double* const* S = f.slots;\n  const double* P = f.parameters;\n  const kbc::HostCall* H = "
+             "f.host;\n"
           << "  (void)S; (void)P; (void)H;\n";
       // Per pattern the slots its fact's run of writes changed (W[p]), dated when the run ends.
       std::vector<bool> writes(r.patterns.size(), false), pending(r.patterns.size(), false);
@@ -308,13 +337,14 @@ std::string generate_compiled_rules(const RuleBase& base, std::string_view symbo
             const int t = r.patterns[action.pattern].template_index;
             if (indexed[static_cast<std::size_t>(t)] >> action.slot & 1u)
               out << "  f.set_slot(" << t << ", " << action.pattern << ", ";
-            else
-              out << "  f.set_unindexed(" << action.pattern << ", ";
+            else out << "  f.set_unindexed(" << action.pattern << ", ";
             out << action.slot << ", " << value << ", W" << action.pattern << ");\n";
             pending[action.pattern] = true;
             break;
           }
-          case ActionKind::set_parameter: out << "  f.set_parameter(" << action.parameter << ", " << value << ");\n"; break;
+          case ActionKind::set_parameter:
+            out << "  f.set_parameter(" << action.parameter << ", " << value << ");\n";
+            break;
           case ActionKind::call: out << "  (void)" << value << ";\n"; break;
           case ActionKind::halt: out << "  f.halt();\n"; break;
           case ActionKind::prove: {  // the goal's arguments, as the rule's pattern numbers
@@ -351,8 +381,8 @@ std::string generate_compiled_rules(const RuleBase& base, std::string_view symbo
   std::string name;  // a plain string literal: printable characters other than " and \\ only
   for (char c : base.name) name += (c < 0x20 || c == 0x7f || c == '"' || c == '\\') ? '_' : c;
   out << "extern const kbc::CompiledRuleBase " << symbol << ";\n"
-      << "const kbc::CompiledRuleBase " << symbol << "{\"" << name << "\", " << fingerprint << ", "
-      << base.rules.size() << ", " << symbol << "_code::rules, " << base.templates.size() << ", " << symbol << "_code::templates, " << symbol
+      << "const kbc::CompiledRuleBase " << symbol << "{\"" << name << "\", " << fingerprint << ", " << base.rules.size()
+      << ", " << symbol << "_code::rules, " << base.templates.size() << ", " << symbol << "_code::templates, " << symbol
       << "_code::indexed_slots};\n";
   return out.str();
 }

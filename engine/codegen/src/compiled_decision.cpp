@@ -72,9 +72,7 @@ class TreeWriter {
     return false;
   }
 
-  std::string jump(int to) const {
-    return to != end ? "goto N" + std::to_string(to) + ";" : past_the_end(result_);
-  }
+  std::string jump(int to) const { return to != end ? "goto N" + std::to_string(to) + ";" : past_the_end(result_); }
 
   void write_node(int n) {
     const int i = nodes_[static_cast<std::size_t>(n)].entry;
@@ -92,7 +90,8 @@ class TreeWriter {
     }
     // The entry holds: with its bit tested before, it is the result; tested after, only if it is set.
     const bool tested = candidate_ == CandidateTest::before;
-    const std::string result = result_ == DecisionResult::first ? "return " + std::to_string(i) + ";" : "passes |= " + bit + ";";
+    const std::string result =
+        result_ == DecisionResult::first ? "return " + std::to_string(i) + ";" : "passes |= " + bit + ";";
     out_ << "  " << (tested ? "" : "if (candidates & " + bit + ") ") << result << "\n";
     if (tested && result_ == DecisionResult::first) return;  // nothing after a return
     out_ << "  " << jump(node(i + 1, known)) << "\n";
@@ -124,11 +123,12 @@ std::string plain_tests(const DecisionList& list, DecisionResult result) {
 
 }  // namespace
 
-std::string emit_decision_tests(const DecisionList& list, DecisionResult result, CandidateTest candidate, int max_nodes) {
+std::string emit_decision_tests(const DecisionList& list, DecisionResult result, CandidateTest candidate,
+                                int max_nodes) {
   std::size_t conditions = 0;
   for (const auto& entry : list.entries) conditions += entry.size();
-  const std::string head = "  // " + std::to_string(conditions) + " conditions, " + std::to_string(list.tests.size()) +
-                           " distinct: ";
+  const std::string head =
+      "  // " + std::to_string(conditions) + " conditions, " + std::to_string(list.tests.size()) + " distinct: ";
   TreeWriter tree(list, result, candidate, max_nodes);
   if (auto statements = tree.write())
     return head + "a decision tree of " + std::to_string(tree.nodes()) + " nodes\n" + *statements;

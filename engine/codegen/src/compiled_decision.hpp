@@ -40,6 +40,7 @@ enum class CandidateTest {
 
 // The statements, indented by two spaces, headed by a comment "// C conditions, D distinct: a decision
 // tree of N nodes" (or ": plain tests" past max_nodes nodes, where each entry's bit comes first).
-std::string emit_decision_tests(const DecisionList& list, DecisionResult result, CandidateTest candidate, int max_nodes);
+std::string emit_decision_tests(const DecisionList& list, DecisionResult result, CandidateTest candidate,
+                                int max_nodes);
 
 }  // namespace kbc::detail

@@ -28,7 +28,8 @@ void Controller::prepare_guards() {
 }
 
 void Controller::remember_parameters() {
-  for (std::size_t i = 0; i < settable_parameters_.size(); ++i) parameters_before_[i] = engine_.parameter(settable_parameters_[i]);
+  for (std::size_t i = 0; i < settable_parameters_.size(); ++i)
+    parameters_before_[i] = engine_.parameter(settable_parameters_[i]);
   rejected_writes_before_ = engine_.rejected_parameter_writes();
 }
 
@@ -54,7 +55,8 @@ bool Controller::parameters_hold() const {
 
 // Every parameter a rule can set back at its value when the sample began: the last values that held.
 void Controller::restore_parameters() {
-  for (std::size_t i = 0; i < settable_parameters_.size(); ++i) engine_.set_parameter(settable_parameters_[i], parameters_before_[i]);
+  for (std::size_t i = 0; i < settable_parameters_.size(); ++i)
+    engine_.set_parameter(settable_parameters_[i], parameters_before_[i]);
 }
 
 bool Controller::bound_facts_live(int axis) const {

@@ -55,7 +55,8 @@ bool Engine::prove_goal(int goal, const FactId* arguments, int count, int depth)
     }
     const Rule& r = rules_->rules[rule];
     bool arguments_hold = true;
-    for (int p = 0; p < count && arguments_hold; ++p) arguments_hold = stage_holds(r, p, slots.data(), parameters_.data());
+    for (int p = 0; p < count && arguments_hold; ++p)
+      arguments_hold = stage_holds(r, p, slots.data(), parameters_.data());
     if (arguments_hold && try_goal_rule(rule, count, binding.data(), slots.data(), depth)) {
       proved_by = rule;
       break;

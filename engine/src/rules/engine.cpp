@@ -181,7 +181,8 @@ std::vector<std::string> Engine::unbound_functions() const {
 }
 
 void Engine::set_tracing(bool on) {
-  if (on) trace_.enable(options_.trace_capacity); else trace_.disable();
+  if (on) trace_.enable(options_.trace_capacity);
+  else trace_.disable();
 }
 
 // --- Firing ---------------------------------------------------------------------------------
@@ -255,9 +256,15 @@ void Engine::interpret(int rule, const FactId* facts, int fact_count) {
         }
         break;
       }
-      case ActionKind::retract: ++value; retract(facts[action.pattern]); break;
+      case ActionKind::retract:
+        ++value;
+        retract(facts[action.pattern]);
+        break;
       case ActionKind::call: (void)evaluate(**value++, context); break;
-      case ActionKind::halt: ++value; halted_ = true; break;
+      case ActionKind::halt:
+        ++value;
+        halted_ = true;
+        break;
       case ActionKind::prove: {
         ++value;
         std::array<FactId, max_patterns_per_rule> arguments{};

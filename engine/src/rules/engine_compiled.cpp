@@ -158,10 +158,17 @@ Direct direct_of(const Test& t) {
 int parse_term(const std::vector<Instruction>& code, int i, int end, Term& o) {
   if (i >= end) return -1;
   const Instruction& in = code[i];
-  if (in.op == OpCode::slot) { o.kind = Term::slot; o.pattern = in.count; o.index = in.index; }
-  else if (in.op == OpCode::parameter) { o.kind = Term::parameter; o.index = in.index; }
-  else if (in.op == OpCode::constant) { o.kind = Term::constant; o.value = in.value; }
-  else return -1;
+  if (in.op == OpCode::slot) {
+    o.kind = Term::slot;
+    o.pattern = in.count;
+    o.index = in.index;
+  } else if (in.op == OpCode::parameter) {
+    o.kind = Term::parameter;
+    o.index = in.index;
+  } else if (in.op == OpCode::constant) {
+    o.kind = Term::constant;
+    o.value = in.value;
+  } else return -1;
   for (++i; i < end; ++i) {
     if (code[i].op == OpCode::negate) o.negate = !o.negate;
     else if (code[i].op == OpCode::builtin && code[i].count == 1 && code[i].index == static_cast<int>(Builtin::abs)) {
@@ -207,7 +214,8 @@ bool parse_test(const std::vector<Instruction>& code, int begin, int end, Test& 
       if (!parse_test(code, begin, j, left) || !parse_test(code, j + 1, end - 1, right)) return false;
       t.kind = code[j].op == OpCode::and_jump ? Test::all : Test::any;
       for (Test* side : {&left, &right}) {
-        if (side->kind == t.kind) for (Test& c : side->children) t.children.push_back(std::move(c));
+        if (side->kind == t.kind)
+          for (Test& c : side->children) t.children.push_back(std::move(c));
         else t.children.push_back(std::move(*side));
       }
       return true;
@@ -219,8 +227,12 @@ bool parse_test(const std::vector<Instruction>& code, int begin, int end, Test& 
   if (i >= 0) i = parse_operand(code, i, end, rhs);
   if (i < 0 || i + 1 != end) return false;
   switch (code[i].op) {
-    case OpCode::less: case OpCode::less_equal: case OpCode::greater: case OpCode::greater_equal:
-    case OpCode::equal: case OpCode::not_equal:
+    case OpCode::less:
+    case OpCode::less_equal:
+    case OpCode::greater:
+    case OpCode::greater_equal:
+    case OpCode::equal:
+    case OpCode::not_equal:
       t.kind = Test::compare;
       t.op = code[i].op;
       t.lhs = lhs;
@@ -230,7 +242,6 @@ bool parse_test(const std::vector<Instruction>& code, int begin, int end, Test& 
     default: return false;
   }
 }
-
 
 }  // namespace
 

@@ -64,7 +64,9 @@ bool same_test(const Test& a, const Test& b);  // the same condition, wherever i
 namespace {
 
 inline double term_value(const Term& o, const double* const* slots, const double* parameters) noexcept {
-  double v = o.kind == Term::slot ? slots[o.pattern][o.index] : o.kind == Term::parameter ? parameters[o.index] : o.value;
+  double v = o.kind == Term::slot        ? slots[o.pattern][o.index]
+             : o.kind == Term::parameter ? parameters[o.index]
+                                         : o.value;
   if (o.abs) v = std::fabs(v);
   return o.negate ? -v : v;
 }

@@ -135,7 +135,7 @@ bool Engine::direct_before(int group, FactId a, FactId b) const {
   const int pa = direct_fact_[a].best, pb = direct_fact_[b].best;
   if (g.salience[pa] != g.salience[pb]) return g.salience[pa] > g.salience[pb];
   return memory_.stamp(a) > memory_.stamp(b);  // distinct facts have distinct stamps: the agenda's rule
-}                                              // and fact-id ties cannot arise between them
+}  // and fact-id ties cannot arise between them
 
 // Moves a fact whose best activation changed to its place in the heap.
 void Engine::direct_sift(int group, FactId fact) {
@@ -255,7 +255,7 @@ bool Engine::run_direct(int group, RunResult& result) {
     direct_take(fact, rule);
     const std::uint64_t stamp = memory_.stamp(fact);
     const std::uint32_t written_before = changed_slots_[fact];  // the slots this firing writes, apart from those
-    changed_slots_[fact] = 0;                                      // written before
+    changed_slots_[fact] = 0;                                   // written before
     direct_firing_ = fact;
     fire(rule, &fact, 1);
     direct_firing_ = no_fact;

@@ -194,10 +194,16 @@ void Engine::match_rule_for_parameters(int rule) {
     const FactId fact = facts[index[position]];
     bool usable = !is_changed_[fact];  // tuples with changed facts were just matched afresh
     for (int q = 0; q < position && usable; ++q) usable = binding_[q] != fact;
-    if (!usable) { ++index[position]; continue; }
+    if (!usable) {
+      ++index[position];
+      continue;
+    }
     binding_[position] = fact;
     bound_slots_[position] = memory_.slots(fact);
-    if (position + 1 < n) { ++position; continue; }
+    if (position + 1 < n) {
+      ++position;
+      continue;
+    }
     bool held = true, holds_now = true;
     for (int p = 0; p < n; ++p) {
       held = held && stage_holds(r, p, bound_slots_.data(), settled_parameters_.data());

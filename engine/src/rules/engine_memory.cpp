@@ -99,7 +99,8 @@ bool Engine::alpha_holds(int template_index, int ref, int local, const double* s
 }
 
 // A small template's fact passes `fresh` now, `old` before (row[0]): the joins' memories count the change.
-inline void Engine::finish_update_alpha(int template_index, std::uint64_t* row, std::uint64_t old, std::uint64_t fresh) {
+inline void Engine::finish_update_alpha(int template_index, std::uint64_t* row, std::uint64_t old,
+                                        std::uint64_t fresh) {
   row[0] = fresh;
   const Plan::TemplatePlan& tp = plan_->templates[template_index];
   for (std::uint64_t diff = (old ^ fresh) & tp.joined_bits; diff; diff &= diff - 1) {
@@ -237,7 +238,8 @@ void Engine::update_alpha(FactId fact) {
 // Retests one pattern's own conditions on every live fact of its template.
 void Engine::refresh_alpha(int template_index, int ref) {
   for (FactId fact : memory_.facts_of(template_index))
-    set_pass(template_index, local_of(fact), ref, alpha_holds(template_index, ref, local_of(fact), memory_.slots(fact)));
+    set_pass(template_index, local_of(fact), ref,
+             alpha_holds(template_index, ref, local_of(fact), memory_.slots(fact)));
 }
 
 // A parameter that own conditions read has changed: forget those conditions' outcomes on every
@@ -361,7 +363,8 @@ void Engine::set_slot(FactId fact, int slot, double value) {
   if (!memory_.alive(fact)) return;  // a retracted (or never asserted) fact: nothing to write or match
   if (direct_firing_ != no_fact && fact != direct_firing_) direct_disturbed_ = true;
   const bool indexed = indexed_slots_[memory_.template_of(fact)] >> slot & 1u;
-  date_writes(fact, write_value(fact, memory_.slots(fact)[slot], slot, indexed, value));  // a host's write: dated at once
+  date_writes(fact,
+              write_value(fact, memory_.slots(fact)[slot], slot, indexed, value));  // a host's write: dated at once
 }
 
 std::uint32_t Engine::write_indexed(FactId fact, int slot, double value) {

@@ -23,16 +23,28 @@ struct Band {
   bool has_lo = false, has_hi = false, lo_closed = false, hi_closed = false, empty = false;
   double lo = 0, hi = 0;
   void above(double v, bool closed) {
-    if (std::isnan(v)) { empty = true; return; }
-    if (!has_lo || v > lo || (v == lo && !closed)) { lo = v; lo_closed = closed; has_lo = true; }
+    if (std::isnan(v)) {
+      empty = true;
+      return;
+    }
+    if (!has_lo || v > lo || (v == lo && !closed)) {
+      lo = v;
+      lo_closed = closed;
+      has_lo = true;
+    }
   }
   void below(double v, bool closed) {
-    if (std::isnan(v)) { empty = true; return; }
-    if (!has_hi || v < hi || (v == hi && !closed)) { hi = v; hi_closed = closed; has_hi = true; }
+    if (std::isnan(v)) {
+      empty = true;
+      return;
+    }
+    if (!has_hi || v < hi || (v == hi && !closed)) {
+      hi = v;
+      hi_closed = closed;
+      has_hi = true;
+    }
   }
-  bool never() const {
-    return empty || (has_lo && has_hi && (lo > hi || (lo == hi && !(lo_closed && hi_closed))));
-  }
+  bool never() const { return empty || (has_lo && has_hi && (lo > hi || (lo == hi && !(lo_closed && hi_closed)))); }
 };
 
 // The band a compare test puts on one slot of its pattern, if it is `slot op constant` (either way
@@ -42,8 +54,10 @@ bool band_of(const Test& t, int& slot, Band& band) {
   const Term* s = nullptr;
   const Term* c = nullptr;
   OpCode op = t.op;
-  if (t.lhs.a.kind == Term::slot && t.rhs.a.kind == Term::constant) { s = &t.lhs.a; c = &t.rhs.a; }
-  else if (t.rhs.a.kind == Term::slot && t.lhs.a.kind == Term::constant) {
+  if (t.lhs.a.kind == Term::slot && t.rhs.a.kind == Term::constant) {
+    s = &t.lhs.a;
+    c = &t.rhs.a;
+  } else if (t.rhs.a.kind == Term::slot && t.lhs.a.kind == Term::constant) {
     s = &t.rhs.a;
     c = &t.lhs.a;
     switch (op) {  // c op x  ==  x op' c
@@ -71,7 +85,10 @@ bool band_of(const Test& t, int& slot, Band& band) {
     case OpCode::less_equal: band.below(v, true); break;
     case OpCode::greater: band.above(v, false); break;
     case OpCode::greater_equal: band.above(v, true); break;
-    case OpCode::equal: band.above(v, true); band.below(v, true); break;
+    case OpCode::equal:
+      band.above(v, true);
+      band.below(v, true);
+      break;
     default: return false;
   }
   return true;
@@ -84,7 +101,8 @@ constexpr std::size_t max_range_entries = std::size_t{1} << 22;  // memory guard
 Engine::Plan::Plan(const RuleBase& base) {
   rules.resize(base.rules.size());
   templates.resize(base.templates.size());
-  for (std::size_t t = 0; t < base.templates.size(); ++t) templates[t].slot_index.assign(base.templates[t].slots.size(), -1);
+  for (std::size_t t = 0; t < base.templates.size(); ++t)
+    templates[t].slot_index.assign(base.templates[t].slots.size(), -1);
   alpha_by_parameter.resize(base.parameters.size());
   conditions_by_parameter.resize(base.parameters.size());
   gates_by_parameter.resize(base.parameters.size());
@@ -118,8 +136,7 @@ Engine::Plan::Plan(const RuleBase& base) {
       rp.steps.push_back(step);
       if (action.kind == ActionKind::assert_fact)
         for (const auto& sv : action.slot_values) rp.values.push_back(&sv.second);
-      else
-        rp.values.push_back(&action.value);
+      else rp.values.push_back(&action.value);
     }
     if (forward)
       for (int p = 0; p < n; ++p) {
@@ -147,7 +164,8 @@ Engine::Plan::Plan(const RuleBase& base) {
           if (in.op == OpCode::slot) reads |= 1u << in.index;
         if (id == static_cast<int>(tp.alpha.size())) {
           tp.alpha.push_back(t);
-          for (int q : c.test.parameters_used) conditions_by_parameter[q].emplace_back(r.patterns[p].template_index, id);
+          for (int q : c.test.parameters_used)
+            conditions_by_parameter[q].emplace_back(r.patterns[p].template_index, id);
         }
         Ref& ref = tp.refs[rp.ref[p]];
         ref.reads |= reads;
@@ -171,8 +189,9 @@ Engine::Plan::Plan(const RuleBase& base) {
       rp.beta[stage].push_back(t);
       const Term& x = t.lhs.a;
       const Term& y = t.rhs.a;
-      if (t.kind == Test::compare && t.op == OpCode::equal && t.lhs.single() && t.rhs.single() && x.kind == Term::slot &&
-          y.kind == Term::slot && !x.abs && !x.negate && !y.abs && !y.negate && x.pattern != y.pattern) {
+      if (t.kind == Test::compare && t.op == OpCode::equal && t.lhs.single() && t.rhs.single() &&
+          x.kind == Term::slot && y.kind == Term::slot && !x.abs && !x.negate && !y.abs && !y.negate &&
+          x.pattern != y.pattern) {
         const int a = x.pattern, b = y.pattern;
         rp.joins[a].push_back({b, y.index, equality_index(r.patterns[a].template_index, x.index)});
         rp.joins[b].push_back({a, x.index, equality_index(r.patterns[b].template_index, y.index)});
@@ -181,7 +200,8 @@ Engine::Plan::Plan(const RuleBase& base) {
     for (auto& s : rp.stage) cheap_first(s);
     for (auto& s : rp.beta) cheap_first(s);
     std::sort(rp.gate_parameters.begin(), rp.gate_parameters.end());
-    rp.gate_parameters.erase(std::unique(rp.gate_parameters.begin(), rp.gate_parameters.end()), rp.gate_parameters.end());
+    rp.gate_parameters.erase(std::unique(rp.gate_parameters.begin(), rp.gate_parameters.end()),
+                             rp.gate_parameters.end());
     for (int q : rp.gate_parameters) gates_by_parameter[q].push_back(static_cast<int>(ri));
   }
 
@@ -272,7 +292,9 @@ Engine::Plan::Plan(const RuleBase& base) {
       range.ends.erase(std::unique(range.ends.begin(), range.ends.end()), range.ends.end());
       const int m = static_cast<int>(range.ends.size());
       const int cells = 2 * m + 1;
-      auto point = [&](double v) { return static_cast<int>(std::lower_bound(range.ends.begin(), range.ends.end(), v) - range.ends.begin()); };
+      auto point = [&](double v) {
+        return static_cast<int>(std::lower_bound(range.ends.begin(), range.ends.end(), v) - range.ends.begin());
+      };
       std::vector<std::pair<int, int>> spans;  // cells [first, last] per reference
       std::size_t entries = 0;
       for (int i : list) {

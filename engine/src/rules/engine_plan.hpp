@@ -16,33 +16,37 @@ namespace kbc {
 struct Engine::Plan {
   struct Step {  // an action, compactly: what execute() needs for a set_slot
     ActionKind kind = ActionKind::halt;
-    bool indexed = false;     // set_slot of a slot an equality index keeps
+    bool indexed = false;  // set_slot of a slot an equality index keeps
     std::uint8_t pattern = 0;
     std::int32_t slot = 0;
   };
-  struct Join { int other; int other_slot; int index; };  // this pattern's slot == other's slot, by index
+  struct Join {
+    int other;
+    int other_slot;
+    int index;
+  };  // this pattern's slot == other's slot, by index
   struct RulePlan {
-    std::vector<detail::Test> gate;                 // conditions on parameters only
-    std::vector<std::vector<detail::Test>> stage;   // every condition of each stage, cheapest first
-    std::vector<std::vector<detail::Test>> beta;    // the stage's conditions that read an earlier pattern too
-    std::vector<std::vector<Join>> joins;           // per position: equality joins that can look it up
-    std::vector<int> ref;                           // per position: its reference in the template's plan
+    std::vector<detail::Test> gate;                // conditions on parameters only
+    std::vector<std::vector<detail::Test>> stage;  // every condition of each stage, cheapest first
+    std::vector<std::vector<detail::Test>> beta;   // the stage's conditions that read an earlier pattern too
+    std::vector<std::vector<Join>> joins;          // per position: equality joins that can look it up
+    std::vector<int> ref;                          // per position: its reference in the template's plan
     std::vector<int> gate_parameters;
     int patterns = 0, salience = 0, group = 0;
-    std::vector<const Expression*> values;          // per action (an assertion: per slot), in order
-    std::vector<Step> steps;                        // per action
-    std::vector<int> templates, bits;               // per position: its template and pass bit
-    std::vector<std::uint32_t> reads;               // per position: the slots any of the rule's conditions read there
+    std::vector<const Expression*> values;  // per action (an assertion: per slot), in order
+    std::vector<Step> steps;                // per action
+    std::vector<int> templates, bits;       // per position: its template and pass bit
+    std::vector<std::uint32_t> reads;       // per position: the slots any of the rule's conditions read there
     // [position * (max_patterns_per_rule + 1) + fixed position + 1]: the join that looks this
     // position up when `fixed position` (-1: none) is bound first, or -1.
     std::vector<int> join_for;
-    std::vector<std::pair<int, int>> open;          // (template, reference) of its patterns without own conditions
+    std::vector<std::pair<int, int>> open;  // (template, reference) of its patterns without own conditions
   };
   struct Ref {
     int rule = 0, position = 0;
-    int bit = -1;            // -1: no own conditions, the pattern passes every live fact
-    std::vector<int> alpha;  // its own conditions: indexes into TemplatePlan::alpha, cheapest first
-    std::uint32_t reads = 0; // slots its own conditions read
+    int bit = -1;             // -1: no own conditions, the pattern passes every live fact
+    std::vector<int> alpha;   // its own conditions: indexes into TemplatePlan::alpha, cheapest first
+    std::uint32_t reads = 0;  // slots its own conditions read
   };
   struct Range {  // the references keyed on one slot, by the cell of the slot's value
     int slot = 0;
@@ -58,14 +62,14 @@ struct Engine::Plan {
   };
   struct TemplatePlan {
     std::vector<Ref> refs;
-    std::vector<int> bit_ref;     // bit -> reference
-    int words = 0;                // 64-bit words of pass bits per fact
+    std::vector<int> bit_ref;         // bit -> reference
+    int words = 0;                    // 64-bit words of pass bits per fact
     std::vector<detail::Test> alpha;  // distinct own conditions of the template's patterns, cheapest first
     std::vector<int> ref_rule, ref_bit, ref_conds_begin, ref_conds;  // per reference (flat): rule, bit, own conditions
     std::vector<std::uint32_t> ref_reads;
-    std::vector<std::uint64_t> ref_need;       // per reference: its own conditions as a mask (small templates)
-    std::vector<std::uint64_t> slot_readers;   // per slot: the own conditions that read it (small templates)
-    bool small = false;                        // at most 64 own conditions and 64 references with some
+    std::vector<std::uint64_t> ref_need;      // per reference: its own conditions as a mask (small templates)
+    std::vector<std::uint64_t> slot_readers;  // per slot: the own conditions that read it (small templates)
+    bool small = false;                       // at most 64 own conditions and 64 references with some
     // Small templates, by pass bit: the references not indexed, each bit's own conditions, and per
     // slot the bits whose own conditions read it.
     std::uint64_t unindexed_bits = 0;
@@ -74,8 +78,8 @@ struct Engine::Plan {
     // The same unions for any set of changed slots, four slots at a time: [nibble * 16 + its value] holds
     // the own conditions reading those slots and the bits whose conditions do (nibbles of the slot count).
     std::vector<std::array<std::uint64_t, 2>> nibble_readers_bits;
-    std::vector<int> unindexed;   // references with own conditions but no constant band to index them by
-    std::vector<int> open;        // references without own conditions
+    std::vector<int> unindexed;  // references with own conditions but no constant band to index them by
+    std::vector<int> open;       // references without own conditions
     std::vector<Range> ranges;
     std::vector<int> slot_index;  // per slot: its equality index, or -1
   };
@@ -95,14 +99,14 @@ struct Engine::Plan {
   };
   std::vector<RulePlan> rules;
   std::vector<TemplatePlan> templates;
-  std::vector<DirectGroup> direct_groups;  // per group
-  std::vector<int> direct_position;        // per rule: its position in its group if that is direct, else -1
-  int direct_words = 0;                    // the most words of any direct group
-  std::vector<std::pair<int, int>> equality;                            // index -> (template, slot)
-  std::vector<std::vector<std::pair<int, int>>> alpha_by_parameter;     // parameter -> (template, reference)
+  std::vector<DirectGroup> direct_groups;     // per group
+  std::vector<int> direct_position;           // per rule: its position in its group if that is direct, else -1
+  int direct_words = 0;                       // the most words of any direct group
+  std::vector<std::pair<int, int>> equality;  // index -> (template, slot)
+  std::vector<std::vector<std::pair<int, int>>> alpha_by_parameter;       // parameter -> (template, reference)
   std::vector<std::vector<std::pair<int, int>>> conditions_by_parameter;  // parameter -> (template, own condition)
-  std::vector<std::vector<int>> gates_by_parameter;                    // parameter -> rules
-  std::vector<std::vector<int>> rules_by_parameter;                    // parameter -> forward rules reading it
+  std::vector<std::vector<int>> gates_by_parameter;                       // parameter -> rules
+  std::vector<std::vector<int>> rules_by_parameter;                       // parameter -> forward rules reading it
   int max_words = 0;
   std::size_t max_refs = 0;
 

@@ -18,11 +18,16 @@ using detail::Operands;
 
 namespace {
 
-struct BuiltinInfo { const char* name; Builtin id; int min_args; int max_args; };
+struct BuiltinInfo {
+  const char* name;
+  Builtin id;
+  int min_args;
+  int max_args;
+};
 constexpr BuiltinInfo builtins[] = {
-    {"abs", Builtin::abs, 1, 1},   {"min", Builtin::min, 2, 8},     {"max", Builtin::max, 2, 8},
-    {"sign", Builtin::sign, 1, 1}, {"sqrt", Builtin::sqrt, 1, 1},   {"exp", Builtin::exp, 1, 1},
-    {"log", Builtin::log, 1, 1},   {"clamp", Builtin::clamp, 3, 3}, {"pow", Builtin::pow, 2, 2},
+    {"abs", Builtin::abs, 1, 1},     {"min", Builtin::min, 2, 8},     {"max", Builtin::max, 2, 8},
+    {"sign", Builtin::sign, 1, 1},   {"sqrt", Builtin::sqrt, 1, 1},   {"exp", Builtin::exp, 1, 1},
+    {"log", Builtin::log, 1, 1},     {"clamp", Builtin::clamp, 3, 3}, {"pow", Builtin::pow, 2, 2},
     {"floor", Builtin::floor, 1, 1}, {"ceil", Builtin::ceil, 1, 1},
 };
 constexpr int max_nesting = 48;
@@ -57,10 +62,13 @@ class Compiler {
   void next() {
     while (pos_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[pos_]))) ++pos_;
     token_start_ = static_cast<int>(pos_);
-    if (pos_ >= text_.size()) { token_ = Token::end; return; }
+    if (pos_ >= text_.size()) {
+      token_ = Token::end;
+      return;
+    }
     const char c = text_[pos_];
-    if (std::isdigit(static_cast<unsigned char>(c)) || (c == '.' && pos_ + 1 < text_.size() &&
-                                                         std::isdigit(static_cast<unsigned char>(text_[pos_ + 1])))) {
+    if (std::isdigit(static_cast<unsigned char>(c)) ||
+        (c == '.' && pos_ + 1 < text_.size() && std::isdigit(static_cast<unsigned char>(text_[pos_ + 1])))) {
       std::size_t end = pos_;
       while (end < text_.size() && (std::isdigit(static_cast<unsigned char>(text_[end])) || text_[end] == '.')) ++end;
       if (end < text_.size() && (text_[end] == 'e' || text_[end] == 'E')) {
@@ -78,7 +86,9 @@ class Compiler {
     }
     if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
       std::size_t end = pos_;
-      auto ident = [&] { while (end < text_.size() && (std::isalnum(static_cast<unsigned char>(text_[end])) || text_[end] == '_')) ++end; };
+      auto ident = [&] {
+        while (end < text_.size() && (std::isalnum(static_cast<unsigned char>(text_[end])) || text_[end] == '_')) ++end;
+      };
       ident();
       token_ = Token::name;
       if (end + 1 < text_.size() && text_[end] == '.' &&
@@ -102,19 +112,42 @@ class Compiler {
       case ',': token_ = Token::comma; return;
       case '?': token_ = Token::question; return;
       case ':': token_ = Token::colon; return;
-      case '+': case '-': case '*': case '/': case '%': case '^':
-        token_ = Token::op; token_value_ = std::string(1, c); return;
-      case '<': case '>': case '=': case '!': case '&': case '|': {
+      case '+':
+      case '-':
+      case '*':
+      case '/':
+      case '%':
+      case '^':
+        token_ = Token::op;
+        token_value_ = std::string(1, c);
+        return;
+      case '<':
+      case '>':
+      case '=':
+      case '!':
+      case '&':
+      case '|': {
         std::string op(1, c);
         const char n = pos_ < text_.size() ? text_[pos_] : '\0';
-        if ((c == '&' && n == '&') || (c == '|' && n == '|') || (n == '=' && c != '&' && c != '|')) { op += n; ++pos_; }
-        if (op == "=" ) { token_ = Token::bad; token_value_ = "="; return; }
-        if (op == "&" || op == "|") { token_ = Token::bad; token_value_ = op; return; }
-        token_ = Token::op; token_value_ = op; return;
+        if ((c == '&' && n == '&') || (c == '|' && n == '|') || (n == '=' && c != '&' && c != '|')) {
+          op += n;
+          ++pos_;
+        }
+        if (op == "=") {
+          token_ = Token::bad;
+          token_value_ = "=";
+          return;
+        }
+        if (op == "&" || op == "|") {
+          token_ = Token::bad;
+          token_value_ = op;
+          return;
+        }
+        token_ = Token::op;
+        token_value_ = op;
+        return;
       }
-      default:
-        token_ = Token::bad;
-        token_value_ = std::string(1, c);
+      default: token_ = Token::bad; token_value_ = std::string(1, c);
     }
   }
   std::string token_text() const {
@@ -131,17 +164,25 @@ class Compiler {
   bool is_op(const char* op) const { return token_ == Token::op && token_value_ == op; }
 
   std::nullopt_t fail(int offset, std::string message) {
-    if (!failed_) { error_.offset = offset; error_.message = std::move(message); failed_ = true; }
+    if (!failed_) {
+      error_.offset = offset;
+      error_.message = std::move(message);
+      failed_ = true;
+    }
     return std::nullopt;
   }
-  bool failb(int offset, std::string message) { fail(offset, std::move(message)); return false; }
+  bool failb(int offset, std::string message) {
+    fail(offset, std::move(message));
+    return false;
+  }
   // A token the grammar cannot take here. One that is no token at all ('=', '&', '#') says what is
   // wrong with it wherever it stands, e.g. `a = 1`; any other gets `message`.
   bool unexpected(std::string message) {
     if (token_ != Token::bad) return failb(token_start_, std::move(message));
     if (token_value_ == "=") return failb(token_start_, "'=' is not an operator; use '==' to compare");
     if (token_value_ == "&" || token_value_ == "|")
-      return failb(token_start_, "'" + token_value_ + "' is not an operator; use '" + token_value_ + token_value_ + "'");
+      return failb(token_start_,
+                   "'" + token_value_ + "' is not an operator; use '" + token_value_ + token_value_ + "'");
     return failb(token_start_, "unexpected character '" + token_value_ + "'");
   }
 
@@ -205,7 +246,8 @@ class Compiler {
     if (!(this->*operand)()) return false;
     for (;;) {
       const std::pair<const char*, OpCode>* match = nullptr;
-      for (const auto& o : ops) if (is_op(o.first)) match = &o;
+      for (const auto& o : ops)
+        if (is_op(o.first)) match = &o;
       if (!match) return true;
       next();
       const int right = here();
@@ -215,8 +257,9 @@ class Compiler {
   }
   bool equality() { return binary_level(&Compiler::comparison, {{"==", OpCode::equal}, {"!=", OpCode::not_equal}}); }
   bool comparison() {
-    return binary_level(&Compiler::additive, {{"<", OpCode::less}, {"<=", OpCode::less_equal},
-                                              {">", OpCode::greater}, {">=", OpCode::greater_equal}});
+    return binary_level(
+        &Compiler::additive,
+        {{"<", OpCode::less}, {"<=", OpCode::less_equal}, {">", OpCode::greater}, {">=", OpCode::greater_equal}});
   }
   bool additive() { return binary_level(&Compiler::multiplicative, {{"+", OpCode::add}, {"-", OpCode::subtract}}); }
   bool multiplicative() {
@@ -255,7 +298,8 @@ class Compiler {
         if (read == NumberText::too_small)
           return failb(start, "number '" + token_value_ + "' is too small to represent (write 0, or a magnitude of" +
                                   " at least " + number_text(std::numeric_limits<double>::min()) + ")");
-        if (read == NumberText::too_large) return failb(start, "number '" + token_value_ + "' is too large to represent");
+        if (read == NumberText::too_large)
+          return failb(start, "number '" + token_value_ + "' is too large to represent");
         if (read != NumberText::number) return failb(start, "malformed number '" + token_value_ + "'");
         next();
         emit({OpCode::constant, 0, 0, value}, +1);
@@ -306,7 +350,10 @@ class Compiler {
       for (;;) {
         if (!ternary()) return false;
         ++args;
-        if (token_ == Token::comma) { next(); continue; }
+        if (token_ == Token::comma) {
+          next();
+          continue;
+        }
         if (token_ == Token::rparen) break;
         return unexpected("expected ',' or ')' in call of '" + name + "', got '" + token_text() + "'");
       }
@@ -315,10 +362,10 @@ class Compiler {
     for (const auto& b : builtins) {
       if (name != b.name) continue;
       if (args < b.min_args || args > b.max_args) {
-        const std::string expected = b.min_args == b.max_args ? std::to_string(b.min_args)
-                                                              : std::to_string(b.min_args) + " or more";
-        return failb(start, "'" + name + "' takes " + expected + " argument" + (b.max_args == 1 ? "" : "s") +
-                                ", got " + std::to_string(args));
+        const std::string expected =
+            b.min_args == b.max_args ? std::to_string(b.min_args) : std::to_string(b.min_args) + " or more";
+        return failb(start, "'" + name + "' takes " + expected + " argument" + (b.max_args == 1 ? "" : "s") + ", got " +
+                                std::to_string(args));
       }
       emit({OpCode::builtin, static_cast<std::uint8_t>(args), static_cast<int>(b.id)}, 1 - args);
       return true;
@@ -362,7 +409,8 @@ int Expression::sole_pattern() const {
 
 int Expression::last_pattern() const {
   int last = -1;
-  for (int i = 0; i < 32; ++i) if (patterns_used & (1u << i)) last = i;
+  for (int i = 0; i < 32; ++i)
+    if (patterns_used & (1u << i)) last = i;
   return last;
 }
 

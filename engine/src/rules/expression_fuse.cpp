@@ -9,7 +9,6 @@ namespace kbc::detail {
 
 namespace {
 
-
 bool is_leaf(OpCode op) { return op == OpCode::constant || op == OpCode::slot || op == OpCode::parameter; }
 bool is_binary(OpCode op) { return op >= OpCode::add && op <= OpCode::not_equal; }
 
@@ -39,7 +38,8 @@ FusedOp popping_form(OpCode op) {
 // `op` with `leaf` as its right operand taken from the instruction; nullopt when there is none.
 std::optional<FusedOp> with_right_leaf(OpCode op, OpCode leaf) {
   if (op == OpCode::modulo) return std::nullopt;
-  if (op == OpCode::power) return leaf == OpCode::constant ? std::optional<FusedOp>(FusedOp::power_constant) : std::nullopt;
+  if (op == OpCode::power)
+    return leaf == OpCode::constant ? std::optional<FusedOp>(FusedOp::power_constant) : std::nullopt;
   return leaf_form(static_cast<FusedOp>(static_cast<int>(popping_form(op)) + 1), leaf);
 }
 // `op` with `leaf` as its left operand: a - b and a / b have reversed forms, a comparison mirrors
@@ -52,8 +52,10 @@ std::optional<FusedOp> with_left_leaf(OpCode op, OpCode leaf) {
     case OpCode::less_equal: return with_right_leaf(OpCode::greater_equal, leaf);
     case OpCode::greater: return with_right_leaf(OpCode::less, leaf);
     case OpCode::greater_equal: return with_right_leaf(OpCode::less_equal, leaf);
-    case OpCode::add: case OpCode::multiply: case OpCode::equal: case OpCode::not_equal:
-      return with_right_leaf(op, leaf);
+    case OpCode::add:
+    case OpCode::multiply:
+    case OpCode::equal:
+    case OpCode::not_equal: return with_right_leaf(op, leaf);
     default: return std::nullopt;
   }
 }
@@ -90,7 +92,8 @@ std::vector<FusedInstruction> fuse(const std::vector<Instruction>& code, const s
       if (form[i]) leaf_of[i] = right;
     }
     if (!form[i] && right == left + 1 && is_leaf(code[left].op) && !absorbed[left] &&
-        std::none_of(code.begin() + right, code.begin() + i, [](const Instruction& in) { return in.op == OpCode::host; })) {
+        std::none_of(code.begin() + right, code.begin() + i,
+                     [](const Instruction& in) { return in.op == OpCode::host; })) {
       form[i] = with_left_leaf(code[i].op, code[left].op);
       if (form[i]) leaf_of[i] = left;
     }
@@ -106,17 +109,31 @@ std::vector<FusedInstruction> fuse(const std::vector<Instruction>& code, const s
     const Instruction& in = code[i];
     FusedInstruction f{FusedOp::end, in.count, in.index, in.value};
     switch (in.op) {
-      case OpCode::constant: case OpCode::slot: case OpCode::parameter:
+      case OpCode::constant:
+      case OpCode::slot:
+      case OpCode::parameter:
         f.op = leaf_form(depth == 0 ? FusedOp::load_slot : FusedOp::push_slot, in.op);
         ++depth;
         break;
       case OpCode::negate: f.op = FusedOp::negate; break;
       case OpCode::logical_not: f.op = FusedOp::logical_not; break;
       case OpCode::truth: f.op = FusedOp::truth; break;
-      case OpCode::jump: f.op = FusedOp::jump; --depth; break;
-      case OpCode::jump_if_false: f.op = depth == 1 ? FusedOp::jump_if_false : FusedOp::jump_if_false_pop; --depth; break;
-      case OpCode::and_jump: f.op = depth == 1 ? FusedOp::and_jump : FusedOp::and_jump_pop; --depth; break;
-      case OpCode::or_jump: f.op = depth == 1 ? FusedOp::or_jump : FusedOp::or_jump_pop; --depth; break;
+      case OpCode::jump:
+        f.op = FusedOp::jump;
+        --depth;
+        break;
+      case OpCode::jump_if_false:
+        f.op = depth == 1 ? FusedOp::jump_if_false : FusedOp::jump_if_false_pop;
+        --depth;
+        break;
+      case OpCode::and_jump:
+        f.op = depth == 1 ? FusedOp::and_jump : FusedOp::and_jump_pop;
+        --depth;
+        break;
+      case OpCode::or_jump:
+        f.op = depth == 1 ? FusedOp::or_jump : FusedOp::or_jump_pop;
+        --depth;
+        break;
       case OpCode::builtin:
         f.op = builtin_form(static_cast<Builtin>(in.index), in.count);
         depth += 1 - in.count;
@@ -141,10 +158,13 @@ std::vector<FusedInstruction> fuse(const std::vector<Instruction>& code, const s
   out.push_back({FusedOp::end});
   for (FusedInstruction& f : out) {
     switch (f.op) {
-      case FusedOp::jump: case FusedOp::jump_if_false: case FusedOp::jump_if_false_pop: case FusedOp::and_jump:
-      case FusedOp::and_jump_pop: case FusedOp::or_jump: case FusedOp::or_jump_pop:
-        f.index = at[f.index];
-        break;
+      case FusedOp::jump:
+      case FusedOp::jump_if_false:
+      case FusedOp::jump_if_false_pop:
+      case FusedOp::and_jump:
+      case FusedOp::and_jump_pop:
+      case FusedOp::or_jump:
+      case FusedOp::or_jump_pop: f.index = at[f.index]; break;
       default: break;
     }
   }

@@ -9,7 +9,10 @@
 namespace kbc::detail {
 
 // Where the two operands of a binary operation begin in `code` (the right one ends just before it).
-struct Operands { int left = -1; int right = -1; };
+struct Operands {
+  int left = -1;
+  int right = -1;
+};
 
 // The accumulator program for `code` (expression.hpp), or an empty one if it would need more stack
 // than `max_stack` (it never should: fusing only removes pushes). A leaf on the left is fused only

@@ -79,7 +79,8 @@ bool RuleBase::check_parameters(const std::vector<ParameterValue>& values, Diagn
     flat.push_back(values[i].value);
     if (!p.admits(values[i].value)) {
       diagnostics.error(values[i].where, "parameter " + p.name + " = " + number_text(values[i].value) +
-                                             " is outside its range " + p.range_text() + (p.doc.empty() ? "" : " (" + p.doc + ")"));
+                                             " is outside its range " + p.range_text() +
+                                             (p.doc.empty() ? "" : " (" + p.doc + ")"));
       ok = false;
     }
   }

@@ -36,9 +36,11 @@ void Loader::load(const YAML::Node& root) {
     if (!root.IsMap()) return;
   if (auto v = yaml::Reader::get(root, "kbc")) {
     auto version = in_.integer(*v, "kbc (the rule-file format version)");
-    if (version && *version != 1) in_.error(*v, "unsupported rule-file format version " + std::to_string(*version) + "; this kbc reads version 1");
+    if (version && *version != 1)
+      in_.error(*v, "unsupported rule-file format version " + std::to_string(*version) + "; this kbc reads version 1");
   }
-  if (auto v = yaml::Reader::get(root, "name")) if (auto s = in_.text(*v, "name")) out_.name = *s;
+  if (auto v = yaml::Reader::get(root, "name"))
+    if (auto s = in_.text(*v, "name")) out_.name = *s;
   if (auto v = yaml::Reader::get(root, "templates")) templates(*v);
   if (auto v = yaml::Reader::get(root, "parameters")) parameters(*v);
   if (auto v = yaml::Reader::get(root, "functions")) functions(*v);
@@ -71,7 +73,8 @@ bool Loader::name_ok(const YAML::Node& key, const std::string& what) {
   return true;
 }
 
-std::optional<Expression> Loader::expression(const YAML::Node& node, const NameResolver& scope, const std::string& what) {
+std::optional<Expression> Loader::expression(const YAML::Node& node, const NameResolver& scope,
+                                             const std::string& what) {
   if (!node.IsScalar()) {
     in_.error(node, what + " must be an expression (text)");
     return std::nullopt;
@@ -88,8 +91,9 @@ std::optional<Expression> Loader::expression(const YAML::Node& node, const NameR
   std::string message = what + ": " + error.message;
   // Commas belong to an expression only between parentheses: one left open means YAML took it.
   if (at_end && paren_balance(text) > 0 && in_.cut_at_flow_comma(node)) {
-    message += " (inside [...] or {...} a ',' ends an unquoted YAML value, which cut this expression short:"
-               " quote the expression)";
+    message +=
+        " (inside [...] or {...} a ',' ends an unquoted YAML value, which cut this expression short:"
+        " quote the expression)";
     cut_open_ = paren_balance(text);
   }
   in_.diagnostics().error(in_.where_in_scalar(node, offset), message);
@@ -103,7 +107,8 @@ bool Loader::calls_unknown_arity(const std::string& text, int offset) const {
   while (end < text.size() && (std::isalnum(static_cast<unsigned char>(text[end])) || text[end] == '_')) ++end;
   const std::size_t paren = text.find_first_not_of(" \t", end);
   return paren != std::string::npos && text[paren] == '(' &&
-         unknown_arity_.count(text.substr(static_cast<std::size_t>(offset), end - static_cast<std::size_t>(offset))) > 0;
+         unknown_arity_.count(text.substr(static_cast<std::size_t>(offset), end - static_cast<std::size_t>(offset))) >
+             0;
 }
 
 // The rest of an expression cut at a flow comma follows as sibling items or keys ("0", "1)"):

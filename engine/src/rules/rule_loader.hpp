@@ -59,8 +59,8 @@ class Loader {
 
   // rule_loader_actions.cpp
   void actions(const YAML::Node& node, const std::string& what, Rule& r, const Unresolved& unresolved);
-  void set(const YAML::Node& target, const YAML::Node& value, const std::string& what, Rule& r,
-           const RuleScope& scope, const UsesRetracted& uses_retracted);
+  void set(const YAML::Node& target, const YAML::Node& value, const std::string& what, Rule& r, const RuleScope& scope,
+           const UsesRetracted& uses_retracted);
   void assert_action(const YAML::Node& body, const std::string& what, Rule& r, const RuleScope& scope,
                      const UsesRetracted& uses_retracted);
 

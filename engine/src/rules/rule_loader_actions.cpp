@@ -39,7 +39,9 @@ void Loader::actions(const YAML::Node& node, const std::string& what, Rule& r, c
       continue;
     }
     if (!item.IsMap() || item.size() != 1) {
-      in_.error(item, what + ": an action is one of {set: ...}, {assert: ...}, {retract: var}, {call: expr}, {prove: goal(var)} or halt");
+      in_.error(item, what +
+                          ": an action is one of {set: ...}, {assert: ...}, {retract: var}, {call: expr}, {prove: "
+                          "goal(var)} or halt");
       continue;
     }
     const YAML::Node key = item.begin()->first;
@@ -58,7 +60,8 @@ void Loader::actions(const YAML::Node& node, const std::string& what, Rule& r, c
       auto p = std::find_if(r.patterns.begin(), r.patterns.end(), [&](const Pattern& x) { return x.variable == *var; });
       if (p == r.patterns.end()) {
         if (!unresolved.covers(*var))
-          in_.error(body, what + ": retract of unknown variable '" + *var + "'" + yaml::did_you_mean(*var, pattern_variables(r)));
+          in_.error(body, what + ": retract of unknown variable '" + *var + "'" +
+                              yaml::did_you_mean(*var, pattern_variables(r)));
         continue;
       }
       Action a;
@@ -100,7 +103,7 @@ void Loader::actions(const YAML::Node& node, const std::string& what, Rule& r, c
 }
 
 void Loader::set(const YAML::Node& target, const YAML::Node& value, const std::string& what, Rule& r,
-         const RuleScope& scope, const UsesRetracted& uses_retracted) {
+                 const RuleScope& scope, const UsesRetracted& uses_retracted) {
   const std::string& name = target.Scalar();
   auto e = expression(value, scope, what + " set " + name);
   Action a;
@@ -134,7 +137,7 @@ void Loader::set(const YAML::Node& target, const YAML::Node& value, const std::s
 }
 
 void Loader::assert_action(const YAML::Node& body, const std::string& what, Rule& r, const RuleScope& scope,
-                   const UsesRetracted& uses_retracted) {
+                           const UsesRetracted& uses_retracted) {
   if (!body.IsMap() || body.size() != 1) {
     in_.error(body, what + ": assert takes {template: {slot: value, ...}}");
     return;

@@ -106,7 +106,8 @@ bool Loader::range(const YAML::Node& node, const std::string& what, ParameterSpe
   auto text = in_.text(node, what + " range");
   if (!text) return false;
   std::string s;
-  for (char c : *text) if (!std::isspace(static_cast<unsigned char>(c))) s += c;
+  for (char c : *text)
+    if (!std::isspace(static_cast<unsigned char>(c))) s += c;
   const auto comma = s.find(',');
   if (s.size() < 5 || (s.front() != '(' && s.front() != '[') || (s.back() != ')' && s.back() != ']') ||
       comma == std::string::npos) {
@@ -155,7 +156,10 @@ void Loader::functions(const YAML::Node& node) {
 }
 
 void Loader::groups(const std::optional<YAML::Node>& node) {
-  if (!node) { out_.groups = {"main"}; return; }
+  if (!node) {
+    out_.groups = {"main"};
+    return;
+  }
   if (!node->IsSequence() || node->size() == 0) {
     in_.error(*node, "groups must be a non-empty list of group names, in the order they run");
     out_.groups = {"main"};
@@ -170,8 +174,7 @@ void Loader::groups(const std::optional<YAML::Node>& node) {
     if (!name_ok(*it, "group")) continue;
     if (std::find(out_.groups.begin(), out_.groups.end(), it->Scalar()) != out_.groups.end())
       in_.error(*it, "group '" + it->Scalar() + "' is listed twice");
-    else
-      out_.groups.push_back(it->Scalar());
+    else out_.groups.push_back(it->Scalar());
   }
 }
 
@@ -211,8 +214,9 @@ void Loader::check_controller_facts() {
       for (const Action& a : r.actions)
         if (a.kind == ActionKind::retract && r.patterns[a.pattern].template_index == *t)
           in_.diagnostics().error(a.where, "rule '" + r.name + "': retract of '" + r.patterns[a.pattern].variable +
-                                               "', a '" + b->value + "' fact, which the controller keeps one of per axis (controller." +
-                                               key + "): a rule may not retract it");
+                                               "', a '" + b->value +
+                                               "' fact, which the controller keeps one of per axis (controller." + key +
+                                               "): a rule may not retract it");
   }
 }
 

@@ -56,7 +56,8 @@ void Loader::concludes(const YAML::Node& node, const std::string& what, Rule& r)
   for (std::size_t i = 0; i < goal.argument_templates.size(); ++i)
     if (r.patterns[i].template_index != goal.argument_templates[i])
       in_.error(node, what + ": match entry " + std::to_string(i + 1) + " ('" + r.patterns[i].variable +
-                          "') must be a '" + out_.templates[goal.argument_templates[i]].name + "', the goal's argument");
+                          "') must be a '" + out_.templates[goal.argument_templates[i]].name +
+                          "', the goal's argument");
   r.concludes = *g;
 }
 
@@ -65,7 +66,8 @@ std::optional<GoalCall> Loader::goal_call(const YAML::Node& node, const std::str
   auto text = in_.text(node, what);
   if (!text) return std::nullopt;
   std::string compact;
-  for (char c : *text) if (!std::isspace(static_cast<unsigned char>(c))) compact += c;
+  for (char c : *text)
+    if (!std::isspace(static_cast<unsigned char>(c))) compact += c;
   const auto open = compact.find('(');
   const std::string name = compact.substr(0, open);
   auto g = out_.find_goal(name);
@@ -124,7 +126,8 @@ void Loader::check_goals(const YAML::Node& root) {
       if (a.kind == ActionKind::prove) needs[r.concludes].push_back(a.goal.goal);
   }
   for (std::size_t g = 0; g < n; ++g)
-    if (!concluded[g]) in_.diagnostics().error(out_.goals[g].where, "goal '" + out_.goals[g].name + "' has no rule that concludes it");
+    if (!concluded[g])
+      in_.diagnostics().error(out_.goals[g].where, "goal '" + out_.goals[g].name + "' has no rule that concludes it");
   std::vector<int> state(n, 0);  // 0 new, 1 on the path, 2 done
   std::vector<int> path;
   std::function<bool(int)> visit = [&](int g) {
@@ -133,9 +136,10 @@ void Loader::check_goals(const YAML::Node& root) {
     for (int next : needs[g]) {
       if (state[next] == 1) {
         std::string cycle;
-        for (auto it = std::find(path.begin(), path.end(), next); it != path.end(); ++it) cycle += out_.goals[*it].name + " -> ";
-        in_.diagnostics().error(out_.goals[next].where, "goal '" + out_.goals[next].name + "' depends on itself: " + cycle +
-                                                            out_.goals[next].name);
+        for (auto it = std::find(path.begin(), path.end(), next); it != path.end(); ++it)
+          cycle += out_.goals[*it].name + " -> ";
+        in_.diagnostics().error(out_.goals[next].where, "goal '" + out_.goals[next].name +
+                                                            "' depends on itself: " + cycle + out_.goals[next].name);
         return false;
       }
       if (state[next] == 0 && !visit(next)) return false;

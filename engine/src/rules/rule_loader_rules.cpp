@@ -9,7 +9,10 @@
 namespace kbc::rule_loading {
 
 void Loader::rules(const YAML::Node& node) {
-  if (!node.IsSequence()) { in_.error(node, "rules must be a list of rules, got " + yaml::describe(node)); return; }
+  if (!node.IsSequence()) {
+    in_.error(node, "rules must be a list of rules, got " + yaml::describe(node));
+    return;
+  }
   if (too_many(node, max_rules, "rules")) return;
   if (node.size() == 0) in_.error(node, "the rule base has no rules");
   int number = 0;
@@ -18,7 +21,8 @@ void Loader::rules(const YAML::Node& node) {
 
 void Loader::rule(const YAML::Node& node, int number) {
   const std::string nth = "rule #" + std::to_string(number);  // for messages until its name is known
-  if (!in_.check_map(node, nth, {"name", "match", "then"}, {"group", "salience", "if", "doc", "counter", "concludes", "requires"}) &&
+  if (!in_.check_map(node, nth, {"name", "match", "then"},
+                     {"group", "salience", "if", "doc", "counter", "concludes", "requires"}) &&
       !node.IsMap())
     return;
   Rule r;
@@ -37,8 +41,7 @@ void Loader::rule(const YAML::Node& node, int number) {
       auto found = std::find(out_.groups.begin(), out_.groups.end(), *name);
       if (found == out_.groups.end())
         in_.error(*g, what + ": unknown group '" + *name + "'" + yaml::did_you_mean(*name, out_.groups));
-      else
-        r.group = static_cast<int>(found - out_.groups.begin());
+      else r.group = static_cast<int>(found - out_.groups.begin());
     }
   }
   if (auto s = yaml::Reader::get(node, "salience")) {

@@ -6,7 +6,7 @@
 namespace kbc::rule_loading {
 
 std::optional<RuleScope::SlotRef> RuleScope::slot(std::string_view variable, std::string_view slot,
-                                                 std::string& error) const {
+                                                  std::string& error) const {
   if (patterns_) {
     for (std::size_t p = 0; p < patterns_->size(); ++p) {
       const Pattern& pattern = (*patterns_)[p];
@@ -22,7 +22,8 @@ std::optional<RuleScope::SlotRef> RuleScope::slot(std::string_view variable, std
     return std::nullopt;
   }
   std::vector<std::string> vars;
-  if (patterns_) for (const auto& p : *patterns_) vars.push_back(p.variable);
+  if (patterns_)
+    for (const auto& p : *patterns_) vars.push_back(p.variable);
   error = "unknown variable '" + std::string(variable) + "'" +
           (!patterns_ ? std::string(" (this expression may use parameters only)")
                       : yaml::did_you_mean(variable, vars) + " (bind it in 'match')");

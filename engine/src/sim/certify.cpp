@@ -39,12 +39,14 @@ void premises(const RuleBase& rules, std::ostream& out, Certificate& c) {
   }
   if (auto eps = rules.find_parameter("eps")) {
     const auto& p = rules.parameters[*eps];
-    premise(p.low >= 0 && (p.low > 0 || p.low_open), "eps > 0 for every value it may take", "its declared range is " + p.range_text());
+    premise(p.low >= 0 && (p.low > 0 || p.low_open), "eps > 0 for every value it may take",
+            "its declared range is " + p.range_text());
   }
   if (value("a0") && value("b0")) {
     bool required = false;
     for (const auto& r : rules.requirements)
-      if (r.check.source.find("a0 < 0") != std::string::npos && r.check.source.find("0 < b0") != std::string::npos) required = true;
+      if (r.check.source.find("a0 < 0") != std::string::npos && r.check.source.find("0 < b0") != std::string::npos)
+        required = true;
     premise(required && *value("a0") < 0 && *value("b0") > 0, "a0 < 0 < b0 for every configuration",
             required ? "a requirement checks it wherever a scenario sets them" : "no requirement checks it");
   }
@@ -107,7 +109,8 @@ void directions(const RuleBase& base, const std::shared_ptr<const RuleBase>& rul
 
     const bool toward = (ev < 0 && after > cv) || (ev > 0 && after < cv);
     auto& m = moved[f.rule];
-    if (toward) ++m.first; else ++m.second;
+    if (toward) ++m.first;
+    else ++m.second;
     if (!toward && !example.count(f.rule)) {
       char buf[160];
       std::snprintf(buf, sizeof buf, "with e = %.4g it moved c from %.4g to %.4g", ev, cv, after);
@@ -119,12 +122,13 @@ void directions(const RuleBase& base, const std::shared_ptr<const RuleBase>& rul
     if (counts.second == 0) {
       ++c.certified;
       out << base.source_file << ": certified: rule '" << r.name << "' moves " << augment->value
-          << " toward the side the sign of " << error->value << " demands (" << counts.first << " random search nodes)\n";
+          << " toward the side the sign of " << error->value << " demands (" << counts.first
+          << " random search nodes)\n";
     } else {
       ++c.failures;
-      out << at(r.where) << ": error: rule '" << r.name << "' moves " << augment->value << " away from the side the sign of "
-          << error->value << " demands on " << counts.second << " of " << counts.first + counts.second
-          << " random search nodes: " << example[rule] << "\n";
+      out << at(r.where) << ": error: rule '" << r.name << "' moves " << augment->value
+          << " away from the side the sign of " << error->value << " demands on " << counts.second << " of "
+          << counts.first + counts.second << " random search nodes: " << example[rule] << "\n";
     }
   }
 }
@@ -151,7 +155,8 @@ void retriggers(const RuleBase& rules, std::ostream& out, Certificate& c) {
     ++c.warnings;
     std::string slots;
     for (const auto& [p, s] : written)
-      slots += (slots.empty() ? "" : ", ") + r.patterns[p].variable + "." + rules.templates[r.patterns[p].template_index].slots[s];
+      slots += (slots.empty() ? "" : ", ") + r.patterns[p].variable + "." +
+               rules.templates[r.patterns[p].template_index].slots[s];
     out << at(r.where) << ": warning: rule '" << r.name << "' can re-trigger itself without bound: it changes " << slots
         << ", which it matches, and none of its conditions reads what it changes\n";
   }

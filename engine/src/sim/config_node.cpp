@@ -10,7 +10,9 @@ using yaml::Reader;
 bool ConfigNode::is_map() const { return impl_->node.IsMap(); }
 bool ConfigNode::is_list() const { return impl_->node.IsSequence(); }
 bool ConfigNode::is_scalar() const { return impl_->node.IsScalar(); }
-std::size_t ConfigNode::size() const { return impl_->node.IsMap() || impl_->node.IsSequence() ? impl_->node.size() : 0; }
+std::size_t ConfigNode::size() const {
+  return impl_->node.IsMap() || impl_->node.IsSequence() ? impl_->node.size() : 0;
+}
 
 std::optional<ConfigNode> ConfigNode::get(std::string_view key) const {
   if (!impl_->node.IsMap()) return std::nullopt;
@@ -29,10 +31,18 @@ bool ConfigNode::check_keys(std::string_view what, std::initializer_list<std::st
   return impl_->reader->check_map(impl_->node, what, required, optional);
 }
 
-std::optional<double> ConfigNode::number(std::string_view what) const { return impl_->reader->number(impl_->node, what); }
-std::optional<long long> ConfigNode::integer(std::string_view what) const { return impl_->reader->integer(impl_->node, what); }
-std::optional<std::string> ConfigNode::text(std::string_view what) const { return impl_->reader->text(impl_->node, what); }
-std::optional<bool> ConfigNode::boolean(std::string_view what) const { return impl_->reader->boolean(impl_->node, what); }
+std::optional<double> ConfigNode::number(std::string_view what) const {
+  return impl_->reader->number(impl_->node, what);
+}
+std::optional<long long> ConfigNode::integer(std::string_view what) const {
+  return impl_->reader->integer(impl_->node, what);
+}
+std::optional<std::string> ConfigNode::text(std::string_view what) const {
+  return impl_->reader->text(impl_->node, what);
+}
+std::optional<bool> ConfigNode::boolean(std::string_view what) const {
+  return impl_->reader->boolean(impl_->node, what);
+}
 std::optional<std::vector<double>> ConfigNode::numbers(std::string_view what, bool allow_scalar) const {
   return impl_->reader->numbers(impl_->node, what, allow_scalar);
 }

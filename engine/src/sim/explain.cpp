@@ -82,17 +82,20 @@ void print_firings(std::ostream& out, const Controller& controller, int axis) {
     if (!relevant) continue;
     const Rule& rule = rules.rules[f.rule];
     const Snapshot s = snapshot(trace, f, memory);
-    out << "  " << ++shown << ". " << rule.name << "  [group " << rules.groups[rule.group] << ", salience " << rule.salience << "]  ";
+    out << "  " << ++shown << ". " << rule.name << "  [group " << rules.groups[rule.group] << ", salience "
+        << rule.salience << "]  ";
     for (int j = 0; j < f.fact_count; ++j)
       out << (j ? ", " : "") << rule.patterns[j].variable << " = " << fact_name(rules, memory, f.facts[j]);
     out << "\n";
     std::vector<const double*> before;
     for (int j = 0; j < f.fact_count; ++j) before.push_back(s.before.at(f.facts[j]).data());
     for (const Condition& c : rule.conditions)
-      out << "       because " << c.test.source << "  (" << values_read(c.test, rule, rules, before, engine.parameters()) << ")\n";
+      out << "       because " << c.test.source << "  ("
+          << values_read(c.test, rule, rules, before, engine.parameters()) << ")\n";
     for (const ProofStep& p : trace.proofs()) {
       if (p.firing != static_cast<int>(i)) continue;
-      out << "       " << std::string(2 * static_cast<std::size_t>(p.depth), ' ') << "goal " << rules.goals[p.goal].name << "(";
+      out << "       " << std::string(2 * static_cast<std::size_t>(p.depth), ' ') << "goal " << rules.goals[p.goal].name
+          << "(";
       for (int a = 0; a < p.argument_count; ++a) out << (a ? ", " : "") << fact_name(rules, memory, p.arguments[a]);
       out << ") " << to_string(p.outcome);
       if (p.rule >= 0) out << " by " << rules.rules[p.rule].name;
@@ -105,7 +108,8 @@ void print_firings(std::ostream& out, const Controller& controller, int axis) {
       const Template& t = rules.templates[memory.template_of(f.facts[j])];
       for (std::size_t k = 0; k < b.size(); ++k)
         if (!(b[k] == a[k]) && !(std::isnan(b[k]) && std::isnan(a[k])))
-          changed += (changed.empty() ? "" : ", ") + rule.patterns[j].variable + "." + t.slots[k] + " " + num(b[k]) + " -> " + num(a[k]);
+          changed += (changed.empty() ? "" : ", ") + rule.patterns[j].variable + "." + t.slots[k] + " " + num(b[k]) +
+                     " -> " + num(a[k]);
     }
     out << "       changed: " << (changed.empty() ? "nothing" : changed) << "\n";
   }
@@ -138,7 +142,8 @@ void print_why_not(std::ostream& out, const Controller& controller, int rule_ind
     if (position == n) {
       ++tuples;
       out << "  with ";
-      for (int j = 0; j < n; ++j) out << (j ? ", " : "") << rule.patterns[j].variable << " = " << fact_name(rules, memory, tuple[j]);
+      for (int j = 0; j < n; ++j)
+        out << (j ? ", " : "") << rule.patterns[j].variable << " = " << fact_name(rules, memory, tuple[j]);
       out << ":\n";
       std::string last;
       std::size_t from = 0;
@@ -149,8 +154,9 @@ void print_why_not(std::ostream& out, const Controller& controller, int rule_ind
         const std::size_t last_firing_point = ends ? to - (to > from ? 1 : 0) : to;
         std::string when;
         if (!(ends && from == to))
-          when = from == last_firing_point ? "before firing " + std::to_string(from + 1)
-                                           : "before firings " + std::to_string(from + 1) + "-" + std::to_string(last_firing_point + 1);
+          when = from == last_firing_point
+                     ? "before firing " + std::to_string(from + 1)
+                     : "before firings " + std::to_string(from + 1) + "-" + std::to_string(last_firing_point + 1);
         if (ends) when += when.empty() ? "at the end" : " and at the end";
         out << "    " << when << ": " << last << "\n";
       };
@@ -171,10 +177,8 @@ void print_why_not(std::ostream& out, const Controller& controller, int rule_ind
           if (point + 1 < points && trace.firings()[point].rule != rule_index)
             reason = "all conditions hold; '" + rules.rules[trace.firings()[point].rule].name +
                      "' fired first (higher salience, more recent facts, or earlier in the file)";
-          else if (point + 1 < points)
-            reason = "all conditions hold, and it fired";
-          else
-            reason = "all conditions hold; it had already fired on these facts (refraction) or its group had run";
+          else if (point + 1 < points) reason = "all conditions hold, and it fired";
+          else reason = "all conditions hold; it had already fired on these facts (refraction) or its group had run";
         }
         if (reason != last) {
           flush(point == 0 ? 0 : point - 1);
@@ -225,8 +229,8 @@ void print_why_not(std::ostream& out, const Controller& controller, int rule_ind
 void explain_sample(std::ostream& out, const Controller& controller, const ExplainRequest& request,
                     const std::string& axis_name, double desired, double target, double output) {
   const AxisReport& report = controller.report(request.axis);
-  out << "sample k = " << request.step << ", axis " << axis_name << ": X(k) = " << num(output) << ", Xd(k) = " << num(desired)
-      << ", Xd(k+d) = " << num(target) << "\n";
+  out << "sample k = " << request.step << ", axis " << axis_name << ": X(k) = " << num(output)
+      << ", Xd(k) = " << num(desired) << ", Xd(k+d) = " << num(target) << "\n";
   if (request.why_not) {
     const auto rule = controller.engine().rules().find_rule(*request.why_not);
     print_why_not(out, controller, *rule, request.axis);
@@ -240,8 +244,9 @@ void explain_sample(std::ostream& out, const Controller& controller, const Expla
     out << "reference: Xr(k) = Xd(k) = " << num(report.reference) << " (passed through: " << why << ")\n";
     return;
   }
-  out << "reference: Xr(k) = Xd(k) + c = " << num(desired) << " + " << num(report.augment) << " = " << num(report.reference)
-      << "  (" << report.iterations << " iterations, predicted error e = " << num(report.predicted_error) << ")\n";
+  out << "reference: Xr(k) = Xd(k) + c = " << num(desired) << " + " << num(report.augment) << " = "
+      << num(report.reference) << "  (" << report.iterations
+      << " iterations, predicted error e = " << num(report.predicted_error) << ")\n";
 }
 
 }  // namespace kbc::sim

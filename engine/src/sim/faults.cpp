@@ -8,7 +8,7 @@
 namespace kbc::sim {
 
 const std::vector<std::string>& fault_kind_names() {
-  static const std::vector<std::string> names = {"measurement_nan", "measurement_spike", "predictor_nan", "host_throw",
+  static const std::vector<std::string> names = {"measurement_nan", "measurement_spike", "predictor_nan",  "host_throw",
                                                  "sensor_stuck",    "sensor_bias",       "sensor_saturate"};
   return names;
 }

@@ -31,7 +31,8 @@ WriteStatus save_learned(const std::string& path, const Controller& controller,
   bool any = false;
   for (std::size_t p = 0; p < rules.parameters.size(); ++p) {
     if (engine.parameter(static_cast<int>(p)) == initial[p].value) continue;
-    out << (any ? "" : "\n") << "  " << rules.parameters[p].name << ": " << exact(engine.parameter(static_cast<int>(p))) << "\n";
+    out << (any ? "" : "\n") << "  " << rules.parameters[p].name << ": " << exact(engine.parameter(static_cast<int>(p)))
+        << "\n";
     any = true;
   }
   if (!any) out << " {}\n";
@@ -46,7 +47,8 @@ WriteStatus save_learned(const std::string& path, const Controller& controller,
   out << "]\nfacts:\n";
   for (FactId f : controller.learned_facts()) {
     out << "  - [";
-    for (std::size_t s = 0; s < t.slots.size(); ++s) out << (s ? ", " : "") << exact(engine.slot(f, static_cast<int>(s)));
+    for (std::size_t s = 0; s < t.slots.size(); ++s)
+      out << (s ? ", " : "") << exact(engine.slot(f, static_cast<int>(s)));
     out << "]\n";
   }
   return write_file_atomically(path, out.str());
@@ -59,15 +61,18 @@ std::optional<LearnedKnowledge> load_learned(const std::string& path, const Rule
   yaml::Reader in(path, local);
   LearnedKnowledge knowledge;
   auto root = in.parse_file();
-  if (root && in.check_map(*root, "learned file", {"kbc_learned", "facts"}, {"rule_base", "parameters", "template", "slots"})) {
+  if (root &&
+      in.check_map(*root, "learned file", {"kbc_learned", "facts"}, {"rule_base", "parameters", "template", "slots"})) {
     auto version = in.integer(*yaml::Reader::get(*root, "kbc_learned"), "kbc_learned");
-    if (version && *version != 1) in.error(*yaml::Reader::get(*root, "kbc_learned"), "unsupported learned-file version");
+    if (version && *version != 1)
+      in.error(*yaml::Reader::get(*root, "kbc_learned"), "unsupported learned-file version");
     if (auto name = yaml::Reader::get(*root, "rule_base")) {
       auto n = in.text(*name, "rule_base");
       if (n && *n != rules.name)
         in.error(*name, "learned with rule base '" + *n + "', but the scenario's rule base is '" + rules.name + "'");
     }
-    if (auto params = yaml::Reader::get(*root, "parameters"); params && !params->IsNull() && in.check_open_map(*params, "parameters")) {
+    if (auto params = yaml::Reader::get(*root, "parameters");
+        params && !params->IsNull() && in.check_open_map(*params, "parameters")) {
       // The values the run would start from: the scenario's, with the learned ones in their place. Ranges
       // and `require:` are checked on them as for a scenario; the others are placed at the rule file, so
       // that a requirement that fails is reported at the learned value it reads.
@@ -99,7 +104,8 @@ std::optional<LearnedKnowledge> load_learned(const std::string& path, const Rule
       else {
         const Template& t = rules.templates[*tpl];
         auto tname = in.text(*tnode, "template");
-        if (tname && *tname != t.name) in.error(*tnode, "facts of template '" + *tname + "', but the rule base learns into '" + t.name + "'");
+        if (tname && *tname != t.name)
+          in.error(*tnode, "facts of template '" + *tname + "', but the rule base learns into '" + t.name + "'");
         std::vector<std::string> slots;
         if (snode->IsSequence())
           for (auto s = snode->begin(); s != snode->end(); ++s) slots.push_back(s->IsScalar() ? s->Scalar() : "");
@@ -115,16 +121,20 @@ std::optional<LearnedKnowledge> load_learned(const std::string& path, const Rule
           ++position;
           auto values = in.numbers(*row, "learned fact");
           if (!values) continue;
-          if (values->size() != t.slots.size()) { in.error(*row, "a learned fact needs " + std::to_string(t.slots.size()) + " values"); continue; }
+          if (values->size() != t.slots.size()) {
+            in.error(*row, "a learned fact needs " + std::to_string(t.slots.size()) + " values");
+            continue;
+          }
           const double axis = axis_slot ? (*values)[*axis_slot] : static_cast<double>(position);
           if (!(axis >= 0 && axis < axes) || std::floor(axis) != axis) {
-            in.error(*row, "learned fact for axis " + exact(axis) + ", but the scenario has " + std::to_string(axes) + " axes");
+            in.error(*row, "learned fact for axis " + exact(axis) + ", but the scenario has " + std::to_string(axes) +
+                               " axes");
             continue;
           }
           SourceLocation& first = fact_of_axis[static_cast<std::size_t>(axis)];
           if (!first.file.empty()) {
             in.error(*row, "a second learned fact for axis " + exact(axis) + " (the first is at line " +
-                                    std::to_string(first.line) + "); one fact per axis");
+                               std::to_string(first.line) + "); one fact per axis");
             continue;
           }
           first = in.where(*row);
@@ -132,7 +142,8 @@ std::optional<LearnedKnowledge> load_learned(const std::string& path, const Rule
           for (std::size_t s = 0; s < values->size(); ++s)
             if (!t.admits(static_cast<int>(s), (*values)[s])) {
               in.error((*row)[s], "learned fact: slot '" + t.slots[s] + "' = " + exact((*values)[s]) +
-                                      " is outside its range " + (s < t.ranges.size() ? t.ranges[s].text() : std::string("(finite)")) +
+                                      " is outside its range " +
+                                      (s < t.ranges.size() ? t.ranges[s].text() : std::string("(finite)")) +
                                       " (template '" + t.name + "')");
               admitted = false;
             }

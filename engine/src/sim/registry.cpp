@@ -15,14 +15,15 @@ const YAML::Node* node_or_null(const ConfigNode* node) { return node ? &node->im
 
 std::vector<PlantType> builtin_plants() {
   PlantFactory arx = [](const PlantContext& c) {
-    return scenario_plants::arx(*c.plant.impl().reader, c.plant.impl().node, c.servo.impl().node, node_or_null(c.sensor),
-                                c.steps);
+    return scenario_plants::arx(*c.plant.impl().reader, c.plant.impl().node, c.servo.impl().node,
+                                node_or_null(c.sensor), c.steps);
   };
   PlantFactory arm = [](const PlantContext& c) {
-    return scenario_plants::arm(*c.plant.impl().reader, c.plant.impl().node, c.servo.impl().node, node_or_null(c.sensor),
-                                c.sample_time, c.scenario_file);
+    return scenario_plants::arm(*c.plant.impl().reader, c.plant.impl().node, c.servo.impl().node,
+                                node_or_null(c.sensor), c.sample_time, c.scenario_file);
   };
-  return {{"arx", {"proportional"}, arx}, {"two_link_arm", {"computed_torque"}, arm}, {"mujoco", {"computed_torque"}, arm}};
+  return {
+      {"arx", {"proportional"}, arx}, {"two_link_arm", {"computed_torque"}, arm}, {"mujoco", {"computed_torque"}, arm}};
 }
 
 struct Registry {

@@ -37,23 +37,28 @@ void print_summary_table(std::ostream& out, const RunReport& report) {
       << "; predictions per sample: " << fixed(report.predictions_mean, "%.3f") << "\n";
   for (const auto& s : report.axes)
     if (s.error_bound.samples > 0)
-      out << "eq. (10) on " << s.name << ": |e_p| - eps <= |e_t| <= |e_p| + eps held in " << fixed(100 * s.error_bound.held_fraction, "%.2f")
-          << "% of " << s.error_bound.samples << " searched samples (" << fixed(100 * s.error_bound.held_fraction_converged, "%.2f")
-          << "% of the " << s.error_bound.converged << " that ended within eps; worst violation " << fixed(s.error_bound.worst_violation, "%.3g")
-          << "); RMS e_p " << fixed(s.error_bound.rms_prediction_error, "%.4g") << ", RMS e_t " << fixed(s.error_bound.rms_tracking_error, "%.4g") << "\n";
+      out << "eq. (10) on " << s.name << ": |e_p| - eps <= |e_t| <= |e_p| + eps held in "
+          << fixed(100 * s.error_bound.held_fraction, "%.2f") << "% of " << s.error_bound.samples
+          << " searched samples (" << fixed(100 * s.error_bound.held_fraction_converged, "%.2f") << "% of the "
+          << s.error_bound.converged << " that ended within eps; worst violation "
+          << fixed(s.error_bound.worst_violation, "%.3g") << "); RMS e_p "
+          << fixed(s.error_bound.rms_prediction_error, "%.4g") << ", RMS e_t "
+          << fixed(s.error_bound.rms_tracking_error, "%.4g") << "\n";
   if (report.plant_fault.sample >= 0) {
     std::string names;
     for (int a : report.plant_fault.axes) names += (names.empty() ? "" : ", ") + report.axes[a].name;
-    out << "fault: the plant's output on " << names << " was not finite (or beyond +-1e100) at k = " << report.plant_fault.sample
+    out << "fault: the plant's output on " << names
+        << " was not finite (or beyond +-1e100) at k = " << report.plant_fault.sample
         << "; the controlled run stopped there, and its MS are over k = 1.." << report.plant_fault.sample - 1 << "\n";
   }
   for (const auto& o : report.fault_outcomes) {
     auto after = [](long n) { return std::to_string(n) + (n == 1 ? " sample" : " samples") + " after it ended"; };
-    out << "fault " << o.spec.kind << " on " << report.axes[o.axis].name << " at k = " << o.spec.from << ".." << o.spec.to - 1
-        << ": recovered (|X - Xd| within " << fixed(o.recovery_threshold, "%.4g") << " for " << recovery_window
-        << " samples) " << (o.samples_to_recover < 0 ? std::string("never") : after(o.samples_to_recover))
-        << ", searched again " << (o.samples_to_resume < 0 ? std::string("never") : after(o.samples_to_resume))
-        << "; MS over it " << fixed(o.ms_kbc) << " (servo alone " << fixed(o.ms_baseline) << ")\n";
+    out << "fault " << o.spec.kind << " on " << report.axes[o.axis].name << " at k = " << o.spec.from << ".."
+        << o.spec.to - 1 << ": recovered (|X - Xd| within " << fixed(o.recovery_threshold, "%.4g") << " for "
+        << recovery_window << " samples) "
+        << (o.samples_to_recover < 0 ? std::string("never") : after(o.samples_to_recover)) << ", searched again "
+        << (o.samples_to_resume < 0 ? std::string("never") : after(o.samples_to_resume)) << "; MS over it "
+        << fixed(o.ms_kbc) << " (servo alone " << fixed(o.ms_baseline) << ")\n";
   }
   // Every count of what went wrong, also when it is 0: a run that went wrong must not look normal.
   const PassthroughBreakdown passed = passthrough_breakdown(report);
@@ -84,7 +89,8 @@ std::string summary_json(const RunReport& report) {
     a["ms_baseline"] = s.ms_baseline;
     a["ms_kbc"] = s.ms_kbc;
     const double imp = improvement(s);
-    if (std::isfinite(imp)) a["improvement"] = imp; else a["improvement"] = nullptr;
+    if (std::isfinite(imp)) a["improvement"] = imp;
+    else a["improvement"] = nullptr;
     a["warmup_samples"] = s.warmup_samples;
     a["ms_kbc_after_warmup"] = s.ms_kbc_after_warmup;
     a["max_augment_change"] = s.max_abs_augment_change;
@@ -118,12 +124,16 @@ std::string summary_json(const RunReport& report) {
   }
   j["fault_outcomes"] = nlohmann::ordered_json::array();
   for (const auto& o : report.fault_outcomes)
-    j["fault_outcomes"].push_back({{"kind", to_string(o.spec.kind)}, {"axis", report.axes[o.axis].name}, {"from", o.spec.from},
-                                   {"to", o.spec.to}, {"recovered_at", o.recovered_at},
+    j["fault_outcomes"].push_back({{"kind", to_string(o.spec.kind)},
+                                   {"axis", report.axes[o.axis].name},
+                                   {"from", o.spec.from},
+                                   {"to", o.spec.to},
+                                   {"recovered_at", o.recovered_at},
                                    {"samples_to_recover", o.samples_to_recover},
                                    {"recovery_threshold", o.recovery_threshold},
                                    {"search_resumed_at", o.search_resumed_at},
-                                   {"samples_to_resume", o.samples_to_resume}, {"ms_kbc", o.ms_kbc},
+                                   {"samples_to_resume", o.samples_to_resume},
+                                   {"ms_kbc", o.ms_kbc},
                                    {"ms_baseline", o.ms_baseline}});
   j["warnings"] = run_warnings(report);  // what kbc run prints as `kbc: warning:` lines (run_checks.hpp)
   return j.dump(2);
@@ -146,7 +156,8 @@ std::string csv_field(const std::string& text) {
 }  // namespace
 
 void write_trace_csv(std::ostream& out, const RunReport& report) {
-  out << "k,axis,desired,reference,output,baseline_output,iterations,augment,predicted_error,passed_through,firings,fault,"
+  out << "k,axis,desired,reference,output,baseline_output,iterations,augment,predicted_error,passed_through,firings,"
+         "fault,"
          "measured,gain,trusted,supervision,servo_alone\n";
   for (long k = 0; k <= report.steps; ++k) {
     for (const auto& s : report.axes) {
@@ -157,10 +168,11 @@ void write_trace_csv(std::ostream& out, const RunReport& report) {
           << (last ? "" : fixed(s.augment[k], "%.17g")) << ',' << (last ? "" : fixed(s.predicted_error[k], "%.17g"))
           << ',' << (last ? "" : std::to_string(static_cast<int>(s.passed_through[k]))) << ','
           << (last ? "" : std::to_string(report.firings[k])) << ','
-          << (last || s.faults.empty() ? "" : to_string(s.faults[k])) << ',' << (last ? "" : fixed(s.measured[k], "%.17g"))
-          << ',' << (last ? "" : fixed(s.gain[k], "%.17g")) << ','
+          << (last || s.faults.empty() ? "" : to_string(s.faults[k])) << ','
+          << (last ? "" : fixed(s.measured[k], "%.17g")) << ',' << (last ? "" : fixed(s.gain[k], "%.17g")) << ','
           << (last ? "" : std::to_string(static_cast<int>(s.trusted[k]))) << ','
-          << (last ? "" : std::to_string(s.supervision[k])) << ',' << (last ? "" : fixed(s.servo_alone[k], "%.17g")) << '\n';
+          << (last ? "" : std::to_string(s.supervision[k])) << ',' << (last ? "" : fixed(s.servo_alone[k], "%.17g"))
+          << '\n';
     }
   }
 }

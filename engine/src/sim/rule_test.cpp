@@ -89,11 +89,15 @@ class TestLoader {
   }
 
   void fact(const YAML::Node& node, RuleTest& t) {
-    if (!node.IsMap() || node.size() != 1) { in_.error(node, "a fact is {template: {slot: value, ...}}"); return; }
+    if (!node.IsMap() || node.size() != 1) {
+      in_.error(node, "a fact is {template: {slot: value, ...}}");
+      return;
+    }
     const YAML::Node key = node.begin()->first;
     auto tpl = rules_.find_template(key.Scalar());
     if (!tpl) {
-      in_.error(key, "unknown template '" + key.Scalar() + "'" + yaml::did_you_mean(key.Scalar(), yaml::names_of(rules_.templates)));
+      in_.error(key, "unknown template '" + key.Scalar() + "'" +
+                         yaml::did_you_mean(key.Scalar(), yaml::names_of(rules_.templates)));
       return;
     }
     std::vector<std::pair<int, double>> values;
@@ -112,7 +116,10 @@ class TestLoader {
   }
 
   std::optional<std::vector<std::string>> rule_list(const YAML::Node& node, const std::string& what) {
-    if (!node.IsSequence()) { in_.error(node, what + " must be a list of rule names"); return std::nullopt; }
+    if (!node.IsSequence()) {
+      in_.error(node, what + " must be a list of rule names");
+      return std::nullopt;
+    }
     std::vector<std::string> out;
     for (auto it = node.begin(); it != node.end(); ++it) {
       if (!it->IsScalar() || !rules_.find_rule(it->Scalar())) {
@@ -129,10 +136,14 @@ class TestLoader {
     if (!in_.check_map(node, "expect", {}, {"fired", "includes", "not_fired", "slots", "parameters"})) return;
     if (auto f = Reader::get(node, "fired")) t.fired = rule_list(*f, "expect.fired");
     if (auto f = Reader::get(node, "includes")) t.includes = rule_list(*f, "expect.includes");
-    if (auto f = Reader::get(node, "not_fired")) t.not_fired = rule_list(*f, "expect.not_fired").value_or(std::vector<std::string>{});
+    if (auto f = Reader::get(node, "not_fired"))
+      t.not_fired = rule_list(*f, "expect.not_fired").value_or(std::vector<std::string>{});
     if (auto p = Reader::get(node, "parameters")) t.expected_parameters = parameters(*p, "expect.parameters");
     if (auto s = Reader::get(node, "slots")) {
-      if (!s->IsSequence()) { in_.error(*s, "expect.slots must be a list of {fact: index, slot: value, ...}"); return; }
+      if (!s->IsSequence()) {
+        in_.error(*s, "expect.slots must be a list of {fact: index, slot: value, ...}");
+        return;
+      }
       for (auto it = s->begin(); it != s->end(); ++it) slot_expectations(*it, t);
     }
   }
@@ -140,7 +151,10 @@ class TestLoader {
   void slot_expectations(const YAML::Node& node, RuleTest& t) {
     if (!in_.check_open_map(node, "expect.slots entry")) return;
     auto index_node = Reader::get(node, "fact");
-    if (!index_node) { in_.error(node, "expect.slots entry: missing 'fact' (the index of a fact in 'facts', from 0)"); return; }
+    if (!index_node) {
+      in_.error(node, "expect.slots entry: missing 'fact' (the index of a fact in 'facts', from 0)");
+      return;
+    }
     auto index = in_.integer(*index_node, "fact");
     if (!index) return;
     if (*index < 0 || *index >= static_cast<long long>(t.facts.size())) {
@@ -155,7 +169,8 @@ class TestLoader {
       e.fact = static_cast<int>(*index);
       e.slot = it->first.Scalar();
       if (!tpl.slot(e.slot)) {
-        in_.error(it->first, "template '" + tpl.name + "' has no slot '" + e.slot + "'" + yaml::did_you_mean(e.slot, tpl.slots));
+        in_.error(it->first,
+                  "template '" + tpl.name + "' has no slot '" + e.slot + "'" + yaml::did_you_mean(e.slot, tpl.slots));
         continue;
       }
       if (it->second.IsMap()) {
@@ -223,13 +238,15 @@ std::vector<std::string> run(const RuleTest& t, const std::shared_ptr<const Rule
       for (const auto& p : trace.proofs())
         if (p.firing == static_cast<int>(i) && p.rule >= 0) fired.push_back(rules->rules[p.rule].name);
     }
-    if (result.status == RunStatus::firing_cap) failures.push_back("run " + std::to_string(r + 1) + " hit the firing cap");
+    if (result.status == RunStatus::firing_cap)
+      failures.push_back("run " + std::to_string(r + 1) + " hit the firing cap");
   }
   if (t.fired && *t.fired != fired) failures.push_back("expected firings " + join(*t.fired) + ", got " + join(fired));
   if (t.includes && !is_subsequence(*t.includes, fired))
     failures.push_back("expected " + join(*t.includes) + " to fire in this order, got " + join(fired));
   for (const auto& name : t.not_fired)
-    if (std::find(fired.begin(), fired.end(), name) != fired.end()) failures.push_back("expected '" + name + "' not to fire, got " + join(fired));
+    if (std::find(fired.begin(), fired.end(), name) != fired.end())
+      failures.push_back("expected '" + name + "' not to fire, got " + join(fired));
   for (const auto& e : t.slots) {
     const FactId f = facts[e.fact];
     const Template& tpl = rules->templates[engine.memory().template_of(f)];
@@ -237,8 +254,8 @@ std::vector<std::string> run(const RuleTest& t, const std::shared_ptr<const Rule
     if (!(std::fabs(got - e.value) <= e.tolerance)) {
       std::ostringstream m;
       m.precision(12);
-      m << "fact " << e.fact << " (" << tpl.name << ") slot " << e.slot << ": expected " << e.value << " ± " << e.tolerance
-        << ", got " << got;
+      m << "fact " << e.fact << " (" << tpl.name << ") slot " << e.slot << ": expected " << e.value << " ± "
+        << e.tolerance << ", got " << got;
       failures.push_back(m.str());
     }
   }
@@ -280,10 +297,16 @@ RuleTestSummary run_rule_tests(const std::string& file, std::ostream& out, Diagn
                                     yaml::did_you_mean(it->first.Scalar(), yaml::names_of(rules->functions)));
             continue;
           }
-          if (!it->second.IsScalar()) { in.error(it->second, "a test function is an expression over x0, x1, ..."); continue; }
+          if (!it->second.IsScalar()) {
+            in.error(it->second, "a test function is an expression over x0, x1, ...");
+            continue;
+          }
           CompileError error;
-          if (auto e = compile_expression(it->second.Scalar(), scope, error)) functions.emplace_back(it->first.Scalar(), std::move(*e));
-          else local.error(in.where_in_scalar(it->second, error.offset), "function " + it->first.Scalar() + ": " + error.message);
+          if (auto e = compile_expression(it->second.Scalar(), scope, error))
+            functions.emplace_back(it->first.Scalar(), std::move(*e));
+          else
+            local.error(in.where_in_scalar(it->second, error.offset),
+                        "function " + it->first.Scalar() + ": " + error.message);
         }
       }
       const YAML::Node list = *Reader::get(*root, "tests");

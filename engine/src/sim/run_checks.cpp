@@ -43,8 +43,10 @@ Meaning meaning(const std::string& kind) {
   if (kind == "measurement") return {"measurements refused (NaN, infinite or outside controller.output_range)", passed};
   if (kind == "predictor") return {"the predictor failed (a NaN or infinite prediction)", passed};
   if (kind == "host_function") return {"a host function threw", passed};
-  if (kind == "runaway") return {"the rules hit the firing cap (controller.max_firings)", "; the best augment so far was used"};
-  if (kind == "deadline") return {"the time budget ran out (controller.time_budget)", "; the best augment so far was used"};
+  if (kind == "runaway")
+    return {"the rules hit the firing cap (controller.max_firings)", "; the best augment so far was used"};
+  if (kind == "deadline")
+    return {"the time budget ran out (controller.time_budget)", "; the best augment so far was used"};
   if (kind == "engine_capacity") return {"the engine's agenda or fact capacity overflowed", passed};
   return {"fault " + kind, ""};
 }
@@ -56,7 +58,8 @@ long count_of(const RunReport& report, const char* kind) {
 
 std::vector<std::string> run_warnings(const RunReport& report) {
   std::vector<std::string> warnings;
-  const std::string of = " of " + std::to_string(report.steps * static_cast<long>(report.axes.size())) + " axis-samples";
+  const std::string of =
+      " of " + std::to_string(report.steps * static_cast<long>(report.axes.size())) + " axis-samples";
   for (const auto& [kind, count] : report.fault_counts) {
     if (count <= 0) continue;
     const Meaning m = meaning(kind);
@@ -79,8 +82,8 @@ std::vector<std::string> run_warnings(const RunReport& report) {
                          " samples: Xd passed through on every one (the servo alone)");
   for (const auto& o : report.fault_outcomes)
     if (o.recovered_at < 0)
-      warnings.push_back(std::string("fault ") + to_string(o.spec.kind) + " on " + report.axes[o.axis].name + " at k = " +
-                         std::to_string(o.spec.from) + ".." + std::to_string(o.spec.to - 1) +
+      warnings.push_back(std::string("fault ") + to_string(o.spec.kind) + " on " + report.axes[o.axis].name +
+                         " at k = " + std::to_string(o.spec.from) + ".." + std::to_string(o.spec.to - 1) +
                          ": the tracking error never came back to its level before the fault");
   return warnings;
 }

@@ -5,9 +5,9 @@
 #include <chrono>
 #include <cmath>
 
+#include <stdexcept>
 #include "kbc/sim/checkpoint.hpp"
 #include "kbc/sim/recovery.hpp"
-#include <stdexcept>
 
 namespace kbc::sim {
 
@@ -43,7 +43,8 @@ void check_error_bound(RunReport& report, int horizon, double eps) {
     }
     if (b.samples > 0) {
       b.held_fraction = static_cast<double>(held) / static_cast<double>(b.samples);
-      b.held_fraction_converged = b.converged ? static_cast<double>(held_converged) / static_cast<double>(b.converged) : 0;
+      b.held_fraction_converged =
+          b.converged ? static_cast<double>(held_converged) / static_cast<double>(b.converged) : 0;
       b.rms_prediction_error = std::sqrt(sum_p / static_cast<double>(b.samples));
       b.rms_tracking_error = std::sqrt(sum_t / static_cast<double>(b.samples));
     }
@@ -51,7 +52,8 @@ void check_error_bound(RunReport& report, int horizon, double eps) {
   }
 }
 
-std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions& run_options, Diagnostics& diagnostics) {
+std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions& run_options,
+                                      Diagnostics& diagnostics) {
   const Subsystem& plant = *scenario.subsystem;
   const Trajectory& xd = *scenario.trajectory;
   const int axes = plant.axes();
@@ -60,11 +62,14 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
 
   long current_sample = 0;  // read by injected faults
   std::shared_ptr<const Predictor> predictor = make_predictor(scenario);
-  if (!scenario.faults.empty()) predictor = std::make_shared<FaultyPredictor>(predictor, scenario.faults, &current_sample);
+  if (!scenario.faults.empty())
+    predictor = std::make_shared<FaultyPredictor>(predictor, scenario.faults, &current_sample);
   RunReport report;
   ControllerOptions options = scenario.controller;
   if (options.time_budget > 0 && !options.clock)  // the CLI's clock: monotonic seconds
-    options.clock = [] { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); };
+    options.clock = [] {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    };
   if (scenario.rules->find_function("ask_operator")) {
     // The CLI's stand-in operator: counts the request and answers with the configured default
     // (or throws, where a host_throw fault is injected).
@@ -98,8 +103,8 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
   for (int a = 0; a < axes; ++a) {
     AxisSeries& s = report.axes[a];
     s.name = plant.axis_name(a);
-    for (auto* v : {&s.desired, &s.reference, &s.output, &s.baseline_output, &s.augment, &s.predicted_error, &s.predicted_output,
-                    &s.measured, &s.gain})
+    for (auto* v : {&s.desired, &s.reference, &s.output, &s.baseline_output, &s.augment, &s.predicted_error,
+                    &s.predicted_output, &s.measured, &s.gain})
       v->assign(steps + 1, std::nan(""));
     s.iterations.assign(steps + 1, 0);
     s.passed_through.assign(steps + 1, 0);
@@ -203,7 +208,8 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
       if (ar.passed_through) ++report.passthrough_samples;
       iteration_sum += ar.iterations;
       report.iterations_max = std::max(report.iterations_max, ar.iterations);
-      if (k > 0) s.max_abs_augment_change = std::max(s.max_abs_augment_change, std::fabs(s.augment[k] - s.augment[k - 1]));
+      if (k > 0)
+        s.max_abs_augment_change = std::max(s.max_abs_augment_change, std::fabs(s.augment[k] - s.augment[k - 1]));
     }
     plant.step(*state, r.data());
     cursor.next = k + 1;
@@ -245,10 +251,11 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
     s.ms_kbc = mean_square_error(s.output, s.desired, 1, report.plant_fault.sample);
     while (s.warmup_samples < steps && s.passed_through[s.warmup_samples]) ++s.warmup_samples;
     // X(k+1) is the first output that a searched reference Xr(k) decided.
-    s.ms_kbc_after_warmup =
-        mean_square_error(s.output, s.desired, static_cast<std::size_t>(s.warmup_samples) + 1, report.plant_fault.sample);
+    s.ms_kbc_after_warmup = mean_square_error(s.output, s.desired, static_cast<std::size_t>(s.warmup_samples) + 1,
+                                              report.plant_fault.sample);
   }
-  if (auto eps = scenario.rules->find_parameter("eps")) check_error_bound(report, horizon, scenario.parameters[*eps].value);
+  if (auto eps = scenario.rules->find_parameter("eps"))
+    check_error_bound(report, horizon, scenario.parameters[*eps].value);
   report.iterations_mean = steps > 0 ? static_cast<double>(iteration_sum) / (static_cast<double>(steps) * axes) : 0;
   report.firings_mean = steps > 0 ? static_cast<double>(firing_sum) / static_cast<double>(steps) : 0;
   report.predictions_mean = steps > 0 ? static_cast<double>(prediction_sum) / (static_cast<double>(steps) * axes) : 0;

@@ -72,14 +72,18 @@ class ScenarioLoader {
   }
 
   void faults(const YAML::Node& node) {
-    if (!node.IsSequence()) { in_.error(node, "faults must be a list of {kind, from, to, axis, value}"); return; }
+    if (!node.IsSequence()) {
+      in_.error(node, "faults must be a list of {kind, from, to, axis, value}");
+      return;
+    }
     for (auto it = node.begin(); it != node.end(); ++it) {
       if (!in_.check_map(*it, "fault", {"kind", "from", "to"}, {"axis", "value", "low", "high"})) continue;
       FaultSpec f;
       auto kind = in_.text(*Reader::get(*it, "kind"), "fault kind");
       const auto parsed = kind ? parse_fault_kind(*kind) : std::nullopt;
       if (kind && !parsed) {
-        in_.error(*Reader::get(*it, "kind"), "unknown fault kind '" + *kind + "'" + yaml::did_you_mean(*kind, fault_kind_names()));
+        in_.error(*Reader::get(*it, "kind"),
+                  "unknown fault kind '" + *kind + "'" + yaml::did_you_mean(*kind, fault_kind_names()));
         continue;
       }
       if (!parsed) continue;
@@ -87,12 +91,18 @@ class ScenarioLoader {
       auto from = in_.integer(*Reader::get(*it, "from"), "fault from");
       auto to = in_.integer(*Reader::get(*it, "to"), "fault to");
       if (!from || !to) continue;
-      if (*from < 0 || *to <= *from) { in_.error(*it, "a fault needs 0 <= from < to"); continue; }
+      if (*from < 0 || *to <= *from) {
+        in_.error(*it, "a fault needs 0 <= from < to");
+        continue;
+      }
       f.from = *from;
       f.to = *to;
       if (auto a = Reader::get(*it, "axis")) {
         auto v = in_.integer(*a, "fault axis");
-        if (v && (*v < 0 || *v >= axes())) { in_.error(*a, "fault axis out of range"); continue; }
+        if (v && (*v < 0 || *v >= axes())) {
+          in_.error(*a, "fault axis out of range");
+          continue;
+        }
         f.axis = static_cast<int>(v.value_or(-1));
       }
       if (auto v = Reader::get(*it, "value")) {
@@ -109,18 +119,30 @@ class ScenarioLoader {
     const std::string name = to_string(f.kind);
     const auto low = Reader::get(node, "low"), high = Reader::get(node, "high");
     if (f.kind != FaultKind::sensor_saturate) {
-      if (low || high) { in_.error(low ? *low : *high, "fault " + name + " takes no low or high (sensor_saturate does)"); return false; }
+      if (low || high) {
+        in_.error(low ? *low : *high, "fault " + name + " takes no low or high (sensor_saturate does)");
+        return false;
+      }
       if (f.kind == FaultKind::sensor_bias && !f.has_value) {
         in_.error(node, "fault sensor_bias needs a value: the offset added to the measurement");
         return false;
       }
       return true;
     }
-    if (f.has_value) { in_.error(*Reader::get(node, "value"), "fault sensor_saturate takes low and high, not a value"); return false; }
-    if (!low || !high) { in_.error(node, "fault sensor_saturate needs low and high: the range the reading is clamped to"); return false; }
+    if (f.has_value) {
+      in_.error(*Reader::get(node, "value"), "fault sensor_saturate takes low and high, not a value");
+      return false;
+    }
+    if (!low || !high) {
+      in_.error(node, "fault sensor_saturate needs low and high: the range the reading is clamped to");
+      return false;
+    }
     auto l = in_.number(*low, "fault low"), h = in_.number(*high, "fault high");
     if (!l || !h) return false;
-    if (!(*l < *h)) { in_.error(*low, "fault sensor_saturate needs low < high"); return false; }
+    if (!(*l < *h)) {
+      in_.error(*low, "fault sensor_saturate needs low < high");
+      return false;
+    }
     f.low = *l;
     f.high = *h;
     return true;
@@ -167,7 +189,8 @@ class ScenarioLoader {
     if (std::find(known.begin(), known.end(), *type) == known.end()) {
       std::string list;
       for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-      in_.error(*t, what + ": unknown type '" + *type + "'" + yaml::did_you_mean(*type, known) + " (known: " + list + ")");
+      in_.error(*t,
+                what + ": unknown type '" + *type + "'" + yaml::did_you_mean(*type, known) + " (known: " + list + ")");
       return std::nullopt;
     }
     return type;
@@ -179,11 +202,23 @@ class ScenarioLoader {
   }
 
   void subsystem(const YAML::Node& plant, const YAML::Node& servo, const YAML::Node* sensor) {
-    if (!plant.IsMap()) { in_.error(plant, "plant must be a map with a 'type'"); return; }
-    if (!Reader::get(plant, "type")) { in_.error(plant, "plant: missing required key 'type'"); return; }
+    if (!plant.IsMap()) {
+      in_.error(plant, "plant must be a map with a 'type'");
+      return;
+    }
+    if (!Reader::get(plant, "type")) {
+      in_.error(plant, "plant: missing required key 'type'");
+      return;
+    }
     auto plant_type = type_of(plant, "plant", plant_types());
-    if (!servo.IsMap()) { in_.error(servo, "servo must be a map with a 'type'"); return; }
-    if (!Reader::get(servo, "type")) { in_.error(servo, "servo: missing required key 'type'"); return; }
+    if (!servo.IsMap()) {
+      in_.error(servo, "servo must be a map with a 'type'");
+      return;
+    }
+    if (!Reader::get(servo, "type")) {
+      in_.error(servo, "servo: missing required key 'type'");
+      return;
+    }
     auto servo_type = type_of(servo, "servo", servo_types());
     if (!plant_type || !servo_type) return;
     const std::optional<PlantType> entry = find_plant(*plant_type);
@@ -191,15 +226,15 @@ class ScenarioLoader {
     if (std::find(entry->servos.begin(), entry->servos.end(), *servo_type) == entry->servos.end()) {
       std::string takes;
       for (const auto& s : entry->servos) takes += (takes.empty() ? "" : " or ") + s;
-      in_.error(*Reader::get(servo, "type"), "servo type '" + *servo_type + "' does not fit plant type '" + *plant_type +
-                                                 "' (" + *plant_type + " takes " + takes + ")");
+      in_.error(*Reader::get(servo, "type"), "servo type '" + *servo_type + "' does not fit plant type '" +
+                                                 *plant_type + "' (" + *plant_type + " takes " + takes + ")");
       return;
     }
     const ConfigNode plant_node = view(in_, plant), servo_node = view(in_, servo);
     const std::optional<ConfigNode> sensor_node = sensor ? std::optional<ConfigNode>(view(in_, *sensor)) : std::nullopt;
     try {
-      out_.subsystem = entry->make({plant_node, servo_node, sensor_node ? &*sensor_node : nullptr, out_.sample_time,
-                                    out_.steps, out_.file});
+      out_.subsystem = entry->make(
+          {plant_node, servo_node, sensor_node ? &*sensor_node : nullptr, out_.sample_time, out_.steps, out_.file});
     } catch (const std::exception& e) {  // a host's factory
       in_.error(plant, std::string("plant: ") + e.what());
     }
@@ -209,10 +244,12 @@ class ScenarioLoader {
   void predictor(const YAML::Node& node) {
     if (auto t = node.IsMap() ? Reader::get(node, "type") : std::nullopt; t && t->IsScalar())
       if (auto factory = find_predictor(t->Scalar())) return registered_predictor(node, t->Scalar(), *factory);
-    const bool keys_ok = in_.check_map(node, "predictor", {"type"},
-                       {"horizon", "output_order", "input_order", "delay", "forgetting", "initial_covariance",
-                        "covariance_limit", "iteration", "warmup", "trust_ratio", "trust_window", "outlier_gate",
-                        "outlier_limit", "stale_gate", "coupling", "offset", "model", "trust", "trust_samples", "trust_variance"});
+    const bool keys_ok = in_.check_map(
+        node, "predictor", {"type"},
+        {"horizon",          "output_order",  "input_order", "delay",       "forgetting",   "initial_covariance",
+         "covariance_limit", "iteration",     "warmup",      "trust_ratio", "trust_window", "outlier_gate",
+         "outlier_limit",    "stale_gate",    "coupling",    "offset",      "model",        "trust",
+         "trust_samples",    "trust_variance"});
     auto type = type_of(node, "predictor", predictor_types());  // a mistyped host type gets its did-you-mean too
     if (!type || !keys_ok) return;
     PredictorSpec& p = out_.predictor;
@@ -223,9 +260,9 @@ class ScenarioLoader {
       auto i = in_.integer(*v, std::string("predictor.") + key);
       if (!i) return;
       if (*i < low || *i > high)
-        in_.error(*v, std::string("predictor.") + key + " must be between " + std::to_string(low) + " and " + std::to_string(high));
-      else
-        target = static_cast<int>(*i);
+        in_.error(*v, std::string("predictor.") + key + " must be between " + std::to_string(low) + " and " +
+                          std::to_string(high));
+      else target = static_cast<int>(*i);
     };
     int_in("horizon", 1, 8, p.horizon);
     SelfTuningOptions& st = p.self_tuning;
@@ -253,10 +290,12 @@ class ScenarioLoader {
     positive("trust_window", st.trust_window, 1.0);
     positive("trust_variance", st.trust_variance, 1e12);
     if (st.trust_window >= 1.0)
-      in_.error(*Reader::get(node, "trust_window"), "predictor.trust_window must be below 1 (a window of weight 1 never forgets)");
+      in_.error(*Reader::get(node, "trust_window"),
+                "predictor.trust_window must be below 1 (a window of weight 1 never forgets)");
     if (auto v = Reader::get(node, "outlier_gate")) {  // 0: off
       auto x = in_.number(*v, "predictor.outlier_gate");
-      if (x && (!(*x >= 0) || *x > 1e6)) in_.error(*v, "predictor.outlier_gate must be 0 (off) or up to 1e6 RMS errors");
+      if (x && (!(*x >= 0) || *x > 1e6))
+        in_.error(*v, "predictor.outlier_gate must be 0 (off) or up to 1e6 RMS errors");
       else if (x) st.outlier_gate = *x;
     }
     int_in("outlier_limit", 0, 1000000, st.outlier_limit);
@@ -265,9 +304,13 @@ class ScenarioLoader {
       auto s = in_.text(*t, "predictor.trust");
       if (s && *s == "window") st.trust = TrustRule::window;
       else if (s && *s == "naive") st.trust = TrustRule::naive;
-      else if (s) in_.error(*t, "predictor.trust must be 'window' (the model now against the servo) or 'naive' (against X(k+1) = X(k))");
+      else if (s)
+        in_.error(
+            *t,
+            "predictor.trust must be 'window' (the model now against the servo) or 'naive' (against X(k+1) = X(k))");
     }
-    if (auto g = Reader::get(node, "stale_gate")) st.stale_gate = in_.boolean(*g, "predictor.stale_gate").value_or(true);
+    if (auto g = Reader::get(node, "stale_gate"))
+      st.stale_gate = in_.boolean(*g, "predictor.stale_gate").value_or(true);
     if (auto c = Reader::get(node, "coupling")) st.coupling = in_.boolean(*c, "predictor.coupling").value_or(false);
     if (auto o = Reader::get(node, "offset")) st.offset = in_.boolean(*o, "predictor.offset").value_or(false);
     if (st.output_order + st.input_order * (st.coupling ? axes() : 1) + (st.offset ? 1 : 0) > max_rls_parameters)
@@ -277,13 +320,15 @@ class ScenarioLoader {
       auto s = in_.text(*it, "predictor.iteration");
       if (s && *s == "affine") st.iteration = IterationRule::affine;
       else if (s && *s == "eq6") st.iteration = IterationRule::eq6;
-      else if (s) in_.error(*it, "predictor.iteration must be 'affine' (exact increment) or 'eq6' (the paper's eq. (6))");
+      else if (s)
+        in_.error(*it, "predictor.iteration must be 'affine' (exact increment) or 'eq6' (the paper's eq. (6))");
     }
     if (auto m = Reader::get(node, "model")) {
       auto s = in_.text(*m, "predictor.model");
       if (s && *s == "positional") st.model = ModelForm::positional;
       else if (s && *s == "incremental") st.model = ModelForm::incremental;
-      else if (s) in_.error(*m, "predictor.model must be 'positional' (ARX in X, Xr) or 'incremental' (ARX in their increments)");
+      else if (s)
+        in_.error(*m, "predictor.model must be 'positional' (ARX in X, Xr) or 'incremental' (ARX in their increments)");
     }
   }
 
@@ -299,7 +344,8 @@ class ScenarioLoader {
     }
     if (!made) return;  // reported by the factory
     if (made->horizon() < 1 || made->horizon() > 8) {
-      in_.error(node, "predictor: type '" + type + "' has horizon " + std::to_string(made->horizon()) + "; it must be between 1 and 8");
+      in_.error(node, "predictor: type '" + type + "' has horizon " + std::to_string(made->horizon()) +
+                          "; it must be between 1 and 8");
       return;
     }
     out_.predictor.type = type;
@@ -317,15 +363,21 @@ class ScenarioLoader {
       for (int a = 0; a < axes(); ++a) {
         const std::string name = out_.subsystem->axis_name(a);
         auto axis = Reader::get(node, name);
-        if (!axis) { in_.error(node, "trajectory: missing the trajectory of axis '" + name + "'"); ok = false; continue; }
+        if (!axis) {
+          in_.error(node, "trajectory: missing the trajectory of axis '" + name + "'");
+          ok = false;
+          continue;
+        }
         if (is_segments(*axis)) {
           parts.resize(static_cast<std::size_t>(axes()));
-          if (!(parts[static_cast<std::size_t>(a)] = read_segments(in_, *axis, "trajectory." + name, out_.sample_time))) ok = false;
+          if (!(parts[static_cast<std::size_t>(a)] = read_segments(in_, *axis, "trajectory." + name, out_.sample_time)))
+            ok = false;
           specs.emplace_back();
           continue;
         }
         auto spec = formula(*axis, "trajectory." + name);
-        if (spec) specs.push_back(*spec); else ok = false;
+        if (spec) specs.push_back(*spec);
+        else ok = false;
         trajectory_where_.push_back(in_.where(*axis));
       }
       for (auto it = node.begin(); it != node.end(); ++it) {
@@ -340,7 +392,8 @@ class ScenarioLoader {
       }
       if (ok && !parts.empty()) {
         for (std::size_t a = 0; a < parts.size(); ++a)
-          if (!parts[a]) parts[a] = std::make_shared<FormulaTrajectory>(std::vector<FormulaSpec>{specs[a]}, out_.sample_time);
+          if (!parts[a])
+            parts[a] = std::make_shared<FormulaTrajectory>(std::vector<FormulaSpec>{specs[a]}, out_.sample_time);
         out_.trajectory = std::make_shared<AxesTrajectory>(std::move(parts));
       } else if (ok) {
         out_.trajectory = std::make_shared<FormulaTrajectory>(specs, out_.sample_time);
@@ -354,7 +407,10 @@ class ScenarioLoader {
     }
     trajectory_where_.assign(static_cast<std::size_t>(axes()), in_.where(node));
     if (Reader::get(node, "type")->Scalar() == "csv") return csv(node);
-    if (is_segments(node)) { out_.trajectory = read_segments(in_, node, "trajectory", out_.sample_time); return; }
+    if (is_segments(node)) {
+      out_.trajectory = read_segments(in_, node, "trajectory", out_.sample_time);
+      return;
+    }
     if (auto spec = formula(node, "trajectory"))
       out_.trajectory = std::make_shared<FormulaTrajectory>(std::vector<FormulaSpec>(axes(), *spec), out_.sample_time);
   }
@@ -366,7 +422,10 @@ class ScenarioLoader {
     }
     auto type = type_of(node, what, {"step", "ramp", "parabola", "sine", "segments", "csv"});
     if (!type) return std::nullopt;
-    if (*type == "csv") { in_.error(node, what + ": a CSV trajectory covers all axes (one column each)"); return std::nullopt; }
+    if (*type == "csv") {
+      in_.error(node, what + ": a CSV trajectory covers all axes (one column each)");
+      return std::nullopt;
+    }
     using Shape = FormulaSpec::Shape;
     FormulaSpec s;
     bool ok = true;
@@ -390,7 +449,10 @@ class ScenarioLoader {
     s.coefficient = number_or(node, "coefficient", 0, what);
     s.start = number_or(node, "start", 0, what);
     s.phase = number_or(node, "phase", 0, what);
-    if (auto p = Reader::get(node, "period"); p && !(s.period > 0)) { in_.error(*p, what + ".period must be greater than 0"); ok = false; }
+    if (auto p = Reader::get(node, "period"); p && !(s.period > 0)) {
+      in_.error(*p, what + ".period must be greater than 0");
+      ok = false;
+    }
     if (!ok) return std::nullopt;
     return s;
   }
@@ -407,7 +469,10 @@ class ScenarioLoader {
     const YAML::Node path_node = *Reader::get(node, "path");
     auto rel = in_.text(path_node, "trajectory.path");
     if (!rel) return;
-    if (rel->empty()) { in_.error(path_node, "trajectory.path is empty; name the CSV file"); return; }
+    if (rel->empty()) {
+      in_.error(path_node, "trajectory.path is empty; name the CSV file");
+      return;
+    }
     const std::string path = resolve(in_, path_node, out_.file, *rel);
     if (!readable(path, path_node, "trajectory file")) return;
     if (!out_.subsystem) return;  // its axes name the columns; what is wrong with the plant is reported
@@ -419,9 +484,11 @@ class ScenarioLoader {
   }
 
   void controller(const YAML::Node& node) {
-    if (!in_.check_map(node, "controller", {"rules"}, {"parameters", "max_firings", "direct_groups", "operator", "output_range", "time_budget"}))
+    if (!in_.check_map(node, "controller", {"rules"},
+                       {"parameters", "max_firings", "direct_groups", "operator", "output_range", "time_budget"}))
       return;
-    out_.controller.engine.compiled = compiled_rules();  // a host's registered compiled rule bases; the engine takes the one for its rules, if any
+    out_.controller.engine.compiled =
+        compiled_rules();  // a host's registered compiled rule bases; the engine takes the one for its rules, if any
     if (auto direct = Reader::get(node, "direct_groups"))
       if (auto v = in_.boolean(*direct, "controller.direct_groups")) out_.controller.engine.direct_groups = *v;
     if (auto budget = Reader::get(node, "time_budget")) {
@@ -431,7 +498,8 @@ class ScenarioLoader {
     }
     if (auto range = Reader::get(node, "output_range")) {
       auto v = in_.numbers(*range, "controller.output_range");
-      if (v && (v->size() != 2 || !((*v)[0] < (*v)[1]))) in_.error(*range, "controller.output_range is [low, high] with low < high");
+      if (v && (v->size() != 2 || !((*v)[0] < (*v)[1])))
+        in_.error(*range, "controller.output_range is [low, high] with low < high");
       else if (v) {
         out_.controller.output_low = (*v)[0];
         out_.controller.output_high = (*v)[1];
@@ -447,7 +515,10 @@ class ScenarioLoader {
     const YAML::Node rules_node = *Reader::get(node, "rules");
     auto rel = in_.text(rules_node, "controller.rules");
     if (!rel) return;
-    if (rel->empty()) { in_.error(rules_node, "controller.rules is empty; name the rule file"); return; }
+    if (rel->empty()) {
+      in_.error(rules_node, "controller.rules is empty; name the rule file");
+      return;
+    }
     const std::string path = resolve(in_, rules_node, out_.file, *rel);
     if (readable(path, rules_node, "rules file")) out_.rules = RuleBase::load_file(path, in_.diagnostics());
     if (auto cap = Reader::get(node, "max_firings")) {
@@ -469,8 +540,7 @@ class ScenarioLoader {
                                    yaml::did_you_mean(name, names));
           continue;
         }
-        if (auto v = in_.number(it->second, "parameter " + name))
-          out_.parameters[*index] = {*v, in_.where(it->second)};
+        if (auto v = in_.number(it->second, "parameter " + name)) out_.parameters[*index] = {*v, in_.where(it->second)};
       }
     }
     out_.rules->check_parameters(out_.parameters, in_.diagnostics());
@@ -481,9 +551,9 @@ class ScenarioLoader {
     if (!out_.trajectory || out_.trajectory->length() < 0) return;
     const long needed = out_.steps + out_.predictor.horizon;  // Xd(k+d) for k = T-1, and Xd(T)
     if (out_.trajectory->length() < needed)
-      in_.diagnostics().error(csv_where_, "trajectory " + csv_path_ + " has " + std::to_string(out_.trajectory->length()) +
-                                              " rows; the run reads " + std::to_string(needed) +
-                                              " (steps + horizon); add rows or lower steps");
+      in_.diagnostics().error(csv_where_, "trajectory " + csv_path_ + " has " +
+                                              std::to_string(out_.trajectory->length()) + " rows; the run reads " +
+                                              std::to_string(needed) + " (steps + horizon); add rows or lower steps");
   }
 
   // Values a run would square and sum must stay finite: every Xd(k) it reads (k = 0 .. steps + horizon - 1,
@@ -498,9 +568,10 @@ class ScenarioLoader {
       const double bound = out_.trajectory->magnitude_bound(a, last);
       if (bound <= max_signal_magnitude) continue;
       const std::string which = axes() > 1 ? " of axis " + out_.subsystem->axis_name(a) : std::string();
-      const std::string values = std::isfinite(bound) ? "reach " + number_text(bound) : std::string("are not all finite");
-      in_.diagnostics().error(trajectory_where_[a], "trajectory" + which + ": its values over the " + std::to_string(last + 1) +
-                                                        " samples the run reads " + values +
+      const std::string values =
+          std::isfinite(bound) ? "reach " + number_text(bound) : std::string("are not all finite");
+      in_.diagnostics().error(trajectory_where_[a], "trajectory" + which + ": its values over the " +
+                                                        std::to_string(last + 1) + " samples the run reads " + values +
                                                         "; they must be finite and within +-1e100");
       ok = false;
     }
@@ -551,12 +622,18 @@ bool apply_override(Reader& reader, YAML::Node& root, const Override& o) {
     YAML::Node child = node[keys[i]];
     if (!child.IsDefined() || child.IsNull()) node[keys[i]] = YAML::Node(YAML::NodeType::Map);
     const auto made = entry(node, keys[i]);
-    if (!made) { diagnostics.error(where, "cannot set '" + keys[i] + "'"); return false; }
+    if (!made) {
+      diagnostics.error(where, "cannot set '" + keys[i] + "'");
+      return false;
+    }
     if (made->first.Mark().is_null()) reader.add_command_line_node(made->first, option);
     if (made->second.Mark().is_null()) reader.add_command_line_node(made->second, option);
     node.reset(made->second);
   }
-  if (!node.IsMap()) { diagnostics.error(where, "cannot set '" + keys.back() + "': its parent is not a map"); return false; }
+  if (!node.IsMap()) {
+    diagnostics.error(where, "cannot set '" + keys.back() + "': its parent is not a map");
+    return false;
+  }
   node[keys.back()] = value;
   const auto made = entry(node, keys.back());
   if (made && made->first.Mark().is_null()) reader.add_command_line_node(made->first, option);
@@ -586,7 +663,8 @@ void check_controller(const Scenario& scenario, Diagnostics& diagnostics) {
 
 std::string BaselineOverflow::message(const Subsystem& plant) const {
   return "plant: the servo alone (Xr = Xd) gives X = " + number_text(value) + " on axis " + plant.axis_name(axis) +
-         " at k = " + std::to_string(sample) + "; outputs must stay finite and within +-1e100 (the plant's coefficients, gains or"
+         " at k = " + std::to_string(sample) +
+         "; outputs must stay finite and within +-1e100 (the plant's coefficients, gains or"
          " initial output make the run overflow)";
 }
 

@@ -32,7 +32,10 @@ std::optional<ArmModel> arm_model(Reader& in, const YAML::Node& map, const std::
   for (std::size_t i = 0; i < 2; ++i) {
     const YAML::Node link = (*links)[i];
     const std::string lw = what + ".links[" + std::to_string(i) + "]";
-    if (!in.check_map(link, lw, {"length", "com", "mass", "inertia"}, {})) { ok = false; continue; }
+    if (!in.check_map(link, lw, {"length", "com", "mass", "inertia"}, {})) {
+      ok = false;
+      continue;
+    }
     ArmLink& l = model.links[i];
     l.length = number_or(in, link, "length", l.length, lw);
     l.com = number_or(in, link, "com", l.com, lw);
@@ -66,15 +69,19 @@ bool noise_of(Reader& in, const YAML::Node& noise, const std::string& what, doub
   if (!in.check_map(noise, what, {"std"}, {"seed"})) return false;
   bool ok = true;
   if (auto v = in.number(*Reader::get(noise, "std"), what + ".std")) {
-    if (*v < 0) { in.error(*Reader::get(noise, "std"), what + ".std must be 0 or more"); ok = false; }
-    else std = *v;
+    if (*v < 0) {
+      in.error(*Reader::get(noise, "std"), what + ".std must be 0 or more");
+      ok = false;
+    } else std = *v;
   } else {
     ok = false;
   }
   if (auto s = Reader::get(noise, "seed")) {
     auto v = in.integer(*s, what + ".seed");
-    if (v && *v < 0) { in.error(*s, what + ".seed must be 0 or more"); ok = false; }
-    else if (v) seed = static_cast<std::uint64_t>(*v);
+    if (v && *v < 0) {
+      in.error(*s, what + ".seed must be 0 or more");
+      ok = false;
+    } else if (v) seed = static_cast<std::uint64_t>(*v);
     else ok = false;
   }
   return ok;
@@ -91,14 +98,20 @@ std::optional<SensorNoise> sensor_of(Reader& in, const YAML::Node* sensor) {
 
 // changes: [{at, a, b}]: from sample `at` on, the plant's coefficients (a or b left out: as before).
 bool changes_of(Reader& in, const YAML::Node& node, long steps, ArxServoModel& model) {
-  if (!node.IsSequence()) { in.error(node, "plant.changes must be a list of {at, a, b}"); return false; }
+  if (!node.IsSequence()) {
+    in.error(node, "plant.changes must be a list of {at, a, b}");
+    return false;
+  }
   bool ok = true;
   long previous = -1;
   const std::vector<double>*a = &model.a, *b = &model.b;
   for (std::size_t i = 0; i < node.size(); ++i) {
     const YAML::Node change = node[i];
     const std::string what = "plant.changes[" + std::to_string(i) + "]";
-    if (!in.check_map(change, what, {"at"}, {"a", "b"})) { ok = false; continue; }
+    if (!in.check_map(change, what, {"at"}, {"a", "b"})) {
+      ok = false;
+      continue;
+    }
     if (!Reader::get(change, "a") && !Reader::get(change, "b")) {
       in.error(change, what + " changes nothing: give its new 'a', 'b' or both");
       ok = false;
@@ -126,7 +139,10 @@ bool changes_of(Reader& in, const YAML::Node& node, long steps, ArxServoModel& m
       if (!v) continue;
       auto values = in.numbers(*v, what + "." + key);
       const std::vector<double>& old = *key == 'a' ? model.a : model.b;
-      if (!values) { ok = false; continue; }
+      if (!values) {
+        ok = false;
+        continue;
+      }
       if (values->size() != old.size()) {
         in.error(*v, what + "." + key + " has " + std::to_string(values->size()) + " coefficients; the plant's " + key +
                          " has " + std::to_string(old.size()) + " (a change keeps the plant's orders)");
@@ -148,17 +164,30 @@ std::shared_ptr<const Subsystem> arx(Reader& in, const YAML::Node& plant, const 
   ArxServoModel model;
   bool ok = in.check_map(plant, "plant", {"type", "a", "b"}, {"noise", "initial_output", "changes"});
   ok = in.check_map(servo, "servo", {"type", "kp"}, {}) && ok;
-  if (auto a = Reader::get(plant, "a")) { if (auto v = in.numbers(*a, "plant.a")) model.a = *v; else ok = false; }
-  if (auto b = Reader::get(plant, "b")) {
-    if (auto v = in.numbers(*b, "plant.b")) model.b = *v; else ok = false;
-    if (ok && model.b.empty()) { in.error(*b, "plant.b needs at least one coefficient"); ok = false; }
+  if (auto a = Reader::get(plant, "a")) {
+    if (auto v = in.numbers(*a, "plant.a")) model.a = *v;
+    else ok = false;
   }
-  if (model.a.size() > 8 || model.b.size() > 8) { in.error(plant, "plant orders above 8 are not supported"); ok = false; }
+  if (auto b = Reader::get(plant, "b")) {
+    if (auto v = in.numbers(*b, "plant.b")) model.b = *v;
+    else ok = false;
+    if (ok && model.b.empty()) {
+      in.error(*b, "plant.b needs at least one coefficient");
+      ok = false;
+    }
+  }
+  if (model.a.size() > 8 || model.b.size() > 8) {
+    in.error(plant, "plant orders above 8 are not supported");
+    ok = false;
+  }
   model.initial_output = number_or(in, plant, "initial_output", 0.0, "plant");
   if (auto noise = Reader::get(plant, "noise")) {
     if (in.check_map(*noise, "plant.noise", {"std"}, {"seed"})) {
       model.noise_std = number_or(in, *noise, "std", 0.0, "plant.noise");
-      if (model.noise_std < 0) { in.error(*noise, "plant.noise.std must be 0 or more"); ok = false; }
+      if (model.noise_std < 0) {
+        in.error(*noise, "plant.noise.std must be 0 or more");
+        ok = false;
+      }
       if (auto seed = Reader::get(*noise, "seed")) {
         auto s = in.integer(*seed, "plant.noise.seed");
         if (s && *s < 0) in.error(*seed, "plant.noise.seed must be 0 or more");
@@ -180,9 +209,8 @@ std::shared_ptr<const Subsystem> arx(Reader& in, const YAML::Node& plant, const 
 std::shared_ptr<const Subsystem> arm(Reader& in, const YAML::Node& plant, const YAML::Node& servo,
                                      const YAML::Node* sensor, double sample_time, const std::string& scenario_file) {
   const std::string type = Reader::get(plant, "type")->Scalar();
-  bool ok = type == "two_link_arm"
-                ? in.check_map(plant, "plant", {"type"}, {"links", "gravity", "initial", "substeps"})
-                : in.check_map(plant, "plant", {"type", "model"}, {"initial"});
+  bool ok = type == "two_link_arm" ? in.check_map(plant, "plant", {"type"}, {"links", "gravity", "initial", "substeps"})
+                                   : in.check_map(plant, "plant", {"type", "model"}, {"initial"});
   ok = in.check_map(servo, "servo", {"type"}, {"kp", "kd", "model"}) && ok;
   ComputedTorqueServo ct;
   ct.kp = number_or(in, servo, "kp", ct.kp, "servo");
@@ -195,7 +223,8 @@ std::shared_ptr<const Subsystem> arm(Reader& in, const YAML::Node& plant, const 
   auto q0 = initial_q(in, plant);
   std::optional<SensorNoise> noise;
   if (sensor && type != "two_link_arm") {
-    in.error(*sensor, "sensor: plant type '" + type + "' has no sensor model (sensor noise is for arx and two_link_arm)");
+    in.error(*sensor,
+             "sensor: plant type '" + type + "' has no sensor model (sensor noise is for arx and two_link_arm)");
   } else {
     noise = sensor_of(in, sensor);
   }
@@ -207,7 +236,10 @@ std::shared_ptr<const Subsystem> arm(Reader& in, const YAML::Node& plant, const 
       int substeps = 10;
       if (auto s = Reader::get(plant, "substeps")) {
         auto v = in.integer(*s, "plant.substeps");
-        if (!v || *v < 1 || *v > 1000) { in.error(*s, "plant.substeps must be between 1 and 1000"); return nullptr; }
+        if (!v || *v < 1 || *v > 1000) {
+          in.error(*s, "plant.substeps must be between 1 and 1000");
+          return nullptr;
+        }
         substeps = static_cast<int>(*v);
       }
       return std::make_shared<TwoLinkArmServo>(*model, ct, sample_time, substeps, *q0, *noise);

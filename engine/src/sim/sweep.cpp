@@ -119,7 +119,9 @@ nlohmann::ordered_json yaml_value(const std::string& text) {
   return text;
 }
 
-nlohmann::ordered_json finite(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); }
+nlohmann::ordered_json finite(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json();
+}
 
 }  // namespace
 
@@ -430,7 +432,9 @@ std::string sweep_json(const SweepTable& table) {
     o["ms_kbc_after_warmup"] = p.ms_kbc_after_warmup;
     o["axes"] = json::array();
     for (const auto& a : p.axes)
-      o["axes"].push_back({{"name", a.name}, {"ms_baseline", a.ms_baseline}, {"ms_kbc", a.ms_kbc},
+      o["axes"].push_back({{"name", a.name},
+                           {"ms_baseline", a.ms_baseline},
+                           {"ms_kbc", a.ms_kbc},
                            {"ms_kbc_after_warmup", a.ms_kbc_after_warmup}});
     o["iterations_per_step"] = {{"mean", p.iterations_mean}, {"max", p.iterations_max}};
     o["timeouts"] = p.timeouts;

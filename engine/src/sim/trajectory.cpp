@@ -112,8 +112,8 @@ std::optional<std::vector<Column>> read_header(const std::vector<Cell>& header, 
     else ++axis_columns;
     for (std::size_t before = 0; before < c; ++before)
       if (!cell.text.empty() && header[before].text == cell.text) {
-        d.error({path, 1, cell.column}, "trajectory header: column '" + printable(cell.text) + "' appears twice (first as column " +
-                                            std::to_string(before + 1) + ")");
+        d.error({path, 1, cell.column}, "trajectory header: column '" + printable(cell.text) +
+                                            "' appears twice (first as column " + std::to_string(before + 1) + ")");
         ok = false;
         break;
       }
@@ -123,9 +123,9 @@ std::optional<std::vector<Column>> read_header(const std::vector<Cell>& header, 
         d.error({path, 1, cell.column}, "trajectory header: column " + std::to_string(c + 1) + " has no axis name");
         ok = false;
       } else if (named == axis_names.end()) {
-        d.error({path, 1, cell.column}, "trajectory header: column '" + printable(cell.text) + "' names no axis of the subsystem" +
-                                            yaml::did_you_mean(cell.text, axis_names) + " (its axes: " + axes_text +
-                                            "; k and t may come too)");
+        d.error({path, 1, cell.column},
+                "trajectory header: column '" + printable(cell.text) + "' names no axis of the subsystem" +
+                    yaml::did_you_mean(cell.text, axis_names) + " (its axes: " + axes_text + "; k and t may come too)");
         ok = false;
       } else {
         column.axis = static_cast<int>(named - axis_names.begin());
@@ -149,7 +149,8 @@ std::optional<std::vector<Column>> read_header(const std::vector<Cell>& header, 
 
 }  // namespace
 
-std::shared_ptr<const TableTrajectory> read_csv_trajectory(const std::string& path, const std::vector<std::string>& axis_names,
+std::shared_ptr<const TableTrajectory> read_csv_trajectory(const std::string& path,
+                                                           const std::vector<std::string>& axis_names,
                                                            double sample_time, Diagnostics& d) {
   std::ifstream file(path);
   std::string line;
@@ -169,13 +170,14 @@ std::shared_ptr<const TableTrajectory> read_csv_trajectory(const std::string& pa
     ++line_number;
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     if (errors >= max_errors) {
-      d.error({path, line_number, 1}, "stopped checking the trajectory file after " + std::to_string(max_errors) + " problems");
+      d.error({path, line_number, 1},
+              "stopped checking the trajectory file after " + std::to_string(max_errors) + " problems");
       break;
     }
     const std::vector<Cell> cells = split_csv(line);
     if (cells.size() != header.size()) {
-      d.error({path, line_number, 1}, "row has " + std::to_string(cells.size()) + " columns; the header has " +
-                                          std::to_string(header.size()));
+      d.error({path, line_number, 1},
+              "row has " + std::to_string(cells.size()) + " columns; the header has " + std::to_string(header.size()));
       ++errors;
       ++sample;
       continue;
@@ -188,22 +190,25 @@ std::shared_ptr<const TableTrajectory> read_csv_trajectory(const std::string& pa
         d.error({path, line_number, cells[c].column}, "'" + printable(cells[c].text) + "' is not a finite number");
         ++errors;
       } else if (role.kind == Column::Kind::axis && !(std::fabs(*v) <= max_signal_magnitude)) {
-        d.error({path, line_number, cells[c].column}, "'" + printable(cells[c].text) + "' is too large: trajectory values must be "
+        d.error({path, line_number, cells[c].column}, "'" + printable(cells[c].text) +
+                                                          "' is too large: trajectory values must be "
                                                           "within +-1e100 (the run squares them)");
         ++errors;
       } else if (role.kind == Column::Kind::axis) {
         columns[static_cast<std::size_t>(role.axis)].push_back(*v);
       } else if (role.kind == Column::Kind::k && *v != static_cast<double>(sample)) {
-        d.error({path, line_number, cells[c].column}, "k = " + printable(cells[c].text) + " where " + std::to_string(sample) +
+        d.error({path, line_number, cells[c].column}, "k = " + printable(cells[c].text) + " where " +
+                                                          std::to_string(sample) +
                                                           " was expected: one row per sample, from k = 0");
         ++errors;
         if (*v >= 0 && *v <= 1e15 && std::floor(*v) == *v) resync = static_cast<long>(*v);
       } else if (role.kind == Column::Kind::t) {
         const double expected = static_cast<double>(sample) * sample_time;
         if (!(std::fabs(*v - expected) <= 1e-3 * sample_time)) {
-          d.error({path, line_number, cells[c].column}, "t = " + printable(cells[c].text) + " where " + number_text(expected) +
-                                                            " was expected: t is k · sample_time (k = " + std::to_string(sample) +
-                                                            ", sample_time " + number_text(sample_time) + ")");
+          d.error({path, line_number, cells[c].column},
+                  "t = " + printable(cells[c].text) + " where " + number_text(expected) +
+                      " was expected: t is k · sample_time (k = " + std::to_string(sample) + ", sample_time " +
+                      number_text(sample_time) + ")");
           ++errors;
         }
       }

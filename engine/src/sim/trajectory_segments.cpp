@@ -20,7 +20,8 @@ double SegmentPiece::value(double since, double duration) const {
       const double acceleration = cruise / ramp_time;
       double fraction;
       if (since < ramp_time) fraction = 0.5 * acceleration * since * since;
-      else if (since < move_time - ramp_time) fraction = 0.5 * acceleration * ramp_time * ramp_time + cruise * (since - ramp_time);
+      else if (since < move_time - ramp_time)
+        fraction = 0.5 * acceleration * ramp_time * ramp_time + cruise * (since - ramp_time);
       else fraction = 1.0 - 0.5 * acceleration * (move_time - since) * (move_time - since);
       return from + (to - from) * fraction;
     }
@@ -89,7 +90,8 @@ class SegmentReader {
     if (x && (*x < 0 || *x > 0.5 / dt_ * (1 + 1e-12))) {
       char nyquist[32];
       std::snprintf(nyquist, sizeof nyquist, "%g", 0.5 / dt_);
-      in_.error(*Reader::get(map, key), what + "." + key + " is a frequency in cycles per unit time, between 0 and the Nyquist " +
+      in_.error(*Reader::get(map, key), what + "." + key +
+                                            " is a frequency in cycles per unit time, between 0 and the Nyquist " +
                                             "frequency 1/(2 sample_time) = " + nyquist);
       ok_ = false;
       return std::nullopt;
@@ -141,9 +143,15 @@ class SegmentReader {
     switch (p.shape) {
       case Shape::hold: keys = in_.check_map(node, what, {"type", "samples"}, {"value"}); break;
       case Shape::ramp: keys = in_.check_map(node, what, {"type", "samples", "to"}, {}); break;
-      case Shape::move: keys = in_.check_map(node, what, {"type", "to"}, {"samples", "velocity", "acceleration"}); break;
-      case Shape::sine: keys = in_.check_map(node, what, {"type", "samples", "amplitude", "period"}, {"offset", "phase"}); break;
-      case Shape::chirp: keys = in_.check_map(node, what, {"type", "samples", "amplitude", "f0", "f1"}, {"offset"}); break;
+      case Shape::move:
+        keys = in_.check_map(node, what, {"type", "to"}, {"samples", "velocity", "acceleration"});
+        break;
+      case Shape::sine:
+        keys = in_.check_map(node, what, {"type", "samples", "amplitude", "period"}, {"offset", "phase"});
+        break;
+      case Shape::chirp:
+        keys = in_.check_map(node, what, {"type", "samples", "amplitude", "f0", "f1"}, {"offset"});
+        break;
     }
     if (!keys) return std::nullopt;
     auto n = samples(node, what);
@@ -213,7 +221,8 @@ std::shared_ptr<const Trajectory> read_segments(Reader& in, const YAML::Node& no
   double previous = 0;
   bool ok = true;
   if (auto v = Reader::get(node, "initial")) {
-    if (auto x = in.number(*v, what + ".initial")) previous = *x; else ok = false;
+    if (auto x = in.number(*v, what + ".initial")) previous = *x;
+    else ok = false;
   }
   const YAML::Node pieces = *Reader::get(node, "pieces");
   if (!pieces.IsSequence() || pieces.size() == 0) {
@@ -225,7 +234,10 @@ std::shared_ptr<const Trajectory> read_segments(Reader& in, const YAML::Node& no
   long total = 0;
   for (std::size_t i = 0; i < pieces.size(); ++i) {
     auto p = reader.piece(pieces[i], what + ".pieces[" + std::to_string(i) + "]", previous);
-    if (!p) { ok = false; continue; }
+    if (!p) {
+      ok = false;
+      continue;
+    }
     const double duration = static_cast<double>(p->samples) * sample_time;
     using Shape = SegmentPiece::Shape;
     previous = p->shape == Shape::sine || p->shape == Shape::chirp ? p->value(duration, duration) : p->to;

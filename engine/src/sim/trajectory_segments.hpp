@@ -19,9 +19,9 @@ struct SegmentPiece {
   enum class Shape { hold, ramp, move, sine, chirp };
   Shape shape = Shape::hold;
   long samples = 1;
-  double from = 0, to = 0;   // the value at the piece's start, and hold/ramp/move's end value
+  double from = 0, to = 0;  // the value at the piece's start, and hold/ramp/move's end value
   double amplitude = 0, period = 1, phase = 0, offset = 0, f0 = 0, f1 = 0;  // sine, chirp
-  double move_time = 0, ramp_time = 0;  // move: the profile's length and its acceleration phase (time)
+  double move_time = 0, ramp_time = 0;                // move: the profile's length and its acceleration phase (time)
   double value(double since, double duration) const;  // `since` the piece's start, 0 <= since < duration
 };
 

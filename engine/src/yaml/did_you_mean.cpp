@@ -25,12 +25,17 @@ std::string did_you_mean(std::string_view name, const std::vector<std::string>& 
   std::size_t best_distance = std::max<std::size_t>(2, name.size() / 3) + 1;
   for (const auto& c : candidates) {
     const std::size_t d = edit_distance(name, c);
-    if (d < best_distance) { best_distance = d; best = c; }
+    if (d < best_distance) {
+      best_distance = d;
+      best = c;
+    }
   }
   // Else a name spelt out whose candidate is short for it, or the reverse: `epsilon` for `eps`, `iter` for
   // `iterations` (the one nearest in length; the shorter at least 3 characters, so that `e` suggests nothing).
   constexpr std::size_t shortest_prefix = 3;
-  const auto length_gap = [&](const std::string& c) { return c.size() > name.size() ? c.size() - name.size() : name.size() - c.size(); };
+  const auto length_gap = [&](const std::string& c) {
+    return c.size() > name.size() ? c.size() - name.size() : name.size() - c.size();
+  };
   if (best.empty())
     for (const auto& c : candidates) {
       const std::string_view shorter = c.size() < name.size() ? std::string_view(c) : name;

@@ -24,7 +24,8 @@ void StructureCheck::OnDocumentStart(const YAML::Mark& mark) {
   }
 }
 
-void StructureCheck::OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, const std::string& value) {
+void StructureCheck::OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                              const std::string& value) {
   check_closed(mark);
   leaf(mark, anchor, &value);
 }
@@ -33,7 +34,8 @@ void StructureCheck::OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) {
   const Anchor& a = anchor < anchors_.size() ? anchors_[anchor] : anchors_[0];
   if (a.open) fail(mark, "alias '*" + a.name + "' refers to itself (it is inside the node it names)");
   if (static_cast<int>(frames_.size()) + a.height - 1 > max_nesting_depth)
-    fail(mark, "alias '*" + a.name + "' makes the nesting deeper than " + std::to_string(max_nesting_depth) + " levels");
+    fail(mark,
+         "alias '*" + a.name + "' makes the nesting deeper than " + std::to_string(max_nesting_depth) + " levels");
   begin(mark, a.scalar ? &a.text : nullptr, a.scalar ? &a.name : nullptr);
   end(a.values, a.height);
   if (!frames_.empty() && frames_.back().values > max_document_values)

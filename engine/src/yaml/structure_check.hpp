@@ -34,7 +34,8 @@ class StructureCheck final : public YAML::EventHandler {
                        YAML::EmitterStyle::value) override {
     open(mark, anchor, false);
   }
-  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, YAML::EmitterStyle::value) override {
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                  YAML::EmitterStyle::value) override {
     open(mark, anchor, true);
   }
   void OnSequenceEnd() override { close(); }
@@ -44,7 +45,7 @@ class StructureCheck final : public YAML::EventHandler {
  private:
   struct Frame {
     bool map = false;
-    bool at_key = true;  // in a map: the next node is a key
+    bool at_key = true;                      // in a map: the next node is a key
     std::map<std::string, YAML::Mark> keys;  // a map, not a list: a file may have 10^5 keys
     YAML::anchor_t anchor = 0;
     long long values = 1;  // nodes in this subtree, aliases expanded

@@ -29,9 +29,15 @@ std::size_t utf8_length_of(unsigned long code_point) {
 std::size_t closing_quote(const std::string& text, std::size_t open) {
   const char q = text[open];
   for (std::size_t i = open + 1; i < text.size(); ++i) {
-    if (q == '"' && text[i] == '\\') { ++i; continue; }
+    if (q == '"' && text[i] == '\\') {
+      ++i;
+      continue;
+    }
     if (text[i] != q) continue;
-    if (q == '\'' && i + 1 < text.size() && text[i + 1] == '\'') { ++i; continue; }
+    if (q == '\'' && i + 1 < text.size() && text[i + 1] == '\'') {
+      ++i;
+      continue;
+    }
     return i;
   }
   return std::string::npos;

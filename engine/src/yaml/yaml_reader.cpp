@@ -49,7 +49,8 @@ std::optional<YAML::Node> Reader::parse(const std::string& text) {
 // YAML is Unicode text: reports the first byte that is not (binary data, another encoding).
 bool Reader::check_text(const std::string& text) {
   if (text.rfind("\xFF\xFE", 0) == 0 || text.rfind("\xFE\xFF", 0) == 0) {
-    diagnostics_.error({file_, 1, 1}, "file is UTF-16 text (it starts with a UTF-16 byte-order mark); save it as UTF-8");
+    diagnostics_.error({file_, 1, 1},
+                       "file is UTF-16 text (it starts with a UTF-16 byte-order mark); save it as UTF-8");
     return false;
   }
   const auto report = [&](std::size_t at, const char* what, const char* advice) {
@@ -61,7 +62,8 @@ bool Reader::check_text(const std::string& text) {
   // Control bytes first: in a binary file they say more than the first byte that is not UTF-8.
   for (std::size_t i = 0; i < text.size(); ++i) {
     const unsigned char c = static_cast<unsigned char>(text[i]);
-    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F) return report(i, "file contains binary data", "expected YAML text");
+    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F)
+      return report(i, "file contains binary data", "expected YAML text");
   }
   // yaml-cpp keeps a lone carriage return inside the text (it would end up inside names and
   // messages) while editors show a line break: refuse the ambiguity.

@@ -107,7 +107,9 @@ std::optional<double> Reader::number(const YAML::Node& node, std::string_view wh
   double value = 0;
   switch (read_number(s, value)) {
     case NumberText::number: return value;
-    case NumberText::not_finite: error(node, std::string(what) + " must be a finite number, got " + in_quotes(s)); break;
+    case NumberText::not_finite:
+      error(node, std::string(what) + " must be a finite number, got " + in_quotes(s));
+      break;
     case NumberText::too_large:
       error(node, std::string(what) + " must be a finite number, got " + in_quotes(s) + ", which is too large");
       break;
@@ -169,7 +171,8 @@ std::optional<std::vector<double>> Reader::numbers(const YAML::Node& node, std::
   bool ok = true;
   for (auto it = node.begin(); it != node.end(); ++it) {
     auto v = number(*it, what);
-    if (v) out.push_back(*v); else ok = false;
+    if (v) out.push_back(*v);
+    else ok = false;
   }
   if (!ok) return std::nullopt;
   return out;

@@ -58,15 +58,16 @@ void time_loading(const std::string& file, const std::string& text, int repeats,
 }
 }  // namespace
 
-std::optional<BenchReport> run_bench(const Scenario& scenario_in, const BenchOptions& options, Diagnostics& diagnostics) {
+std::optional<BenchReport> run_bench(const Scenario& scenario_in, const BenchOptions& options,
+                                     Diagnostics& diagnostics) {
   Scenario scenario = scenario_in;
   BenchReport report;
   report.scenario = scenario.name;
   report.rule_file = scenario.rules->source_file;
   if (options.steps > 0) scenario.steps = options.steps;
   report.steps = scenario.steps;
-  report.warmup = options.warmup >= 0 ? std::min(options.warmup, scenario.steps)
-                                      : std::min<long>(100, scenario.steps / 10);
+  report.warmup =
+      options.warmup >= 0 ? std::min(options.warmup, scenario.steps) : std::min<long>(100, scenario.steps / 10);
   {  // the hook counts: one allocation armed, none disarmed
     const std::size_t before = alloc_counter::count();
     alloc_counter::arm(true);
@@ -120,8 +121,8 @@ std::optional<BenchReport> run_bench(const Scenario& scenario_in, const BenchOpt
   const int base_axes = scenario.subsystem->axes();
   if (options.axes > 0) {
     if (options.axes % base_axes != 0) {
-      diagnostics.error({scenario.file, 1, 1}, "--axes must be a multiple of the subsystem's " +
-                                                   std::to_string(base_axes) + " axes");
+      diagnostics.error({scenario.file, 1, 1},
+                        "--axes must be a multiple of the subsystem's " + std::to_string(base_axes) + " axes");
       return std::nullopt;
     }
     ReplicatedLoop replicated = replicate(scenario, options.axes);
@@ -144,11 +145,11 @@ std::optional<BenchReport> run_bench(const Scenario& scenario_in, const BenchOpt
   controller_options.engine.facts_per_template = std::max(controller_options.engine.facts_per_template, axes);
   controller_options.engine.agenda_capacity = std::max(controller_options.engine.agenda_capacity, 16 * axes);
   if (scenario.rules->find_function("ask_operator"))
-    controller_options.functions.emplace_back("ask_operator", [factor = scenario.operator_factor](const double* args, int) {
-      return args[2] * factor;
-    });
+    controller_options.functions.emplace_back(
+        "ask_operator", [factor = scenario.operator_factor](const double* args, int) { return args[2] * factor; });
   auto& controller = loops.controller;
-  controller = Controller::create(scenario.rules, predictor, axes, scenario.parameters, controller_options, diagnostics);
+  controller =
+      Controller::create(scenario.rules, predictor, axes, scenario.parameters, controller_options, diagnostics);
   if (!controller) return std::nullopt;
   auto& plain = loops.plain;  // the rule base without the irrelevant rules, side by side
   if (options.irrelevant > 0) {
@@ -179,8 +180,9 @@ std::optional<BenchReport> run_bench(const Scenario& scenario_in, const BenchOpt
   if (!options.dump_path.empty()) {
     if (!arx || arx->model().a.size() != 2 || arx->model().b.size() != 2 || arx->model().noise_std != 0 ||
         scenario.predictor.horizon != 1) {
-      diagnostics.error({scenario.file, 1, 1}, "--dump needs the linear example: one ARX plant with two a and two b "
-                                               "coefficients, no noise, horizon 1");
+      diagnostics.error({scenario.file, 1, 1},
+                        "--dump needs the linear example: one ARX plant with two a and two b "
+                        "coefficients, no noise, horizon 1");
       return std::nullopt;
     }
     dump.open(options.dump_path);
@@ -190,7 +192,8 @@ std::optional<BenchReport> run_bench(const Scenario& scenario_in, const BenchOpt
     }
     dump << std::setprecision(17);
     const auto& m = arx->model();
-    dump << "# plant a1 a2 b1 b2 kp\n" << m.a[0] << ' ' << m.a[1] << ' ' << m.b[0] << ' ' << m.b[1] << ' ' << m.kp << '\n';
+    dump << "# plant a1 a2 b1 b2 kp\n"
+         << m.a[0] << ' ' << m.a[1] << ' ' << m.b[0] << ' ' << m.b[1] << ' ' << m.kp << '\n';
     dump << "# parameters";
     for (const auto& p : scenario.rules->parameters) dump << ' ' << p.name;
     dump << '\n';

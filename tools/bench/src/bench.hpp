@@ -26,7 +26,7 @@ struct LoopFigures {
   std::size_t allocations = 0;  // after warm-up
   double allocations_per_step = 0;
   double iterations_per_step = 0, firings_per_step = 0, predictions_per_step = 0;  // means, all axes
-  int iterations_max = 0, firings_max = 0;                                       // per step, all axes
+  int iterations_max = 0, firings_max = 0;                                         // per step, all axes
 };
 
 // What `--realtime` asked for and what took effect (bench_realtime.hpp).
@@ -43,15 +43,15 @@ struct RealtimeFigures {
 };
 
 struct BenchOptions {
-  long steps = 0;       // 0: the scenario's
-  long warmup = -1;     // steps before measuring; -1: min(100, steps / 10)
-  int axes = 0;         // > 0: that many independent copies of the scenario's subsystem
-  int irrelevant = 0;   // extra never-matching rules, as a multiple of the rule base's rule count
+  long steps = 0;      // 0: the scenario's
+  long warmup = -1;    // steps before measuring; -1: min(100, steps / 10)
+  int axes = 0;        // > 0: that many independent copies of the scenario's subsystem
+  int irrelevant = 0;  // extra never-matching rules, as a multiple of the rule base's rule count
   bool hand_written = true;
-  bool runner = true;   // also time the scenario runner end to end (kbc run without output)
+  bool runner = true;  // also time the scenario runner end to end (kbc run without output)
   int load_repeats = 21;
-  std::string dump_path;  // write every sample (plant state, desired, target, reference) for CLIPS
-  bool realtime = false;  // measure under mlockall, one pinned CPU and SCHED_FIFO (bench_realtime.hpp)
+  std::string dump_path;      // write every sample (plant state, desired, target, reference) for CLIPS
+  bool realtime = false;      // measure under mlockall, one pinned CPU and SCHED_FIFO (bench_realtime.hpp)
   bool machine_floor = true;  // also time the machine floor (bench_measure.hpp) in the same loop
 };
 
@@ -69,8 +69,8 @@ struct BenchReport {
   // With irrelevant rules: the same engine on the rule base without them, run side by side.
   bool has_plain = false;
   LoopFigures plain;
-  double ratio_to_plain = 0;       // medians
-  long plain_mismatches = 0;       // samples where the two engines chose different references
+  double ratio_to_plain = 0;  // medians
+  long plain_mismatches = 0;  // samples where the two engines chose different references
   // The machine floor (bench_measure.hpp), timed in the same loop: what this machine does to a step of
   // about a microsecond that allocates, locks and calls nothing. A max or a count of steps over 10 or
   // 50 us that it shows too is the machine's, not the step's.
@@ -79,8 +79,8 @@ struct BenchReport {
   std::size_t machine_floor_allocations = 0;
   // Agreement of the two loops on every sample (warm-up included).
   double max_reference_difference = 0;
-  long reference_mismatches = 0;   // samples with |r_engine - r_hand| > 1e-9 (1 + |r|)
-  long firing_mismatches = 0;      // samples where the firing or iteration counts differ
+  long reference_mismatches = 0;  // samples with |r_engine - r_hand| > 1e-9 (1 + |r|)
+  long firing_mismatches = 0;     // samples where the firing or iteration counts differ
   long firing_cap_samples = 0, fault_samples = 0;
   // Bounds the counts must stay within: per axis and sample, iterations <= N and firings <= 2 N + 3.
   int iteration_bound = 0, firing_bound = 0;

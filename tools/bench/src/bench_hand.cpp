@@ -16,7 +16,8 @@ std::optional<HandParameters> hand_parameters(const RuleBase& rules, const std::
       if (required) why_not = std::string("the rule base has no parameter '") + name + "'";
       return !required;
     }
-    out = static_cast<std::size_t>(*index) < parameters.size() ? parameters[*index].value : rules.parameters[*index].value;
+    out = static_cast<std::size_t>(*index) < parameters.size() ? parameters[*index].value
+                                                               : rules.parameters[*index].value;
     return true;
   };
   for (const char* rule : {"start_at_root", "remember_best", "converged", "timeout", "increase", "decrease"})
@@ -141,7 +142,9 @@ void HandWrittenController::learn(int axis) noexcept {
   Experience& x = axes_[axis].experience;
   const double c = axes_[axis].augment;
   ++counts_.learn;
-  x.err_hold = x.count >= 2 ? x.err_hold + (std::pow(c - x.last_c, 2) - x.err_hold) * std::max(p_.learn_rate, 1 / (x.count - 1)) : 0;
+  x.err_hold = x.count >= 2
+                   ? x.err_hold + (std::pow(c - x.last_c, 2) - x.err_hold) * std::max(p_.learn_rate, 1 / (x.count - 1))
+                   : 0;
   x.err_trend = x.count >= 2 ? x.err_trend + (std::pow(c - x.last_c - x.last_dc, 2) - x.err_trend) *
                                                  std::max(p_.learn_rate, 1 / (x.count - 1))
                              : 0;

@@ -37,8 +37,8 @@ std::optional<HandParameters> hand_parameters(const RuleBase& rules, const std::
 
 // Decisions made, by the rule of rules/paper.yaml that makes the same decision.
 struct HandCounts {
-  long new_sample = 0, remember_best = 0, converged = 0, stop_at_bound = 0, timeout = 0, increase = 0,
-       decrease = 0, learn = 0;
+  long new_sample = 0, remember_best = 0, converged = 0, stop_at_bound = 0, timeout = 0, increase = 0, decrease = 0,
+       learn = 0;
   // As Engine::run counts them: forward firings; start_at_root is a proof step inside new_sample's.
   long firings() const {
     return new_sample + remember_best + converged + stop_at_bound + timeout + increase + decrease + learn;
@@ -61,7 +61,9 @@ class HandWrittenController {
   double K() const { return p_.K; }
   const HandCounts& counts() const { return counts_; }
   // The learn group's statistics of an axis (slots of the `experience` template).
-  struct Experience { double count = 0, last_c = 0, last_dc = 0, err_hold = 0, err_trend = 0; };
+  struct Experience {
+    double count = 0, last_c = 0, last_dc = 0, err_hold = 0, err_trend = 0;
+  };
   const Experience& experience(int axis) const { return axes_[axis].experience; }
 
  private:

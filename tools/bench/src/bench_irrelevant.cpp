@@ -11,8 +11,9 @@ std::string with_irrelevant_rules(const std::string& text, int rule_count, int f
   const std::size_t rules = text.find("\nrules:\n");
   if (templates == std::string::npos || groups == std::string::npos || rules == std::string::npos ||
       text.find("\n  node: {") == std::string::npos || text.find("\n  sample: {") == std::string::npos) {
-    why_not = "irrelevant rules need a rule file laid out as rules/paper.yaml (templates node and sample, "
-              "a flow list of groups, rules last)";
+    why_not =
+        "irrelevant rules need a rule file laid out as rules/paper.yaml (templates node and sample, "
+        "a flow list of groups, rules last)";
     return "";
   }
   for (std::size_t at = text.find('\n', rules + 1); at != std::string::npos && at + 1 < text.size();

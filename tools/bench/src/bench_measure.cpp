@@ -66,7 +66,9 @@ void measure(const Scenario& scenario, BenchLoops& loops, BenchReport& report) {
       us = microseconds(t0, t1);
       if (measured) allocations += counting.allocations();
     };
-    auto engine_step = [&] { timed([&] { status = controller->step(input, r_engine.data()); }, us_engine, alloc_engine); };
+    auto engine_step = [&] {
+      timed([&] { status = controller->step(input, r_engine.data()); }, us_engine, alloc_engine);
+    };
     auto hand_step = [&] { timed([&] { hand->step(input, r_hand.data()); }, us_hand, alloc_hand); };
     auto plain_step = [&] { timed([&] { plain->step(input, r_plain.data()); }, us_plain, alloc_plain); };
     auto floor_step = [&] { timed([] { machine_floor_work(); }, us_floor, alloc_floor); };
@@ -117,7 +119,8 @@ void measure(const Scenario& scenario, BenchLoops& loops, BenchReport& report) {
         firings_hand += hand->last_firings();
         predictions_hand += hand->last_predictions();
         report.hand_written.iterations_max = std::max(report.hand_written.iterations_max, it_h);
-        report.hand_written.firings_max = std::max(report.hand_written.firings_max, static_cast<int>(hand->last_firings()));
+        report.hand_written.firings_max =
+            std::max(report.hand_written.firings_max, static_cast<int>(hand->last_firings()));
       }
     }
     if (dump.is_open()) {

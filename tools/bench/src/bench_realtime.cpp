@@ -43,8 +43,9 @@ RealtimeSection::RealtimeSection(RealtimeFigures& figures) : figures_(figures) {
   if (!figures_.rt_runtime_us)
     warn.push_back("--realtime: cannot read /proc/sys/kernel/sched_rt_runtime_us (RT throttling unknown)");
   else if (*figures_.rt_runtime_us < 0)
-    warn.push_back("--realtime: RT throttling is off (sched_rt_runtime_us = -1): only the loop's own pacing "
-                   "(2 ms running, 2 ms asleep) leaves its CPU to anything else");
+    warn.push_back(
+        "--realtime: RT throttling is off (sched_rt_runtime_us = -1): only the loop's own pacing "
+        "(2 ms running, 2 ms asleep) leaves its CPU to anything else");
 
   if (mlockall(MCL_CURRENT | MCL_FUTURE) == 0) {
     figures_.mlockall = true;
@@ -89,8 +90,8 @@ void RealtimeSection::pin_to_one_cpu() {
   CPU_ZERO(&one);
   CPU_SET(last, &one);
   if (last < 0 || sched_setaffinity(0, sizeof one, &one) != 0) {
-    figures_.warnings.push_back(failed("sched_setaffinity(CPU " + std::to_string(last) + ")", errno,
-                                       "the thread may migrate between CPUs"));
+    figures_.warnings.push_back(
+        failed("sched_setaffinity(CPU " + std::to_string(last) + ")", errno, "the thread may migrate between CPUs"));
     return;
   }
   restore_cpus_ = true;
@@ -124,8 +125,7 @@ RealtimeSection::~RealtimeSection() {
 
 void RealtimeSection::pause() noexcept {
   timespec pause{pause_us / 1000000, (pause_us % 1000000) * 1000};
-  while (clock_nanosleep(CLOCK_MONOTONIC, 0, &pause, &pause) == EINTR) {
-  }
+  while (clock_nanosleep(CLOCK_MONOTONIC, 0, &pause, &pause) == EINTR) {}
   ++figures_.pauses;
   since_ = Clock::now();
 }

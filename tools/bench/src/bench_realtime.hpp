@@ -44,7 +44,7 @@ class RealtimeSection {
   }
 
  private:
-  void pin_to_one_cpu();    // each of these records what took effect, or a warning
+  void pin_to_one_cpu();  // each of these records what took effect, or a warning
   void enter_sched_fifo();
   void pause() noexcept;
 

@@ -117,8 +117,7 @@ ReplicatedLoop replicate(const Scenario& scenario, int axes) {
   out.subsystem = replicated;
   if (scenario.predictor.type == "oracle")
     out.predictor = std::make_shared<ReplicatedOracle>(replicated, scenario.predictor.horizon);
-  else
-    out.predictor = std::make_shared<SelfTuningPredictor>(axes, scenario.predictor.self_tuning);
+  else out.predictor = std::make_shared<SelfTuningPredictor>(axes, scenario.predictor.self_tuning);
   return out;
 }
 

@@ -19,7 +19,10 @@ std::string quoted(const std::string& text) {
   std::string out = "\"";
   for (char c : text) {
     if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) { out += ' '; continue; }
+    if (static_cast<unsigned char>(c) < 0x20) {
+      out += ' ';
+      continue;
+    }
     out += c;
   }
   return out + "\"";
@@ -33,7 +36,8 @@ std::string percentiles_json(const Percentiles& p) {
   return o.str();
 }
 void loop_json(std::ostream& o, const LoopFigures& f, const char* indent) {
-  o << "{\n" << indent << "  \"us_per_step\": " << percentiles_json(f.us_per_step) << ",\n"
+  o << "{\n"
+    << indent << "  \"us_per_step\": " << percentiles_json(f.us_per_step) << ",\n"
     << indent << "  \"allocations_per_step\": " << num(f.allocations_per_step) << ",\n"
     << indent << "  \"allocations\": " << f.allocations << ",\n"
     << indent << "  \"iterations_per_step\": " << num(f.iterations_per_step) << ",\n"
@@ -55,8 +59,7 @@ void realtime_json(std::ostream& o, const RealtimeFigures& rt) {
     << ", \"cpu\": " << rt.cpu << ", \"stack_prefault_kib\": " << rt.stack_prefault_kib
     << ", \"busy_us\": " << rt.busy_us << ", \"pause_us\": " << rt.pause_us << ", \"pauses\": " << rt.pauses
     << ", \"involuntary_switches\": " << rt.involuntary_switches << ", \"minor_faults\": " << rt.minor_faults
-    << ", \"major_faults\": " << rt.major_faults
-    << ", \"sched_rt_runtime_us\": " << optional(rt.rt_runtime_us)
+    << ", \"major_faults\": " << rt.major_faults << ", \"sched_rt_runtime_us\": " << optional(rt.rt_runtime_us)
     << ", \"sched_rt_period_us\": " << optional(rt.rt_period_us) << ", \"warnings\": [";
   for (std::size_t i = 0; i < rt.warnings.size(); ++i) o << (i ? ", " : "") << quoted(rt.warnings[i]);
   o << "]},\n";
@@ -113,23 +116,21 @@ std::string bench_json(const BenchReport& r) {
     o << "  \"machine_floor\": {\"us_per_step\": " << percentiles_json(r.machine_floor)
       << ", \"allocations\": " << r.machine_floor_allocations
       << ", \"work\": \"200 dependent multiply-adds on a volatile, timed in the same loop\"},\n";
-  else
-    o << "  \"machine_floor\": null,\n";
+  else o << "  \"machine_floor\": null,\n";
   realtime_json(o, r.realtime);
   o << "  \"load_ms\": " << num(r.load_ms) << ",\n"
     << "  \"load_cpu_ms\": " << num(r.load_cpu_ms) << ",\n";
   if (r.runner_steps > 0)
     o << "  \"runner\": {\"steps\": " << r.runner_steps << ", \"seconds\": " << num(r.runner_seconds)
       << ", \"samples_per_second\": " << num(r.runner_samples_per_second) << "}\n";
-  else
-    o << "  \"runner\": null\n";
+  else o << "  \"runner\": null\n";
   o << "}";
   return o.str();
 }
 
 void print_bench_table(std::ostream& out, const BenchReport& r) {
-  out << "scenario " << r.scenario << " (" << r.predictor << " predictor, " << r.axes << " axis" << (r.axes > 1 ? "es" : "")
-      << ", " << r.rules << " rules";
+  out << "scenario " << r.scenario << " (" << r.predictor << " predictor, " << r.axes << " axis"
+      << (r.axes > 1 ? "es" : "") << ", " << r.rules << " rules";
   if (r.irrelevant_rules) out << " of which " << r.irrelevant_rules << " irrelevant";
   out << "), " << r.measured << " steps measured after " << r.warmup << " of warm-up\n";
   out << (r.compiled_rules.empty() ? std::string("rules interpreted")
@@ -138,13 +139,16 @@ void print_bench_table(std::ostream& out, const BenchReport& r) {
   out << std::fixed << std::setprecision(3);
   auto row = [&](const char* name, const LoopFigures& f) {
     out << std::left << std::setw(14) << name << std::right << std::setw(10) << f.us_per_step.median << std::setw(10)
-        << f.us_per_step.p99 << std::setw(10) << f.us_per_step.max << std::setw(10) << f.us_per_step.mean << std::setw(12)
-        << f.allocations_per_step << std::setw(12) << f.iterations_per_step << std::setw(10) << f.firings_per_step << "\n";
+        << f.us_per_step.p99 << std::setw(10) << f.us_per_step.max << std::setw(10) << f.us_per_step.mean
+        << std::setw(12) << f.allocations_per_step << std::setw(12) << f.iterations_per_step << std::setw(10)
+        << f.firings_per_step << "\n";
   };
   out << std::left << std::setw(14) << "loop" << std::right << std::setw(10) << "median" << std::setw(10) << "p99"
       << std::setw(10) << "max" << std::setw(10) << "mean" << std::setw(12) << "allocs/step" << std::setw(12)
-      << "iter/step" << std::setw(10) << "fire/step" << "\n";
-  out << std::left << std::setw(14) << "" << std::right << std::setw(40) << "(us per control step)" << "\n";
+      << "iter/step" << std::setw(10) << "fire/step"
+      << "\n";
+  out << std::left << std::setw(14) << "" << std::right << std::setw(40) << "(us per control step)"
+      << "\n";
   row("engine", r.engine);
   if (r.has_hand_written) {
     row("hand-written", r.hand_written);
@@ -164,7 +168,8 @@ void print_bench_table(std::ostream& out, const BenchReport& r) {
         << r.engine.us_per_step.over_50us << ")\n";
   }
   if (r.has_plain)
-    out << std::fixed << std::setprecision(3) << "without the irrelevant rules, side by side: " << r.plain.us_per_step.median
+    out << std::fixed << std::setprecision(3)
+        << "without the irrelevant rules, side by side: " << r.plain.us_per_step.median
         << " us per step (median); ratio " << std::setprecision(2) << r.ratio_to_plain << ", " << r.plain_mismatches
         << " references differ\n";
   if (!r.allocations_counted) out << "(allocations not counted: no allocation hook in this binary)\n";
@@ -199,9 +204,11 @@ std::vector<std::string> check_counts(const BenchReport& r) {
     say(std::to_string(r.firing_cap_samples) + " samples hit the firing cap, " + std::to_string(r.fault_samples) +
         " faulted");
   if (r.has_plain && r.plain_mismatches)
-    say(std::to_string(r.plain_mismatches) + " references differ from those of the rule base without the irrelevant rules");
+    say(std::to_string(r.plain_mismatches) +
+        " references differ from those of the rule base without the irrelevant rules");
   if (r.has_machine_floor && r.machine_floor_allocations)
-    say(std::to_string(r.machine_floor_allocations) + " heap allocations counted in the machine floor's steps, "
+    say(std::to_string(r.machine_floor_allocations) +
+        " heap allocations counted in the machine floor's steps, "
         "which call nothing (expected 0: the counting is at fault)");
   if (r.has_plain && r.plain.allocations)
     say(std::to_string(r.plain.allocations) + " heap allocations in the rule base without the irrelevant rules");
@@ -209,7 +216,8 @@ std::vector<std::string> check_counts(const BenchReport& r) {
     if (r.reference_mismatches)
       say(std::to_string(r.reference_mismatches) + " references differ from the hand-written search's");
     if (r.firing_mismatches)
-      say(std::to_string(r.firing_mismatches) + " samples where firings, iterations or predictions differ from the "
+      say(std::to_string(r.firing_mismatches) +
+          " samples where firings, iterations or predictions differ from the "
           "hand-written search's");
   }
   return problems;

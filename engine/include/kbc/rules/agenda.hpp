@@ -59,7 +59,10 @@ class Agenda {
   bool better(int a, int b) const { return fires_before(items_[a], items_[b]); }
   void sift_up(std::vector<int>& heap, int at);
   void sift_down(std::vector<int>& heap, int at);
-  void place(std::vector<int>& heap, int at, int item) { heap[at] = item; heap_position_[item] = at; }
+  void place(std::vector<int>& heap, int at, int item) {
+    heap[at] = item;
+    heap_position_[item] = at;
+  }
   int node(int item, int j) const { return item * max_patterns_per_rule + j; }
   void link(int item);
   void unlink(int item);

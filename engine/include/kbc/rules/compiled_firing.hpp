@@ -28,7 +28,8 @@ class CompiledFiring {
   // through the index; `written` (the pattern's, in this run of writes) gains the slot when it changed.
   // The generator writes it for the indexed slots; it tests the template's mask, so it is right for any.
   void set_slot(int template_index, int pattern, int slot, double value, std::uint32_t& written) {
-    written |= engine_.write_value(facts_[pattern], at_[pattern][slot], slot, indexed_[template_index] >> slot & 1u, value);
+    written |=
+        engine_.write_value(facts_[pattern], at_[pattern][slot], slot, indexed_[template_index] >> slot & 1u, value);
   }
   // The same for a slot no equality index keeps (CompiledRuleBase::indexed_slots says which those were
   // when the code was generated; the engine runs it only when they are still): in place, nothing tested.
@@ -53,7 +54,7 @@ class CompiledFiring {
  private:
   Engine& engine_;
   const FactId* facts_;
-  double* const* at_;  // `slots`, writable
+  double* const* at_;             // `slots`, writable
   const std::uint32_t* indexed_;  // per template: Engine::indexed_slots_
 };
 

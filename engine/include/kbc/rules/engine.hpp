@@ -169,7 +169,7 @@ class Engine {
     mark_changed(fact);
   }
   void write_parameter(int parameter, double value);  // an action's: rejected (and counted) outside its range
-  void use_compiled(const RuleBase& base);  // picks options_.compiled's match (engine_compiled_rules.cpp)
+  void use_compiled(const RuleBase& base);            // picks options_.compiled's match (engine_compiled_rules.cpp)
   static std::vector<std::uint32_t> indexed_slots_of(const Plan& plan);  // indexed_slots(), of a plan
   std::optional<std::size_t> function_to_bind(std::string_view name, bool callable, std::string* error) const;
   void settle();
@@ -203,7 +203,7 @@ class Engine {
   void run_groups(RunResult& result);  // run()'s groups in order; the status set where one stops it early
   void execute(int rule, const FactId* facts, int fact_count);
   void interpret(int rule, const FactId* facts, int fact_count);  // execute() for a rule without compiled actions
-  void write_slot(FactId fact, int slot, double value) {  // keeps the equality indexes
+  void write_slot(FactId fact, int slot, double value) {          // keeps the equality indexes
     changed_slots_[fact] |= 1u << slot;
     if (indexed_slots_[memory_.template_of(fact)] >> slot & 1u) write_indexed_slot(fact, slot, value);
     else memory_.slots(fact)[slot] = value;
@@ -282,8 +282,12 @@ class Engine {
   std::vector<std::vector<int>> rules_by_goal_;  // in the order they are tried
   // `arguments`: the caller's, which outlive the frame (it is popped before prove_goal returns) and do
   // not change while it is proved (prove() passes a copy of the host's).
-  struct ProofFrame { int goal; int count; const FactId* arguments; };
-  std::vector<ProofFrame> proof_stack_;          // goals being proved, for cycle detection
+  struct ProofFrame {
+    int goal;
+    int count;
+    const FactId* arguments;
+  };
+  std::vector<ProofFrame> proof_stack_;  // goals being proved, for cycle detection
   int current_firing_ = -1;
   std::uint64_t rejected_parameter_writes_ = 0;
   bool capacity_exceeded_ = false;
@@ -292,21 +296,21 @@ class Engine {
   std::array<FactId, max_patterns_per_rule> binding_{};
   std::array<const double*, max_patterns_per_rule> bound_slots_{};
 
-  // Matching state (see engine_memory.cpp, engine_match.cpp): per rule whether its parameter-only conditions hold and how
-  // many reasons it has not to match (a pattern no live fact passes, a false gate); per template and
-  // fact which patterns' one-pattern conditions it passes (a bit per pattern reference), how many
-  // facts pass each, and the rules with no one-pattern conditions that can match now.
+  // Matching state (see engine_memory.cpp, engine_match.cpp): per rule whether its parameter-only conditions hold and
+  // how many reasons it has not to match (a pattern no live fact passes, a false gate); per template and fact which
+  // patterns' one-pattern conditions it passes (a bit per pattern reference), how many facts pass each, and the rules
+  // with no one-pattern conditions that can match now.
   std::vector<char> gate_;
   std::vector<int> inactive_;
-  std::vector<int> template_first_;                // first fact id of each template
-  std::vector<std::vector<std::uint64_t>> pass_;   // [template][local fact * words + word]
-  std::vector<std::vector<std::uint64_t>> frozen_; // [template][word]: bits of gated-off rules, not kept up to date
-  std::vector<std::vector<int>> pass_count_;       // [template][reference]
-  std::vector<std::vector<int>> open_refs_;        // [template]: references of active rules without conditions of their own
-  std::vector<std::vector<int>> open_position_;    // [template][reference]: index in open_refs_, or -1
+  std::vector<int> template_first_;                 // first fact id of each template
+  std::vector<std::vector<std::uint64_t>> pass_;    // [template][local fact * words + word]
+  std::vector<std::vector<std::uint64_t>> frozen_;  // [template][word]: bits of gated-off rules, not kept up to date
+  std::vector<std::vector<int>> pass_count_;        // [template][reference]
+  std::vector<std::vector<int>> open_refs_;  // [template]: references of active rules without conditions of their own
+  std::vector<std::vector<int>> open_position_;  // [template][reference]: index in open_refs_, or -1
   // The outcome of each own condition on each fact, kept until a slot it reads changes.
   std::vector<std::vector<std::uint64_t>> alpha_valid_, alpha_true_;  // [template][local fact * words + word]
-  std::vector<std::uint32_t> changed_slots_;       // per fact: slots written since it was last matched
+  std::vector<std::uint32_t> changed_slots_;  // per fact: slots written since it was last matched
   // Joins: [template][reference * facts_per_template + local fact] set when a join from that fact
   // found nothing and no instantiation with it has been added since; skipped while the fact's
   // changes touch no slot the rule reads there.
@@ -315,8 +319,8 @@ class Engine {
   std::uint64_t instantiations_ = 0;  // add_activation calls, added or not
   // Templates with many patterns: per fact, the list of pass bits it has set (so that nothing scans
   // every pattern), and per-update scratch.
-  std::vector<std::vector<int>> passing_;          // [template][local * bits + i]
-  std::vector<std::vector<int>> passing_size_;     // [template][local]
+  std::vector<std::vector<int>> passing_;       // [template][local * bits + i]
+  std::vector<std::vector<int>> passing_size_;  // [template][local]
   std::vector<std::uint32_t> seen_generation_, marked_;
   std::vector<char> seen_value_;
   std::uint32_t generation_ = 0;
@@ -351,13 +355,13 @@ class Engine {
     if (!is_changed_[fact]) agenda_.remove(rule, &fact, 1);
   }
   std::vector<std::uint64_t> direct_masks_;
-  FactId direct_firing_ = no_fact;    // the fact a direct group is firing on, while its actions run
-  bool direct_disturbed_ = false;     // a host function wrote another fact, asserted or retracted meanwhile
-  int direct_words_ = 0;              // the most words of a mask of any direct group
-  std::uint64_t direct_closed_ = 0;   // one-word groups: the positions whose gate is shut in this run
+  FactId direct_firing_ = no_fact;               // the fact a direct group is firing on, while its actions run
+  bool direct_disturbed_ = false;                // a host function wrote another fact, asserted or retracted meanwhile
+  int direct_words_ = 0;                         // the most words of a mask of any direct group
+  std::uint64_t direct_closed_ = 0;              // one-word groups: the positions whose gate is shut in this run
   std::vector<std::uint64_t> direct_closed_of_;  // per one-word direct group: the same, kept by update_gates()
-  std::vector<FactId> direct_facts_;  // the facts with activations of the running group
-  std::vector<FactId> direct_heap_;   // those with one, best first (direct_before())
+  std::vector<FactId> direct_facts_;             // the facts with activations of the running group
+  std::vector<FactId> direct_heap_;              // those with one, best first (direct_before())
 };
 
 }  // namespace kbc

@@ -76,14 +76,14 @@ struct FusedInstruction {
 
 // A compiled expression. Immutable once built.
 struct Expression {
-  std::vector<Instruction> code;          // what the engine, explain and certify read
-  std::vector<FusedInstruction> fused;    // what evaluate() runs; ends with `end`; empty: evaluate runs `code`
+  std::vector<Instruction> code;        // what the engine, explain and certify read
+  std::vector<FusedInstruction> fused;  // what evaluate() runs; ends with `end`; empty: evaluate runs `code`
   int max_stack = 0;
   std::string source;
   std::uint32_t patterns_used = 0;   // bit i: reads a slot of the fact bound to pattern i
   std::vector<int> parameters_used;  // sorted, unique
   bool calls_host = false;
-  int last_pattern() const;          // highest pattern read, -1 if none
+  int last_pattern() const;  // highest pattern read, -1 if none
   // The one pattern whose fact it reads, -1 if it reads none or several: a condition with one is an own
   // condition of that pattern (matching keeps it as a pass bit; compiled rule bases compute them so).
   int sole_pattern() const;
@@ -120,7 +120,7 @@ inline std::vector<HostCall> host_calls_of(const HostFunction* functions, std::s
 struct EvalContext {
   const double* const* facts = nullptr;  // slot array of the fact bound to each pattern
   const double* parameters = nullptr;
-  const HostCall* host = nullptr;        // indexed by host function index
+  const HostCall* host = nullptr;  // indexed by host function index
 };
 
 inline constexpr int max_expression_stack = 64;
@@ -134,8 +134,14 @@ double evaluate_reference(const Expression& expression, const EvalContext& conte
 class NameResolver {
  public:
   virtual ~NameResolver() = default;
-  struct SlotRef { int pattern; int slot; };
-  struct HostRef { int index; int arity; };
+  struct SlotRef {
+    int pattern;
+    int slot;
+  };
+  struct HostRef {
+    int index;
+    int arity;
+  };
   // `var.slot`; on failure returns nullopt and sets `error`.
   virtual std::optional<SlotRef> slot(std::string_view variable, std::string_view slot, std::string& error) const = 0;
   virtual std::optional<int> parameter(std::string_view name) const = 0;

@@ -95,13 +95,13 @@ enum class ActionKind { set_slot, set_parameter, assert_fact, retract, call, hal
 
 struct Action {
   ActionKind kind = ActionKind::halt;
-  int pattern = -1;         // set_slot, retract
-  int slot = -1;            // set_slot
-  int parameter = -1;       // set_parameter
-  int template_index = -1;  // assert_fact
-  Expression value;         // set_slot, set_parameter, call
+  int pattern = -1;                                     // set_slot, retract
+  int slot = -1;                                        // set_slot
+  int parameter = -1;                                   // set_parameter
+  int template_index = -1;                              // assert_fact
+  Expression value;                                     // set_slot, set_parameter, call
   std::vector<std::pair<int, Expression>> slot_values;  // assert_fact: slot index -> value
-  GoalCall goal;                                         // prove
+  GoalCall goal;                                        // prove
   SourceLocation where;
 };
 
@@ -121,7 +121,8 @@ struct Rule {
   // goal is to be proved, its first patterns bound to the goal's arguments, and succeeds when its
   // conditions hold and every goal it `requires` is proved; then its actions run.
   int concludes = -1;
-  std::vector<GoalCall> requires;
+  std::vector<GoalCall>
+  requires;
   SourceLocation where;
   bool is_goal_rule() const { return concludes >= 0; }
 };

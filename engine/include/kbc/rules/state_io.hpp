@@ -27,7 +27,8 @@ class StateWriter {
   void field(const std::vector<T, Allocator>& values) {
     size(values.size());
     if constexpr (std::is_trivially_copyable_v<T>) bytes(values.data(), values.size() * sizeof(T));
-    else for (const T& v : values) field(v);
+    else
+      for (const T& v : values) field(v);
   }
   template <class T, std::size_t N>
   void field(const std::array<T, N>& values) {
@@ -78,7 +79,8 @@ class StateReader {
     if (!ok()) return;
     values.resize(n);  // never shrinks the capacity: what the object reserved stays reserved
     if constexpr (std::is_trivially_copyable_v<T>) bytes(values.data(), n * sizeof(T));
-    else for (T& v : values) field(v);
+    else
+      for (T& v : values) field(v);
   }
   template <class T, std::size_t N>
   void field(std::array<T, N>& values) {
@@ -121,8 +123,9 @@ class StateReader {
   }
   // A count read must be this one (the size of something the description fixes).
   void expect(std::size_t read, std::size_t wanted, const char* what) {
-    if (ok() && read != wanted) fail(std::string(what) + " does not fit: " + std::to_string(read) + " read, " +
-                                     std::to_string(wanted) + " expected");
+    if (ok() && read != wanted)
+      fail(std::string(what) + " does not fit: " + std::to_string(read) + " read, " + std::to_string(wanted) +
+           " expected");
   }
   bool ok() const { return error_.empty(); }
   bool at_end() const { return at_ == end_; }

@@ -39,7 +39,12 @@ class Trace {
   void enable(int firing_capacity);
   void disable();
   bool enabled() const { return enabled_; }
-  void clear() { firings_.clear(); values_.clear(); proofs_.clear(); dropped_ = 0; }
+  void clear() {
+    firings_.clear();
+    values_.clear();
+    proofs_.clear();
+    dropped_ = 0;
+  }
 
   const std::vector<Firing>& firings() const { return firings_; }
   const std::vector<double>& values() const { return values_; }

@@ -13,7 +13,7 @@ namespace kbc::sim {
 struct Certificate {
   int certified = 0;  // premises and properties that hold
   int warnings = 0;
-  int failures = 0;   // properties that do not hold
+  int failures = 0;  // properties that do not hold
 };
 
 Certificate certify(const RuleBase& rules, std::ostream& out);

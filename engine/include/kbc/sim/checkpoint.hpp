@@ -52,7 +52,8 @@ CheckpointKey checkpoint_key(const Scenario& scenario, std::uint64_t scenario_ha
 
 // The file's contents for `snapshot`; nullopt with the reason in `error` when some part cannot be saved (a
 // predictor or plant without save()).
-std::optional<std::string> checkpoint_contents(const CheckpointKey& key, const RunSnapshot& snapshot, std::string& error);
+std::optional<std::string> checkpoint_contents(const CheckpointKey& key, const RunSnapshot& snapshot,
+                                               std::string& error);
 
 // A checkpoint file read and checked against `key`: its header and its payload's size and hash. nullopt
 // with diagnostics (PATH:LINE:COL, invalid; missing when it cannot be read) otherwise.
@@ -67,7 +68,8 @@ std::optional<Checkpoint> read_checkpoint(const std::string& path, const Checkpo
 
 // The same state kept in memory, not written (kbc sweep --from K): a Checkpoint of `snapshot` whose path is
 // `where` (for the errors of restore_checkpoint()); nullopt with the reason in `error` as checkpoint_contents().
-std::optional<Checkpoint> checkpoint_in_memory(const RunSnapshot& snapshot, const std::string& where, std::string& error);
+std::optional<Checkpoint> checkpoint_in_memory(const RunSnapshot& snapshot, const std::string& where,
+                                               std::string& error);
 
 // Reads the payload into a run's snapshot (RunOptions::resume); false with diagnostics when it does not fit.
 bool restore_checkpoint(const Checkpoint& checkpoint, RunSnapshot& snapshot, Diagnostics& diagnostics);

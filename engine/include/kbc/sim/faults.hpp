@@ -31,10 +31,10 @@ std::ostream& operator<<(std::ostream& out, FaultKind kind);
 
 struct FaultSpec {
   FaultKind kind = FaultKind::measurement_nan;  // parsed when the scenario is read: compared every sample
-  long from = 0, to = 0;  // samples k with from <= k < to
-  int axis = -1;          // -1: every axis
-  double value = 1e6;     // measurement_spike: the value the controller reads; sensor_bias: the offset
-  bool has_value = false; // `value` was given (sensor_stuck: hold it instead of the last reading)
+  long from = 0, to = 0;                        // samples k with from <= k < to
+  int axis = -1;                                // -1: every axis
+  double value = 1e6;                 // measurement_spike: the value the controller reads; sensor_bias: the offset
+  bool has_value = false;             // `value` was given (sensor_stuck: hold it instead of the last reading)
   double low = -1e300, high = 1e300;  // sensor_saturate
   bool active(long k, int a) const { return k >= from && k < to && (axis < 0 || axis == a); }
   // What the controller reads on axis `a` at sample k, given the reading before this fault and, for
@@ -57,7 +57,9 @@ class FaultyPredictor final : public Predictor {
   double predict(PredictorState& s, int axis, double reference) const noexcept override;
   double servo_alone(const PredictorState& s, int axis) const noexcept override { return inner_->servo_alone(s, axis); }
   double sensitivity(PredictorState& s, int axis) const noexcept override { return inner_->sensitivity(s, axis); }
-  double sensitivity_beyond(PredictorState& s, int axis) const noexcept override { return inner_->sensitivity_beyond(s, axis); }
+  double sensitivity_beyond(PredictorState& s, int axis) const noexcept override {
+    return inner_->sensitivity_beyond(s, axis);
+  }
 
  private:
   std::shared_ptr<const Predictor> inner_;

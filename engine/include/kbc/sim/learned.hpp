@@ -7,14 +7,14 @@
 #include <string>
 #include <vector>
 
-#include "kbc/sim/atomic_write.hpp"
 #include "kbc/control/controller.hpp"
+#include "kbc/sim/atomic_write.hpp"
 
 namespace kbc::sim {
 
 struct LearnedKnowledge {
-  std::vector<std::vector<double>> facts;            // per axis, the template's slots in order
-  std::vector<std::pair<int, double>> parameters;    // parameter index, value
+  std::vector<std::vector<double>> facts;          // per axis, the template's slots in order
+  std::vector<std::pair<int, double>> parameters;  // parameter index, value
 };
 
 // Writes what the controller's rules learned (whole or not at all: write_file_atomically); `initial` are the

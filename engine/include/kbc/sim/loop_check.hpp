@@ -13,7 +13,7 @@ namespace kbc::sim {
 
 struct LoopCheck {
   int axis = 0;
-  int delay = 0;            // samples until a reference step first moves the output (0: never, within the probe)
+  int delay = 0;  // samples until a reference step first moves the output (0: never, within the probe)
   bool inverse_stable = true;
   double inverse_growth = 0;  // max |c| over the last quarter of the probe / max |c| over its first quarter
 };

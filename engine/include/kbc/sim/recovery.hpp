@@ -12,8 +12,8 @@
 
 namespace kbc::sim {
 
-inline constexpr long recovery_window = 20;       // W, samples
-inline constexpr double recovery_floor = 1e-3;    // of max(1, max |Xd|): a level of 0 still leaves room
+inline constexpr long recovery_window = 20;     // W, samples
+inline constexpr double recovery_floor = 1e-3;  // of max(1, max |Xd|): a level of 0 still leaves room
 
 struct TrackingRecovery {
   double level = 0;        // RMS of X − Xd over the W samples before the fault (0: none)

@@ -23,8 +23,8 @@ struct AxisSeries {
   Series<char> passed_through;
   Series<int> supervision;     // the supervision rules' state per sample (0: engaged)
   Series<double> servo_alone;  // the predictor's estimate of X(k) under the servo alone
-  Series<char> trusted;     // the predictor's ready() after the step
-  Series<Fault> faults;  // per sample, when any fault occurred (else empty)
+  Series<char> trusted;        // the predictor's ready() after the step
+  Series<Fault> faults;        // per sample, when any fault occurred (else empty)
   double ms_baseline = 0, ms_kbc = 0;
   long warmup_samples = 0;         // samples before the predictor was first trusted on this axis
   double ms_kbc_after_warmup = 0;  // MS over the samples whose output the searched references decided
@@ -33,11 +33,11 @@ struct AxisSeries {
   // |e_p| − ε ≤ |e_t| ≤ |e_p| + ε. It follows from |X̂ᶠ − Xd| ≤ ε, so it must hold on every search that
   // ended within ε; searches that stopped otherwise (timeout, bound) may break it.
   struct ErrorBound {
-    long samples = 0;           // searched samples checked
-    long converged = 0;         // of which |X̂ᶠ − Xd| ≤ ε
-    double held_fraction = 0;   // of all checked samples
+    long samples = 0;          // searched samples checked
+    long converged = 0;        // of which |X̂ᶠ − Xd| ≤ ε
+    double held_fraction = 0;  // of all checked samples
     double held_fraction_converged = 0;
-    double worst_violation = 0; // largest amount by which a sample broke the bound (0: none)
+    double worst_violation = 0;  // largest amount by which a sample broke the bound (0: none)
     double rms_prediction_error = 0, rms_tracking_error = 0;
   } error_bound;
 };
@@ -48,11 +48,11 @@ struct AxisSeries {
 struct FaultOutcome {
   FaultSpec spec;
   int axis = 0;
-  long recovered_at = -1;        // first sample of recovery_window with |X − Xd| in the band (-1: never)
-  long samples_to_recover = -1;  // recovered_at − the fault's end (-1: never)
-  double recovery_threshold = 0; // the band: max(2 × RMS |X − Xd| before the fault, the floor)
-  long search_resumed_at = -1;   // first sample searched again at or after the fault's end (-1: never)
-  long samples_to_resume = -1;   // from the fault's end
+  long recovered_at = -1;         // first sample of recovery_window with |X − Xd| in the band (-1: never)
+  long samples_to_recover = -1;   // recovered_at − the fault's end (-1: never)
+  double recovery_threshold = 0;  // the band: max(2 × RMS |X − Xd| before the fault, the floor)
+  long search_resumed_at = -1;    // first sample searched again at or after the fault's end (-1: never)
+  long samples_to_resume = -1;    // from the fault's end
   double ms_kbc = 0, ms_baseline = 0;
 };
 
@@ -67,10 +67,10 @@ struct RunReport {
   int firings_max = 0;
   std::map<std::string, std::uint64_t> rules_fired;
   std::map<std::string, std::uint64_t> counters;  // from rules' `counter:` (timeouts, bound_hits, ...)
-  long passthrough_samples = 0;  // axis-samples passed through (predictor not trusted, or a fault)
+  long passthrough_samples = 0;                   // axis-samples passed through (predictor not trusted, or a fault)
   long firing_cap_samples = 0;
   long fault_samples = 0;
-  long operator_requests = 0;    // the rules asked the operator for a new bound
+  long operator_requests = 0;                // the rules asked the operator for a new bound
   std::map<std::string, long> fault_counts;  // axis-samples per kind of fault (controller-detected)
   std::vector<FaultOutcome> fault_outcomes;
   // The controlled run's plant gave an output that is not finite (or beyond max_signal_magnitude) at `sample`
@@ -79,15 +79,15 @@ struct RunReport {
     long sample = -1;
     std::vector<int> axes;
   } plant_fault;
-  double predictions_mean = 0;   // predictor evaluations per sample
-  Series<int> firings;           // per sample
+  double predictions_mean = 0;  // predictor evaluations per sample
+  Series<int> firings;          // per sample
 };
 
 struct RunSnapshot;  // checkpoint.hpp
 
 struct RunOptions {
   // Called around the controller's step of every sample (e.g. to trace one sample and explain it).
-  std::function<void(long k, Controller& controller)> before_step, after_step;
+  std::function<void(long k, Controller&controller)> before_step, after_step;
   // Called just before the controller's step of every sample, after before_step, with what it is given (the
   // measurement after the injected faults): e.g. to step a clone of the controller on the same input.
   std::function<void(const SampleInput& input, Controller& controller)> about_to_step;

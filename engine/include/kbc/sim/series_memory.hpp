@@ -20,7 +20,7 @@ inline constexpr std::size_t huge_threshold = std::size_t{1} << 20;
 // Whether allocate(bytes) maps the memory for huge pages (false under AddressSanitizer, which then
 // sees every series as ordinary heap memory, and off Linux).
 bool maps(std::size_t bytes) noexcept;
-void* allocate(std::size_t bytes);  // throws std::bad_alloc
+void* allocate(std::size_t bytes);                     // throws std::bad_alloc
 void deallocate(void* p, std::size_t bytes) noexcept;  // bytes: as given to allocate()
 }  // namespace series_memory
 
@@ -33,9 +33,13 @@ struct SeriesAllocator {
   T* allocate(std::size_t n) { return static_cast<T*>(series_memory::allocate(n * sizeof(T))); }
   void deallocate(T* p, std::size_t n) noexcept { series_memory::deallocate(p, n * sizeof(T)); }
   template <class U>
-  bool operator==(const SeriesAllocator<U>&) const noexcept { return true; }
+  bool operator==(const SeriesAllocator<U>&) const noexcept {
+    return true;
+  }
   template <class U>
-  bool operator!=(const SeriesAllocator<U>&) const noexcept { return false; }
+  bool operator!=(const SeriesAllocator<U>&) const noexcept {
+    return false;
+  }
 };
 
 // One value per sample of a run.

@@ -51,8 +51,8 @@ struct SweepPoint {
   std::size_t index = 0;
   std::vector<std::string> values;  // one per grid axis
   bool ok = false;
-  std::string diagnostics;          // load or controller problems (and warnings), FILE:LINE:COL lines
-  int failure_code = 0;             // 64 a value from the command line, 65 invalid, 66 missing, when !ok
+  std::string diagnostics;  // load or controller problems (and warnings), FILE:LINE:COL lines
+  int failure_code = 0;     // 64 a value from the command line, 65 invalid, 66 missing, when !ok
   std::vector<SweepAxisResult> axes;
   double ms_baseline = 0, ms_kbc = 0;  // summed over the axes
   double ms_kbc_after_warmup = 0;      // summed over the axes
@@ -86,7 +86,7 @@ struct SweepTable {
   std::string file;
   long from = -1;  // the sample each point continued from (SweepStart), -1: from sample 0, each on its own
   std::vector<GridAxis> grid;
-  std::vector<SweepPoint> points;  // in grid order: the first axis varies slowest
+  std::vector<SweepPoint> points;                 // in grid order: the first axis varies slowest
   std::optional<std::size_t> best_by_ms;          // smallest MS, then fewer iterations, then grid order
   std::optional<std::size_t> best_by_iterations;  // fewest mean iterations, then smaller MS, then grid order
 };

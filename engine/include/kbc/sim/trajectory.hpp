@@ -55,7 +55,8 @@ class TableTrajectory final : public Trajectory {
 // thousandth of sample_time); then one row per sample from k = 0, finite numbers only (axis values within
 // +-max_signal_magnitude). Every problem is
 // reported at FILE:LINE:COL (the first 20 in the rows); nullptr then.
-std::shared_ptr<const TableTrajectory> read_csv_trajectory(const std::string& path, const std::vector<std::string>& axis_names,
+std::shared_ptr<const TableTrajectory> read_csv_trajectory(const std::string& path,
+                                                           const std::vector<std::string>& axis_names,
                                                            double sample_time, Diagnostics& diagnostics);
 
 }  // namespace kbc::sim

@@ -28,11 +28,11 @@ class MujocoArm final : public Subsystem {
 
   const ComputedTorqueServo& servo() const { return servo_; }
   double sample_time() const { return sample_time_; }
-  double timestep() const;                          // the MJCF's <option timestep>
+  double timestep() const;  // the MJCF's <option timestep>
   int timesteps_per_sample() const { return timesteps_per_sample_; }
 
   int axes() const override { return 2; }
-  std::string axis_name(int axis) const override;  // the MJCF joint names
+  std::string axis_name(int axis) const override;               // the MJCF joint names
   std::unique_ptr<SubsystemState> make_state() const override;  // at rest at initial_q, time 0
   void output(const SubsystemState& state, double* outputs) const override;
   void step(SubsystemState& state, const double* references) const override;

@@ -1,8 +1,8 @@
 // The oracle predictor: predicts by stepping a copy of the true subsystem state d samples with the
-// candidate reference held (the other axes at the references they are expected to take). It is the one part of kbc allowed inside the subsystem, and it exists
-// to measure the limit of the search under the same bounds. With output noise it also knows the
-// future disturbance (the copy includes the noise generator).
-// Use: after Controller::create, the code that steps the true subsystem state calls
+// candidate reference held (the other axes at the references they are expected to take). It is the one part of kbc
+// allowed inside the subsystem, and it exists to measure the limit of the search under the same bounds. With output
+// noise it also knows the future disturbance (the copy includes the noise generator). Use: after Controller::create,
+// the code that steps the true subsystem state calls
 //   controller.predictor_state().plant_observer()->track(&true_state);
 // (the scenario runner does, for any predictor that offers an observer); the state must outlive the
 // controller's use of it.

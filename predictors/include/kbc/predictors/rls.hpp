@@ -19,8 +19,8 @@ using RlsVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, max_rls_parameters
 using RlsMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, max_rls_parameters, max_rls_parameters>;
 
 struct RlsOptions {
-  double forgetting = 1.0;           // λ in (0, 1]
-  double initial_covariance = 1e4;   // P(0) = p0 I
+  double forgetting = 1.0;          // λ in (0, 1]
+  double initial_covariance = 1e4;  // P(0) = p0 I
   // Bound on trace(P); 0: the initial trace, p0 n. More than that is uncertainty the estimator never
   // had: under a forgetting factor below 1 and poor excitation (a constant reference), P would grow
   // without bound and the next excitation would throw θ about (estimator windup).

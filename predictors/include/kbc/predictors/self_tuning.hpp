@@ -31,7 +31,8 @@
 // (problems() lists them without throwing): 1 ≤ horizon ≤ 8, 1 ≤ output_order, input_order ≤ 6,
 // 1 ≤ delay ≤ min(4, horizon), at most max_rls_parameters model parameters (na + nb, plus nb per other
 // axis with `coupling`, plus 1 with `offset`), the RLS options (Rls::problems), warmup ≥ 0,
-// trust_ratio > 0, trust_window in (0, 1), 0 ≤ trust_samples ≤ max_trust_samples, trust_variance > 0, outlier_gate ≥ 0, outlier_limit ≥ 0. One predictor may serve several controllers: what it learns lives in each SelfTuningState.
+// trust_ratio > 0, trust_window in (0, 1), 0 ≤ trust_samples ≤ max_trust_samples, trust_variance > 0, outlier_gate ≥ 0,
+// outlier_limit ≥ 0. One predictor may serve several controllers: what it learns lives in each SelfTuningState.
 #pragma once
 
 #include <array>
@@ -59,10 +60,10 @@ inline constexpr int max_trust_samples = 16;
 enum class ModelForm { positional, incremental };
 
 struct SelfTuningOptions {
-  int output_order = 2;   // na
-  int input_order = 2;    // nb
-  int delay = 1;          // d0 ≥ 1
-  int horizon = 1;        // d ≥ delay
+  int output_order = 2;  // na
+  int input_order = 2;   // nb
+  int delay = 1;         // d0 ≥ 1
+  int horizon = 1;       // d ≥ delay
   RlsOptions rls;
   IterationRule iteration = IterationRule::affine;
   ModelForm model = ModelForm::positional;
@@ -70,8 +71,8 @@ struct SelfTuningOptions {
   int warmup = 0;
   TrustRule trust = TrustRule::window;
   double trust_ratio = 1.0;
-  double trust_window = 0.95;  // exponential forgetting of the trust statistics
-  int trust_samples = 0;       // the window rule's samples; 0: 2 x the model's parameters (at most max_trust_samples)
+  double trust_window = 0.95;    // exponential forgetting of the trust statistics
+  int trust_samples = 0;         // the window rule's samples; 0: 2 x the model's parameters (at most max_trust_samples)
   double trust_variance = 0.01;  // the window rule's bound on φᵀPφ for trust to begin
   // Multi-axis: each axis's model also takes the other axes' references (input_order terms each), so
   // a coupled subsystem (an arm under an inaccurate computed torque) is predicted better.
@@ -108,8 +109,8 @@ class SelfTuningState final : public PredictorState {
     int outliers_in_a_row = 0;
     long outliers = 0;
     double last_reading = std::numeric_limits<double>::quiet_NaN();  // the last finite measurement
-    long stale = 0;          // samples in a row of a stuck reading (0: none)
-    long stale_windows = 0;  // how many stuck-reading windows were found
+    long stale = 0;                                                  // samples in a row of a stuck reading (0: none)
+    long stale_windows = 0;                                          // how many stuck-reading windows were found
     bool on_probation = false;  // after a stuck window: trusted again once `proving` reaches the parameters
     long proving = 0;           // model updates since the probation began
     // The identified model's response to the augments alone, s(k), s(k−1), ... (newest first), and the
@@ -161,7 +162,7 @@ class SelfTuningPredictor final : public Predictor {
   int parameters() const;
   int trust_samples() const;
   void judge(SelfTuningState::Axis& axis, double desired_step) const;  // the window rule's decision, in begin_sample
-  int history_needed() const;  // samples of history a regressor reads
+  int history_needed() const;                                          // samples of history a regressor reads
   bool incremental() const { return options_.model == ModelForm::incremental; }  // predicts increments
   RlsVector regressor(const SelfTuningState& state, int axis) const;
   double iterate_model(const SelfTuningState& state, int axis, double reference) const;
