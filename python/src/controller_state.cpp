@@ -151,6 +151,7 @@ py::bytes save_controller_state(const ControllerHandle& h) {
 }
 
 void load_controller_state(ControllerHandle& h, const std::string& bytes) {
+  if (h.controller->stepping()) refuse("called during a step (from a host function): load between two steps");
   const std::string payload = payload_of(h, bytes);
   auto fresh = h.controller->clone(h.host_functions());  // the same configuration; its state is replaced
   if (!fresh) refuse("the predictor '" + h.predictor->name() + "' cannot load a state");

@@ -126,6 +126,28 @@ def test_the_clone_calls_the_host_functions_itself(rules):
           f"{loop.controller.host_calls - before}")
 
 
+@pytest.mark.parametrize("swap", ["load_state", "reload"])
+def test_a_host_function_cannot_swap_the_engine_of_the_step_that_calls_it(rules, swap):
+    """load_state or reload from inside a host function (a step running) is refused: a host-function fault."""
+    holder = {}
+
+    def ask_operator(axis, side, bound):
+        controller = holder["loop"].controller
+        if swap == "load_state":
+            controller.load_state(holder["state"])
+        else:
+            controller.reload(rules)
+        return bound
+
+    loop = make_loop(rules, "sine", "self_tuning", parameters=ASKING, functions={"ask_operator": ask_operator})
+    holder["loop"], holder["state"] = loop, loop.controller.save_state()
+    loop.run_to(STEPS)  # crashed the interpreter when the running engine was replaced under the step
+    assert loop.controller.host_errors > 0
+    assert "between two steps" in loop.controller.host_error
+    loop.controller.load_state(holder["state"])  # between two steps: accepted
+    loop.controller.reload(rules)
+
+
 def test_a_clone_outlives_its_original_and_keeps_its_own_host_errors(rules):
     def failing(axis, side, bound):
         raise RuntimeError("the operator went home")

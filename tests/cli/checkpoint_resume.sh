@@ -60,6 +60,23 @@ expect 65 "other --set" run "$noise" --set controller.parameters.K=0.5 --resume 
 says "noise.ckpt:3:10: error: the checkpoint is of another scenario, or other --set or --steps"
 expect 65 "other --steps" run "$noise" --steps 1800 --resume "$work/noise.ckpt"
 says "error: the checkpoint is of another scenario"
+# Parameters declared otherwise (defaults and ranges are not in the rule base's fingerprint): a checkpoint written
+# before the rule file's K was declared otherwise is refused after it.
+mkdir -p "$work/declared"
+cp "$source/rules/paper.yaml" "$work/declared/paper.yaml"
+sed 's|rules: ../rules/paper.yaml|rules: paper.yaml|' "$noise" >"$work/declared/noise.yaml"
+expect 0 "a checkpoint before the edit" run "$work/declared/noise.yaml" --steps 300 \
+  --checkpoint "$work/declared/noise.ckpt" --checkpoint-every 150
+sed -i 's/K: {default: 0.6, range: "(0, 1)"/K: {default: 0.3, range: "(0, 0.9)"/' "$work/declared/paper.yaml"
+cmp -s "$source/rules/paper.yaml" "$work/declared/paper.yaml" && fail "the sed edit of K's declaration did nothing"
+expect 65 "parameters declared otherwise" run "$work/declared/noise.yaml" --steps 300 \
+  --resume "$work/declared/noise.ckpt"
+says "parameters are declared otherwise"
+# Not a regular file: a directory, a device that never ends (/dev/zero); an empty name is a usage error.
+expect 66 "a directory" run "$noise" --resume "$work"
+says "not a regular file"
+expect 66 "an endless device" run "$noise" --resume /dev/zero
+expect 64 "an empty file name" run "$noise" --resume ""
 expect 66 "a missing checkpoint" run "$noise" --resume "$work/none.ckpt"
 says "none.ckpt: error: cannot read the checkpoint"
 # Truncated and corrupt copies of a good one: 65.

@@ -41,6 +41,12 @@ CLI::Validator steps_value() {
       range, "STEPS");
 }
 
+CLI::Validator file_name() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string { return text.empty() ? "must name a file, got ''" : std::string(); }, "",
+      "FILE");
+}
+
 CLI::Validator pace_value() {
   const std::string range = "0 to " + std::to_string(max_pace_seconds) + " s";
   return CLI::Validator(
@@ -71,7 +77,8 @@ std::optional<std::vector<Override>> parse_overrides(const std::vector<std::stri
 std::optional<std::vector<Override>> scenario_overrides(const std::vector<std::string>& sets, long steps,
                                                         const char* command) {
   auto overrides = parse_overrides(sets, command);
-  if (overrides && steps > 0) overrides->push_back({"steps", std::to_string(steps), "--steps " + std::to_string(steps)});
+  if (overrides && steps > 0)
+    overrides->push_back({"steps", std::to_string(steps), "--steps " + std::to_string(steps)});
   return overrides;
 }
 

@@ -35,8 +35,9 @@ std::optional<std::vector<std::pair<int, double>>> parse_what_if(const ExplainAr
     if (eq == std::string::npos || !index) {
       std::cerr << "kbc explain: --what-if " << text << ": ";
       if (eq == std::string::npos) std::cerr << "expected NAME=VALUE\n";
-      else std::cerr << "the rule base has no parameter '" << name << "'"
-                     << yaml::did_you_mean(name, yaml::names_of(scenario.rules->parameters)) << "\n";
+      else
+        std::cerr << "the rule base has no parameter '" << name << "'"
+                  << yaml::did_you_mean(name, yaml::names_of(scenario.rules->parameters)) << "\n";
       return std::nullopt;
     }
     char* end = nullptr;
@@ -100,8 +101,8 @@ int explain(ExplainArgs args) {
   std::optional<Checkpoint> resume;
   if (!args.resume.empty()) {
     const auto hash = scenario_hash(args.scenario, args.sets, args.run_steps);
-    if (!(resume = read_checkpoint(args.resume, checkpoint_key(*scenario, hash.value_or(0)), scenario->steps,
-                                   diagnostics)))
+    if (!(resume =
+              read_checkpoint(args.resume, checkpoint_key(*scenario, hash.value_or(0)), scenario->steps, diagnostics)))
       return exit_for(diagnostics);
     if (resume->sample > args.steps.front()) {
       std::cerr << "kbc explain: --resume " << args.resume << ": the checkpoint goes on from sample " << resume->sample
@@ -119,7 +120,9 @@ int explain(ExplainArgs args) {
   bool uncopyable = false;
   std::vector<double> what_if_references(static_cast<std::size_t>(scenario->subsystem->axes()));
   options.stop_after = args.steps.back();
-  options.before_step = [&](long k, Controller& c) { if (asked(k)) c.engine().set_tracing(true); };
+  options.before_step = [&](long k, Controller& c) {
+    if (asked(k)) c.engine().set_tracing(true);
+  };
   if (!changes->empty())
     options.about_to_step = [&](const SampleInput& input, Controller& c) {
       if (!asked(input.k)) return;
@@ -161,21 +164,23 @@ int explain(ExplainArgs args) {
 
 void add_explain_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<ExplainArgs>();
-  auto* cmd = app.add_subcommand("explain", "Explain one sample: the firings, proofs and values, or why a rule did not fire");
-  cmd->footer("Examples:\n  kbc explain scenarios/paper_linear_sine.yaml --step 150\n"
-              "  kbc explain scenarios/paper_linear_sine.yaml --step 150 --why-not timeout\n"
-              "  kbc explain scenarios/paper_linear_sine.yaml --step 150 --set controller.parameters.learn_start=1\n"
-              "  kbc explain scenarios/paper_linear_sine.yaml --step 150,300 --what-if eps=0.001\n"
-              "  kbc explain scenarios/paper_linear_noise.yaml --resume out/noise.ckpt --step 1600\n"
-              "Several --step (or a list) are explained in order, from one run. --what-if NAME=VALUE (repeatable, all\n"
-              "together) adds to each sample what a copy of the controller, cloned just before it with those\n"
-              "parameters, would have done on the same input; the run and its explanations are those without it.\n"
-              "--resume FILE starts from a checkpoint of kbc run (the same scenario, --set and --steps) at or before\n"
-              "the first --step instead of replaying from sample 0.\n"
-              "Exit codes: 0 ok, 64 usage (also a --step, --axis, --why-not or --what-if the scenario does not have,\n"
-              "a checkpoint after the first --step, a predictor that cannot be copied for --what-if), 65 an invalid\n"
-              "scenario, rule, trajectory or checkpoint file (also a checkpoint of another scenario, --set, --steps\n"
-              "or rule base), 66 a file is missing, 70 internal error");
+  auto* cmd =
+      app.add_subcommand("explain", "Explain one sample: the firings, proofs and values, or why a rule did not fire");
+  cmd->footer(
+      "Examples:\n  kbc explain scenarios/paper_linear_sine.yaml --step 150\n"
+      "  kbc explain scenarios/paper_linear_sine.yaml --step 150 --why-not timeout\n"
+      "  kbc explain scenarios/paper_linear_sine.yaml --step 150 --set controller.parameters.learn_start=1\n"
+      "  kbc explain scenarios/paper_linear_sine.yaml --step 150,300 --what-if eps=0.001\n"
+      "  kbc explain scenarios/paper_linear_noise.yaml --resume out/noise.ckpt --step 1600\n"
+      "Several --step (or a list) are explained in order, from one run. --what-if NAME=VALUE (repeatable, all\n"
+      "together) adds to each sample what a copy of the controller, cloned just before it with those\n"
+      "parameters, would have done on the same input; the run and its explanations are those without it.\n"
+      "--resume FILE starts from a checkpoint of kbc run (the same scenario, --set and --steps) at or before\n"
+      "the first --step instead of replaying from sample 0.\n"
+      "Exit codes: 0 ok, 64 usage (also a --step, --axis, --why-not or --what-if the scenario does not have,\n"
+      "a checkpoint after the first --step, a predictor that cannot be copied for --what-if), 65 an invalid\n"
+      "scenario, rule, trajectory or checkpoint file (also a checkpoint of another scenario, --set, --steps\n"
+      "or rule base), 66 a file is missing, 70 internal error");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
   cmd->add_option("--step", args->steps, "The sample k to explain (repeatable, or a list: 100,200)")
       ->required()
@@ -186,9 +191,11 @@ void add_explain_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--what-if", args->what_if,
                   "Also explain each sample on a copy of the controller with parameter NAME=VALUE (repeatable)")
       ->allow_extra_args(false);
-  cmd->add_option("--resume", args->resume, "Start from a checkpoint of kbc run --checkpoint instead of sample 0");
+  cmd->add_option("--resume", args->resume, "Start from a checkpoint of kbc run --checkpoint instead of sample 0")
+      ->check(file_name());
   cmd->add_option("--set", args->sets, "Override a scenario key: KEY.PATH=VALUE (repeatable)");
-  cmd->add_option("--steps", args->run_steps, "Number of samples (overrides the scenario's steps; as the checkpoint's run)")
+  cmd->add_option("--steps", args->run_steps,
+                  "Number of samples (overrides the scenario's steps; as the checkpoint's run)")
       ->check(steps_value());
   cmd->callback([args, &exit_code] { exit_code = explain(*args); });
 }

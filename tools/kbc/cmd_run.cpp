@@ -6,18 +6,18 @@
 #include <memory>
 #include <sstream>
 
+#include "commands.hpp"
 #include "kbc/sim/atomic_write.hpp"
 #include "kbc/sim/checkpoint.hpp"
-#include "commands.hpp"
 #include "kbc/sim/learned.hpp"
 #include "watch.hpp"
 
 #include <chrono>
 #include <thread>
-#include "plots.hpp"
 #include "kbc/sim/report.hpp"
 #include "kbc/sim/run_checks.hpp"
 #include "kbc/sim/runner.hpp"
+#include "plots.hpp"
 
 namespace kbc::cli {
 
@@ -40,7 +40,8 @@ std::optional<PlotWindow> parse_window(const std::string& text) {
   if (colon == std::string::npos) return std::nullopt;
   PlotWindow w;
   for (auto [part, target] : {std::pair{text.substr(0, colon), &w.first}, std::pair{text.substr(colon + 1), &w.last}}) {
-    if (part.empty() || part.size() > 12 || part.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+    if (part.empty() || part.size() > 12 || part.find_first_not_of("0123456789") != std::string::npos)
+      return std::nullopt;
     *target = std::stol(part);
   }
   if (w.first >= w.last) return std::nullopt;
@@ -65,7 +66,9 @@ int run(const RunArgs& args) {
     learned = load_learned(args.load_learned, *scenario->rules, scenario->parameters, scenario->subsystem->axes(),
                            diagnostics);
     if (!learned) return exit_for(diagnostics);
-    options.before_step = [&](long k, Controller& c) { if (k == 0) apply_learned(*learned, c); };
+    options.before_step = [&](long k, Controller& c) {
+      if (k == 0) apply_learned(*learned, c);
+    };
   }
   std::optional<RuleWatcher> watcher;
   if (args.watch) watcher.emplace(scenario->rules->source_file);
@@ -88,6 +91,9 @@ int run(const RunArgs& args) {
   }
   WriteStatus checkpointed;
   std::string unsaved;  // why a checkpoint could not be made
+  if (!args.checkpoint.empty() && args.checkpoint_every > scenario->steps)
+    spdlog::warn("--checkpoint-every {} is more than the run's {} samples: no checkpoint will be written",
+                 args.checkpoint_every, scenario->steps);
   if (!args.checkpoint.empty())
     options.checkpoint = [&](const RunSnapshot& snapshot) {
       if (snapshot.cursor.next % args.checkpoint_every != 0) return true;
@@ -110,8 +116,8 @@ int run(const RunArgs& args) {
     return checkpointed.code;
   }
   if (watcher)
-    std::cerr << "kbc run --watch: " << report->steps << " samples run, " << watcher->accepted() << " reloads accepted, "
-              << watcher->rejected() << " rejected\n";
+    std::cerr << "kbc run --watch: " << report->steps << " samples run, " << watcher->accepted()
+              << " reloads accepted, " << watcher->rejected() << " rejected\n";
   if (!saved) {
     std::cerr << saved.message << "\n";
     return saved.code;
@@ -157,60 +163,69 @@ int run(const RunArgs& args) {
 void add_run_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<RunArgs>();
   auto* cmd = app.add_subcommand("run", "Run a scenario: baseline vs knowledge-based controller");
-  cmd->footer("Examples:\n  kbc run scenarios/paper_linear_sine.yaml\n"
-              "  kbc run scenarios/paper_linear_sine_learned.yaml --save-learned out/sine.learned.yaml\n"
-              "  kbc run scenarios/paper_linear_sine_learned.yaml --load-learned out/sine.learned.yaml\n"
-              "  kbc run scenarios/paper_linear_noise.yaml --out out/noise --format json\n"
-              "  kbc run scenarios/paper_linear_sine.yaml --steps 20000 --out out/long --window 19000:19999\n"
-              "  kbc run scenarios/paper_linear_ramp.yaml --set controller.parameters.eps=0.001 --steps 2000\n"
-              "  kbc run scenarios/paper_linear_sine.yaml --strict\n"
-              "  kbc run scenarios/paper_linear_noise.yaml --checkpoint out/noise.ckpt --checkpoint-every 500\n"
-              "  kbc run scenarios/paper_linear_noise.yaml --resume out/noise.ckpt --out out/noise\n"
-              "Each abnormal kind of the run (a detected fault, the firing cap or time budget hit, Xd passed through\n"
-              "after the predictor's warm-up with no fault or on every sample, a fault the tracking error never\n"
-              "recovered from) prints a `kbc: warning:` line on stderr; --strict then exits 1. The pass-through in\n"
-              "the warm-up and the rules' counters (timeouts, bound hits) are normal and only in the summary.\n"
-              "Exit codes: 0 ok; 1 --strict and the run warned, or the plant's output was not finite during the\n"
-              "controlled run (a fault: the run stopped there, the summary says where); 64 usage (also a run whose\n"
-              "predictor or plant cannot be checkpointed); 65 invalid scenario, trajectory, rules, learned file or\n"
-              "checkpoint (also a plant whose servo alone overflows, a checkpoint of another rule base or scenario);\n"
-              "66 a file is missing; 70 internal error; 73 an output (--out, --save-learned, --checkpoint) cannot be\n"
-              "created; 74 an I/O error writing it. Each output is written whole or not at all.\n"
-              "A resumed run (--resume) gives the same trace.csv and summary.json, bit for bit, as the run that was\n"
-              "never stopped; give it the same scenario, --set and --steps (a checkpoint of others is refused).");
+  cmd->footer(
+      "Examples:\n  kbc run scenarios/paper_linear_sine.yaml\n"
+      "  kbc run scenarios/paper_linear_sine_learned.yaml --save-learned out/sine.learned.yaml\n"
+      "  kbc run scenarios/paper_linear_sine_learned.yaml --load-learned out/sine.learned.yaml\n"
+      "  kbc run scenarios/paper_linear_noise.yaml --out out/noise --format json\n"
+      "  kbc run scenarios/paper_linear_sine.yaml --steps 20000 --out out/long --window 19000:19999\n"
+      "  kbc run scenarios/paper_linear_ramp.yaml --set controller.parameters.eps=0.001 --steps 2000\n"
+      "  kbc run scenarios/paper_linear_sine.yaml --strict\n"
+      "  kbc run scenarios/paper_linear_noise.yaml --checkpoint out/noise.ckpt --checkpoint-every 700\n"
+      "  kbc run scenarios/paper_linear_noise.yaml --resume out/noise.ckpt --out out/noise\n"
+      "Each abnormal kind of the run (a detected fault, the firing cap or time budget hit, Xd passed through\n"
+      "after the predictor's warm-up with no fault or on every sample, a fault the tracking error never\n"
+      "recovered from) prints a `kbc: warning:` line on stderr; --strict then exits 1. The pass-through in\n"
+      "the warm-up and the rules' counters (timeouts, bound hits) are normal and only in the summary.\n"
+      "Exit codes: 0 ok; 1 --strict and the run warned, or the plant's output was not finite during the\n"
+      "controlled run (a fault: the run stopped there, the summary says where); 64 usage (also a run whose\n"
+      "predictor or plant cannot be checkpointed); 65 invalid scenario, trajectory, rules, learned file or\n"
+      "checkpoint (also a plant whose servo alone overflows, a checkpoint of another rule base or scenario);\n"
+      "66 a file is missing; 70 internal error; 73 an output (--out, --save-learned, --checkpoint) cannot be\n"
+      "created; 74 an I/O error writing it. Each output is written whole or not at all.\n"
+      "A resumed run (--resume) gives the same trace.csv and summary.json, bit for bit, as the run that was\n"
+      "never stopped; give it the same scenario, --set and --steps (a checkpoint of others is refused).");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
-  cmd->add_option("--out", args->out_dir,
-                  "Write summary.json, trace.csv and the plots (plot.csv, plot.gp, <axis>.svg/.png) into this directory");
+  cmd->add_option(
+      "--out", args->out_dir,
+      "Write summary.json, trace.csv and the plots (plot.csv, plot.gp, <axis>.svg/.png) into this directory");
   cmd->add_option("--window", args->window, "Plot only the samples K0 to K1 (with --out; the trace keeps them all)")
       ->check(CLI::Validator(
           [](std::string& text) {
             return parse_window(text) ? std::string() : "must be K0:K1, whole numbers with K0 < K1, got '" + text + "'";
           },
           "K0:K1", "WINDOW"));
-  cmd->add_option("--set", args->sets,
-                  "Override a scenario key: KEY.PATH=VALUE (repeatable; a file named in VALUE is relative to the current "
-                  "directory, one in the scenario to the scenario file)");
-  cmd->add_option("--steps", args->steps, "Number of samples (overrides the scenario's steps)")
-      ->check(steps_value());
+  cmd->add_option(
+      "--set", args->sets,
+      "Override a scenario key: KEY.PATH=VALUE (repeatable; a file named in VALUE is relative to the current "
+      "directory, one in the scenario to the scenario file)");
+  cmd->add_option("--steps", args->steps, "Number of samples (overrides the scenario's steps)")->check(steps_value());
   cmd->add_flag("--strict", args->strict,
                 "Exit 1 when the run warned (a fault, the firing cap or time budget hit, Xd passed through after "
                 "warm-up, a fault not recovered from: see above)");
-  cmd->add_flag("--watch", args->watch, "Reload the rule file between samples when it changes (keep the old one if the edit is invalid)");
+  cmd->add_flag("--watch", args->watch,
+                "Reload the rule file between samples when it changes (keep the old one if the edit is invalid)");
   cmd->add_option("--pace", args->pace, "Seconds per sample (e.g. with --watch, to edit rules while it runs)")
       ->check(pace_value());
-  cmd->add_option("--save-learned", args->save_learned, "Save what the rules learned (facts, changed parameters) to FILE");
+  cmd->add_option("--save-learned", args->save_learned,
+                  "Save what the rules learned (facts, changed parameters) to FILE");
   cmd->add_option("--load-learned", args->load_learned, "Start from knowledge saved by --save-learned");
-  cmd->add_option("--checkpoint", args->checkpoint,
-                  "Write the run's whole state to FILE every --checkpoint-every samples (each time whole or not at all)");
+  cmd->add_option(
+         "--checkpoint", args->checkpoint,
+         "Write the run's whole state to FILE every --checkpoint-every samples (each time whole or not at all)")
+      ->check(file_name());
   cmd->add_option("--checkpoint-every", args->checkpoint_every, "Samples between two checkpoints (with --checkpoint)")
       ->check(CLI::Range(1L, max_scenario_steps));
   cmd->add_option("--resume", args->resume,
                   "Go on from a checkpoint of this scenario (the same --set and --steps): the same outputs as the run "
-                  "that was never stopped");
+                  "that was never stopped")
+      ->check(file_name());
   cmd->get_option("--checkpoint")->needs("--checkpoint-every");
   cmd->get_option("--checkpoint-every")->needs("--checkpoint");
   cmd->get_option("--watch")->excludes("--checkpoint")->excludes("--resume");
-  cmd->add_option("--format", args->format, "text or json")->check(CLI::IsMember({"text", "json"}))->capture_default_str();
+  cmd->add_option("--format", args->format, "text or json")
+      ->check(CLI::IsMember({"text", "json"}))
+      ->capture_default_str();
   cmd->callback([args, &exit_code] { exit_code = run(*args); });
 }
 

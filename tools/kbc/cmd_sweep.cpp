@@ -4,15 +4,15 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <sstream>
 #include <iostream>
 #include <memory>
 #include <set>
+#include <sstream>
 #include <thread>
 
+#include "commands.hpp"
 #include "kbc/sim/atomic_write.hpp"
 #include "kbc/sim/checkpoint.hpp"
-#include "commands.hpp"
 #include "kbc/sim/sweep.hpp"
 #include "yaml/yaml_reader.hpp"
 
@@ -32,8 +32,8 @@ struct SweepArgs {
 // The progress bar on a terminal: one line redrawn; elsewhere one plain line per finished point.
 class Progress {
  public:
-  Progress(bool terminal, const SweepTable* labels) : terminal_(terminal), labels_(labels),
-                                                      start_(std::chrono::steady_clock::now()) {}
+  Progress(bool terminal, const SweepTable* labels)
+      : terminal_(terminal), labels_(labels), start_(std::chrono::steady_clock::now()) {}
   void operator()(std::size_t done, std::size_t total, const SweepPoint& point) {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     if (terminal_) {
@@ -41,16 +41,15 @@ class Progress {
       const int filled = static_cast<int>(width * done / total);
       const double eta = done ? elapsed * static_cast<double>(total - done) / static_cast<double>(done) : 0.0;
       std::fprintf(stderr, "\r\033[K[%s%s] %zu/%zu %3d%%  %.1f s, %.1f s left", std::string(filled, '#').c_str(),
-                   std::string(width - filled, '.').c_str(), done, total, static_cast<int>(100 * done / total),
-                   elapsed, eta);
+                   std::string(width - filled, '.').c_str(), done, total, static_cast<int>(100 * done / total), elapsed,
+                   eta);
       if (done == total) std::fputc('\n', stderr);
     } else {
       const std::string label = point_label(*labels_, point);
       if (point.ok)
         std::fprintf(stderr, "kbc sweep: %zu/%zu %s: MS kbc %.6g, %.3f iterations per sample\n", done, total,
                      label.c_str(), point.ms_kbc, point.iterations_mean);
-      else
-        std::fprintf(stderr, "kbc sweep: %zu/%zu %s: not run\n", done, total, label.c_str());
+      else std::fprintf(stderr, "kbc sweep: %zu/%zu %s: not run\n", done, total, label.c_str());
     }
     std::fflush(stderr);
   }
@@ -115,8 +114,8 @@ int sweep(const SweepArgs& args) {
                   << "\n";
       hinted = true;
       const int code = d.failure() == LoadFailure::missing ? exit_missing
-                       : only_command_line_errors(d)      ? exit_usage
-                                                          : exit_invalid;
+                       : only_command_line_errors(d)       ? exit_usage
+                                                           : exit_invalid;
       if (invalid == exit_ok || code == exit_missing || (code == exit_invalid && invalid == exit_usage)) invalid = code;
     }
   }
@@ -152,6 +151,11 @@ int sweep(const SweepArgs& args) {
       Diagnostics d;
       auto checkpoint = read_checkpoint(args.resume, checkpoint_key(*base, hash.value_or(0)), base->steps, d);
       if (!checkpoint) return exit_for(d);
+      if (checkpoint->sample >= base->steps) {  // as --from at the end: every point would be the same finished run
+        std::cerr << "kbc sweep: --resume " << args.resume << ": the checkpoint is at sample " << checkpoint->sample
+                  << ", the end of the run (its samples are 0 to " << base->steps - 1 << "): nothing left to sweep\n";
+        return 64;
+      }
       options.start = SweepStart{checkpoint->sample, std::move(checkpoint)};
     }
   }
@@ -248,17 +252,19 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--jobs,-j", args->jobs, "Threads (default: all cores)");
   cmd->add_option("--set", args->sets, "Override a scenario key for every point: KEY.PATH=VALUE (repeatable)")
       ->allow_extra_args(false);
-  cmd->add_option("--steps", args->steps, "Number of samples (overrides the scenario's steps)")
-      ->check(steps_value());
+  cmd->add_option("--steps", args->steps, "Number of samples (overrides the scenario's steps)")->check(steps_value());
   cmd->add_option("--from", args->from,
                   "Run the scenario once to sample K; each point continues from a copy of that state, its controller "
                   "parameters set there")
       ->check(CLI::Range(0L, max_scenario_steps));
   cmd->add_option("--resume", args->resume,
                   "As --from, from a checkpoint of kbc run --checkpoint (the same scenario, --set and --steps)")
-      ->excludes("--from");
+      ->excludes("--from")
+      ->check(file_name());
   cmd->add_option("--out", args->out_dir, "Write sweep.csv and sweep.json into this directory");
-  cmd->add_option("--format", args->format, "text or json")->check(CLI::IsMember({"text", "json"}))->capture_default_str();
+  cmd->add_option("--format", args->format, "text or json")
+      ->check(CLI::IsMember({"text", "json"}))
+      ->capture_default_str();
   cmd->callback([args, &exit_code] { exit_code = sweep(*args); });
 }
 

@@ -28,6 +28,7 @@ inline constexpr int max_pace_seconds = 3600;
 // seconds from 0 to max_pace_seconds), each saying what is wrong with the value.
 CLI::Validator steps_value();
 CLI::Validator pace_value();
+CLI::Validator file_name();  // a non-empty path (--resume "" would silently mean no file)
 // KEY.PATH=VALUE options; nullopt (after saying why) when one is malformed.
 std::optional<std::vector<Override>> parse_overrides(const std::vector<std::string>& sets, const char* command);
 // The --set options, then --steps as a `steps` override when it is positive; nullopt as parse_overrides.

@@ -41,7 +41,7 @@ class BindingResolver {
     const Binding* b = rules_.find_binding(key);
     if (!b) {
       diagnostics_.error({rules_.source_file, 1, 1}, std::string("the rule base has no 'controller.") + key +
-                                                        "' entry, which the knowledge-based controller needs");
+                                                         "' entry, which the knowledge-based controller needs");
       return -1;
     }
     auto t = rules_.find_template(b->value);
@@ -59,8 +59,8 @@ class BindingResolver {
     auto s = rules_.templates[tpl].slot(name);
     if (!s && (required || b)) {
       diagnostics_.error(b ? b->where : rules_.templates[tpl].where,
-                         "template '" + rules_.templates[tpl].name + "' needs a slot '" + name + "' (controller." + key +
-                             ")" + yaml::did_you_mean(name, rules_.templates[tpl].slots));
+                         "template '" + rules_.templates[tpl].name + "' needs a slot '" + name + "' (controller." +
+                             key + ")" + yaml::did_you_mean(name, rules_.templates[tpl].slots));
     }
     return s.value_or(-1);
   }
@@ -119,8 +119,8 @@ std::optional<Controller::Slots> Controller::resolve(const RuleBase& rules, Diag
     if (rules.functions[*f].arity != 2)
       local.error(rules.functions[*f].where, "function '" + s.predict_name + "' must take 2 arguments (axis, augment)");
   } else if (predict_binding) {
-    local.error(predict_binding->where, "controller.predict: the rule base declares no function '" + s.predict_name + "'" +
-                                            yaml::did_you_mean(s.predict_name, yaml::names_of(rules.functions)));
+    local.error(predict_binding->where, "controller.predict: the rule base declares no function '" + s.predict_name +
+                                            "'" + yaml::did_you_mean(s.predict_name, yaml::names_of(rules.functions)));
   }
   diagnostics.append(local);
   if (local.has_errors()) return std::nullopt;
@@ -129,7 +129,8 @@ std::optional<Controller::Slots> Controller::resolve(const RuleBase& rules, Diag
 
 // Binds predict and the host's functions into `engine`; false (with diagnostics) if one is missing.
 bool Controller::bind_functions(Engine& engine, Diagnostics& diagnostics) {
-  engine.bind_function(slots_.predict_name, HostCall{&Controller::predict_call, this});  // the hot call: no std::function
+  engine.bind_function(slots_.predict_name,
+                       HostCall{&Controller::predict_call, this});  // the hot call: no std::function
   for (const auto& [name, function] : functions_) {
     std::string why;
     // Whatever the host's function throws stops here, inside the step, and becomes a fault.
@@ -160,16 +161,16 @@ std::unique_ptr<Controller> Controller::create(std::shared_ptr<const RuleBase> r
   auto slots = resolve(*rules, local);
   if (parameters.size() != rules->parameters.size())
     local.error({rules->source_file, 0, 0}, "internal: parameter values do not match the rule base");
-  else
-    rules->check_parameters(parameters, local);
+  else rules->check_parameters(parameters, local);
   if (axes < 1 || axes > options.engine.facts_per_template)
-    local.error({rules->source_file, 0, 0}, "the controller supports 1 to " +
-                                                std::to_string(options.engine.facts_per_template) + " axes");
+    local.error({rules->source_file, 0, 0},
+                "the controller supports 1 to " + std::to_string(options.engine.facts_per_template) + " axes");
   diagnostics.append(local);
   if (local.has_errors() || !slots) return nullptr;
 
   std::unique_ptr<Controller> c(new Controller(std::move(rules), std::move(predictor), axes, options, *slots));
-  for (std::size_t i = 0; i < parameters.size(); ++i) c->engine_.set_parameter(static_cast<int>(i), parameters[i].value);
+  for (std::size_t i = 0; i < parameters.size(); ++i)
+    c->engine_.set_parameter(static_cast<int>(i), parameters[i].value);
   c->prepare_guards();
   if (!c->bind_functions(c->engine_, diagnostics)) return nullptr;
   c->arm_deadline(c->engine_);
@@ -177,6 +178,11 @@ std::unique_ptr<Controller> Controller::create(std::shared_ptr<const RuleBase> r
 }
 
 bool Controller::reload(std::shared_ptr<const RuleBase> rules, Diagnostics& diagnostics) {
+  if (stepping_) {
+    diagnostics.error({rules ? rules->source_file : std::string(), 0, 0},
+                      "reload during a step (from a host function): a rule base is replaced between two steps only");
+    return false;
+  }
   Diagnostics local;
   auto slots = resolve(*rules, local);
   if (!slots) {
@@ -210,7 +216,8 @@ bool Controller::reload(std::shared_ptr<const RuleBase> rules, Diagnostics& diag
       const FactId g = next.assert_fact(*new_t);
       if (g == no_fact) continue;
       for (std::size_t k = 0; k < old_t.slots.size(); ++k)
-        if (auto slot = rules->templates[*new_t].slot(old_t.slots[k])) next.set_slot(g, *slot, engine_.slot(f, static_cast<int>(k)));
+        if (auto slot = rules->templates[*new_t].slot(old_t.slots[k]))
+          next.set_slot(g, *slot, engine_.slot(f, static_cast<int>(k)));
       moved[f] = g;
     }
   }
@@ -348,7 +355,8 @@ void Controller::write_monitor(int axis, long k) {
   reports_[axis].servo_alone = servo;
   put(m.servo_error, servo - xd);
   mean_square(m.servo_ms, servo - xd);
-  const double surprise = x - predicted_ahead_[static_cast<std::size_t>(axis) * ahead_ring + static_cast<std::size_t>(k % ahead_ring)];
+  const double surprise =
+      x - predicted_ahead_[static_cast<std::size_t>(axis) * ahead_ring + static_cast<std::size_t>(k % ahead_ring)];
   put(m.surprise, surprise);
   mean_square(m.surprise_ms, surprise);
   mean_square(m.surprise_slow_ms, surprise, monitor_slow_weight);
@@ -374,6 +382,11 @@ bool Controller::measurement_ok(double value) const {
 }
 
 StepStatus Controller::step(const SampleInput& input, double* references) noexcept {
+  struct Stepping {  // reload() and load_state() refuse while it is set: a host function must not swap the engine
+    bool& on;
+    explicit Stepping(bool& flag) : on(flag) { on = true; }
+    ~Stepping() { on = false; }
+  } stepping(stepping_);
   for (int axis = 0; axis < axes_; ++axis) {
     desired_[axis] = input.desired[axis];
     outputs_[axis] = input.outputs[axis];
@@ -413,11 +426,12 @@ StepStatus Controller::step(const SampleInput& input, double* references) noexce
   for (int axis = 0; axis < axes_; ++axis) {
     AxisReport& report = reports_[axis];
     const FactId answer = answer_facts_[axis];
-    const int augment_slot = status == StepStatus::firing_cap && slots_.answer_best >= 0 ? slots_.answer_best
-                                                                                         : slots_.answer_augment;
+    const int augment_slot =
+        status == StepStatus::firing_cap && slots_.answer_best >= 0 ? slots_.answer_best : slots_.answer_augment;
     const double augment = direction(axis) * engine_.slot(answer, augment_slot);
     report.iterations = slots_.answer_iterations >= 0 && ready_[axis]
-                            ? static_cast<int>(engine_.slot(answer, slots_.answer_iterations)) : 0;
+                            ? static_cast<int>(engine_.slot(answer, slots_.answer_iterations))
+                            : 0;
     report.predicted_error = slots_.answer_error >= 0 ? engine_.slot(answer, slots_.answer_error) : 0.0;
     report.fault = Fault::none;
     if (binding_lost_[axis]) report.fault = Fault::retracted_binding;  // what it read is not this sample's answer
@@ -430,17 +444,18 @@ StepStatus Controller::step(const SampleInput& input, double* references) noexce
     else if (last_run_.status == RunStatus::deadline) report.fault = Fault::deadline;
     const Slots::Monitor& m = slots_.monitor;
     report.supervision = m.state >= 0 ? static_cast<int>(engine_.slot(monitor_facts_[axis], m.state)) : 0;
-    report.supervised = m.pass >= 0 && ready_[axis] && report.fault == Fault::none &&
-                        engine_.slot(monitor_facts_[axis], m.pass) > 0.5;
-    report.passed_through = !ready_[axis] || report.supervised ||
-                            (report.fault != Fault::none && report.fault != Fault::runaway && report.fault != Fault::deadline);
+    report.supervised =
+        m.pass >= 0 && ready_[axis] && report.fault == Fault::none && engine_.slot(monitor_facts_[axis], m.pass) > 0.5;
+    report.passed_through =
+        !ready_[axis] || report.supervised ||
+        (report.fault != Fault::none && report.fault != Fault::runaway && report.fault != Fault::deadline);
     report.augment = report.passed_through ? 0.0 : augment;
     report.reference = input.desired[axis] + report.augment;
     // Asked of the predictor itself, not taken from the rules' e: reports check eq. (10) with it.
-    report.predicted_output = report.passed_through ? std::nan("")
-                                                    : predictor_->predict(*predictor_state_, axis, report.reference);
+    report.predicted_output =
+        report.passed_through ? std::nan("") : predictor_->predict(*predictor_state_, axis, report.reference);
     if (m.tpl >= 0) {  // what this sample's reference should give d samples on, for the surprise then
-      const double ahead = !ready_[axis] ? std::nan("")
+      const double ahead = !ready_[axis]           ? std::nan("")
                            : report.passed_through ? predictor_->predict(*predictor_state_, axis, report.reference)
                                                    : report.predicted_output;
       predicted_ahead_[static_cast<std::size_t>(axis) * ahead_ring +

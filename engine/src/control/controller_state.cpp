@@ -14,6 +14,7 @@ std::unique_ptr<Controller> Controller::clone() const { return clone({}); }
 std::unique_ptr<Controller> Controller::clone(std::vector<std::pair<std::string, HostFunction>> functions) const {
   std::unique_ptr<Controller> copy(new Controller(*this));
   if (!copy->predictor_state_.state) return nullptr;
+  copy->stepping_ = false;  // a clone made by a host function during a step is not itself stepping
   for (auto& [name, function] : functions) {
     auto bound = std::find_if(copy->functions_.begin(), copy->functions_.end(),
                               [&name = name](const auto& f) { return f.first == name; });
@@ -32,6 +33,10 @@ void Controller::save_state(StateWriter& out) const {
 }
 
 bool Controller::load_state(StateReader& in) {
+  if (stepping_) {
+    in.fail("load_state during a step (from a host function): a state is loaded between two steps only");
+    return false;
+  }
   if (!visit_state(in)) {
     in.fail("the predictor's state does not fit the predictor '" + predictor_->name() + "'");
     return false;

@@ -47,6 +47,26 @@ bool Engine::load_state(StateReader& in) {
   return in.ok();
 }
 
+namespace {
+
+// FNV-1a over each parameter's name, default, bounds and flags, in declaration order.
+std::uint64_t parameters_declaration_hash(const RuleBase& rules) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](const void* data, std::size_t size) {
+    const auto* bytes = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < size; ++i) h = (h ^ bytes[i]) * 1099511628211ull;
+  };
+  for (const ParameterSpec& p : rules.parameters) {
+    mix(p.name.data(), p.name.size() + 1);
+    for (double v : {p.value, p.low, p.high}) mix(&v, sizeof v);
+    const unsigned char flags = static_cast<unsigned char>(p.low_open | p.high_open << 1 | p.integer << 2);
+    mix(&flags, 1);
+  }
+  return h;
+}
+
+}  // namespace
+
 template <class Archive>
 void Engine::visit_state(Archive& a) {
   // The shape first: a state of another rule base or other options is refused before anything is read into it.
@@ -57,6 +77,15 @@ void Engine::visit_state(Archive& a) {
   a.field(shape);
   if constexpr (Archive::reading) {
     if (a.ok() && shape != expected) return a.fail("the engine's state is of another rule base or other options");
+  }
+  // The parameters' declarations too (defaults and ranges are not in the rule base's fingerprint): a state of a
+  // rule base whose parameters were declared otherwise holds values the engine's own declarations may refuse.
+  std::uint64_t declared = parameters_declaration_hash(*rules_);
+  const std::uint64_t declared_here = declared;
+  a.field(declared);
+  if constexpr (Archive::reading) {
+    if (a.ok() && declared != declared_here)
+      return a.fail("the engine's state is of a rule base whose parameters are declared otherwise (defaults, ranges)");
   }
   a.field(options_.max_firings_per_run);
   bool tracing = trace_.enabled();

@@ -3,6 +3,7 @@
 
 #include <cinttypes>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -117,7 +118,8 @@ std::optional<std::string> payload_of(const RunSnapshot& snapshot, std::string& 
 
 }  // namespace
 
-std::optional<Checkpoint> checkpoint_in_memory(const RunSnapshot& snapshot, const std::string& where, std::string& error) {
+std::optional<Checkpoint> checkpoint_in_memory(const RunSnapshot& snapshot, const std::string& where,
+                                               std::string& error) {
   auto payload = payload_of(snapshot, error);
   if (!payload) return std::nullopt;
   Checkpoint checkpoint;
@@ -127,7 +129,8 @@ std::optional<Checkpoint> checkpoint_in_memory(const RunSnapshot& snapshot, cons
   return checkpoint;
 }
 
-std::optional<std::string> checkpoint_contents(const CheckpointKey& key, const RunSnapshot& snapshot, std::string& error) {
+std::optional<std::string> checkpoint_contents(const CheckpointKey& key, const RunSnapshot& snapshot,
+                                               std::string& error) {
   const auto saved = payload_of(snapshot, error);
   if (!saved) return std::nullopt;
   const std::string& payload = *saved;
@@ -140,6 +143,22 @@ std::optional<std::string> checkpoint_contents(const CheckpointKey& key, const R
 
 std::optional<Checkpoint> read_checkpoint(const std::string& path, const CheckpointKey& key, long steps,
                                           Diagnostics& diagnostics) {
+  // A regular file of a checkpoint's size, read whole: not a directory, a device (/dev/zero would never end) or a
+  // pipe, nothing larger than any checkpoint kbc writes.
+  std::error_code status_error;
+  const auto status = std::filesystem::status(path, status_error);
+  if (!status_error && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    diagnostics.missing_input({path, 0, 0}, "cannot read the checkpoint: not a regular file");
+    return std::nullopt;
+  }
+  constexpr std::uintmax_t largest_checkpoint = std::uintmax_t{1} << 30;
+  std::error_code size_error;
+  const std::uintmax_t file_size = std::filesystem::file_size(path, size_error);
+  if (!size_error && file_size > largest_checkpoint) {
+    diagnostics.error({path, 1, 1},
+                      "not a kbc checkpoint: " + std::to_string(file_size) + " bytes, more than any checkpoint");
+    return std::nullopt;
+  }
   std::ifstream in(path, std::ios::binary);
   std::string text;
   if (in) text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
@@ -212,8 +231,7 @@ std::optional<Checkpoint> read_checkpoint(const std::string& path, const Checkpo
   if (left < size)
     return error(9, "the checkpoint is truncated: " + std::to_string(left) + " bytes of payload, " +
                         std::to_string(size) + " expected");
-  if (left > size)
-    return error(9, "the checkpoint has " + std::to_string(left - size) + " bytes after its payload");
+  if (left > size) return error(9, "the checkpoint has " + std::to_string(left - size) + " bytes after its payload");
   checkpoint.payload = text.substr(at);
   const std::uint64_t actual = fnv1a(fnv_offset, checkpoint.payload.data(), checkpoint.payload.size());
   if (actual != hash)
@@ -231,7 +249,8 @@ bool restore_checkpoint(const Checkpoint& checkpoint, RunSnapshot& snapshot, Dia
   if (in.ok()) visit_report(in, snapshot.report);
   if (in.ok() && !in.at_end()) in.fail("data left after the run's state");
   if (!in.ok()) {
-    diagnostics.error({checkpoint.path, checkpoint.payload_line, 1}, "the checkpoint does not fit this run: " + in.error());
+    diagnostics.error({checkpoint.path, checkpoint.payload_line, 1},
+                      "the checkpoint does not fit this run: " + in.error());
     return false;
   }
   return true;

@@ -29,7 +29,8 @@ enum class StepStatus {
   ok,           // every axis searched
   passthrough,  // some axis passed Xd through (predictor not trusted yet, or a fault)
   firing_cap,   // the engine hit its firing cap or the time budget; the best augment so far was used
-  fault,        // the engine failed (capacity, a host function, a rule broke a parameter's premise); every axis passed Xd through
+  fault,  // the engine failed (capacity, a host function, a rule broke a parameter's premise); every axis passed Xd
+          // through
 };
 const char* to_string(StepStatus status);
 
@@ -55,8 +56,8 @@ const char* to_string(Fault fault);
 struct AxisReport {
   double reference = 0.0;
   double augment = 0.0;
-  double predicted_error = 0.0;  // e at the chosen augment, when the rule base binds `error`
-  double predicted_output = 0.0; // the predictor's X̂(k+d | k) at the chosen reference (NaN if passed through)
+  double predicted_error = 0.0;   // e at the chosen augment, when the rule base binds `error`
+  double predicted_output = 0.0;  // the predictor's X̂(k+d | k) at the chosen reference (NaN if passed through)
   int iterations = 0;
   bool passed_through = true;
   Fault fault = Fault::none;
@@ -133,13 +134,14 @@ class Controller {
   bool load_state(StateReader& in);
 
   int axes() const { return axes_; }
+  bool stepping() const { return stepping_; }  // inside step(): true while host functions run
   const AxisReport& report(int axis) const { return reports_[axis]; }
   const Engine& engine() const { return engine_; }
   Engine& engine() { return engine_; }
   const PredictorState& predictor_state() const { return *predictor_state_; }
   PredictorState& predictor_state() { return *predictor_state_; }
   int last_firings() const { return last_run_.firings; }
-  int last_predictions() const { return last_predictions_; }  // predict() calls in the last step
+  int last_predictions() const { return last_predictions_; }     // predict() calls in the last step
   double last_output(int axis) const { return outputs_[axis]; }  // X(k) of the last step
   // The per-axis facts of the rule base's `controller.learned` template (what the rules learn), or
   // an empty list when it declares none.
@@ -157,7 +159,8 @@ class Controller {
     // measured of the loop) and reads after (whether to pass Xd through, the search's direction).
     struct Monitor {
       int tpl = -1, axis = -1, k = -1, error = -1, error_ms = -1, servo_error = -1, servo_ms = -1, surprise = -1,
-          surprise_ms = -1, surprise_slow_ms = -1, gain = -1, gain_beyond = -1, zero = -1, reversals = -1, trusted = -1, c = -1, dc_ms = -1, bound_ms = -1, pass = -1, direction = -1, state = -1;
+          surprise_ms = -1, surprise_slow_ms = -1, gain = -1, gain_beyond = -1, zero = -1, reversals = -1, trusted = -1,
+          c = -1, dc_ms = -1, bound_ms = -1, pass = -1, direction = -1, state = -1;
     } monitor;
     std::string predict_name = "predict";
   };
@@ -197,6 +200,7 @@ class Controller {
     PredictorState& operator*() const { return *state; }
   } predictor_state_;
   int axes_;
+  bool stepping_ = false;  // inside step() (reload and load_state refuse then)
   Slots slots_;
   std::vector<std::pair<std::string, HostFunction>> functions_;
   ControllerOptions options_;
@@ -206,8 +210,8 @@ class Controller {
   std::vector<char> ready_;
   std::vector<AxisReport> reports_;
   double output_low_, output_high_;
-  std::vector<double> observed_;      // X(k) as the predictor sees it: NaN where the measurement is bad
-  std::vector<char> predictor_fault_;  // the predictor failed on this axis during this sample
+  std::vector<double> observed_;                 // X(k) as the predictor sees it: NaN where the measurement is bad
+  std::vector<char> predictor_fault_;            // the predictor failed on this axis during this sample
   static constexpr std::size_t ahead_ring = 16;  // > the longest horizon
   static constexpr double monitor_weight = 0.95;
   static constexpr double monitor_slow_weight = 0.995;
@@ -219,11 +223,11 @@ class Controller {
   double deadline_ = 0;
   RunResult last_run_;
   bool first_sample_ = true;
-  std::vector<int> settable_parameters_;    // set by some rule's action
-  std::vector<int> guarded_requirements_;   // the requirements that read one of them
-  std::vector<double> parameters_before_;   // settable_parameters_' values when the sample began
+  std::vector<int> settable_parameters_;   // set by some rule's action
+  std::vector<int> guarded_requirements_;  // the requirements that read one of them
+  std::vector<double> parameters_before_;  // settable_parameters_' values when the sample began
   std::uint64_t rejected_writes_before_ = 0;
-  std::vector<char> binding_lost_;          // per axis: a fact it binds was gone after the run
+  std::vector<char> binding_lost_;  // per axis: a fact it binds was gone after the run
 };
 
 }  // namespace kbc
