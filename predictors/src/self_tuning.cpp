@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -123,6 +124,37 @@ std::vector<OptionProblem> SelfTuningPredictor::problems(int axes, const SelfTun
                                        std::to_string(n)});
   for (const auto& p : Rls::problems(std::min(n, max_rls_parameters), o.rls)) out.push_back(p);
   return out;
+}
+
+std::string SelfTuningPredictor::configuration() const {
+  const SelfTuningOptions& o = options_;
+  std::string text = name() + " axes " + std::to_string(axes_);
+  auto add = [&text](const char* key, double value) {
+    char number[64];
+    std::snprintf(number, sizeof number, " %s %a", key, value);  // exact: the bits of the double
+    text += number;
+  };
+  add("output_order", o.output_order);
+  add("input_order", o.input_order);
+  add("delay", o.delay);
+  add("horizon", o.horizon);
+  add("forgetting", o.rls.forgetting);
+  add("initial_covariance", o.rls.initial_covariance);
+  add("covariance_limit", o.rls.covariance_limit);
+  add("iteration", static_cast<double>(o.iteration));
+  add("model", static_cast<double>(o.model));
+  add("warmup", o.warmup);
+  add("trust", static_cast<double>(o.trust));
+  add("trust_ratio", o.trust_ratio);
+  add("trust_window", o.trust_window);
+  add("trust_samples", o.trust_samples);
+  add("trust_variance", o.trust_variance);
+  add("coupling", o.coupling);
+  add("offset", o.offset);
+  add("outlier_gate", o.outlier_gate);
+  add("outlier_limit", o.outlier_limit);
+  add("stale_gate", o.stale_gate);
+  return text;
 }
 
 SelfTuningPredictor::SelfTuningPredictor(int axes, SelfTuningOptions options)

@@ -22,7 +22,7 @@ namespace kbc::python {
 
 namespace {
 
-constexpr int state_format_version = 2;
+constexpr int state_format_version = 3;
 constexpr const char* state_magic = "kbc controller state ";
 
 std::uint64_t fnv1a(const std::string& bytes) {

@@ -231,6 +231,28 @@ TEST_CASE("a controller's state does not load into a controller of another rule 
   }
 }
 
+TEST_CASE("a controller's state does not load into one whose predictor has other options", "[state]") {
+  Loop noise({"paper_linear_noise", {{"steps", "300"}}});
+  noise.run_to(150);
+  kbc::StateWriter out;
+  noise.controller->save_state(out);
+  REQUIRE(out.ok());
+  // The same sizes of state, other behaviour: each used to load, and the loop then stepped otherwise.
+  for (const char* option : {"predictor.horizon=2", "predictor.iteration=eq6", "predictor.forgetting=0.9",
+                             "predictor.warmup=50", "predictor.trust=naive"}) {
+    const std::string text = option;
+    const auto eq = text.find('=');
+    INFO(option);
+    Loop other({"paper_linear_noise", {{"steps", "300"}, {text.substr(0, eq), text.substr(eq + 1)}}});
+    kbc::StateReader in(out.data().data(), out.data().size());
+    CHECK_FALSE(other.controller->load_state(in));
+    CHECK(in.error().find("predictor configured otherwise") != std::string::npos);
+  }
+  Loop same({"paper_linear_noise", {{"steps", "300"}}});
+  kbc::StateReader in(out.data().data(), out.data().size());
+  CHECK(same.controller->load_state(in));
+}
+
 TEST_CASE("an engine's copy calls its own copy of each bound function and keeps its own facts", "[state][engine]") {
   const std::string text = R"yaml(
 kbc: 1

@@ -55,14 +55,31 @@ bool Controller::load_state(StateReader& in) {
   return in.ok();
 }
 
+namespace {
+
+std::uint64_t fnv1a(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+}  // namespace
+
 // The per-axis vectors keep their sizes (axes, or axes × ahead_ring); false when the predictor's state could
 // not be saved or loaded.
 template <class Archive>
 bool Controller::visit_state(Archive& a) {
   std::uint64_t axes = static_cast<std::uint64_t>(axes_);
   a.field(axes);
+  // The predictor's configuration (Predictor::configuration()) as a hash: a state of a predictor with other
+  // options (another horizon, iteration, forgetting) would load and then step otherwise.
+  std::uint64_t predictor = fnv1a(predictor_->configuration());
+  const std::uint64_t predictor_here = predictor;
+  a.field(predictor);
   if constexpr (Archive::reading) {
     a.expect(axes, static_cast<std::size_t>(axes_), "the controller's axes");
+    if (a.ok() && predictor != predictor_here)
+      a.fail("the state is of a predictor configured otherwise than '" + predictor_->configuration() + "'");
     if (!a.ok()) return true;
     if (!engine_.load_state(a)) return true;
   } else {

@@ -45,6 +45,9 @@ class Predictor {
  public:
   virtual ~Predictor() = default;
   virtual std::string name() const = 0;
+  // Its name and every option that changes how it steps, as text: a saved state (Controller::save_state) loads
+  // only into a controller whose predictor has the same configuration.
+  virtual std::string configuration() const { return name() + " horizon " + std::to_string(horizon()); }
   virtual int horizon() const = 0;  // d
   virtual std::unique_ptr<PredictorState> make_state() const = 0;
   // X(k) just measured; `applied` is the reference applied at k-1 (at k = 0, X(0): at rest, u = 0).

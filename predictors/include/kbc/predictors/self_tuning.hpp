@@ -142,6 +142,7 @@ class SelfTuningPredictor final : public Predictor {
   SelfTuningPredictor(int axes, SelfTuningOptions options);
   static std::vector<OptionProblem> problems(int axes, const SelfTuningOptions& options);
   std::string name() const override { return "self_tuning"; }
+  std::string configuration() const override;  // every option (self_tuning.cpp)
   int horizon() const override { return options_.horizon; }
   const SelfTuningOptions& options() const { return options_; }
   std::unique_ptr<PredictorState> make_state() const override;
