@@ -55,16 +55,6 @@ bool Controller::load_state(StateReader& in) {
   return in.ok();
 }
 
-namespace {
-
-std::uint64_t fnv1a(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
-  return h;
-}
-
-}  // namespace
-
 // The per-axis vectors keep their sizes (axes, or axes × ahead_ring); false when the predictor's state could
 // not be saved or loaded.
 template <class Archive>

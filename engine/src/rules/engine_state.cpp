@@ -49,18 +49,14 @@ bool Engine::load_state(StateReader& in) {
 
 namespace {
 
-// FNV-1a over each parameter's name, default, bounds and flags, in declaration order.
+// FNV-1a (state_io.hpp) over each parameter's name, default, bounds and flags, in declaration order.
 std::uint64_t parameters_declaration_hash(const RuleBase& rules) {
-  std::uint64_t h = 1469598103934665603ull;
-  auto mix = [&h](const void* data, std::size_t size) {
-    const auto* bytes = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < size; ++i) h = (h ^ bytes[i]) * 1099511628211ull;
-  };
+  std::uint64_t h = fnv1a_offset;
   for (const ParameterSpec& p : rules.parameters) {
-    mix(p.name.data(), p.name.size() + 1);
-    for (double v : {p.value, p.low, p.high}) mix(&v, sizeof v);
+    h = fnv1a(p.name.data(), p.name.size() + 1, h);
+    for (double v : {p.value, p.low, p.high}) h = fnv1a(&v, sizeof v, h);
     const unsigned char flags = static_cast<unsigned char>(p.low_open | p.high_open << 1 | p.integer << 2);
-    mix(&flags, 1);
+    h = fnv1a(&flags, 1, h);
   }
   return h;
 }

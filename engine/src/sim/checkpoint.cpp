@@ -15,13 +15,6 @@ namespace kbc::sim {
 
 namespace {
 
-std::uint64_t fnv1a(std::uint64_t hash, const void* data, std::size_t size) {
-  const auto* bytes = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < size; ++i) hash = (hash ^ bytes[i]) * 0x100000001b3ULL;
-  return hash;
-}
-constexpr std::uint64_t fnv_offset = 0xcbf29ce484222325ULL;
-
 std::string hex(std::uint64_t value) {
   char text[17];
   std::snprintf(text, sizeof text, "%016" PRIx64, value);
@@ -89,12 +82,12 @@ std::optional<std::uint64_t> scenario_hash(const std::string& file, const std::v
   if (!in) return std::nullopt;
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) return std::nullopt;
-  std::uint64_t hash = fnv1a(fnv_offset, text.data(), text.size());
+  std::uint64_t hash = fnv1a(text);
   for (const std::string& set : sets) {
-    hash = fnv1a(hash, "\n--set ", 7);
-    hash = fnv1a(hash, set.data(), set.size());
+    hash = fnv1a("\n--set ", 7, hash);
+    hash = fnv1a(set, hash);
   }
-  return fnv1a(hash, &steps, sizeof steps);
+  return fnv1a(&steps, sizeof steps, hash);
 }
 
 CheckpointKey checkpoint_key(const Scenario& scenario, std::uint64_t scenario_hash) {
@@ -136,8 +129,7 @@ std::optional<std::string> checkpoint_contents(const CheckpointKey& key, const R
   const std::string& payload = *saved;
   std::string text = "kbc checkpoint " + std::to_string(checkpoint_format_version) + "\nrules " + hex(key.rules) +
                      "\nscenario " + hex(key.scenario) + "\nsample " + std::to_string(snapshot.cursor.next) +
-                     "\npayload " + std::to_string(payload.size()) + " " +
-                     hex(fnv1a(fnv_offset, payload.data(), payload.size())) + "\n";
+                     "\npayload " + std::to_string(payload.size()) + " " + hex(fnv1a(payload)) + "\n";
   return text + payload;
 }
 
@@ -233,7 +225,7 @@ std::optional<Checkpoint> read_checkpoint(const std::string& path, const Checkpo
                         std::to_string(size) + " expected");
   if (left > size) return error(9, "the checkpoint has " + std::to_string(left - size) + " bytes after its payload");
   checkpoint.payload = text.substr(at);
-  const std::uint64_t actual = fnv1a(fnv_offset, checkpoint.payload.data(), checkpoint.payload.size());
+  const std::uint64_t actual = fnv1a(checkpoint.payload);
   if (actual != hash)
     return error(9 + static_cast<int>(std::to_string(size).size()) + 1,
                  "the checkpoint is corrupt: its payload's hash is " + hex(actual) + ", the header says " + hex(hash));

@@ -15,6 +15,18 @@
 
 namespace kbc {
 
+// FNV-1a, 64 bits: the one hash of saved states and checkpoints (their payloads, keys and configurations).
+// `hash` chains calls over several pieces.
+inline constexpr std::uint64_t fnv1a_offset = 0xcbf29ce484222325ULL;
+inline std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t hash = fnv1a_offset) {
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < size; ++i) hash = (hash ^ bytes[i]) * 0x100000001b3ULL;
+  return hash;
+}
+inline std::uint64_t fnv1a(const std::string& text, std::uint64_t hash = fnv1a_offset) {
+  return fnv1a(text.data(), text.size(), hash);
+}
+
 class StateWriter {
  public:
   static constexpr bool reading = false;
