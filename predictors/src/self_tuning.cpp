@@ -81,6 +81,9 @@ namespace {
 constexpr double keep_share = 0.1;
 // Outliers within this many samples of the last ones: the model failed again (see observe).
 constexpr long outliers_again = 100;
+// The outlier gate judges an error only where φᵀPφ ≤ this share of p0 |φ|²: where the data have
+// already taken at least half of the initial uncertainty along φ (see observe).
+constexpr double determined_share = 0.5;
 int parameters_of(int axes, const SelfTuningOptions& o) {
   return o.output_order + o.input_order * (o.coupling ? axes : 1) + (o.offset ? 1 : 0);
 }
@@ -229,8 +232,14 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
       y = std::nan("");
     } else if (std::isfinite(y) && options_.outlier_gate > 0 && axis.observed >= options_.warmup &&
                axis.history >= needed) {
-      const double error = y - base - regressor(s, a).dot(axis.rls.theta());
+      const RlsVector phi = regressor(s, a);
+      const double error = y - base - phi.dot(axis.rls.theta());
       const double scale = std::max(std::sqrt(axis.model_error_ms), 1e-6 * (1 + std::fabs(y)));
+      // Only a model the data determine along φ can be refuted by one error: where P is still near p0 I
+      // along φ (the first motion after a rest, a direction never excited), the error is what the model
+      // learns from, and its RMS error so far (0 at rest) is no scale for it.
+      const bool determined = phi.dot(axis.rls.covariance() * phi) <=
+                              determined_share * options_.rls.initial_covariance * phi.squaredNorm();
       if (std::fabs(error) > options_.outlier_gate * scale && repeated && options_.stale_gate) {
         // The output the model expects to move did not move at all: the sensor is stuck, not the loop
         // changed. Nothing is learned until the reading moves again, and then the model must prove
@@ -239,7 +248,7 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
         axis.stale = 1;
         ++axis.stale_windows;
         y = std::nan("");
-      } else if (std::fabs(error) > options_.outlier_gate * scale) {
+      } else if (std::fabs(error) > options_.outlier_gate * scale && determined) {
         ++axis.outliers;
         // Under the window rule, outliers that come back soon after the last ones are the model's
         // failure, not the data's: relearn at once (a plant change shows at every step after it).

@@ -4,6 +4,7 @@
 // keeps a trusted model through a dwell.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <vector>
 
 #include "kbc/plants/arx_servo.hpp"
@@ -52,9 +53,38 @@ TEST_CASE(
   CHECK(window == trusted_on_dwells(kbc::SelfTuningOptions{}.trust));  // deterministic
 }
 
-TEST_CASE("the naive rule stands aside on the dwell after the identifying step", "[predictor][trust]") {
-  // The rule before issue 23, kept as trust: naive: the errors of the identification's first samples
-  // outweigh those of X(k+1) = X(k) until the loop moves again, so the dwell is passed through.
+TEST_CASE("the naive rule, too, trusts the dwell once the identifying step is learned from", "[predictor][trust]") {
+  // The rule before issue 23, kept as trust: naive. It stood aside on this dwell while the outlier gate
+  // refused the step's first samples (a model that had learned nothing at rest, judged by an RMS error
+  // of 0): the errors of the samples it then learned from outweighed those of X(k+1) = X(k) until the
+  // loop moved again. Learned from the step's start, the model beats X(k+1) = X(k) by the dwell.
   const auto naive = trusted_on_dwells(kbc::TrustRule::naive);
-  for (int k = 170; k <= 200; ++k) CHECK_FALSE(naive[k]);
+  CHECK(all_trusted(naive, 170, 200));
+}
+
+TEST_CASE("the first motion after a rest is learned from, not refused by the outlier gate (issue 23, ptp_moves)",
+          "[predictor][trust][outlier]") {
+  // The paper loop under the servo alone rests at 0 for 40 samples, then moves smoothly to 15 over 40
+  // and holds there. At rest the model learned nothing (φ = 0) and its RMS error is 0, so every error of
+  // the first motion was more than outlier_gate times the gate's floor: refused, with the history
+  // refilled after each, and the move passed through on a model trusted only ~80 samples into the hold.
+  kbc::ArxServo loop(paper_loop());
+  auto plant = loop.make_state();
+  kbc::SelfTuningPredictor predictor(1, kbc::SelfTuningOptions{});
+  auto state = predictor.make_state();
+  std::vector<bool> trusted;
+  double applied = 0;
+  for (int k = 0; k < 200; ++k) {
+    double y = 0;
+    loop.output(*plant, &y);
+    predictor.observe(*state, &y, k == 0 ? &y : &applied);
+    const double s = std::min(std::max((k - 40) / 40.0, 0.0), 1.0);
+    applied = 15 * s * s * (3 - 2 * s);  // a smooth move 0 -> 15 over k = 40..80
+    predictor.begin_sample(*state, &applied);
+    trusted.push_back(predictor.ready(*state, 0));
+    loop.step(*plant, &applied);
+  }
+  const auto& axis = static_cast<kbc::SelfTuningState&>(*state).axes[0];
+  CHECK(axis.outliers == 0);
+  CHECK(all_trusted(trusted, 70, 199));  // before the move ends, and through the hold after it
 }

@@ -83,6 +83,8 @@ struct SelfTuningOptions {
   // Outlier gate: once trusted, a measurement whose one-step error exceeds `outlier_gate` times the
   // model's RMS error (floor 1e-6 (1 + |X|)) is not learned from and is treated as missing, at most
   // `outlier_limit` samples in a row; then it is accepted as a change and P is reset to relearn. 0: off.
+  // Only where the data determine the model along the regressor φ (φᵀPφ at most half of p0 |φ|²): the
+  // first motion after a rest, learned from nothing at rest, is what the model learns from, not an outlier.
   double outlier_gate = 50;
   int outlier_limit = 3;
   // Stale gate (with the outlier gate on): a reading that repeats the last one exactly while the model
