@@ -66,6 +66,16 @@ TEST_CASE("the search never makes the servo worse while the predictor is untrust
   for (long k = 0; k < axis.warmup_samples; ++k) CHECK(axis.reference[k] == axis.desired[k]);
 }
 
+TEST_CASE("augmented_samples counts the samples whose reference kbc moved off Xd, and only those", "[scenario]") {
+  const auto report = run("paper_linear_sine");
+  const auto& axis = report.axes.at(0);
+  long moved = 0;
+  for (long k = 0; k < report.steps; ++k) moved += axis.reference[k] != axis.desired[k];
+  CHECK(axis.augmented_samples == moved);
+  CHECK(axis.augmented_samples > 0);
+  CHECK(axis.augmented_samples <= report.steps - axis.warmup_samples);  // never before the model is trusted
+}
+
 TEST_CASE("the two-link arm: every joint of every robot scenario improves on the servo alone", "[scenario][robot]") {
   for (const char* model : {"accurate", "inaccurate"}) {
     for (const char* trajectory : {"step", "ramp", "parabola", "sine"}) {

@@ -94,6 +94,7 @@ std::string summary_json(const RunReport& report) {
     a["warmup_samples"] = s.warmup_samples;
     a["ms_kbc_after_warmup"] = s.ms_kbc_after_warmup;
     a["max_augment_change"] = s.max_abs_augment_change;
+    a["augmented_samples"] = s.augmented_samples;
     a["error_bound_eq10"] = {{"samples", s.error_bound.samples},
                              {"converged", s.error_bound.converged},
                              {"held_fraction", s.error_bound.held_fraction},

@@ -250,6 +250,8 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
     s.ms_baseline = mean_square_error(s.baseline_output, s.desired);
     s.ms_kbc = mean_square_error(s.output, s.desired, 1, report.plant_fault.sample);
     while (s.warmup_samples < steps && s.passed_through[s.warmup_samples]) ++s.warmup_samples;
+    s.augmented_samples = std::count_if(s.augment.begin(), s.augment.begin() + steps,
+                                        [](double c) { return std::isfinite(c) && c != 0.0; });
     // X(k+1) is the first output that a searched reference Xr(k) decided.
     s.ms_kbc_after_warmup = mean_square_error(s.output, s.desired, static_cast<std::size_t>(s.warmup_samples) + 1,
                                               report.plant_fault.sample);

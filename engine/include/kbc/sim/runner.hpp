@@ -29,6 +29,8 @@ struct AxisSeries {
   long warmup_samples = 0;         // samples before the predictor was first trusted on this axis
   double ms_kbc_after_warmup = 0;  // MS over the samples whose output the searched references decided
   double max_abs_augment_change = 0;
+  long augmented_samples =
+      0;  // samples whose reference kbc moved (augment c != 0); 0: the servo alone's reference throughout
   // The paper's eq. (10): with e_p = X − X̂ᶠ the iteratively computed prediction error and e_t = X − Xd,
   // |e_p| − ε ≤ |e_t| ≤ |e_p| + ε. It follows from |X̂ᶠ − Xd| ≤ ε, so it must hold on every search that
   // ended within ε; searches that stopped otherwise (timeout, bound) may break it.
