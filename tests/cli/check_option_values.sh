@@ -71,5 +71,10 @@ expect 0 "" run "$scenario" --pace 0.001 --steps 3
 expect 64 "kbc sweep: --grid: the grid has 79000000 (100 x 100 x 100 x 79) points; at most 100000" \
   sweep "$scenario" --grid N=1:100:1 --grid a0=-100:-1:1 --grid b0=1:100:1 --grid eps=1:79:1
 
+# A sample number (explain --step, sweep --from) is a whole number from 0; empty is not 0.
+expect 64 "--step: must be a whole number from 0 to 100000000, got ''" explain "$scenario" --step ''
+expect 64 "--step: must be at least 0, got '-1'" explain "$scenario" --step 3,-1
+expect 64 "--from: must be a whole number from 0 to 100000000, got ''" sweep "$scenario" --grid K=0.3:0.5:0.1 --from ''
+
 [[ $failed -eq 0 ]] && echo "every option value is checked and reported at its option"
 exit $failed

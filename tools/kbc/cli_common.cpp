@@ -24,22 +24,28 @@ bool only_command_line_errors(const Diagnostics& d) {
                      [](const Diagnostic& x) { return x.severity != Severity::error || on_command_line(x.where); });
 }
 
-CLI::Validator steps_value() {
-  const std::string range = "1 to " + std::to_string(max_scenario_steps);
+namespace {
+// A whole number from `least` to max_scenario_steps, said what is wrong with the value otherwise.
+CLI::Validator whole_number(long least, const char* unit, const char* name) {
+  const std::string range = std::to_string(least) + " to " + std::to_string(max_scenario_steps);
   return CLI::Validator(
-      [range](std::string& text) -> std::string {
+      [range, least, unit](std::string& text) -> std::string {
         const std::size_t sign = !text.empty() && (text[0] == '+' || text[0] == '-') ? 1 : 0;
         if (text.size() == sign || text.find_first_not_of("0123456789", sign) != std::string::npos)
           return "must be a whole number from " + range + ", got '" + text + "'";
         long long n = 0;
         const auto [end, error] = std::from_chars(text.data() + sign, text.data() + text.size(), n);
         if (text[0] != '-' && (error == std::errc::result_out_of_range || n > max_scenario_steps))
-          return "'" + text + "' is too large: at most " + std::to_string(max_scenario_steps) + " steps";
-        if (text[0] == '-' || n < 1) return "must be at least 1, got '" + text + "'";
+          return "'" + text + "' is too large: at most " + std::to_string(max_scenario_steps) + unit;
+        if (text[0] == '-' || n < least) return "must be at least " + std::to_string(least) + ", got '" + text + "'";
         return std::string();
       },
-      range, "STEPS");
+      range, name);
 }
+}  // namespace
+
+CLI::Validator steps_value() { return whole_number(1, " steps", "STEPS"); }
+CLI::Validator sample_value() { return whole_number(0, "", "K"); }
 
 CLI::Validator file_name() {
   return CLI::Validator(

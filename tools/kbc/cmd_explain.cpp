@@ -185,6 +185,7 @@ void add_explain_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--step", args->steps, "The sample k to explain (repeatable, or a list: 100,200)")
       ->required()
       ->delimiter(',')
+      ->check(sample_value())
       ->allow_extra_args(false);
   cmd->add_option("--axis", args->axis, "Axis name or index (default 0)");
   cmd->add_option("--why-not", args->why_not, "Explain why this rule did not fire");

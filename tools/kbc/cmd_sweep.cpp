@@ -256,7 +256,7 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--from", args->from,
                   "Run the scenario once to sample K; each point continues from a copy of that state, its controller "
                   "parameters set there")
-      ->check(CLI::Range(0L, max_scenario_steps));
+      ->check(sample_value());
   cmd->add_option("--resume", args->resume,
                   "As --from, from a checkpoint of kbc run --checkpoint (the same scenario, --set and --steps)")
       ->excludes("--from")

@@ -27,6 +27,7 @@ inline constexpr int max_pace_seconds = 3600;
 // CLI11 checks of --steps (a whole number from 1 to max_scenario_steps) and --pace (a finite number of
 // seconds from 0 to max_pace_seconds), each saying what is wrong with the value.
 CLI::Validator steps_value();
+CLI::Validator sample_value();  // a sample number k: a whole number from 0 to max_scenario_steps ("" is not 0)
 CLI::Validator pace_value();
 CLI::Validator file_name();  // a non-empty path (--resume "" would silently mean no file)
 // KEY.PATH=VALUE options; nullopt (after saying why) when one is malformed.
