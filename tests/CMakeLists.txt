@@ -206,6 +206,10 @@ add_test(NAME "midrun: explain several samples, --what-if on a clone, --resume; 
                  ${CMAKE_CURRENT_BINARY_DIR}/midrun ${KBC_HAVE_MUJOCO})
 set_tests_properties("midrun: explain several samples, --what-if on a clone, --resume; sweep --from and --resume"
                      PROPERTIES TIMEOUT 300)
+add_test(NAME "midrun: explaining sample 5 of a run of 10^8 samples keeps only the samples up to it"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/explain_memory.sh $<TARGET_FILE:kbc_cli> ${PROJECT_SOURCE_DIR})
+set_tests_properties("midrun: explaining sample 5 of a run of 10^8 samples keeps only the samples up to it"
+                     PROPERTIES LABELS "asan_slow")
 
 # Fuzz targets; in normal builds they replay their committed corpus (tests/fuzz/README.md).
 add_subdirectory(fuzz)

@@ -112,6 +112,10 @@ int explain(ExplainArgs args) {
     }
     options.resume = [&](RunSnapshot& snapshot, Diagnostics& d) { return restore_checkpoint(*resume, snapshot, d); };
   }
+  // The run ends after the last sample asked for: without a checkpoint to resume (whose series are of the
+  // whole run), it runs and keeps only the samples up to there (--steps 100000000 --step 5 kept ~95 bytes
+  // for each of 10^8 samples). The samples up to there are the same: Xd and the plant are functions of k.
+  if (!resume) scenario->steps = args.steps.back() + 1;
   auto asked = [&](long k) { return std::binary_search(args.steps.begin(), args.steps.end(), k); };
   // --what-if: a clone of the controller, made just before an asked sample, its parameters changed and stepped
   // on the same input; the run's own controller is left as it was. Cloning allocates: it is done between
