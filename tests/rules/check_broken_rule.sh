@@ -22,5 +22,5 @@ if [ "$code" -ne 1 ]; then
   echo "expected exit code 1 from the broken rule's test, got $code" >&2
   exit 1
 fi
-echo "$output" | grep -q "FAIL: increase searches the upper subinterval" || { echo "the increase test did not fail" >&2; exit 1; }
+grep -qF "FAIL: increase searches the upper subinterval" <<<"$output" || { echo "the increase test did not fail" >&2; exit 1; }
 echo "the broken increase rule fails its test, as it must"
