@@ -84,6 +84,7 @@ constexpr long outliers_again = 100;
 // The outlier gate judges an error only where φᵀPφ ≤ this share of p0 |φ|²: where the data have
 // already taken at least half of the initial uncertainty along φ (see observe).
 constexpr double determined_share = 0.5;
+constexpr double stale_gate_sigmas = 5;
 int parameters_of(int axes, const SelfTuningOptions& o) {
   return o.output_order + o.input_order * (o.coupling ? axes : 1) + (o.offset ? 1 : 0);
 }
@@ -240,7 +241,7 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
       // learns from, and its RMS error so far (0 at rest) is no scale for it.
       const bool determined = phi.dot(axis.rls.covariance() * phi) <=
                               determined_share * options_.rls.initial_covariance * phi.squaredNorm();
-      if (std::fabs(error) > options_.outlier_gate * scale && repeated && options_.stale_gate) {
+      if (std::fabs(error) > stale_gate_sigmas * scale && repeated && options_.stale_gate) {
         // The output the model expects to move did not move at all: the sensor is stuck, not the loop
         // changed. Nothing is learned until the reading moves again, and then the model must prove
         // itself anew (the trust statistics restart).

@@ -5,6 +5,8 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <random>
 #include <vector>
 
 #include "kbc/plants/arx_servo.hpp"
@@ -87,4 +89,41 @@ TEST_CASE("the first motion after a rest is learned from, not refused by the out
   const auto& axis = static_cast<kbc::SelfTuningState&>(*state).axes[0];
   CHECK(axis.outliers == 0);
   CHECK(all_trusted(trusted, 70, 199));  // before the move ends, and through the hold after it
+}
+
+TEST_CASE("a reading that clips at a value while the model expects it to move is a stuck sensor, not learned from",
+          "[predictor][trust][stale]") {
+  // The paper loop under the servo alone follows a sine of amplitude 3; its reading carries noise of
+  // sigma 0.01 and from k = 150 saturates at 1.5 (the sensor_saturate fault): each reading above 1.5 is
+  // 1.5 exactly. The model expects the output to move ~0.25 a sample there, 25 times its RMS error but
+  // within the outlier gate's 50: judged by that gate, the clipped readings were learned from, the model's
+  // gain fell towards 0 and the search drove the augment to its bound (the arm: x0.0023 the servo alone).
+  kbc::ArxServo loop(paper_loop());
+  auto plant = loop.make_state();
+  kbc::SelfTuningPredictor predictor(1, kbc::SelfTuningOptions{});
+  auto state = predictor.make_state();
+  std::mt19937 generator(11);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  double applied = 0;
+  int clipped = 0, clipped_trusted = 0;
+  for (int k = 0; k < 260; ++k) {
+    double y = 0;
+    loop.output(*plant, &y);
+    double seen = y + noise(generator);
+    const bool clips = k >= 150 && seen > 1.5;
+    if (clips) seen = 1.5;
+    predictor.observe(*state, &seen, k == 0 ? &seen : &applied);
+    applied = 3 * std::sin(2 * 3.141592653589793 * k / 60);
+    predictor.begin_sample(*state, &applied);
+    if (clips && k >= 150) {
+      ++clipped;
+      clipped_trusted += predictor.ready(*state, 0);
+    }
+    loop.step(*plant, &applied);
+  }
+  const auto& axis = static_cast<kbc::SelfTuningState&>(*state).axes[0];
+  INFO("clipped samples " << clipped << ", trusted on " << clipped_trusted);
+  REQUIRE(clipped > 20);
+  CHECK(axis.stale_windows >= 1);
+  CHECK(clipped_trusted <= axis.stale_windows);  // at most the first clipped reading of each window
 }
