@@ -63,7 +63,7 @@ add_library(kbc_sim
   src/sim/trajectory.cpp src/sim/trajectory_segments.cpp src/sim/runner.cpp src/sim/series_memory.cpp
   src/sim/faults.cpp src/sim/recovery.cpp src/sim/run_checks.cpp src/sim/report.cpp src/sim/learned.cpp
   src/sim/sweep.cpp src/sim/explain.cpp src/sim/rule_test.cpp src/sim/loop_check.cpp src/sim/certify.cpp
-  src/sim/atomic_write.cpp src/sim/checkpoint.cpp)
+  src/sim/atomic_write.cpp src/sim/checkpoint.cpp src/sim/nominal_prior.cpp)
 add_library(kbc::sim ALIAS kbc_sim)
 target_include_directories(kbc_sim
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>

@@ -62,6 +62,11 @@ double Rls::update(const RlsVector& regressor, double measurement) {
   return error;
 }
 
+void Rls::start_from(const RlsVector& theta, double covariance) {
+  theta_ = theta;
+  covariance_ = RlsMatrix::Identity(theta_.size(), theta_.size()) * covariance;
+}
+
 void Rls::reset_covariance() {
   covariance_ = RlsMatrix::Identity(theta_.size(), theta_.size()) * options_.initial_covariance;
   ++resets_;

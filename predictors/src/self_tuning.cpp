@@ -123,6 +123,20 @@ std::vector<OptionProblem> SelfTuningPredictor::problems(int axes, const SelfTun
                                        std::to_string(max_rls_parameters) + " parameters; these options need " +
                                        std::to_string(n)});
   for (const auto& p : Rls::problems(std::min(n, max_rls_parameters), o.rls)) out.push_back(p);
+  if (!(o.prior_covariance > 0) || !std::isfinite(o.prior_covariance))
+    out.push_back({"prior_covariance", "must be greater than 0 and finite"});
+  if (o.prior.size() > 1 && o.prior.size() != static_cast<std::size_t>(axes))
+    out.push_back({"prior", "gives " + std::to_string(o.prior.size()) + " models for " + std::to_string(axes) +
+                                " axes: give one for every axis, or one per axis"});
+  for (std::size_t a = 0; a < o.prior.size(); ++a) {
+    const auto& theta = o.prior[a];
+    const std::string which = o.prior.size() > 1 ? " (axis " + std::to_string(a) + ")" : "";
+    if (!theta.empty() && theta.size() != static_cast<std::size_t>(n))
+      out.push_back({"prior", "has " + std::to_string(theta.size()) + " parameters" + which + "; these options need " +
+                                  std::to_string(n)});
+    if (!std::all_of(theta.begin(), theta.end(), [](double x) { return std::isfinite(x); }))
+      out.push_back({"prior", "must be finite numbers" + which});
+  }
   return out;
 }
 
@@ -154,6 +168,13 @@ std::string SelfTuningPredictor::configuration() const {
   add("outlier_gate", o.outlier_gate);
   add("outlier_limit", o.outlier_limit);
   add("stale_gate", o.stale_gate);
+  if (std::any_of(o.prior.begin(), o.prior.end(), [](const auto& theta) { return !theta.empty(); })) {
+    add("prior_covariance", o.prior_covariance);  // a prior's only: without one, the text is as before
+    for (std::size_t a = 0; a < o.prior.size(); ++a) {
+      text += " prior " + std::to_string(a);
+      for (double x : o.prior[a]) add("", x);
+    }
+  }
   return text;
 }
 
@@ -168,6 +189,11 @@ int SelfTuningPredictor::history_needed() const {
   return std::max(options_.output_order, options_.delay + options_.input_order) + extra;
 }
 
+bool SelfTuningPredictor::has_prior(int axis) const {
+  if (options_.prior.empty()) return false;
+  return !options_.prior[options_.prior.size() == 1 ? 0 : static_cast<std::size_t>(axis)].empty();
+}
+
 int SelfTuningPredictor::trust_samples() const {
   return options_.trust_samples > 0 ? options_.trust_samples : std::min(2 * parameters(), max_trust_samples);
 }
@@ -178,7 +204,14 @@ int SelfTuningPredictor::parameters() const {
 
 std::unique_ptr<PredictorState> SelfTuningPredictor::make_state() const {
   auto state = std::make_unique<SelfTuningState>();
-  for (int i = 0; i < axes_; ++i) state->axes.push_back({Rls(parameters(), options_.rls)});
+  for (int i = 0; i < axes_; ++i) {
+    state->axes.push_back({Rls(parameters(), options_.rls)});
+    if (!has_prior(i)) continue;
+    const auto& theta = options_.prior[options_.prior.size() == 1 ? 0 : static_cast<std::size_t>(i)];
+    state->axes.back().rls.start_from(
+        Eigen::Map<const RlsVector>(theta.data(), static_cast<Eigen::Index>(theta.size())), options_.prior_covariance);
+    state->axes.back().trusted = true;
+  }
   state->expected.assign(static_cast<std::size_t>(axes_), 0.0);
   return state;
 }
@@ -211,6 +244,11 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
   auto& s = static_cast<SelfTuningState&>(state);
   for (int a = 0; a < axes_; ++a) {  // the references applied at k−1 join the histories first
     auto& axis = s.axes[a];
+    if (axis.observed == 0 && axis.history == 0 && has_prior(a) && std::isfinite(outputs[a])) {
+      axis.outputs.fill(outputs[a]);  // a prior's history: at rest at the first reading
+      axis.references.fill(outputs[a]);
+      axis.history = history_needed();
+    }
     std::copy_backward(axis.references.begin(), axis.references.end() - 1, axis.references.end());
     axis.references[0] = applied[a];
     track_augment_response(axis, applied[a]);
@@ -227,8 +265,9 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
     if (repeated && axis.stale > 0) {
       ++axis.stale;
       y = std::nan("");
-    } else if (std::isfinite(y) && options_.outlier_gate > 0 && axis.observed >= options_.warmup &&
-               axis.history >= needed) {
+    } else if (std::isfinite(y) && options_.outlier_gate > 0 && axis.history >= needed &&
+               (has_prior(a) ? axis.proving >= parameters() : axis.observed >= options_.warmup)) {
+      // (a prior's gate waits for a record of the model's errors: against none, the first is an outlier)
       const double error = y - base - regressor(s, a).dot(axis.rls.theta());
       const double scale = std::max(std::sqrt(axis.model_error_ms), 1e-6 * (1 + std::fabs(y)));
       if (std::fabs(error) > options_.outlier_gate * scale && repeated && options_.stale_gate) {
@@ -273,7 +312,8 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
       axis.history = 0;
       continue;
     }
-    if (axis.observed >= needed && axis.history >= needed) {
+    // A prior's first sample has a history taken as rest, not measured: nothing to learn from it.
+    if (axis.history >= needed && (axis.observed >= needed || (has_prior(a) && axis.observed > 0))) {
       const RlsVector phi = regressor(s, a);
       const double innovation = axis.rls.update(phi, y - base);
       const double naive = y - axis.outputs[0];
@@ -435,7 +475,12 @@ void SelfTuningPredictor::begin_sample(PredictorState& state, const double* nomi
     axis.nominal = nominal[a];
     axis.first_prediction = iterate_model(s, a, nominal[a]);                    // eq. (4): X̂¹ with Xr = Xd
     axis.gain = iterate_model(s, a, nominal[a] + 1.0) - axis.first_prediction;  // exact: the model is linear
-    if (options_.trust == TrustRule::window && axis.recent_open) judge(axis, desired_step);
+    if (options_.trust == TrustRule::window && axis.recent_open) {
+      const bool was_trusted = axis.trusted;
+      judge(axis, desired_step);
+      // A prior that loses trust before any reset was wrong: relearn as from a cold start.
+      if (was_trusted && !axis.trusted && has_prior(a) && axis.rls.resets() == 0) axis.rls.reset_covariance();
+    }
   }
 }
 
@@ -476,7 +521,7 @@ void SelfTuningPredictor::judge(SelfTuningState::Axis& axis, double desired_step
 
 bool SelfTuningPredictor::ready(const PredictorState& state, int axis_index) const {
   const auto& axis = static_cast<const SelfTuningState&>(state).axes[axis_index];
-  if (axis.observed < options_.warmup) return false;
+  if (axis.observed < options_.warmup && !has_prior(axis_index)) return false;
   if (axis.history < history_needed()) return false;
   if (axis.on_probation && axis.proving < parameters()) return false;
   if (!std::isfinite(axis.first_prediction) || !std::isfinite(axis.gain) || std::fabs(axis.gain) < 1e-9) return false;

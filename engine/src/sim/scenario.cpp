@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "kbc/predictors/oracle.hpp"
+#include "kbc/sim/nominal_prior.hpp"
 #include "yaml/yaml_reader.hpp"
 
 namespace kbc::sim {
@@ -221,6 +222,8 @@ class ScenarioLoader {
     }
     auto servo_type = type_of(servo, "servo", servo_types());
     if (!plant_type || !servo_type) return;
+    plant_type_ = *plant_type;
+    servo_type_ = *servo_type;
     const std::optional<PlantType> entry = find_plant(*plant_type);
     if (!entry) return;
     if (std::find(entry->servos.begin(), entry->servos.end(), *servo_type) == entry->servos.end()) {
@@ -246,10 +249,10 @@ class ScenarioLoader {
       if (auto factory = find_predictor(t->Scalar())) return registered_predictor(node, t->Scalar(), *factory);
     const bool keys_ok = in_.check_map(
         node, "predictor", {"type"},
-        {"horizon",          "output_order",  "input_order", "delay",       "forgetting",   "initial_covariance",
-         "covariance_limit", "iteration",     "warmup",      "trust_ratio", "trust_window", "outlier_gate",
-         "outlier_limit",    "stale_gate",    "coupling",    "offset",      "model",        "trust",
-         "trust_samples",    "trust_variance"});
+        {"horizon",          "output_order",   "input_order", "delay",           "forgetting",   "initial_covariance",
+         "covariance_limit", "iteration",      "warmup",      "trust_ratio",     "trust_window", "outlier_gate",
+         "outlier_limit",    "stale_gate",     "coupling",    "offset",          "model",        "trust",
+         "trust_samples",    "trust_variance", "prior",       "prior_covariance"});
     auto type = type_of(node, "predictor", predictor_types());  // a mistyped host type gets its did-you-mean too
     if (!type || !keys_ok) return;
     PredictorSpec& p = out_.predictor;
@@ -289,6 +292,7 @@ class ScenarioLoader {
     positive("trust_ratio", st.trust_ratio, 1e6);
     positive("trust_window", st.trust_window, 1.0);
     positive("trust_variance", st.trust_variance, 1e12);
+    positive("prior_covariance", st.prior_covariance, 1e12);
     if (st.trust_window >= 1.0)
       in_.error(*Reader::get(node, "trust_window"),
                 "predictor.trust_window must be below 1 (a window of weight 1 never forgets)");
@@ -330,6 +334,84 @@ class ScenarioLoader {
       else if (s)
         in_.error(*m, "predictor.model must be 'positional' (ARX in X, Xr) or 'incremental' (ARX in their increments)");
     }
+    if (auto v = Reader::get(node, "prior")) prior(*v, st);  // after the orders: they fix its size
+  }
+
+  // predictor.prior: `nominal`; a list of numbers (every axis's θ(0)); a list of such lists, one per axis;
+  // or a map from axis names to lists or `nominal`. Every problem is reported at its node.
+  void prior(const YAML::Node& node, SelfTuningOptions& st) {
+    if (!out_.subsystem) return;  // the plant's problems are reported
+    const int n = self_tuning_parameters(axes(), st);
+    const std::string layout = "output_order " + std::to_string(st.output_order) + " + input_order " +
+                               std::to_string(st.input_order) + (st.coupling ? " x " + std::to_string(axes()) : "") +
+                               (st.offset ? " + offset" : "");
+    std::optional<NominalPrior> nominal;  // computed once, for every `nominal` of the node
+    auto one = [&](const YAML::Node& value, const std::string& what, int axis) -> std::optional<std::vector<double>> {
+      if (value.IsScalar() && value.Scalar() == "nominal") {
+        if (!nominal) nominal = nominal_prior(*out_.subsystem, st);
+        if (nominal->theta.empty()) {
+          in_.error(value, what + ": nominal is not known for plant '" + plant_type_ + "' with servo '" + servo_type_ +
+                               "': " + nominal->error);
+          return std::nullopt;
+        }
+        return nominal->theta[static_cast<std::size_t>(std::max(axis, 0))];
+      }
+      if (value.IsScalar() && !yaml::parse_finite_number(value.Scalar())) {
+        in_.error(value, what + " must be 'nominal' or a list of numbers, got " + yaml::describe(value) +
+                             yaml::did_you_mean(value.Scalar(), {"nominal"}));
+        return std::nullopt;
+      }
+      auto theta = in_.numbers(value, what);
+      if (!theta) return std::nullopt;
+      if (theta->size() != static_cast<std::size_t>(n)) {
+        in_.error(value, what + " has " + std::to_string(theta->size()) + " numbers; the model has " +
+                             std::to_string(n) + " parameters (" + layout + ")");
+        return std::nullopt;
+      }
+      return theta;
+    };
+    std::vector<std::vector<double>> models;
+    bool ok = true;
+    const bool list_of_numbers =
+        node.IsSequence() && std::all_of(node.begin(), node.end(), [](const YAML::Node& x) { return x.IsScalar(); });
+    if (node.IsScalar() || list_of_numbers) {  // one model for every axis
+      auto theta = one(node, "predictor.prior", -1);
+      if (!theta) return;
+      if (node.IsScalar()) models = nominal->theta;  // each axis its own nominal loop
+      else models.push_back(*theta);
+    } else if (node.IsSequence()) {  // one per axis
+      if (node.size() != static_cast<std::size_t>(axes())) {
+        in_.error(node, "predictor.prior gives " + std::to_string(node.size()) + " models; the plant has " +
+                            std::to_string(axes()) + " axes (give one list per axis, or one list for all)");
+        return;
+      }
+      for (std::size_t a = 0; a < node.size(); ++a) {
+        auto theta = one(node[a], "predictor.prior of axis " + out_.subsystem->axis_name(static_cast<int>(a)),
+                         static_cast<int>(a));
+        ok = ok && theta;
+        if (theta) models.push_back(*theta);
+      }
+    } else if (node.IsMap()) {  // by axis name; an axis not named starts without a prior
+      std::vector<std::string> names;
+      for (int a = 0; a < axes(); ++a) names.push_back(out_.subsystem->axis_name(a));
+      for (auto it = node.begin(); it != node.end(); ++it) {
+        const std::string key = it->first.IsScalar() ? it->first.Scalar() : std::string();
+        if (std::find(names.begin(), names.end(), key) != names.end()) continue;
+        in_.error(it->first, "predictor.prior: unknown axis '" + key + "'" + yaml::did_you_mean(key, names));
+        ok = false;
+      }
+      models.assign(static_cast<std::size_t>(axes()), {});
+      for (int a = 0; a < axes(); ++a)
+        if (auto v = Reader::get(node, names[static_cast<std::size_t>(a)])) {
+          auto theta = one(*v, "predictor.prior." + names[static_cast<std::size_t>(a)], a);
+          ok = ok && theta;
+          if (theta) models[static_cast<std::size_t>(a)] = *theta;
+        }
+    } else {
+      in_.error(node, "predictor.prior must be 'nominal' or a list of numbers, got " + yaml::describe(node));
+      return;
+    }
+    if (ok) st.prior = std::move(models);
   }
 
   // A host's predictor (registry.hpp): its factory reads the map; its horizon() is the scenario's.
@@ -587,6 +669,7 @@ class ScenarioLoader {
   SourceLocation csv_where_;
   std::string csv_path_;
   std::vector<SourceLocation> trajectory_where_;  // per axis: its trajectory's map
+  std::string plant_type_, servo_type_;           // the subsystem's, for predictor.prior's messages
 };
 
 // The value under `key` in the map `node`, with its key; nullopt when there is none.

@@ -46,6 +46,8 @@ class Rls {
   double update(const RlsVector& regressor, double measurement);
   const RlsVector& theta() const { return theta_; }
   void set_theta(const RlsVector& theta) { theta_ = theta; }  // e.g. a test's hand-made model
+  // A prior: θ and P = covariance I to start from (a reset still restores p0 I; not counted as one).
+  void start_from(const RlsVector& theta, double covariance);
   const RlsMatrix& covariance() const { return covariance_; }
   int size() const { return static_cast<int>(theta_.size()); }
   long resets() const { return resets_; }

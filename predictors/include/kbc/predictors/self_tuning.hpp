@@ -32,7 +32,9 @@
 // 1 ≤ delay ≤ min(4, horizon), at most max_rls_parameters model parameters (na + nb, plus nb per other
 // axis with `coupling`, plus 1 with `offset`), the RLS options (Rls::problems), warmup ≥ 0,
 // trust_ratio > 0, trust_window in (0, 1), 0 ≤ trust_samples ≤ max_trust_samples, trust_variance > 0, outlier_gate ≥ 0,
-// outlier_limit ≥ 0. One predictor may serve several controllers: what it learns lives in each SelfTuningState.
+// outlier_limit ≥ 0, a prior of one or `axes` entries of finite parameters, as many as the model has, and
+// prior_covariance > 0 and finite. One predictor may serve several controllers: what it learns lives in each
+// SelfTuningState.
 #pragma once
 
 #include <array>
@@ -91,7 +93,22 @@ struct SelfTuningOptions {
   // through); once the reading moves, the axis is trusted again only after `parameters` updates whose
   // errors beat the naive prediction again.
   bool stale_gate = true;
+  // A prior model θ(0) (`prior`): empty, none; one entry, every axis's; or one entry per axis, an empty one
+  // leaving that axis without. Each in the order of the regressor φ (regressor(): α, β, with coupling the
+  // other axes' β, with offset the constant). An axis with a prior starts its RLS at θ(0) with P(0) =
+  // prior_covariance I, its history taken as rest at its first reading, and is trusted from that sample (no
+  // warm-up). The trust rules and the outlier gate judge it as any model, the gate once it has a record of
+  // the model's errors (as many updates as the model has parameters). Under the window rule, the first
+  // time such a model loses trust P is reset to initial_covariance I: the prior was wrong, and it is
+  // relearned as from a cold start.
+  std::vector<std::vector<double>> prior;
+  double prior_covariance = 1.0;
 };
+
+// The number of model parameters per axis: na + nb (x axes with coupling) + 1 with offset.
+inline int self_tuning_parameters(int axes, const SelfTuningOptions& o) {
+  return o.output_order + o.input_order * (o.coupling ? axes : 1) + (o.offset ? 1 : 0);
+}
 
 inline constexpr int max_history = 16;
 
@@ -165,6 +182,7 @@ class SelfTuningPredictor final : public Predictor {
   void judge(SelfTuningState::Axis& axis, double desired_step) const;  // the window rule's decision, in begin_sample
   int history_needed() const;                                          // samples of history a regressor reads
   bool incremental() const { return options_.model == ModelForm::incremental; }  // predicts increments
+  bool has_prior(int axis) const;                                                // the axis starts from a prior
   RlsVector regressor(const SelfTuningState& state, int axis) const;
   double iterate_model(const SelfTuningState& state, int axis, double reference) const;
 
