@@ -12,6 +12,7 @@
 #include "kbc/plants/arx_servo.hpp"
 #include "kbc/plants/two_link_arm.hpp"
 #include "kbc/sim/nominal_prior.hpp"
+#include "kbc/sim/registry.hpp"
 #include "kbc/sim/runner.hpp"
 #include "kbc/sim/scenario.hpp"
 
@@ -97,7 +98,42 @@ Loaded load(const char* text, const std::string& prior) {
   return out;
 }
 
+class HeldState final : public kbc::SubsystemState {
+ public:
+  double y = 0;
+  std::unique_ptr<kbc::SubsystemState> clone() const override { return std::make_unique<HeldState>(*this); }
+  void assign(const kbc::SubsystemState& other) override { y = static_cast<const HeldState&>(other).y; }
+};
+
+// y(k+1) = r(k): a loop whose nominal model kbc is not told.
+class HeldLoop final : public kbc::Subsystem {
+ public:
+  int axes() const override { return 1; }
+  std::string axis_name(int) const override { return "x"; }
+  std::unique_ptr<kbc::SubsystemState> make_state() const override { return std::make_unique<HeldState>(); }
+  void output(const kbc::SubsystemState& s, double* y) const override { y[0] = static_cast<const HeldState&>(s).y; }
+  void step(kbc::SubsystemState& s, const double* r) const override { static_cast<HeldState&>(s).y = r[0]; }
+};
+
 }  // namespace
+
+TEST_CASE("nominal for a plant kbc does not know is an error naming the plant and servo", "[prior][nominal]") {
+  const auto prior = kbc::sim::nominal_prior(HeldLoop(), kbc::SelfTuningOptions{});
+  CHECK(prior.theta.empty());
+  CHECK(!prior.known);
+  kbc::sim::register_plant("test_held", {"proportional"},
+                           [](const kbc::sim::PlantContext&) { return std::make_shared<const HeldLoop>(); });
+  std::string text = noise_scenario;
+  text.replace(text.find("plant: {type: arx"),
+               text.find('\n', text.find("plant: {type: arx")) - text.find("plant: {type: arx"),
+               "plant: {type: test_held}");
+  const auto loaded = load(text.c_str(), "prior: nominal");
+  INFO(loaded.messages);
+  CHECK(!loaded.scenario);
+  CHECK_THAT(loaded.messages,
+             Catch::Contains(":5:51: error: predictor.prior: nominal is not known for plant 'test_held' "
+                             "with servo 'proportional'"));
+}
 
 TEST_CASE("the nominal prior of arx + proportional is the closed loop a - kp b, kp b", "[prior][nominal]") {
   const kbc::ArxServo loop(paper_plant());
@@ -243,7 +279,7 @@ TEST_CASE("predictor.prior's bad values are each reported at their place", "[pri
       {noise_scenario, "prior: nomimal", {":5:51: error: predictor.prior must be 'nominal' or a list", "nominal"}},
       {noise_scenario,
        "prior: nominal, output_order: 1",
-       {"nominal is not known for plant 'arx' with servo 'proportional'", "output_order"}},
+       {"predictor.prior: nominal: the nominal loop has a term in X(k-2)", "output_order"}},
       {noise_scenario, "prior: nominal, prior_covariance: -1", {"predictor.prior_covariance is out of range"}},
       {arm_scenario, "prior: [[1, 2, 3, 4]]", {"predictor.prior gives 1 models; the plant has 2 axes"}},
       {arm_scenario,

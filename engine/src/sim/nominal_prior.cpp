@@ -9,7 +9,7 @@
 namespace kbc::sim {
 
 namespace {
-NominalPrior failed(std::string why) { return NominalPrior{{}, std::move(why)}; }
+NominalPrior failed(std::string why) { return NominalPrior{{}, std::move(why), true}; }
 
 std::string lag(int samples) { return "X(k-" + std::to_string(samples) + ")"; }
 std::string reference_lag(int samples) { return "Xr(k-" + std::to_string(samples) + ")"; }
@@ -39,7 +39,7 @@ NominalPrior prior_of(const ClosedLoop& loop, int axes, const SelfTuningOptions&
     const int at = d - 1 + j;  // Xr(k − delay − j) is beta[delay − 1 + j]
     if (at < static_cast<int>(loop.beta.size())) theta[na + j] = loop.beta[at];
   }
-  return NominalPrior{std::vector<std::vector<double>>(static_cast<std::size_t>(axes), theta), ""};
+  return NominalPrior{std::vector<std::vector<double>>(static_cast<std::size_t>(axes), theta), "", true};
 }
 
 NominalPrior nominal_prior(const Subsystem& subsystem, const SelfTuningOptions& options) {
@@ -62,9 +62,10 @@ NominalPrior nominal_prior(const Subsystem& subsystem, const SelfTuningOptions& 
     ClosedLoop loop{{2 - t * kd - half, -(1 - t * kd + half)}, {half, half}};
     return prior_of(loop, subsystem.axes(), options);
   }
-  return failed(
-      "nominal is known for plant arx with servo proportional and for plant two_link_arm with servo "
-      "computed_torque, not for this plant; give the prior's coefficients as a list");
+  return NominalPrior{{},
+                      "kbc knows it for plant arx with servo proportional and for plant two_link_arm with servo "
+                      "computed_torque; give the prior's coefficients as a list",
+                      false};
 }
 
 }  // namespace kbc::sim

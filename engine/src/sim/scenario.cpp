@@ -349,9 +349,13 @@ class ScenarioLoader {
     auto one = [&](const YAML::Node& value, const std::string& what, int axis) -> std::optional<std::vector<double>> {
       if (value.IsScalar() && value.Scalar() == "nominal") {
         if (!nominal) nominal = nominal_prior(*out_.subsystem, st);
-        if (nominal->theta.empty()) {
+        if (!nominal->known) {
           in_.error(value, what + ": nominal is not known for plant '" + plant_type_ + "' with servo '" + servo_type_ +
                                "': " + nominal->error);
+          return std::nullopt;
+        }
+        if (nominal->theta.empty()) {
+          in_.error(value, what + ": nominal: " + nominal->error);
           return std::nullopt;
         }
         return nominal->theta[static_cast<std::size_t>(std::max(axis, 0))];
@@ -372,8 +376,10 @@ class ScenarioLoader {
     };
     std::vector<std::vector<double>> models;
     bool ok = true;
-    const bool list_of_numbers =
-        node.IsSequence() && std::all_of(node.begin(), node.end(), [](const YAML::Node& x) { return x.IsScalar(); });
+    // A list holding lists or `nominal` is one model per axis; any other list is one model.
+    const bool list_of_numbers = node.IsSequence() && std::none_of(node.begin(), node.end(), [](const YAML::Node& x) {
+                                   return x.IsSequence() || (x.IsScalar() && x.Scalar() == "nominal");
+                                 });
     if (node.IsScalar() || list_of_numbers) {  // one model for every axis
       auto theta = one(node, "predictor.prior", -1);
       if (!theta) return;

@@ -30,10 +30,12 @@ struct ClosedLoop {
   std::vector<double> beta;
 };
 
-// One θ per axis, or (theta empty) why there is none.
+// One θ per axis, or (theta empty) why there is none: the loop does not fit the model, or (known false) kbc
+// does not know the nominal loop of this plant and servo.
 struct NominalPrior {
   std::vector<std::vector<double>> theta;
   std::string error;
+  bool known = true;
 };
 
 // The loop's θ for a self-tuning predictor with these options on `axes` axes (coupling terms 0), or why the
