@@ -4,6 +4,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -52,7 +53,27 @@ py::dict options_dict(const SelfTuningOptions& o) {
   d["trust"] = o.trust == TrustRule::window ? "window" : "naive";
   d["trust_samples"] = o.trust_samples;
   d["trust_variance"] = o.trust_variance;
+  d["prior"] = o.prior;
+  d["prior_covariance"] = o.prior_covariance;
   return d;
+}
+
+// prior=: None (none), a list of numbers (every axis's θ(0)) or a list of such lists, one per axis (an empty
+// one: that axis without a prior).
+std::vector<std::vector<double>> prior_of(const py::object& prior) {
+  if (prior.is_none()) return {};
+  if (!py::isinstance<py::sequence>(prior) || py::isinstance<py::str>(prior))
+    throw py::value_error("SelfTuningPredictor: prior must be None, a list of numbers or a list of such lists");
+  const auto items = prior.cast<py::sequence>();
+  const bool nested = std::any_of(items.begin(), items.end(), [](const py::handle& x) {
+    return py::isinstance<py::sequence>(x) && !py::isinstance<py::str>(x);
+  });
+  try {
+    if (nested) return prior.cast<std::vector<std::vector<double>>>();
+    return {prior.cast<std::vector<double>>()};
+  } catch (const py::cast_error&) {
+    throw py::value_error("SelfTuningPredictor: prior must be None, a list of numbers or a list of such lists");
+  }
 }
 
 // The three inputs of a step, each `axes` values.
@@ -177,7 +198,7 @@ void bind_control(py::module_& m) {
                        double initial_covariance, double covariance_limit, const std::string& iteration,
                        const std::string& model, int warmup, double trust_ratio, double trust_window, bool coupling,
                        bool offset, double outlier_gate, int outlier_limit, bool stale_gate, const std::string& trust,
-                       int trust_samples, double trust_variance) {
+                       int trust_samples, double trust_variance, const py::object& prior, double prior_covariance) {
              SelfTuningOptions o;
              o.horizon = horizon;
              o.output_order = output_order;
@@ -201,6 +222,8 @@ void bind_control(py::module_& m) {
              else throw py::value_error("SelfTuningPredictor: trust must be 'window' or 'naive', not '" + trust + "'");
              o.trust_samples = trust_samples;
              o.trust_variance = trust_variance;
+             o.prior = prior_of(prior);
+             o.prior_covariance = prior_covariance;
              if (axes < 1) throw py::value_error("SelfTuningPredictor: axes must be at least 1");
              return std::make_shared<SelfTuningPredictor>(axes, o);  // std::invalid_argument: ValueError
            }),
@@ -210,7 +233,8 @@ void bind_control(py::module_& m) {
            py::arg("model") = "positional", py::arg("warmup") = 0, py::arg("trust_ratio") = 1.0,
            py::arg("trust_window") = 0.95, py::arg("coupling") = false, py::arg("offset") = false,
            py::arg("outlier_gate") = 50.0, py::arg("outlier_limit") = 3, py::arg("stale_gate") = true,
-           py::arg("trust") = "window", py::arg("trust_samples") = 0, py::arg("trust_variance") = 0.01)
+           py::arg("trust") = "window", py::arg("trust_samples") = 0, py::arg("trust_variance") = 0.01,
+           py::arg("prior") = py::none(), py::arg("prior_covariance") = 1.0)
       .def_property_readonly("options", [](const SelfTuningPredictor& p) { return options_dict(p.options()); });
 
   py::class_<OraclePredictor, Predictor, std::shared_ptr<OraclePredictor>>(

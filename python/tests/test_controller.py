@@ -114,6 +114,32 @@ def test_predictor_takes_every_option_by_keyword():
         kbc.SelfTuningPredictor(1)  # keywords only
 
 
+def test_predictor_takes_a_prior_model_by_keyword(rules):
+    # The loops' closed loops y(k+1) = (a - b kp) y(k) + b kp r(k), one model per axis: trusted from sample 0.
+    prior = [[0.9 - 0.1 * 2.0, 0.1 * 2.0], [0.8 - 0.3 * 1.0, 0.3 * 1.0]]
+    p = kbc.SelfTuningPredictor(axes=AXES, horizon=1, output_order=1, input_order=1, prior=prior,
+                                prior_covariance=0.5)
+    assert p.options["prior"] == prior and p.options["prior_covariance"] == 0.5
+    assert kbc.SelfTuningPredictor(prior=[0.5, 0.1, 0.2, 0.3]).options["prior"] == [[0.5, 0.1, 0.2, 0.3]]
+    assert kbc.SelfTuningPredictor().options["prior"] == []
+    for bad in ([0.5, 0.1], [[0.5, 0.1, 0.2, 0.3]] * 3, [0.5, float("nan"), 0.2, 0.3], "nominal", [["a", "b"]]):
+        with pytest.raises(ValueError, match="prior"):
+            kbc.SelfTuningPredictor(axes=2, prior=bad)
+    with pytest.raises(ValueError, match="prior_covariance"):
+        kbc.SelfTuningPredictor(prior=[0.5, 0.1, 0.2, 0.3], prior_covariance=0.0)
+
+    def first_trusted(predictor):
+        controller = kbc.Controller(rules, predictor, axes=AXES, parameters={"eps": 0.01},
+                                    functions={"ask_operator": lambda axis, side, bound: 2.0 * bound})
+        trusted = []
+        python_loop(controller, steps=20,
+                    on_step=lambda k, ctl, xr, xd: trusted.append(not ctl.report(0)["passed_through"]))
+        return trusted.index(True)
+
+    assert first_trusted(p) == 0
+    assert first_trusted(kbc.SelfTuningPredictor(axes=AXES, horizon=1, output_order=1, input_order=1)) > 0
+
+
 def test_host_function_exception_becomes_the_host_function_fault(rules):
     calls = []
 
