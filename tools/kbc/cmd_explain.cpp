@@ -112,6 +112,10 @@ int explain(ExplainArgs args) {
     }
     options.resume = [&](RunSnapshot& snapshot, Diagnostics& d) { return restore_checkpoint(*resume, snapshot, d); };
   }
+  // The run ends after the last sample asked for: without a checkpoint to resume (whose series are of the
+  // whole run), it runs and keeps only the samples up to there (--steps 100000000 --step 5 kept ~95 bytes
+  // for each of 10^8 samples). The samples up to there are the same: Xd and the plant are functions of k.
+  if (!resume) scenario->steps = args.steps.back() + 1;
   auto asked = [&](long k) { return std::binary_search(args.steps.begin(), args.steps.end(), k); };
   // --what-if: a clone of the controller, made just before an asked sample, its parameters changed and stepped
   // on the same input; the run's own controller is left as it was. Cloning allocates: it is done between
@@ -185,6 +189,7 @@ void add_explain_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--step", args->steps, "The sample k to explain (repeatable, or a list: 100,200)")
       ->required()
       ->delimiter(',')
+      ->check(sample_value())
       ->allow_extra_args(false);
   cmd->add_option("--axis", args->axis, "Axis name or index (default 0)");
   cmd->add_option("--why-not", args->why_not, "Explain why this rule did not fire");
