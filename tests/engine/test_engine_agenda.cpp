@@ -1,6 +1,7 @@
 // Conflict resolution (salience, recency, rule order, fact ids), refraction, the firing cap,
 // groups and halt. Firing order is observed through a `note(...)` host call in each rule.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <vector>
 
 #include "engine_fixtures.hpp"
@@ -345,4 +346,58 @@ rules:
   CHECK(bench.last.firings == 1);
   CHECK(bench.run_notes() == Notes{{2}, {3}});
   CHECK(bench.last.status == kbc::RunStatus::finished);
+}
+
+// A rule's `set` values run as one program per run of slot writes (engine_plan.cpp's plan_programs): each value
+// sees the writes before it, a write of an equal value (-0 for 0, the same NaN) changes nothing, so refraction
+// holds, and a parameter write or an indexed slot between writes splits the run without changing what it computes.
+TEST_CASE("set values see the writes before them and an equal value is no change, direct or through the agenda",
+          "[engine][agenda]") {
+  for (const bool direct : {true, false}) {
+    INFO("direct groups " << direct);
+    kbc::EngineOptions options;
+    options.direct_groups = direct;
+    options.max_firings_per_run = 50;
+    Bench bench(R"yaml(
+kbc: 1
+name: set_runs
+templates:
+  item: {key: 0, x: 0, y: 0, z: 5, w: 0, n: 0}
+  other: {key: 0}
+parameters:
+  p: {default: 1}
+functions:
+  note: {args: 4}
+groups: [main, after]
+rules:
+  - name: chain
+    group: main
+    match: {i: item}
+    if: i.n == 0
+    then:
+      - set: {i.x: i.x + 1, i.y: i.x * 10, i.z: "i.y > 5 ? -i.n : 1", i.w: sqrt(-1), p: i.y + p, i.key: i.y, i.n: 1}
+      - call: note(i.x, i.y, p, i.key)
+  - name: same
+    group: main
+    match: {i: item}
+    if: i.n == 1
+    then:
+      - set: {i.z: 0, i.w: sqrt(-1), i.x: i.x}
+      - call: note(i.z, i.x, 0, 0)
+  - name: joined
+    group: after
+    match: {i: item, o: other}
+    if: i.key == o.key
+    then:
+      - call: note(-1, i.key, 0, 0)
+)yaml",
+                options);
+    const kbc::FactId item = bench.add("item");
+    bench.add("other", {{"key", 10}});
+    CHECK(bench.run_notes() == Notes{{1, 10, 11, 10}, {0, 1, 0, 0}, {-1, 10, 0, 0}});
+    CHECK(bench.last.status == kbc::RunStatus::finished);
+    CHECK(bench.last.firings == 3);  // `same` once: its writes change nothing
+    CHECK(std::signbit(bench.get(item, "z")));
+    CHECK(std::isnan(bench.get(item, "w")));
+  }
 }

@@ -215,18 +215,20 @@ void Engine::execute(int rule, const FactId* facts, int fact_count) {
 
 // The same, by the rule's plan: each value evaluated on the expression machine (evaluate()).
 void Engine::interpret(int rule, const FactId* facts, int fact_count) {
-  std::array<const double*, max_patterns_per_rule> slots;  // only the first fact_count are read
+  std::array<double*, max_patterns_per_rule> slots;  // only the first fact_count are read
   for (int i = 0; i < fact_count; ++i) slots[i] = memory_.slots(facts[i]);
   const Rule& r = rules_->rules[rule];
   const Plan::RulePlan& rp = plan_->rules[rule];
+  std::array<std::uint32_t, max_patterns_per_rule> written{};  // per pattern, in the current run of writes
   EvalContext context;
   context.facts = slots.data();
   context.parameters = parameters_.data();
   context.host = host_.calls.data();
+  context.targets = slots.data();
+  context.written = written.data();
   const Expression* const* value = rp.values.data();
   const Plan::Step* step = rp.steps.data();
   const Plan::Step* const last = step + rp.steps.size();
-  std::array<std::uint32_t, max_patterns_per_rule> written{};  // per pattern, in the current run of writes
   auto date = [&]() {
     for (int i = 0; i < fact_count; ++i) {
       date_writes(facts[i], written[i]);
@@ -234,6 +236,12 @@ void Engine::interpret(int rule, const FactId* facts, int fact_count) {
     }
   };
   for (; step != last; ++step) {
+    if (step->program >= 0) {  // a run of set_slot actions, in one program
+      (void)evaluate(rp.programs[step->program], context);
+      value += step->length;
+      step += step->length - 1;
+      continue;
+    }
     if (step->kind == ActionKind::set_slot) {  // the common case, without touching the Action
       const double v = evaluate(**value++, context);
       const FactId fact = facts[step->pattern];

@@ -1,6 +1,8 @@
 // Compiling a rule base into its Plan: gates, stages, own conditions, joins, pass bits, range indexes.
 #include "rules/engine_plan.hpp"
 
+#include "rules/expression_fuse.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -97,6 +99,36 @@ bool band_of(const Test& t, int& slot, Band& band) {
 constexpr std::size_t max_range_entries = std::size_t{1} << 22;  // memory guard for pathological bands
 
 }  // namespace
+
+// Each run of set_slot actions of slots no index keeps, as one program (Step::program); the values of a run are
+// consecutive in rp.values, as each of its actions has one.
+void Engine::Plan::plan_programs(const Rule& r, RulePlan& rp) {
+  const auto plain = [&](std::size_t i) { return rp.steps[i].kind == ActionKind::set_slot && !rp.steps[i].indexed; };
+  std::size_t value = 0;
+  for (std::size_t i = 0; i < rp.steps.size();) {
+    if (!plain(i)) {
+      value += rp.steps[i].kind == ActionKind::assert_fact ? r.actions[i].slot_values.size() : 1;
+      ++i;
+      continue;
+    }
+    std::size_t end = i;
+    std::vector<std::pair<int, int>> targets;
+    while (end < rp.steps.size() && plain(end)) {
+      targets.emplace_back(rp.steps[end].pattern, rp.steps[end].slot);
+      ++end;
+    }
+    const std::vector<const Expression*> values(rp.values.begin() + value, rp.values.begin() + value + (end - i));
+    Expression program;
+    program.fused = detail::chain_stores(values, targets);
+    if (!program.fused.empty()) {
+      rp.steps[i].program = static_cast<int>(rp.programs.size());
+      rp.steps[i].length = static_cast<int>(end - i);
+      rp.programs.push_back(std::move(program));
+    }
+    value += end - i;
+    i = end;
+  }
+}
 
 Engine::Plan::Plan(const RuleBase& base) {
   rules.resize(base.rules.size());
@@ -362,6 +394,7 @@ Engine::Plan::Plan(const RuleBase& base) {
     for (Step& step : rp.steps)  // the indexes are known now
       if (step.kind == ActionKind::set_slot)
         step.indexed = templates[r.patterns[step.pattern].template_index].slot_index[step.slot] >= 0;
+    plan_programs(r, rp);
     rp.join_for.assign(static_cast<std::size_t>(std::max(n, 1)) * (max_patterns_per_rule + 1), -1);
     for (int p = 0; p < n; ++p)
       for (int fixed = -1; fixed < n; ++fixed)

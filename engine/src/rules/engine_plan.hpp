@@ -19,6 +19,9 @@ struct Engine::Plan {
     bool indexed = false;  // set_slot of a slot an equality index keeps
     std::uint8_t pattern = 0;
     std::int32_t slot = 0;
+    // The first of a run of `length` set_slot actions of slots no index keeps: RulePlan::programs[program] runs
+    // them all (computes and stores each value in turn); -1: none.
+    std::int32_t program = -1, length = 0;
   };
   struct Join {
     int other;
@@ -35,6 +38,7 @@ struct Engine::Plan {
     int patterns = 0, salience = 0, group = 0;
     std::vector<const Expression*> values;  // per action (an assertion: per slot), in order
     std::vector<Step> steps;                // per action
+    std::vector<Expression> programs;       // runs of set_slot actions as one program each (Step::program)
     std::vector<int> templates, bits;       // per position: its template and pass bit
     std::vector<std::uint32_t> reads;       // per position: the slots any of the rule's conditions read there
     // [position * (max_patterns_per_rule + 1) + fixed position + 1]: the join that looks this
@@ -112,6 +116,7 @@ struct Engine::Plan {
 
   explicit Plan(const RuleBase& base);
   void plan_direct_groups(const RuleBase& base);  // engine_plan_direct.cpp
+  static void plan_programs(const Rule& r, RulePlan& rp);
   int equality_index(int template_index, int slot) {
     int& id = templates[template_index].slot_index[slot];
     if (id < 0) {

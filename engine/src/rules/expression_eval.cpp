@@ -2,6 +2,7 @@
 // fused accumulator program (expression.hpp), evaluate_reference() the plain stack program it must match.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "kbc/rules/builtins.hpp"
 #include "kbc/rules/expression.hpp"
@@ -199,6 +200,14 @@ double evaluate(const Expression& expression, const EvalContext& context) noexce
   }
   NEXT;
   OP(host_empty_stack) acc = context.host[pc->index](stack, 0); NEXT;  // a call without arguments, first
+  OP(store_slot) {  // the stack is empty here: the next value starts with a load
+    double& current = context.targets[pc->count][pc->index];
+    if (std::memcmp(&current, &acc, sizeof acc) != 0 && !(current == acc)) {
+      current = acc;
+      context.written[pc->count] |= 1u << pc->index;
+    }
+  }
+  NEXT;
   OP(end) return acc;
 #if !KBC_COMPUTED_GOTO
   }

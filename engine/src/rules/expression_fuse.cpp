@@ -172,4 +172,22 @@ std::vector<FusedInstruction> fuse(const std::vector<Instruction>& code, const s
   return out;
 }
 
+std::vector<FusedInstruction> chain_stores(const std::vector<const Expression*>& values,
+                                           const std::vector<std::pair<int, int>>& targets) {
+  std::vector<FusedInstruction> out;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const std::vector<FusedInstruction>& code = values[i]->fused;
+    if (code.empty()) return {};
+    const int offset = static_cast<int>(out.size());
+    for (FusedInstruction f : code) {  // its `end` becomes the store, where its jumps to the end land
+      if (f.op == FusedOp::end)
+        f = {FusedOp::store_slot, static_cast<std::uint8_t>(targets[i].first), targets[i].second};
+      else if (f.op >= FusedOp::jump && f.op <= FusedOp::or_jump_pop) f.index += offset;
+      out.push_back(f);
+    }
+  }
+  out.push_back({FusedOp::end});
+  return out;
+}
+
 }  // namespace kbc::detail

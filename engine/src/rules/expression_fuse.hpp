@@ -2,6 +2,7 @@
 // internal to the expression compiler.
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include "kbc/rules/expression.hpp"
@@ -20,5 +21,11 @@ struct Operands {
 // before or after the same host calls as in `code`.
 std::vector<FusedInstruction> fuse(const std::vector<Instruction>& code, const std::vector<Operands>& operands,
                                    int max_stack);
+
+// One program for a run of `set` actions: each value's fused program in turn, its result stored by store_slot into
+// slot targets[i].second of pattern targets[i].first (each store seen by the values after it, as the actions run
+// one by one). Empty when a value has no fused program.
+std::vector<FusedInstruction> chain_stores(const std::vector<const Expression*>& values,
+                                           const std::vector<std::pair<int, int>>& targets);
 
 }  // namespace kbc::detail

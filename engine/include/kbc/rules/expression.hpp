@@ -38,8 +38,9 @@ struct Instruction {
 // _slot/_parameter/_constant take that operand from the instruction (acc = acc op operand); r-forms
 // (rsubtract_slot) have it on the left (acc = operand op acc); no suffix: the left operand is popped
 // (acc = popped op acc). load_* set acc on an empty stack, push_* push acc first; *_pop variants pop
-// the next value into acc where the plain ones leave an empty stack. Listed once here so the enum and
-// the evaluator's dispatch table cannot disagree.
+// the next value into acc where the plain ones leave an empty stack. store_slot (only in the engine's action
+// programs, detail::chain_stores) writes acc into a slot of EvalContext::targets, as a rule's `set` does.
+// Listed once here so the enum and the evaluator's dispatch table cannot disagree.
 // (unformatted: a table)
 // clang-format off
 #define KBC_FUSED_OPS(X)                                                                                   \
@@ -60,7 +61,7 @@ struct Instruction {
   X(not_equal) X(not_equal_slot) X(not_equal_parameter) X(not_equal_constant)                              \
   X(jump) X(jump_if_false) X(jump_if_false_pop) X(and_jump) X(and_jump_pop) X(or_jump) X(or_jump_pop)      \
   X(abs) X(sign) X(sqrt) X(exp) X(log) X(floor) X(ceil) X(min2) X(max2) X(clamp) X(builtin)                \
-  X(host) X(host_empty_stack) X(end)
+  X(host) X(host_empty_stack) X(store_slot) X(end)
 // clang-format on
 
 #define KBC_FUSED_OP_NAME(name) name,
@@ -121,6 +122,10 @@ struct EvalContext {
   const double* const* facts = nullptr;  // slot array of the fact bound to each pattern
   const double* parameters = nullptr;
   const HostCall* host = nullptr;  // indexed by host function index
+  // For store_slot only: the same slot arrays, writable, and per pattern the bits of the slots it changed
+  // (a store of an equal value, -0 for 0 or the same NaN, changes nothing).
+  double* const* targets = nullptr;
+  std::uint32_t* written = nullptr;
 };
 
 inline constexpr int max_expression_stack = 64;
