@@ -362,7 +362,7 @@ TEST_CASE("set values see the writes before them and an equal value is no change
 kbc: 1
 name: set_runs
 templates:
-  item: {key: 0, x: 0, y: 0, z: 5, w: 0, n: 0}
+  item: {key: 0, x: 0, y: 0, z: 5, w: 0, v: 0, n: 0}
   other: {key: 0}
 parameters:
   p: {default: 1}
@@ -375,7 +375,7 @@ rules:
     match: {i: item}
     if: i.n == 0
     then:
-      - set: {i.x: i.x + 1, i.y: i.x * 10, i.z: "i.y > 5 ? -i.n : 1", i.w: sqrt(-1), p: i.y + p, i.key: i.y, i.n: 1}
+      - set: {i.x: i.x + 1, i.y: i.x * 10, i.z: "i.y > 5 ? -i.n : 1", i.w: sqrt(-1), p: i.y + p, i.v: p, i.key: i.y, i.n: 1}
       - call: note(i.x, i.y, p, i.key)
   - name: same
     group: main
@@ -399,5 +399,6 @@ rules:
     CHECK(bench.last.firings == 3);  // `same` once: its writes change nothing
     CHECK(std::signbit(bench.get(item, "z")));
     CHECK(std::isnan(bench.get(item, "w")));
+    CHECK(bench.get(item, "v") == 11);  // the parameter as written just before
   }
 }

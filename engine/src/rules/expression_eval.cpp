@@ -15,6 +15,13 @@ inline bool truthy(double x) noexcept { return x != 0.0 && !std::isnan(x); }
 inline double as_value(bool b) noexcept { return b ? 1.0 : 0.0; }
 // `!=` with NaN on either side is false, like every comparison with NaN; islessgreater is exactly that.
 inline bool differs(double a, double b) noexcept { return std::islessgreater(a, b); }
+// A store_* instruction's write, as a rule's `set` writes: an equal value (-0 for 0, the same NaN) is no change.
+inline void store(const EvalContext& context, const FusedInstruction* pc, double value) noexcept {
+  double& current = context.targets[pc->to_pattern][pc->to_slot];
+  if (std::memcmp(&current, &value, sizeof value) == 0 || current == value) return;
+  current = value;
+  context.written[pc->to_pattern] |= 1u << pc->to_slot;
+}
 }  // namespace
 
 double evaluate_reference(const Expression& expression, const EvalContext& context) noexcept {
@@ -200,14 +207,11 @@ double evaluate(const Expression& expression, const EvalContext& context) noexce
   }
   NEXT;
   OP(host_empty_stack) acc = context.host[pc->index](stack, 0); NEXT;  // a call without arguments, first
-  OP(store_slot) {  // the stack is empty here: the next value starts with a load
-    double& current = context.targets[pc->count][pc->index];
-    if (std::memcmp(&current, &acc, sizeof acc) != 0 && !(current == acc)) {
-      current = acc;
-      context.written[pc->count] |= 1u << pc->index;
-    }
-  }
-  NEXT;
+  // The stack is empty after a store: the next value starts with a load.
+  OP(store_slot) store(context, pc, acc); NEXT;
+  OP(store_copy_slot) store(context, pc, SLOT); NEXT;
+  OP(store_parameter) store(context, pc, PARAMETER); NEXT;
+  OP(store_constant) store(context, pc, CONSTANT); NEXT;
   OP(end) return acc;
 #if !KBC_COMPUTED_GOTO
   }

@@ -107,7 +107,7 @@ std::vector<FusedInstruction> fuse(const std::vector<Instruction>& code, const s
     at[i] = static_cast<int>(out.size());
     if (absorbed[i]) continue;
     const Instruction& in = code[i];
-    FusedInstruction f{FusedOp::end, in.count, in.index, in.value};
+    FusedInstruction f{FusedOp::end, in.count, 0, 0, in.index, in.value};
     switch (in.op) {
       case OpCode::constant:
       case OpCode::slot:
@@ -145,7 +145,7 @@ std::vector<FusedInstruction> fuse(const std::vector<Instruction>& code, const s
       default:  // binary
         if (leaf_of[i] >= 0) {
           const Instruction& leaf = code[leaf_of[i]];
-          f = {*form[i], leaf.count, leaf.index, leaf.value};
+          f = {*form[i], leaf.count, 0, 0, leaf.index, leaf.value};
         } else {
           f.op = popping_form(in.op);
           --depth;
@@ -178,10 +178,20 @@ std::vector<FusedInstruction> chain_stores(const std::vector<const Expression*>&
   for (std::size_t i = 0; i < values.size(); ++i) {
     const std::vector<FusedInstruction>& code = values[i]->fused;
     if (code.empty()) return {};
+    const auto to_pattern = static_cast<std::uint8_t>(targets[i].first);
+    const auto to_slot = static_cast<std::uint8_t>(targets[i].second);
+    if (code.size() == 2 && code[0].op >= FusedOp::load_slot && code[0].op <= FusedOp::load_constant) {  // a leaf
+      FusedInstruction f = code[0];
+      f.op = static_cast<FusedOp>(static_cast<int>(FusedOp::store_copy_slot) + static_cast<int>(f.op) -
+                                  static_cast<int>(FusedOp::load_slot));
+      f.to_pattern = to_pattern;
+      f.to_slot = to_slot;
+      out.push_back(f);
+      continue;
+    }
     const int offset = static_cast<int>(out.size());
     for (FusedInstruction f : code) {  // its `end` becomes the store, where its jumps to the end land
-      if (f.op == FusedOp::end)
-        f = {FusedOp::store_slot, static_cast<std::uint8_t>(targets[i].first), targets[i].second};
+      if (f.op == FusedOp::end) f = {FusedOp::store_slot, 0, to_pattern, to_slot, 0, 0.0};
       else if (f.op >= FusedOp::jump && f.op <= FusedOp::or_jump_pop) f.index += offset;
       out.push_back(f);
     }

@@ -39,7 +39,8 @@ struct Instruction {
 // (rsubtract_slot) have it on the left (acc = operand op acc); no suffix: the left operand is popped
 // (acc = popped op acc). load_* set acc on an empty stack, push_* push acc first; *_pop variants pop
 // the next value into acc where the plain ones leave an empty stack. store_slot (only in the engine's action
-// programs, detail::chain_stores) writes acc into a slot of EvalContext::targets, as a rule's `set` does.
+// programs, detail::chain_stores) writes acc into a slot of EvalContext::targets, as a rule's `set` does;
+// store_copy_slot, store_parameter and store_constant write that operand instead (a value that is one leaf).
 // Listed once here so the enum and the evaluator's dispatch table cannot disagree.
 // (unformatted: a table)
 // clang-format off
@@ -61,7 +62,8 @@ struct Instruction {
   X(not_equal) X(not_equal_slot) X(not_equal_parameter) X(not_equal_constant)                              \
   X(jump) X(jump_if_false) X(jump_if_false_pop) X(and_jump) X(and_jump_pop) X(or_jump) X(or_jump_pop)      \
   X(abs) X(sign) X(sqrt) X(exp) X(log) X(floor) X(ceil) X(min2) X(max2) X(clamp) X(builtin)                \
-  X(host) X(host_empty_stack) X(store_slot) X(end)
+  X(host) X(host_empty_stack)                                                                  \
+  X(store_slot) X(store_copy_slot) X(store_parameter) X(store_constant) X(end)
 // clang-format on
 
 #define KBC_FUSED_OP_NAME(name) name,
@@ -70,8 +72,9 @@ enum class FusedOp : std::uint8_t { KBC_FUSED_OPS(KBC_FUSED_OP_NAME) };
 
 struct FusedInstruction {
   FusedOp op;
-  std::uint8_t count = 0;  // as in Instruction
-  std::int32_t index = 0;  // as in Instruction; a jump target indexes `fused`
+  std::uint8_t count = 0;                    // as in Instruction
+  std::uint8_t to_pattern = 0, to_slot = 0;  // store_*: the slot written (of the fact bound to that pattern)
+  std::int32_t index = 0;                    // as in Instruction; a jump target indexes `fused`
   double value = 0.0;
 };
 
