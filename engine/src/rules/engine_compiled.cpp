@@ -1,4 +1,4 @@
-// Compiling conditions: native shapes of comparisons, all/any of them.
+// Compiling conditions: native shapes of comparisons.
 #include "rules/engine_compiled.hpp"
 
 #include <utility>
@@ -204,24 +204,8 @@ int parse_operand(const std::vector<Instruction>& code, int i, int end, Operand&
   return i;
 }
 
-// code[begin, end) as a comparison, or `x && y` / `x || y` of such (as the compiler lays them out:
-// x, and_jump/or_jump to end, y, truth); false when it is anything else.
+// code[begin, end) as a comparison; false when it is anything else.
 bool parse_test(const std::vector<Instruction>& code, int begin, int end, Test& t) {
-  if (end - begin >= 3 && code[end - 1].op == OpCode::truth) {
-    for (int j = begin; j < end - 1; ++j) {
-      if ((code[j].op != OpCode::and_jump && code[j].op != OpCode::or_jump) || code[j].index != end) continue;
-      Test left, right;
-      if (!parse_test(code, begin, j, left) || !parse_test(code, j + 1, end - 1, right)) return false;
-      t.kind = code[j].op == OpCode::and_jump ? Test::all : Test::any;
-      for (Test* side : {&left, &right}) {
-        if (side->kind == t.kind)
-          for (Test& c : side->children) t.children.push_back(std::move(c));
-        else t.children.push_back(std::move(*side));
-      }
-      return true;
-    }
-    return false;
-  }
   Operand lhs, rhs;
   int i = parse_operand(code, begin, end, lhs);
   if (i >= 0) i = parse_operand(code, i, end, rhs);

@@ -15,8 +15,8 @@ namespace kbc::detail {
 
 // A condition compiled for matching. `x op y` where x and y are one of a few common shapes
 // (a slot, abs(slot), a slot minus a parameter, ...; a parameter, a constant) is a direct call to a
-// function made for that shape; `a && b`, `a || b` are all/any of such tests; anything else runs on
-// the expression machine. Slots are read as slots[pattern][slot].
+// function made for that shape; anything else (`a && b`, `a || b` too) runs on the expression machine.
+// Slots are read as slots[pattern][slot].
 struct Term {
   enum Kind : std::uint8_t { slot, parameter, constant };
   Kind kind = constant;
@@ -41,20 +41,13 @@ struct Direct {
 };
 
 struct Test {
-  enum Kind : std::uint8_t { compare, all, any, expression };
+  enum Kind : std::uint8_t { compare, expression };
   Kind kind = expression;
   OpCode op = OpCode::less;
   Operand lhs, rhs;
   Direct direct;                     // compare: its direct form, if it has one
-  std::vector<Test> children;        // all, any
-  const Expression* code = nullptr;  // the condition as written (always set at the top)
-  int cost() const {
-    if (kind == compare) return direct.fn ? 1 : 2;
-    if (kind == expression) return 100;
-    int c = 1;
-    for (const Test& t : children) c += t.cost();
-    return c;
-  }
+  const Expression* code = nullptr;  // the condition as written
+  int cost() const { return kind == expression ? 100 : direct.fn ? 1 : 2; }
 };
 
 // Compiling (engine_compiled.cpp).
@@ -100,14 +93,6 @@ inline bool holds(const Test& t, const double* const* slots, const double* param
         default: return l != r && !std::isnan(l) && !std::isnan(r);  // not_equal: false with NaN
       }
     }
-    case Test::all:
-      for (const Test& c : t.children)
-        if (!(c.direct.fn ? c.direct.fn(c.direct, slots, parameters) : holds(c, slots, parameters))) return false;
-      return true;
-    case Test::any:
-      for (const Test& c : t.children)
-        if (c.direct.fn ? c.direct.fn(c.direct, slots, parameters) : holds(c, slots, parameters)) return true;
-      return false;
     case Test::expression: break;
   }
   EvalContext context;
