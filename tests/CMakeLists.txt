@@ -92,7 +92,7 @@ add_test(NAME "validate: rules/paper.yaml" COMMAND kbc_cli validate ${PROJECT_SO
 
 # The held-out suite (scenarios/heldout/, cases kbc was not tuned on; not in the per-scenario tests above):
 # every case must load, and kbc is never worse than the servo alone over a whole run on any case and axis it
-# moved (tools/heldout_table --check; label heldout; asan_slow: 51 cases, each run twice). An axis kbc never
+# moved (tools/heldout_table --check; label heldout; asan_slow: 78 cases, each run twice). An axis kbc never
 # moved can only change through the plant's coupling to the others; the table flags it "coupled".
 file(GLOB heldout_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/heldout/*.yaml)
 add_test(NAME "validate: held-out suite" COMMAND kbc_cli validate ${heldout_files})
