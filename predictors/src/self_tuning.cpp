@@ -85,6 +85,7 @@ constexpr long outliers_again = 100;
 // already taken at least half of the initial uncertainty along φ (see observe).
 constexpr double determined_share = 0.5;
 constexpr double stale_gate_sigmas = 5;
+constexpr double prior_gate_share = 0.05;
 int parameters_of(int axes, const SelfTuningOptions& o) {
   return o.output_order + o.input_order * (o.coupling ? axes : 1) + (o.offset ? 1 : 0);
 }
@@ -270,11 +271,17 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
       ++axis.stale;
       y = std::nan("");
     } else if (std::isfinite(y) && options_.outlier_gate > 0 && axis.history >= needed &&
-               (has_prior(a) ? axis.proving >= parameters() : axis.observed >= options_.warmup)) {
-      // (a prior's gate waits for a record of the model's errors: against none, the first is an outlier)
+               (has_prior(a) || axis.observed >= options_.warmup)) {
       const RlsVector phi = regressor(s, a);
-      const double error = y - base - phi.dot(axis.rls.theta());
-      const double scale = std::max(std::sqrt(axis.model_error_ms), 1e-6 * (1 + std::fabs(y)));
+      const double predicted = base + phi.dot(axis.rls.theta());
+      const double error = y - predicted;
+      // A prior's first samples have no record of its errors to judge by (against the 1e-6 floor the noise
+      // was an outlier at once): until they do, the gate's scale is a share of the predicted output's size,
+      // so that a spike of a reading is refused (it wrecked the prior: x0.12 the servo alone) and the
+      // noise is learned from.
+      const bool unrecorded = has_prior(a) && axis.proving < parameters();
+      const double floor = unrecorded ? prior_gate_share * (1 + std::fabs(predicted)) : 1e-6 * (1 + std::fabs(y));
+      const double scale = std::max(std::sqrt(axis.model_error_ms), floor);
       // Only a model the data determine along φ can be refuted by one error: where P is still near p0 I
       // along φ (the first motion after a rest, a direction never excited), the error is what the model
       // learns from, and its RMS error so far (0 at rest) is no scale for it.
@@ -297,7 +304,7 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
         axis.last_outlier = axis.observed;
         if (again) {
           axis.rls.reset_covariance();
-        } else if (++axis.outliers_in_a_row <= options_.outlier_limit) {
+        } else if (++axis.outliers_in_a_row <= (unrecorded ? 1 : options_.outlier_limit)) {
           y = std::nan("");  // learned from as little as a missing measurement
         } else {
           axis.rls.reset_covariance();  // a lasting change, not an outlier: relearn quickly

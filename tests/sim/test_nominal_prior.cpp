@@ -323,3 +323,27 @@ TEST_CASE("paper_linear_noise with the nominal prior: whole-run MS within 1.2 si
   INFO("wrong prior: " << wrong);
   CHECK(wrong < 10);  // MS servo alone / sigma^2 = 464.8
 }
+
+TEST_CASE("one spike of the reading in a prior's first samples costs no more than it does a cold start",
+          "[prior][scenario][outlier]") {
+  // Before the prior has a record of its errors the outlier gate judged nothing: a reading of 10^6 at k = 1
+  // was learned from, the gain jumped to 3.8e5 and stayed trusted, x0.12 the servo alone (cold: x52). The
+  // gate's scale is now a share of the predicted output's size until there is a record.
+  auto improvement = [](const std::vector<kbc::sim::Override>& overrides) {
+    kbc::Diagnostics d;
+    auto scenario = kbc::sim::load_scenario(source("scenarios/paper_linear_noise.yaml"), overrides, d);
+    INFO(d.format());
+    REQUIRE(scenario);
+    auto report = kbc::sim::run_scenario(*scenario, {}, d);
+    REQUIRE(report);
+    const auto& axis = report->axes.at(0);
+    return axis.ms_baseline / axis.ms_kbc;
+  };
+  for (const char* value : {"1e6", "100"}) {
+    const std::string spike = std::string("[{kind: measurement_spike, from: 1, to: 2, value: ") + value + "}]";
+    const double cold = improvement({{"faults", spike}});
+    const double warm = improvement({{"faults", spike}, {"predictor.prior", "nominal"}});
+    INFO("spike " << value << " at k = 1: cold x" << cold << ", nominal prior x" << warm);
+    CHECK(warm >= cold);
+  }
+}

@@ -99,10 +99,10 @@ struct SelfTuningOptions {
   // leaving that axis without. Each in the order of the regressor φ (regressor(): α, β, with coupling the
   // other axes' β, with offset the constant). An axis with a prior starts its RLS at θ(0) with P(0) =
   // prior_covariance I, its history taken as rest at its first reading, and is trusted from that sample (no
-  // warm-up). The trust rules and the outlier gate judge it as any model, the gate once it has a record of
-  // the model's errors (as many updates as the model has parameters). Under the window rule, the first
-  // time such a model loses trust P is reset to initial_covariance I: the prior was wrong, and it is
-  // relearned as from a cold start.
+  // warm-up). The trust rules and the outlier gate judge it as any model; until it has a record of the
+  // model's errors (as many updates as the model has parameters) the gate's scale is 5 % of the predicted
+  // output's size and two outliers in a row reset P. Under the window rule, the first time such a model
+  // loses trust P is reset to initial_covariance I: the prior was wrong, and θ is relearned from there.
   std::vector<std::vector<double>> prior;
   double prior_covariance = 1.0;
 };
