@@ -59,7 +59,8 @@ target_link_libraries(kbc_yaml_internal INTERFACE yaml-cpp::yaml-cpp PkgConfig::
 find_package(nlohmann_json 3.10 CONFIG REQUIRED)  # header-only, private: summary.json and the sweep's JSON
 find_package(Threads REQUIRED)                    # the sweep's worker threads
 add_library(kbc_sim
-  src/sim/scenario.cpp src/sim/scenario_plants.cpp src/sim/registry.cpp src/sim/config_node.cpp
+  src/sim/scenario.cpp src/sim/scenario_predictor.cpp src/sim/scenario_trajectory.cpp src/sim/scenario_plants.cpp
+  src/sim/registry.cpp src/sim/config_node.cpp
   src/sim/trajectory.cpp src/sim/trajectory_segments.cpp src/sim/runner.cpp src/sim/series_memory.cpp
   src/sim/faults.cpp src/sim/recovery.cpp src/sim/run_checks.cpp src/sim/report.cpp src/sim/learned.cpp
   src/sim/sweep.cpp src/sim/explain.cpp src/sim/rule_test.cpp src/sim/loop_check.cpp src/sim/certify.cpp
