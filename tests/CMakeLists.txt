@@ -114,11 +114,12 @@ if(Python3_Interpreter_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/heldout_table --kbc $<TARGET_FILE:kbc_cli> --check
                    ${PROJECT_SOURCE_DIR}/scenarios/heldout/fault_stuck_long.yaml ${PROJECT_SOURCE_DIR}/scenarios/heldout/delay2_untold.yaml)
   # After a plant change kbc tracks again (tools/recovery: |e| back within 2 x its pre-change largest for
-  # the rest of the run) within 60 samples: the model that fails at every step after the change relearns.
-  add_test(NAME "heldout: after a plant change kbc tracks again within 60 samples (tools/recovery)"
-           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/recovery --kbc $<TARGET_FILE:kbc_cli> --check 60
-                   ${PROJECT_SOURCE_DIR}/scenarios/heldout/gain_rise.yaml ${PROJECT_SOURCE_DIR}/scenarios/heldout/gain_drop.yaml)
-  set_tests_properties("heldout: after a plant change kbc tracks again within 60 samples (tools/recovery)" PROPERTIES LABELS "heldout")
+  # the rest of the run) within 30 samples: the first reading after the change's outlier still errs, and the model relearns.
+  add_test(NAME "heldout: after a plant change kbc tracks again within 30 samples (tools/recovery)"
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/recovery --kbc $<TARGET_FILE:kbc_cli> --check 30
+                   ${PROJECT_SOURCE_DIR}/scenarios/heldout/gain_rise.yaml ${PROJECT_SOURCE_DIR}/scenarios/heldout/gain_drop.yaml
+                   ${PROJECT_SOURCE_DIR}/scenarios/heldout/pole_shift.yaml)
+  set_tests_properties("heldout: after a plant change kbc tracks again within 30 samples (tools/recovery)" PROPERTIES LABELS "heldout")
   set_tests_properties("heldout: the mended cases stay no worse than the servo alone" PROPERTIES LABELS "heldout")
 endif()
 

@@ -311,6 +311,11 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
           axis.outliers_in_a_row = 0;
         }
       } else {
+        // The first reading judged after an outlier still errs by several RMS errors: not a spike but the
+        // loop changed (a plant change shows as an outlier at the step after it, then as a smaller error
+        // that lasts): relearn quickly.
+        if (axis.outliers_in_a_row > 0 && std::fabs(error) > stale_gate_sigmas * scale && determined)
+          axis.rls.reset_covariance();
         axis.outliers_in_a_row = 0;
       }
     }

@@ -55,7 +55,8 @@ TEST_CASE("a NaN measurement, a spike outside the output range and a NaN predict
 // A sensor stuck at 15 for 200 samples, inside the output range. Learning from the stuck readings
 // (predictor.stale_gate: false, and trust: naive, whose gate lets the failed model on: the window rule's
 // relearns it at the recurring outliers, and the swing lasts 5 samples), the search resumes 22 samples
-// after it with a model learnt from them, and the loop swings by up to ±55 for about 20 samples more; the stale gate
+// after it with a model learnt from them, and the loop swings until the model relearns (a few samples: the first
+// lasting error after an outlier resets its covariance; ±55 for about 20 samples before that rule); the stale gate
 // (the default) learns nothing from them, and the search resumes without a swing. "Recovered" is when |X − Xd| is back
 // at its level before the fault (within max(2 × its RMS over the 20 samples before, 1e-3 of max |Xd|) for 20 samples in
 // a row), computed here from the series alone.
@@ -82,11 +83,13 @@ TEST_CASE("recovery from a stuck sensor is when the tracking error is back at it
     if (error(k) > band) swing_end = k;
   INFO("searched again at " << resumed << ", outside the band until " << swing_end << ", recovered_at "
                             << o.recovered_at);
-  CHECK(swing_end > resumed + 10);  // the swing this test is about
+  CHECK(swing_end > resumed);  // the swing this test is about (the model relearns at the first lasting error: short)
   CHECK(o.recovered_at == swing_end + 1);
   CHECK(o.samples_to_recover == o.recovered_at - 300);
   for (long k = o.recovered_at; k < o.recovered_at + 20; ++k) CHECK(error(k) <= band);
-  CHECK(o.ms_kbc > o.ms_baseline);  // the swing counts in the MS over the fault: worse than the servo alone
+  double swing_sum = 0;  // the swing counts in the MS over the fault: from its start to the recovery
+  for (long k = 100; k <= o.recovered_at; ++k) swing_sum += error(k) * error(k);
+  CHECK(o.ms_kbc == Approx(swing_sum / static_cast<double>(o.recovered_at - 100 + 1)));
 
   const auto gated = run(source("scenarios/paper_linear_sine.yaml"),
                          {{"steps", "500"},
