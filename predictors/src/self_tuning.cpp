@@ -84,7 +84,10 @@ constexpr long outliers_again = 100;
 // The outlier gate judges an error only where φᵀPφ ≤ this share of p0 |φ|²: where the data have
 // already taken at least half of the initial uncertainty along φ (see observe).
 constexpr double determined_share = 0.5;
+// A reading that repeats the last one exactly while the model expected it to move by this many RMS errors
+// is a stuck sensor; the first reading after an outlier that errs by as much is a lasting change (observe).
 constexpr double stale_gate_sigmas = 5;
+// Before a prior has a record of its errors, the outlier gate's scale is this share of (1 + |prediction|).
 constexpr double prior_gate_share = 0.05;
 int parameters_of(int axes, const SelfTuningOptions& o) {
   return o.output_order + o.input_order * (o.coupling ? axes : 1) + (o.offset ? 1 : 0);
