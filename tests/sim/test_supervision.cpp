@@ -113,9 +113,14 @@ TEST_CASE("a stuck reading is not learned from, and the model proves itself agai
   for (long k = 350; k < 400; ++k) slammed_after += std::fabs(axis.augment[k]) > 25;
   CHECK(engaged_in_window == 0);  // passed through while the reading is stuck
   CHECK(slammed_after == 0);      // and no model learned from it drives c to the bound after
-  const auto learning = run_case("tests/supervision/sensor_stuck.yaml", {{"predictor.stale_gate", "false"}});
+  // With no gate judging the readings (outlier_gate 0, the stale gate inside it) the stuck window is learned
+  // from and the run is worse than the servo alone. (With only the stale gate off, the outlier gate's reset at
+  // the first lasting error after an outlier now relearns the loop: x3.72.)
+  const auto learning = run_case("tests/supervision/sensor_stuck.yaml", {{"predictor.outlier_gate", "0"}});
   INFO("learning from the stuck window: improvement " << improvement(learning));
   CHECK(improvement(learning) < 1.0);
+  const auto reset = run_case("tests/supervision/sensor_stuck.yaml", {{"predictor.stale_gate", "false"}});
+  CHECK(improvement(reset) >= 2.0);
 }
 
 TEST_CASE("an identified zero far outside the unit circle passes Xd through from the first trusted sample",
