@@ -107,4 +107,16 @@ void ArxServo::step(SubsystemState& state, const double* references) const {
   ++s.sample;
 }
 
+std::optional<NominalLoop> ArxServo::nominal_loop() const {
+  NominalLoop loop;
+  loop.alpha.assign(std::max(model_.a.size(), model_.b.size()), 0.0);
+  loop.beta.assign(model_.b.size(), 0.0);
+  for (std::size_t i = 0; i < model_.a.size(); ++i) loop.alpha[i] += model_.a[i];
+  for (std::size_t j = 0; j < model_.b.size(); ++j) {
+    loop.alpha[j] -= model_.kp * model_.b[j];
+    loop.beta[j] = model_.kp * model_.b[j];
+  }
+  return loop;
+}
+
 }  // namespace kbc

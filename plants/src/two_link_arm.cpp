@@ -170,4 +170,9 @@ void TwoLinkArmServo::step(SubsystemState& state, const double* references) cons
   ++s.sample;
 }
 
+std::optional<NominalLoop> TwoLinkArmServo::nominal_loop() const {
+  const double t = sample_time_, half = t * t * servo_.kp / 2;
+  return NominalLoop{{2 - t * servo_.kd - half, -(1 - t * servo_.kd + half)}, {half, half}};
+}
+
 }  // namespace kbc

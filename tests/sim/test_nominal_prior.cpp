@@ -115,6 +115,20 @@ class HeldLoop final : public kbc::Subsystem {
   void step(kbc::SubsystemState& s, const double* r) const override { static_cast<HeldState&>(s).y = r[0]; }
 };
 
+// The MS of paper_linear_noise's axis with these overrides, servo alone and under kbc.
+struct NoiseRun {
+  double ms_baseline, ms_kbc;
+};
+NoiseRun noise_run(const std::vector<kbc::sim::Override>& overrides) {
+  kbc::Diagnostics d;
+  auto scenario = kbc::sim::load_scenario(source("scenarios/paper_linear_noise.yaml"), overrides, d);
+  INFO(d.format());
+  REQUIRE(scenario);
+  auto report = kbc::sim::run_scenario(*scenario, {}, d);
+  REQUIRE(report);
+  return {report->axes.at(0).ms_baseline, report->axes.at(0).ms_kbc};
+}
+
 }  // namespace
 
 TEST_CASE("nominal for a plant kbc does not know is an error naming the plant and servo", "[prior][nominal]") {
@@ -302,15 +316,7 @@ TEST_CASE("predictor.prior's bad values are each reported at their place", "[pri
 
 TEST_CASE("paper_linear_noise with the nominal prior: whole-run MS within 1.2 sigma^2, without it as before",
           "[prior][scenario]") {
-  auto run = [](const std::vector<kbc::sim::Override>& overrides) {
-    kbc::Diagnostics d;
-    auto scenario = kbc::sim::load_scenario(source("scenarios/paper_linear_noise.yaml"), overrides, d);
-    INFO(d.format());
-    REQUIRE(scenario);
-    auto report = kbc::sim::run_scenario(*scenario, {}, d);
-    REQUIRE(report);
-    return report->axes.at(0).ms_kbc / (0.1 * 0.1);
-  };
+  auto run = [](const std::vector<kbc::sim::Override>& overrides) { return noise_run(overrides).ms_kbc / (0.1 * 0.1); };
   const double cold = run({});
   const double warm = run({{"predictor.prior", "nominal"}});
   INFO("MS / sigma^2: cold " << cold << ", nominal prior " << warm);
@@ -330,13 +336,7 @@ TEST_CASE("one spike of the reading in a prior's first samples costs no more tha
   // was learned from, the gain jumped to 3.8e5 and stayed trusted, x0.12 the servo alone (cold: x52). The
   // gate's scale is now a share of the predicted output's size until there is a record.
   auto improvement = [](const std::vector<kbc::sim::Override>& overrides) {
-    kbc::Diagnostics d;
-    auto scenario = kbc::sim::load_scenario(source("scenarios/paper_linear_noise.yaml"), overrides, d);
-    INFO(d.format());
-    REQUIRE(scenario);
-    auto report = kbc::sim::run_scenario(*scenario, {}, d);
-    REQUIRE(report);
-    const auto& axis = report->axes.at(0);
+    const auto axis = noise_run(overrides);
     return axis.ms_baseline / axis.ms_kbc;
   };
   for (const char* value : {"1e6", "100"}) {

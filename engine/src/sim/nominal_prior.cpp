@@ -3,9 +3,6 @@
 
 #include <algorithm>
 
-#include "kbc/plants/arx_servo.hpp"
-#include "kbc/plants/two_link_arm.hpp"
-
 namespace kbc::sim {
 
 namespace {
@@ -15,7 +12,7 @@ std::string lag(int samples) { return "X(k-" + std::to_string(samples) + ")"; }
 std::string reference_lag(int samples) { return "Xr(k-" + std::to_string(samples) + ")"; }
 }  // namespace
 
-NominalPrior prior_of(const ClosedLoop& loop, int axes, const SelfTuningOptions& o) {
+NominalPrior prior_of(const NominalLoop& loop, int axes, const SelfTuningOptions& o) {
   const int na = o.output_order, nb = o.input_order, d = o.delay;
   for (int i = na; i < static_cast<int>(loop.alpha.size()); ++i)
     if (loop.alpha[i] != 0.0)
@@ -43,25 +40,7 @@ NominalPrior prior_of(const ClosedLoop& loop, int axes, const SelfTuningOptions&
 }
 
 NominalPrior nominal_prior(const Subsystem& subsystem, const SelfTuningOptions& options) {
-  if (const auto* arx = dynamic_cast<const ArxServo*>(&subsystem)) {
-    const ArxServoModel& m = arx->model();
-    ClosedLoop loop;
-    const std::size_t n = std::max(m.a.size(), m.b.size());
-    loop.alpha.assign(n, 0.0);
-    loop.beta.assign(m.b.size(), 0.0);
-    for (std::size_t i = 0; i < m.a.size(); ++i) loop.alpha[i] += m.a[i];
-    for (std::size_t j = 0; j < m.b.size(); ++j) {
-      loop.alpha[j] -= m.kp * m.b[j];
-      loop.beta[j] = m.kp * m.b[j];
-    }
-    return prior_of(loop, subsystem.axes(), options);
-  }
-  if (const auto* arm = dynamic_cast<const TwoLinkArmServo*>(&subsystem)) {
-    const double t = arm->sample_time(), kp = arm->servo().kp, kd = arm->servo().kd;
-    const double half = t * t * kp / 2;
-    ClosedLoop loop{{2 - t * kd - half, -(1 - t * kd + half)}, {half, half}};
-    return prior_of(loop, subsystem.axes(), options);
-  }
+  if (const auto loop = subsystem.nominal_loop()) return prior_of(*loop, subsystem.axes(), options);
   return NominalPrior{{},
                       "kbc knows it for plant arx with servo proportional and for plant two_link_arm with servo "
                       "computed_torque; give the prior's coefficients as a list",

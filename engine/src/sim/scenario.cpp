@@ -172,6 +172,31 @@ bool ScenarioLoader::readable(const std::string& path, const YAML::Node& referen
   return false;
 }
 
+bool ScenarioLoader::has_type(const YAML::Node& node, const std::string& what) {
+  if (!node.IsMap()) {
+    in_.error(node, what + " must be a map with a 'type'");
+    return false;
+  }
+  if (!Reader::get(node, "type")) {
+    in_.error(node, what + ": missing required key 'type'");
+    return false;
+  }
+  return true;
+}
+
+std::optional<std::string> ScenarioLoader::named_file(const YAML::Node& node, const std::string& what,
+                                                      const std::string& noun, const std::string& kind) {
+  auto rel = in_.text(node, what);
+  if (!rel) return std::nullopt;
+  if (rel->empty()) {
+    in_.error(node, what + " is empty; name the " + noun);
+    return std::nullopt;
+  }
+  std::string path = resolve(in_, node, out_.file, *rel);
+  if (!readable(path, node, kind)) return std::nullopt;
+  return path;
+}
+
 std::optional<std::string> ScenarioLoader::type_of(const YAML::Node& node, const std::string& what,
                                                    const std::vector<std::string>& known) {
   auto t = Reader::get(node, "type");
@@ -194,23 +219,9 @@ double ScenarioLoader::number_or(const YAML::Node& map, const char* key, double 
 }
 
 void ScenarioLoader::subsystem(const YAML::Node& plant, const YAML::Node& servo, const YAML::Node* sensor) {
-  if (!plant.IsMap()) {
-    in_.error(plant, "plant must be a map with a 'type'");
-    return;
-  }
-  if (!Reader::get(plant, "type")) {
-    in_.error(plant, "plant: missing required key 'type'");
-    return;
-  }
+  if (!has_type(plant, "plant")) return;
   auto plant_type = type_of(plant, "plant", plant_types());
-  if (!servo.IsMap()) {
-    in_.error(servo, "servo must be a map with a 'type'");
-    return;
-  }
-  if (!Reader::get(servo, "type")) {
-    in_.error(servo, "servo: missing required key 'type'");
-    return;
-  }
+  if (!has_type(servo, "servo")) return;
   auto servo_type = type_of(servo, "servo", servo_types());
   if (!plant_type || !servo_type) return;
   plant_type_ = *plant_type;
@@ -265,14 +276,9 @@ void ScenarioLoader::controller(const YAML::Node& node) {
     }
   }
   const YAML::Node rules_node = *Reader::get(node, "rules");
-  auto rel = in_.text(rules_node, "controller.rules");
-  if (!rel) return;
-  if (rel->empty()) {
-    in_.error(rules_node, "controller.rules is empty; name the rule file");
-    return;
-  }
-  const std::string path = resolve(in_, rules_node, out_.file, *rel);
-  if (readable(path, rules_node, "rules file")) out_.rules = RuleBase::load_file(path, in_.diagnostics());
+  const auto path = named_file(rules_node, "controller.rules", "rule file", "rules file");
+  if (!path) return;
+  out_.rules = RuleBase::load_file(*path, in_.diagnostics());
   if (auto cap = Reader::get(node, "max_firings")) {
     auto v = in_.integer(*cap, "controller.max_firings");
     if (v && (*v < 1 || *v > 1000000)) in_.error(*cap, "controller.max_firings must be between 1 and 1000000");

@@ -40,6 +40,12 @@ class ScenarioLoader {
   // A file the scenario refers to must exist and be readable. It is reported at the reference, as
   // missing input (exit 66): the scenario names it, but the fault may be elsewhere.
   bool readable(const std::string& path, const YAML::Node& reference, const std::string& what);
+  // A file named at `node` (key `what`): its path, resolved as resolve() says, when it is named (not empty:
+  // "name the `noun`") and readable (as a `kind`); nullopt, reported, otherwise.
+  std::optional<std::string> named_file(const YAML::Node& node, const std::string& what, const std::string& noun,
+                                        const std::string& kind);
+  // Whether `node` (the plant or the servo, `what`) is a map with a `type`; reported where not.
+  bool has_type(const YAML::Node& node, const std::string& what);
 
   std::optional<std::string> type_of(const YAML::Node& node, const std::string& what,
                                      const std::vector<std::string>& known);

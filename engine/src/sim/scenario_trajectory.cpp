@@ -123,14 +123,9 @@ bool ScenarioLoader::is_segments(const YAML::Node& node) {
 void ScenarioLoader::csv(const YAML::Node& node) {
   if (!in_.check_map(node, "trajectory", {"type", "path"}, {})) return;
   const YAML::Node path_node = *Reader::get(node, "path");
-  auto rel = in_.text(path_node, "trajectory.path");
-  if (!rel) return;
-  if (rel->empty()) {
-    in_.error(path_node, "trajectory.path is empty; name the CSV file");
-    return;
-  }
-  const std::string path = resolve(in_, path_node, out_.file, *rel);
-  if (!readable(path, path_node, "trajectory file")) return;
+  const auto named = named_file(path_node, "trajectory.path", "CSV file", "trajectory file");
+  if (!named) return;
+  const std::string& path = *named;
   if (!out_.subsystem) return;  // its axes name the columns; what is wrong with the plant is reported
   std::vector<std::string> names;
   for (int a = 0; a < axes(); ++a) names.push_back(out_.subsystem->axis_name(a));

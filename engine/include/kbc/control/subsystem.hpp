@@ -6,7 +6,9 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace kbc {
 
@@ -25,6 +27,13 @@ class SubsystemState {
   virtual bool load(StateReader& /*in*/) { return false; }
 };
 
+// A closed loop from reference to output, the same for every axis and without coupling between them:
+// X(k) = Σ alpha[i] X(k−1−i) + Σ beta[j] Xr(k−1−j).
+struct NominalLoop {
+  std::vector<double> alpha;
+  std::vector<double> beta;
+};
+
 class Subsystem {
  public:
   virtual ~Subsystem() = default;
@@ -39,6 +48,9 @@ class Subsystem {
   virtual void measure(const SubsystemState& state, double* measured) const { output(state, measured); }
   // Advances one sampling interval with the references held: X(k) -> X(k+1). Never allocates.
   virtual void step(SubsystemState& state, const double* references) const = 0;
+  // The closed loop the servo was designed to give, its model taken as the plant (what `predictor.prior:
+  // nominal` starts the self-tuning predictor from); nullopt, the default, when the subsystem does not know it.
+  virtual std::optional<NominalLoop> nominal_loop() const { return std::nullopt; }
 };
 
 }  // namespace kbc

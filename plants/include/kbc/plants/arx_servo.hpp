@@ -59,6 +59,9 @@ class ArxServo final : public Subsystem {
   void output(const SubsystemState& state, double* outputs) const override;
   void measure(const SubsystemState& state, double* measured) const override;
   void step(SubsystemState& state, const double* references) const override;
+  // y(k) = Σ a_i y(k−i) + Σ b_j u(k−j) and u(k) = kp (r(k) − y(k)) give y(k) = Σ (a_i − kp b_i) y(k−i) +
+  // Σ kp b_j r(k−j): the coefficients at k = 0 (its noise, sensor noise and later `changes` are not in it).
+  std::optional<NominalLoop> nominal_loop() const override;
 
  private:
   ArxServoModel model_;

@@ -103,6 +103,11 @@ class TwoLinkArmServo final : public Subsystem {
   void output(const SubsystemState& state, double* outputs) const override;
   void measure(const SubsystemState& state, double* measured) const override;
   void step(SubsystemState& state, const double* references) const override;
+  // With the servo's model taken as the plant, each joint gets q̈ = v(k) = Kp (r(k) − q(k)) − Kd q̇(k), the
+  // acceleration held over each sample of T; exactly, q(k+1) = q(k) + T q̇(k) + T²/2 v(k), q̇(k+1) = q̇(k) + T v(k):
+  //   q(k) = (2 − T Kd − T² Kp / 2) q(k−1) − (1 − T Kd + T² Kp / 2) q(k−2) + T² Kp / 2 (r(k−1) + r(k−2)),
+  // the same for both joints.
+  std::optional<NominalLoop> nominal_loop() const override;
 
  private:
   ArmModel plant_;
