@@ -73,7 +73,12 @@ expect 64 "kbc sweep: --grid: the grid has 79000000 (100 x 100 x 100 x 79) point
 
 # A sample number (explain --step, sweep --from) is a whole number from 0; empty is not 0.
 expect 64 "--step: must be a whole number from 0 to 100000000, got ''" explain "$scenario" --step ''
-expect 64 "--step: must be at least 0, got '-1'" explain "$scenario" --step 3,-1
+expect 64 "--step: must be at least 0, got '-1' in '3,-1'" explain "$scenario" --step 3,-1
+# An empty item of a list is refused too (CLI11's delimiter dropped it: "5,,6" explained 5 and 6).
+for list in 5,,6 5, ,5; do
+  expect 64 "--step: must be a whole number from 0 to 100000000, got '' in '$list'" explain "$scenario" --step "$list"
+done
+expect 0 "" explain "$scenario" --step 1,2 --step 3
 expect 64 "--from: must be a whole number from 0 to 100000000, got ''" sweep "$scenario" --grid K=0.3:0.5:0.1 --from ''
 
 [[ $failed -eq 0 ]] && echo "every option value is checked and reported at its option"

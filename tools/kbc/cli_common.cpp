@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <string>
 
 #include "commands.hpp"
 
@@ -46,6 +47,35 @@ CLI::Validator whole_number(long least, const char* unit, const char* name) {
 
 CLI::Validator steps_value() { return whole_number(1, " steps", "STEPS"); }
 CLI::Validator sample_value() { return whole_number(0, "", "K"); }
+
+CLI::Validator sample_list() {
+  const CLI::Validator one = sample_value();
+  return CLI::Validator(
+      [one](std::string& text) -> std::string {
+        // Split here, not by CLI11's delimiter: that drops empty items, and "5,,6" would pass as "5,6".
+        for (std::size_t begin = 0;;) {
+          const std::size_t end = std::min(text.find(',', begin), text.size());
+          std::string item = text.substr(begin, end - begin);
+          if (std::string problem = one(item); !problem.empty())
+            return text.find(',') == std::string::npos ? problem : problem + " in '" + text + "'";
+          if (end == text.size()) return std::string();
+          begin = end + 1;
+        }
+      },
+      "K[,K...]", "K_LIST");
+}
+
+std::vector<long> samples_of(const std::vector<std::string>& lists) {
+  std::vector<long> samples;
+  for (const std::string& text : lists)
+    for (std::size_t begin = 0;;) {
+      const std::size_t end = std::min(text.find(',', begin), text.size());
+      samples.push_back(std::stol(text.substr(begin, end - begin)));  // checked by sample_list()
+      if (end == text.size()) break;
+      begin = end + 1;
+    }
+  return samples;
+}
 
 CLI::Validator file_name() {
   return CLI::Validator(

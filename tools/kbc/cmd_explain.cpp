@@ -19,8 +19,9 @@ namespace {
 struct ExplainArgs {
   std::string scenario, axis = "0", why_not, resume;
   std::vector<std::string> sets, what_if;
-  std::vector<long> steps;  // the samples to explain
-  long run_steps = 0;       // --steps
+  std::vector<std::string> step_lists;  // --step as given: each a sample or a comma list of them
+  std::vector<long> steps;              // the samples to explain
+  long run_steps = 0;                   // --steps
 };
 
 // --what-if NAME=VALUE, each a parameter of the rule base and a value it admits, all together as the rule base
@@ -62,6 +63,7 @@ int explain(ExplainArgs args) {
   int failed = exit_ok;
   auto scenario = load_command_scenario(args.scenario, args.sets, args.run_steps, "explain", diagnostics, failed);
   if (!scenario) return failed;
+  args.steps = samples_of(args.step_lists);
   std::sort(args.steps.begin(), args.steps.end());
   args.steps.erase(std::unique(args.steps.begin(), args.steps.end()), args.steps.end());
   if (args.steps.front() < 0 || args.steps.back() >= scenario->steps) {
@@ -186,10 +188,9 @@ void add_explain_command(CLI::App& app, int& exit_code) {
       "scenario, rule, trajectory or checkpoint file (also a checkpoint of another scenario, --set, --steps\n"
       "or rule base), 66 a file is missing, 70 internal error");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
-  cmd->add_option("--step", args->steps, "The sample k to explain (repeatable, or a list: 100,200)")
+  cmd->add_option("--step", args->step_lists, "The sample k to explain (repeatable, or a list: 100,200)")
       ->required()
-      ->delimiter(',')
-      ->check(sample_value())
+      ->check(sample_list())
       ->allow_extra_args(false);
   cmd->add_option("--axis", args->axis, "Axis name or index (default 0)");
   cmd->add_option("--why-not", args->why_not, "Explain why this rule did not fire");

@@ -28,6 +28,9 @@ inline constexpr int max_pace_seconds = 3600;
 // seconds from 0 to max_pace_seconds), each saying what is wrong with the value.
 CLI::Validator steps_value();
 CLI::Validator sample_value();  // a sample number k: a whole number from 0 to max_scenario_steps ("" is not 0)
+// A comma list of sample numbers, every item one (so "5,,6" and "5," are refused), and the numbers of such lists.
+CLI::Validator sample_list();
+std::vector<long> samples_of(const std::vector<std::string>& lists);
 CLI::Validator pace_value();
 CLI::Validator file_name();  // a non-empty path (--resume "" would silently mean no file)
 // KEY.PATH=VALUE options; nullopt (after saying why) when one is malformed.
