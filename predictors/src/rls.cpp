@@ -12,10 +12,10 @@ std::vector<OptionProblem> Rls::problems(int parameters, const RlsOptions& optio
     out.push_back({"parameters", std::to_string(parameters) + " model parameters; between 1 and " +
                                      std::to_string(max_rls_parameters) + " are allowed"});
   if (!(options.forgetting > 0 && options.forgetting <= 1)) out.push_back({"forgetting", "must be in (0, 1]"});
-  if (!(options.initial_covariance > 0) || !std::isfinite(options.initial_covariance))
-    out.push_back({"initial_covariance", "must be greater than 0 and finite"});
-  if (!(options.covariance_limit >= 0) || !std::isfinite(options.covariance_limit))
-    out.push_back({"covariance_limit", "must be 0 (the initial trace) or greater, and finite"});
+  if (!(options.initial_covariance > 0 && options.initial_covariance <= max_initial_covariance))
+    out.push_back({"initial_covariance", "must be greater than 0 and at most 1e12"});
+  if (!(options.covariance_limit >= 0 && options.covariance_limit <= max_covariance_limit))
+    out.push_back({"covariance_limit", "must be 0 (the initial trace) or greater, and at most 1e15"});
   return out;
 }
 

@@ -131,8 +131,8 @@ std::vector<OptionProblem> SelfTuningPredictor::problems(int axes, const SelfTun
                                        std::to_string(max_rls_parameters) + " parameters; these options need " +
                                        std::to_string(n)});
   for (const auto& p : Rls::problems(std::min(n, max_rls_parameters), o.rls)) out.push_back(p);
-  if (!(o.prior_covariance > 0) || !std::isfinite(o.prior_covariance))
-    out.push_back({"prior_covariance", "must be greater than 0 and finite"});
+  if (!(o.prior_covariance > 0 && o.prior_covariance <= max_initial_covariance))
+    out.push_back({"prior_covariance", "must be greater than 0 and at most 1e12"});
   if (o.prior.size() > 1 && o.prior.size() != static_cast<std::size_t>(axes))
     out.push_back({"prior", "gives " + std::to_string(o.prior.size()) + " models for " + std::to_string(axes) +
                                 " axes: give one for every axis, or one per axis"});

@@ -68,6 +68,8 @@ std::vector<std::vector<double>> prior_of(const py::object& prior) {
   const bool nested = std::any_of(items.begin(), items.end(), [](const py::handle& x) {
     return py::isinstance<py::sequence>(x) && !py::isinstance<py::str>(x);
   });
+  if (items.size() == 0)  // as the scenario's `prior: []`: no numbers is not "no prior" (that is None)
+    throw py::value_error("SelfTuningPredictor: prior=[] gives no numbers; None is no prior");
   try {
     if (nested) return prior.cast<std::vector<std::vector<double>>>();
     return {prior.cast<std::vector<double>>()};

@@ -122,11 +122,14 @@ def test_predictor_takes_a_prior_model_by_keyword(rules):
     assert p.options["prior"] == prior and p.options["prior_covariance"] == 0.5
     assert kbc.SelfTuningPredictor(prior=[0.5, 0.1, 0.2, 0.3]).options["prior"] == [[0.5, 0.1, 0.2, 0.3]]
     assert kbc.SelfTuningPredictor().options["prior"] == []
-    for bad in ([0.5, 0.1], [[0.5, 0.1, 0.2, 0.3]] * 3, [0.5, float("nan"), 0.2, 0.3], "nominal", [["a", "b"]]):
+    for bad in ([0.5, 0.1], [[0.5, 0.1, 0.2, 0.3]] * 3, [0.5, float("nan"), 0.2, 0.3], "nominal", [["a", "b"]], []):
         with pytest.raises(ValueError, match="prior"):
             kbc.SelfTuningPredictor(axes=2, prior=bad)
-    with pytest.raises(ValueError, match="prior_covariance"):
-        kbc.SelfTuningPredictor(prior=[0.5, 0.1, 0.2, 0.3], prior_covariance=0.0)
+    for covariance in (0.0, 1e300, float("inf")):  # the scenario's range, (0, 1e12]
+        with pytest.raises(ValueError, match="prior_covariance"):
+            kbc.SelfTuningPredictor(prior=[0.5, 0.1, 0.2, 0.3], prior_covariance=covariance)
+    with pytest.raises(ValueError, match="initial_covariance"):
+        kbc.SelfTuningPredictor(initial_covariance=1e300)
 
     def first_trusted(predictor):
         controller = kbc.Controller(rules, predictor, axes=AXES, parameters={"eps": 0.01},

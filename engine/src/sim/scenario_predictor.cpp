@@ -55,12 +55,12 @@ void ScenarioLoader::predictor(const YAML::Node& node) {
     else if (x) target = *x;
   };
   positive("forgetting", st.rls.forgetting, 1.0);
-  positive("initial_covariance", st.rls.initial_covariance, 1e12);
-  positive("covariance_limit", st.rls.covariance_limit, 1e15);
+  positive("initial_covariance", st.rls.initial_covariance, max_initial_covariance);
+  positive("covariance_limit", st.rls.covariance_limit, max_covariance_limit);
   positive("trust_ratio", st.trust_ratio, 1e6);
   positive("trust_window", st.trust_window, 1.0);
   positive("trust_variance", st.trust_variance, 1e12);
-  positive("prior_covariance", st.prior_covariance, 1e12);
+  positive("prior_covariance", st.prior_covariance, max_initial_covariance);
   if (st.trust_window >= 1.0)
     in_.error(*Reader::get(node, "trust_window"),
               "predictor.trust_window must be below 1 (a window of weight 1 never forgets)");

@@ -15,6 +15,9 @@
 namespace kbc {
 
 inline constexpr int max_rls_parameters = 8;
+// Above these a covariance loses the data's digits: P φ products near 1e12 |φ|² and updates that subtract them.
+inline constexpr double max_initial_covariance = 1e12;
+inline constexpr double max_covariance_limit = 1e15;
 using RlsVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, max_rls_parameters, 1>;
 using RlsMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, max_rls_parameters, max_rls_parameters>;
 

@@ -33,8 +33,8 @@
 // axis with `coupling`, plus 1 with `offset`), the RLS options (Rls::problems), warmup ≥ 0,
 // trust_ratio > 0, trust_window in (0, 1), 0 ≤ trust_samples ≤ max_trust_samples, trust_variance > 0, outlier_gate ≥ 0,
 // outlier_limit ≥ 0, a prior of one or `axes` entries of finite parameters, as many as the model has, and
-// prior_covariance > 0 and finite. One predictor may serve several controllers: what it learns lives in each
-// SelfTuningState.
+// 0 < prior_covariance ≤ 1e12 (as initial_covariance). One predictor may serve several controllers: what it learns
+// lives in each SelfTuningState.
 #pragma once
 
 #include <array>
