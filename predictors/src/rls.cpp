@@ -41,20 +41,30 @@ Rls::Rls(int parameters, const RlsOptions& options)
   if (!(options_.covariance_limit > 0)) options_.covariance_limit = options_.initial_covariance * parameters;
 }
 
-double Rls::update(const RlsVector& regressor, double measurement) {
+double Rls::update(const RlsVector& regressor, double measurement) { return update(regressor, regressor, measurement); }
+
+double Rls::update(const RlsVector& regressor, const RlsVector& instrument, double measurement) {
+  const bool least_squares = &instrument == &regressor;  // P stays symmetric: keep it so against rounding
   const double error = measurement - regressor.dot(theta_);
-  const RlsVector p_phi = covariance_ * regressor;
-  const double denominator = options_.forgetting + regressor.dot(p_phi);
+  const RlsVector p_z = covariance_ * instrument;
+  const double denominator = options_.forgetting + regressor.dot(p_z);
   if (!(denominator > 0.0) || !std::isfinite(error)) return error;  // keep the estimate; never divide by 0
-  const RlsVector gain = p_phi / denominator;
+  const RlsVector gain = p_z / denominator;
   const RlsVector previous = theta_;
   theta_ += gain * error;
-  covariance_ -= gain * p_phi.transpose();
-  covariance_ /= options_.forgetting;
-  covariance_ = (0.5 * (covariance_ + covariance_.transpose())).eval();
+  if (least_squares) {
+    covariance_ -= gain * p_z.transpose();
+    covariance_ /= options_.forgetting;
+    covariance_ = (0.5 * (covariance_ + covariance_.transpose())).eval();
+  } else {
+    const RlsVector phi_p = covariance_.transpose() * regressor;  // (φᵀP)ᵀ
+    covariance_ -= gain * phi_p.transpose();
+    covariance_ /= options_.forgetting;
+  }
   const double trace = covariance_.trace();
   if (trace > options_.covariance_limit) covariance_ *= options_.covariance_limit / trace;
-  if (!theta_.allFinite() || !std::isfinite(trace)) {  // diverged: keep the last estimate, relearn fast
+  // Diverged: keep the last estimate, relearn fast (an instrument's P is not bounded by its trace alone).
+  if (!theta_.allFinite() || !std::isfinite(trace) || !covariance_.allFinite()) {
     theta_ = previous;
     covariance_ = RlsMatrix::Identity(theta_.size(), theta_.size()) * options_.initial_covariance;
     ++resets_;

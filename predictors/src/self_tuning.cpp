@@ -124,6 +124,8 @@ std::vector<OptionProblem> SelfTuningPredictor::problems(int axes, const SelfTun
   if (!(o.trust_variance > 0) || !std::isfinite(o.trust_variance))
     out.push_back({"trust_variance", "must be greater than 0 and finite"});
   if (o.trust != TrustRule::window && o.trust != TrustRule::naive) out.push_back({"trust", "must be window or naive"});
+  if (o.estimator != Estimator::least_squares && o.estimator != Estimator::instrumental)
+    out.push_back({"estimator", "must be least_squares or instrumental"});
   if (!out.empty()) return out;  // the size below assumes the ranges above
   const int n = parameters_of(std::max(axes, 1), o);
   if (n > max_rls_parameters)
@@ -176,6 +178,7 @@ std::string SelfTuningPredictor::configuration() const {
   add("outlier_gate", o.outlier_gate);
   add("outlier_limit", o.outlier_limit);
   add("stale_gate", o.stale_gate);
+  if (o.estimator != Estimator::least_squares) add("estimator", static_cast<double>(o.estimator));  // else as before
   if (std::any_of(o.prior.begin(), o.prior.end(), [](const auto& theta) { return !theta.empty(); })) {
     add("prior_covariance", o.prior_covariance);  // a prior's only: without one, the text is as before
     for (std::size_t a = 0; a < o.prior.size(); ++a) {
@@ -246,6 +249,26 @@ RlsVector SelfTuningPredictor::regressor(const SelfTuningState& state, int axis_
           phi[at++] = term(state.axes[other].references, options_.delay - 1 + j, inc);
   if (options_.offset) phi[at] = 1.0;
   return phi;
+}
+
+// The instrumental estimator's z(k) (see SelfTuningOptions::estimator): φ's layout, from the applied
+// references alone.
+RlsVector SelfTuningPredictor::instrument(const SelfTuningState& state, int axis_index) const {
+  const bool inc = incremental();
+  auto reference = [&](int of, int back) {  // Xr(k − 1 − back), or its increment
+    return term(state.axes[of].references, back, inc);
+  };
+  RlsVector z(parameters());
+  const int first = options_.delay - 1;
+  for (int i = 0; i < options_.output_order; ++i) z[i] = reference(axis_index, first + options_.input_order + i);
+  int at = options_.output_order;
+  for (int j = 0; j < options_.input_order; ++j) z[at++] = reference(axis_index, first + j);
+  if (options_.coupling)
+    for (int other = 0; other < axes_; ++other)
+      if (other != axis_index)
+        for (int j = 0; j < options_.input_order; ++j) z[at++] = reference(other, first + j);
+  if (options_.offset) z[at] = 1.0;
+  return z;
 }
 
 void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, const double* applied) const {
@@ -340,7 +363,9 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
     // A prior's first sample has a history taken as rest, not measured: nothing to learn from it.
     if (axis.history >= needed && (axis.observed >= needed || (has_prior(a) && axis.observed > 0))) {
       const RlsVector phi = regressor(s, a);
-      const double innovation = axis.rls.update(phi, y - base);
+      const double innovation = options_.estimator == Estimator::instrumental
+                                    ? axis.rls.update(phi, instrument(s, a), y - base)
+                                    : axis.rls.update(phi, y - base);
       const double naive = y - axis.outputs[0];
       const int slot = axis.recent_next;  // the window rule's record of this sample
       axis.recent_innovations[slot] = innovation;

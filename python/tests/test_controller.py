@@ -97,6 +97,7 @@ def test_rule_base_and_parameters(rules, tmp_path):
     ({"horizon": 0}, "horizon"), ({"horizon": 9}, "horizon"), ({"output_order": 50}, "output_order"),
     ({"forgetting": 1.5}, "forgetting"), ({"trust_window": 1.0}, "trust_window"), ({"delay": 3, "horizon": 2}, "delay"),
     ({"model": "spline"}, "model"), ({"iteration": "newton"}, "iteration"), ({"axes": 0}, "axes"),
+    ({"estimator": "total_least_squares"}, "estimator"),
 ])
 def test_predictor_options_are_checked(options, named):
     with pytest.raises(ValueError, match=named):
@@ -107,8 +108,9 @@ def test_predictor_takes_every_option_by_keyword():
     p = kbc.SelfTuningPredictor(axes=2, horizon=3, output_order=1, input_order=2, delay=2, forgetting=0.99,
                                 initial_covariance=100.0, covariance_limit=500.0, iteration="eq6", model="incremental",
                                 warmup=12, trust_ratio=0.8, trust_window=0.9, coupling=True, offset=False,
-                                outlier_gate=10.0, outlier_limit=2)
-    assert p.horizon == 3 and p.name == "self_tuning"
+                                outlier_gate=10.0, outlier_limit=2, estimator="instrumental")
+    assert p.horizon == 3 and p.name == "self_tuning" and p.options["estimator"] == "instrumental"
+    assert kbc.SelfTuningPredictor().options["estimator"] == "least_squares"
     assert p.options["model"] == "incremental" and p.options["forgetting"] == 0.99 and p.options["coupling"]
     with pytest.raises(TypeError):
         kbc.SelfTuningPredictor(1)  # keywords only

@@ -17,10 +17,10 @@ void ScenarioLoader::predictor(const YAML::Node& node) {
     if (auto factory = find_predictor(t->Scalar())) return registered_predictor(node, t->Scalar(), *factory);
   const bool keys_ok = in_.check_map(
       node, "predictor", {"type"},
-      {"horizon",          "output_order",   "input_order", "delay",           "forgetting",   "initial_covariance",
-       "covariance_limit", "iteration",      "warmup",      "trust_ratio",     "trust_window", "outlier_gate",
-       "outlier_limit",    "stale_gate",     "coupling",    "offset",          "model",        "trust",
-       "trust_samples",    "trust_variance", "prior",       "prior_covariance"});
+      {"horizon",          "output_order",   "input_order", "delay",       "forgetting",      "initial_covariance",
+       "covariance_limit", "iteration",      "warmup",      "trust_ratio", "trust_window",    "outlier_gate",
+       "outlier_limit",    "stale_gate",     "coupling",    "offset",      "model",           "trust",
+       "trust_samples",    "trust_variance", "estimator",   "prior",       "prior_covariance"});
   auto type = type_of(node, "predictor", predictor_types());  // a mistyped host type gets its did-you-mean too
   if (!type || !keys_ok) return;
   PredictorSpec& p = out_.predictor;
@@ -97,6 +97,14 @@ void ScenarioLoader::predictor(const YAML::Node& node) {
     else if (s && *s == "incremental") st.model = ModelForm::incremental;
     else if (s)
       in_.error(*m, "predictor.model must be 'positional' (ARX in X, Xr) or 'incremental' (ARX in their increments)");
+  }
+  if (auto e = Reader::get(node, "estimator")) {
+    auto s = in_.text(*e, "predictor.estimator");
+    if (s && *s == "least_squares") st.estimator = Estimator::least_squares;
+    else if (s && *s == "instrumental") st.estimator = Estimator::instrumental;
+    else if (s)
+      in_.error(*e,
+                "predictor.estimator must be 'least_squares' (RLS) or 'instrumental' (IV-RLS, instruments from Xd)");
   }
   if (auto v = Reader::get(node, "prior")) prior(*v, st);  // after the orders: they fix its size
 }

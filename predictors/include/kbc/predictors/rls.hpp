@@ -4,6 +4,12 @@
 // Guarded against windup: P is symmetrised after every update and, when its trace exceeds
 // `covariance_limit`, scaled back to it (a trace bound, Goodwin & Sin). Guarded against divergence:
 // an update that would leave θ or P non-finite is undone and P reset to p0 I (counted in resets()).
+// Instrumental variables (Söderström & Stoica; Ljung, System Identification, 10.1): with an instrument z
+// correlated with φ but not with the equation error (noise-free signals where φ holds noisy outputs),
+//   ε = y − φᵀθ,  L = Pz / (λ + φᵀPz),  θ ← θ + Lε,  P ← (P − LφᵀP) / λ,
+// which removes least squares' bias when measurement noise enters φ (errors in variables). Then P is not
+// symmetric and is not symmetrised; the trace bound and the non-finite undo hold as above, and an update
+// whose λ + φᵀPz is not positive is skipped (as least squares' never is).
 #pragma once
 
 #include <cstdint>
@@ -30,6 +36,10 @@ struct RlsOptions {
   double covariance_limit = 0;
 };
 
+// How the predictor that owns an Rls builds its updates: least squares (z = φ) or instrumental variables
+// (an instrument z of its own, see update()).
+enum class Estimator { least_squares, instrumental };
+
 // One option out of its range: the option's name and what it must be.
 struct OptionProblem {
   std::string key;
@@ -47,6 +57,9 @@ class Rls {
   static std::vector<OptionProblem> problems(int parameters, const RlsOptions& options);
   // One update with regressor φ and measurement y; returns the a-priori error ε.
   double update(const RlsVector& regressor, double measurement);
+  // One instrumental-variable update with regressor φ, instrument z (of φ's size) and measurement y;
+  // returns ε. With z = φ it is the least-squares update.
+  double update(const RlsVector& regressor, const RlsVector& instrument, double measurement);
   const RlsVector& theta() const { return theta_; }
   void set_theta(const RlsVector& theta) { theta_ = theta; }  // e.g. a test's hand-made model
   // A prior: θ and P = covariance I to start from (a reset still restores p0 I; not counted as one).

@@ -105,6 +105,13 @@ struct SelfTuningOptions {
   // loses trust P is reset to initial_covariance I: the prior was wrong, and θ is relearned from there.
   std::vector<std::vector<double>> prior;
   double prior_covariance = 1.0;
+  // least_squares: RLS. instrumental: IV-RLS (rls.hpp) with an instrument z in which no reading appears: the
+  // applied references Xr(k−delay−j) for the reference terms (as in φ), and Xr further back,
+  // Xr(k−delay−nb−i), for X(k−1−i) (increments of the same with the incremental model; the other axes' Xr
+  // with coupling; 1 for the offset). Sensor noise in φ's outputs biases least squares (errors in
+  // variables: under noise 0.05 a loop gain of the wrong sign, heldout_new); the instrument is not
+  // correlated with that noise, only through the augments, which are chosen from earlier readings.
+  Estimator estimator = Estimator::least_squares;
 };
 
 // The number of model parameters per axis: na + nb (x axes with coupling) + 1 with offset.
@@ -186,6 +193,7 @@ class SelfTuningPredictor final : public Predictor {
   bool incremental() const { return options_.model == ModelForm::incremental; }  // predicts increments
   bool has_prior(int axis) const;                                                // the axis starts from a prior
   RlsVector regressor(const SelfTuningState& state, int axis) const;
+  RlsVector instrument(const SelfTuningState& state, int axis) const;  // IV's z (estimator: instrumental)
   double iterate_model(const SelfTuningState& state, int axis, double reference) const;
 
   int axes_;
