@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "alloc_counter.hpp"
 #include "kbc/predictors/rls.hpp"
 #include "kbc/predictors/self_tuning.hpp"
 
@@ -14,8 +15,10 @@ namespace {
 // x(k) = 1.2 x(k-1) - 0.35 x(k-2) + 0.1 u(k-1) + 0.05 u(k-2), servo u = 1.5 (Xr - y) on the reading
 // y = x + v, v ~ N(0, sigma), which the predictor reads too; the servo alone (Xr = Xd), Xd a new level in
 // [-10, 10] every 8 samples. The closed loop is y(k) = 1.05 y(k-1) - 0.425 y(k-2) + 0.15 Xr(k-1) +
-// 0.075 Xr(k-2) + (noise). Returns the identified θ after `samples` samples.
-kbc::RlsVector identified(kbc::Estimator estimator, double sigma, unsigned seed, int samples) {
+// 0.075 Xr(k-2) + (noise). Returns the identified θ after `samples` samples; counts in `allocations` what
+// the predictor's samples allocate.
+kbc::RlsVector identified(kbc::Estimator estimator, double sigma, unsigned seed, int samples,
+                          std::size_t* allocations = nullptr) {
   kbc::SelfTuningOptions options;
   options.estimator = estimator;
   kbc::SelfTuningPredictor predictor(1, options);
@@ -27,9 +30,14 @@ kbc::RlsVector identified(kbc::Estimator estimator, double sigma, unsigned seed,
   for (int k = 0; k < samples; ++k) {
     const double x = 1.2 * x1 - 0.35 * x2 + 0.1 * u1 + 0.05 * u2;
     const double y = x + noise(rng);
-    predictor.observe(*state, &y, k == 0 ? &y : &applied);
+    const double previous = applied;
     if (k % 8 == 0) applied = level(rng);
-    predictor.begin_sample(*state, &applied);
+    {
+      alloc_counter::Scope counting;
+      predictor.observe(*state, &y, k == 0 ? &y : &previous);
+      predictor.begin_sample(*state, &applied);
+      if (allocations) *allocations += counting.allocations();
+    }
     x2 = x1;
     x1 = x;
     u2 = u1;
@@ -43,7 +51,9 @@ TEST_CASE("under sensor noise the instrumental estimator identifies the loop whe
           "[predictor][rls][instrumental]") {
   for (unsigned seed : {1u, 2u, 3u, 4u}) {
     const auto ls = identified(kbc::Estimator::least_squares, 0.5, seed, 3000);
-    const auto iv = identified(kbc::Estimator::instrumental, 0.5, seed, 3000);
+    std::size_t allocations = 0;
+    const auto iv = identified(kbc::Estimator::instrumental, 0.5, seed, 3000, &allocations);
+    CHECK(allocations == 0);  // real-time: the instrument is fixed-size, as φ
     INFO("seed " << seed << ": least squares " << ls.transpose() << ", instrumental " << iv.transpose());
     // Least squares halves α1 (about 0.44): the noise in y(k-1) attenuates its coefficient.
     CHECK(std::fabs(ls[0] - 1.05) > 0.5);
