@@ -158,7 +158,7 @@ TEST_CASE("a rule base that would fire forever stops at the firing cap and the b
 }
 
 TEST_CASE("RLS that would diverge is reset: the last finite estimate is kept and P restarts at p0 I", "[faults][rls]") {
-  kbc::Rls rls(2, {1e-300, 1e10, 1e308});  // a forgetting factor so small that P overflows at once
+  kbc::Rls rls(2, {1e-300, 1e10, kbc::max_covariance_limit});  // a forgetting factor so small that P overflows
   kbc::RlsVector phi(2);
   phi << 1.0, 2.0;
   const kbc::RlsVector before = rls.theta();
