@@ -63,6 +63,12 @@ static void visit_state(Archive& a, SelfTuningState& s) {
   }
   a.field(s.expected);
   if constexpr (Archive::reading) a.expect(s.expected.size(), s.axes.size(), "the self-tuning predictor's axes");
+  if (!s.output_coupling) return;  // without it the state is as before the option
+  for (SelfTuningState::Axis& x : s.axes) {
+    a.field(x.readings);
+    a.field(x.targets);
+    a.field(x.targets_known);
+  }
 }
 
 bool SelfTuningState::save(StateWriter& out) const {
@@ -89,9 +95,6 @@ constexpr double determined_share = 0.5;
 constexpr double stale_gate_sigmas = 5;
 // Before a prior has a record of its errors, the outlier gate's scale is this share of (1 + |prediction|).
 constexpr double prior_gate_share = 0.05;
-int parameters_of(int axes, const SelfTuningOptions& o) {
-  return o.output_order + o.input_order * (o.coupling ? axes : 1) + (o.offset ? 1 : 0);
-}
 const SelfTuningOptions& checked(int axes, const SelfTuningOptions& options) {
   const auto found = SelfTuningPredictor::problems(axes, options);
   if (!found.empty()) throw std::invalid_argument(describe_problems("invalid self-tuning predictor options", found));
@@ -125,11 +128,12 @@ std::vector<OptionProblem> SelfTuningPredictor::problems(int axes, const SelfTun
     out.push_back({"trust_variance", "must be greater than 0 and finite"});
   if (o.trust != TrustRule::window && o.trust != TrustRule::naive) out.push_back({"trust", "must be window or naive"});
   if (!out.empty()) return out;  // the size below assumes the ranges above
-  const int n = parameters_of(std::max(axes, 1), o);
+  const int n = self_tuning_parameters(std::max(axes, 1), o);
   if (n > max_rls_parameters)
-    out.push_back({"output_order", "output_order + input_order (x axes with coupling) + offset must be at most " +
-                                       std::to_string(max_rls_parameters) + " parameters; these options need " +
-                                       std::to_string(n)});
+    out.push_back({"output_order",
+                   "output_order + input_order (x axes with coupling, + x other axes with "
+                   "output_coupling) + offset must be at most " +
+                       std::to_string(max_rls_parameters) + " parameters; these options need " + std::to_string(n)});
   for (const auto& p : Rls::problems(std::min(n, max_rls_parameters), o.rls)) out.push_back(p);
   if (!(o.prior_covariance > 0) || !std::isfinite(o.prior_covariance))
     out.push_back({"prior_covariance", "must be greater than 0 and finite"});
@@ -173,6 +177,7 @@ std::string SelfTuningPredictor::configuration() const {
   add("trust_variance", o.trust_variance);
   add("coupling", o.coupling);
   add("offset", o.offset);
+  if (o.output_coupling) add("output_coupling", 1);  // only when on: without it, the text is as before
   add("outlier_gate", o.outlier_gate);
   add("outlier_limit", o.outlier_limit);
   add("stale_gate", o.stale_gate);
@@ -206,9 +211,7 @@ int SelfTuningPredictor::trust_samples() const {
   return options_.trust_samples > 0 ? options_.trust_samples : std::min(2 * parameters(), max_trust_samples);
 }
 
-int SelfTuningPredictor::parameters() const {
-  return options_.output_order + options_.input_order * (options_.coupling ? axes_ : 1) + (options_.offset ? 1 : 0);
-}
+int SelfTuningPredictor::parameters() const { return self_tuning_parameters(axes_, options_); }
 
 std::unique_ptr<PredictorState> SelfTuningPredictor::make_state() const {
   auto state = std::make_unique<SelfTuningState>();
@@ -221,6 +224,7 @@ std::unique_ptr<PredictorState> SelfTuningPredictor::make_state() const {
     state->axes.back().trusted = true;
   }
   state->expected.assign(static_cast<std::size_t>(axes_), 0.0);
+  state->output_coupling = options_.output_coupling;
   return state;
 }
 
@@ -229,9 +233,29 @@ void SelfTuningPredictor::expect(PredictorState& state, const double* references
   std::copy(references, references + axes_, s.expected.begin());
 }
 
+void SelfTuningPredictor::expect_outputs(PredictorState& state, const double* targets) const {
+  if (!options_.output_coupling) return;
+  for (auto& axis : static_cast<SelfTuningState&>(state).axes) {
+    std::copy_backward(axis.targets.begin(), axis.targets.end() - 1, axis.targets.end());
+    axis.targets[0] = *targets++;
+    axis.targets_known = std::min(axis.targets_known + 1, max_history);
+  }
+}
+
+// X(k + t) of another axis for output_coupling: read for t ≤ 0 (X(k) is readings[0]); for t > 0 the target
+// given t samples before the horizon, Xd(k + t) = targets[d − t], or where none is known the output before.
+double SelfTuningPredictor::coupled_output(const SelfTuningState::Axis& other, int t) const {
+  for (; t > 0; --t) {
+    const int at = options_.horizon - t;
+    if (at < other.targets_known && std::isfinite(other.targets[at])) return other.targets[at];
+  }
+  return -t < max_history ? other.readings[-t] : std::nan("");
+}
+
 // φ(k) = [X(k−1) .. X(k−na), Xr(k−delay) .. Xr(k−delay−nb+1), (with coupling) the same for the other
-// axes' references], read after the reference histories shifted and before the output history does;
-// with the incremental model, the increments of the same terms (ΔX(k−1) = X(k−1) − X(k−2), ...).
+// axes' references, (with output_coupling) the other axes' ΔX(k) .. ΔX(k−nb+1)], read after the
+// reference and reading histories shifted and before the output history does; with the incremental
+// model, the increments of the same terms (ΔX(k−1) = X(k−1) − X(k−2), ...).
 RlsVector SelfTuningPredictor::regressor(const SelfTuningState& state, int axis_index) const {
   const auto& axis = state.axes[axis_index];
   const bool inc = incremental();
@@ -244,6 +268,15 @@ RlsVector SelfTuningPredictor::regressor(const SelfTuningState& state, int axis_
       if (other != axis_index)
         for (int j = 0; j < options_.input_order; ++j)
           phi[at++] = term(state.axes[other].references, options_.delay - 1 + j, inc);
+  if (options_.output_coupling)
+    for (int other = 0; other < axes_; ++other)
+      if (other != axis_index) {
+        const auto& x = state.axes[other].readings;
+        for (int j = 0; j < options_.input_order; ++j) {
+          const double step = x[j] - x[j + 1];
+          phi[at++] = inc ? step - (x[j + 1] - x[j + 2]) : step;
+        }
+      }
   if (options_.offset) phi[at] = 1.0;
   return phi;
 }
@@ -260,6 +293,11 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
     std::copy_backward(axis.references.begin(), axis.references.end() - 1, axis.references.end());
     axis.references[0] = applied[a];
     track_augment_response(axis, applied[a]);
+    if (!options_.output_coupling) continue;
+    if (axis.observed == 0 && std::isfinite(outputs[a]))
+      axis.readings.fill(outputs[a]);  // the others' models see this axis at rest before its first reading
+    std::copy_backward(axis.readings.begin(), axis.readings.end() - 1, axis.readings.end());
+    axis.readings[0] = outputs[a];
   }
   for (int a = 0; a < axes_; ++a) {
     auto& axis = s.axes[a];
@@ -275,7 +313,7 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
       y = std::nan("");
     } else if (std::isfinite(y) && options_.outlier_gate > 0 && axis.history >= needed &&
                (has_prior(a) || axis.observed >= options_.warmup)) {
-      const RlsVector phi = regressor(s, a);
+      const RlsVector phi = regressor(s, a);  // finite unless another axis's reading was bad (output_coupling)
       const double predicted = base + phi.dot(axis.rls.theta());
       const double error = y - predicted;
       // A prior's first samples have no record of its errors to judge by (against the 1e-6 floor the noise
@@ -338,8 +376,9 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
       continue;
     }
     // A prior's first sample has a history taken as rest, not measured: nothing to learn from it.
-    if (axis.history >= needed && (axis.observed >= needed || (has_prior(a) && axis.observed > 0))) {
-      const RlsVector phi = regressor(s, a);
+    const bool learn = axis.history >= needed && (axis.observed >= needed || (has_prior(a) && axis.observed > 0));
+    const RlsVector phi = learn ? regressor(s, a) : RlsVector();
+    if (learn && phi.allFinite()) {  // another axis's bad reading in φ (output_coupling): nothing to learn from
       const double innovation = axis.rls.update(phi, y - base);
       const double naive = y - axis.outputs[0];
       const int slot = axis.recent_next;  // the window rule's record of this sample
@@ -483,6 +522,19 @@ double SelfTuningPredictor::iterate_model(const SelfTuningState& state, int axis
         for (int j = 0; j < options_.input_order; ++j, ++at) {
           const int back = now + options_.delay + j - h;  // time k − back; ≤ 0 is the future
           value += theta[at] * (inc ? at_time(back) - at_time(back + 1) : at_time(back));
+        }
+      }
+    }
+    if (options_.output_coupling) {
+      int at = options_.output_order + options_.input_order * (options_.coupling ? axes_ : 1);
+      const int t = step;  // X(k + t) is predicted
+      for (int other = 0; other < axes_; ++other) {
+        if (other == axis_index) continue;
+        const auto& o = state.axes[other];
+        for (int j = 0; j < options_.input_order; ++j, ++at) {
+          const double dx = coupled_output(o, t - j) - coupled_output(o, t - j - 1);  // ΔX(k + t − j)
+          const double x = inc ? dx - (coupled_output(o, t - j - 1) - coupled_output(o, t - j - 2)) : dx;
+          if (std::isfinite(x)) value += theta[at] * x;  // a bad reading of the other axis adds nothing
         }
       }
     }

@@ -45,7 +45,8 @@ py::dict options_dict(const SelfTuningOptions& o) {
   d["warmup"] = o.warmup;
   d["trust_ratio"] = o.trust_ratio;
   d["trust_window"] = o.trust_window;
-  d["coupling"] = o.coupling;
+  if (o.output_coupling) d["coupling"] = "outputs";
+  else d["coupling"] = o.coupling;
   d["offset"] = o.offset;
   d["outlier_gate"] = o.outlier_gate;
   d["outlier_limit"] = o.outlier_limit;
@@ -196,9 +197,10 @@ void bind_control(py::module_& m) {
       "one out of range")
       .def(py::init([](int axes, int horizon, int output_order, int input_order, int delay, double forgetting,
                        double initial_covariance, double covariance_limit, const std::string& iteration,
-                       const std::string& model, int warmup, double trust_ratio, double trust_window, bool coupling,
-                       bool offset, double outlier_gate, int outlier_limit, bool stale_gate, const std::string& trust,
-                       int trust_samples, double trust_variance, const py::object& prior, double prior_covariance) {
+                       const std::string& model, int warmup, double trust_ratio, double trust_window,
+                       const py::object& coupling, bool offset, double outlier_gate, int outlier_limit, bool stale_gate,
+                       const std::string& trust, int trust_samples, double trust_variance, const py::object& prior,
+                       double prior_covariance) {
              SelfTuningOptions o;
              o.horizon = horizon;
              o.output_order = output_order;
@@ -212,7 +214,16 @@ void bind_control(py::module_& m) {
              o.warmup = warmup;
              o.trust_ratio = trust_ratio;
              o.trust_window = trust_window;
-             o.coupling = coupling;
+             if (py::isinstance<py::bool_>(coupling)) o.coupling = coupling.cast<bool>();
+             else if (py::isinstance<py::str>(coupling) && coupling.cast<std::string>() == "references")
+               o.coupling = true;
+             else if (py::isinstance<py::str>(coupling) && coupling.cast<std::string>() == "outputs")
+               o.output_coupling = true;
+             else
+               throw py::value_error(
+                   "SelfTuningPredictor: coupling must be False, True or 'references' (the other axes' "
+                   "references), or 'outputs' (their measured output increments), not " +
+                   py::repr(coupling).cast<std::string>());
              o.offset = offset;
              o.outlier_gate = outlier_gate;
              o.outlier_limit = outlier_limit;

@@ -397,6 +397,7 @@ StepStatus Controller::step(const SampleInput& input, double* references) noexce
   first_sample_ = false;
   for (int axis = 0; axis < axes_; ++axis) expected_[axis] = input.desired[axis] + reports_[axis].augment;
   predictor_->expect(*predictor_state_, expected_.data());
+  predictor_->expect_outputs(*predictor_state_, input.target);
   predictor_->begin_sample(*predictor_state_, input.desired);
   for (int axis = 0; axis < axes_; ++axis) {
     ready_[axis] = predictor_->ready(*predictor_state_, axis) && std::isfinite(input.desired[axis]) &&

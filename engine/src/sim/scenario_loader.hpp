@@ -58,6 +58,7 @@ class ScenarioLoader {
 
   // predictor.prior: `nominal`; a list of numbers (every axis's θ(0)); a list of such lists, one per axis;
   // or a map from axis names to lists or `nominal`. Every problem is reported at its node.
+  void coupling(const YAML::Node& node, SelfTuningOptions& st);  // predictor.coupling
   void prior(const YAML::Node& node, SelfTuningOptions& st);
 
   // A host's predictor (registry.hpp): its factory reads the map; its horizon() is the scenario's.

@@ -80,11 +80,16 @@ void ScenarioLoader::predictor(const YAML::Node& node) {
           *t, "predictor.trust must be 'window' (the model now against the servo) or 'naive' (against X(k+1) = X(k))");
   }
   if (auto g = Reader::get(node, "stale_gate")) st.stale_gate = in_.boolean(*g, "predictor.stale_gate").value_or(true);
-  if (auto c = Reader::get(node, "coupling")) st.coupling = in_.boolean(*c, "predictor.coupling").value_or(false);
+  if (auto c = Reader::get(node, "coupling")) coupling(*c, st);
   if (auto o = Reader::get(node, "offset")) st.offset = in_.boolean(*o, "predictor.offset").value_or(false);
-  if (st.output_order + st.input_order * (st.coupling ? axes() : 1) + (st.offset ? 1 : 0) > max_rls_parameters)
-    in_.error(node, "predictor: output_order + input_order (x axes with coupling) + offset must be at most " +
-                        std::to_string(max_rls_parameters) + " parameters");
+  if (self_tuning_parameters(axes(), st) > max_rls_parameters)
+    in_.error(node,
+              "predictor: output_order + input_order (x axes with coupling, + x other axes with coupling: "
+              "outputs) + offset must be at most " +
+                  std::to_string(max_rls_parameters) +
+                  " parameters; these "
+                  "need " +
+                  std::to_string(self_tuning_parameters(axes(), st)));
   if (auto it = Reader::get(node, "iteration")) {
     auto s = in_.text(*it, "predictor.iteration");
     if (s && *s == "affine") st.iteration = IterationRule::affine;
@@ -101,11 +106,27 @@ void ScenarioLoader::predictor(const YAML::Node& node) {
   if (auto v = Reader::get(node, "prior")) prior(*v, st);  // after the orders: they fix its size
 }
 
+// predictor.coupling: false; true or references (the other axes' references); outputs (their measured
+// output increments, their targets over the horizon).
+void ScenarioLoader::coupling(const YAML::Node& node, SelfTuningOptions& st) {
+  if (node.IsScalar() && node.Scalar() == "references") st.coupling = true;
+  else if (node.IsScalar() && node.Scalar() == "outputs") st.output_coupling = true;
+  else if (node.IsScalar() && (node.Scalar() == "true" || node.Scalar() == "false"))
+    st.coupling = in_.boolean(node, "predictor.coupling").value_or(false);  // a tagged one is refused there
+  else
+    in_.error(node,
+              "predictor.coupling must be false, true or references (the other axes' references), or outputs "
+              "(their measured output increments), got " +
+                  yaml::describe(node) +
+                  (node.IsScalar() ? yaml::did_you_mean(node.Scalar(), {"references", "outputs"}) : ""));
+}
+
 void ScenarioLoader::prior(const YAML::Node& node, SelfTuningOptions& st) {
   if (!out_.subsystem) return;  // the plant's problems are reported
   const int n = self_tuning_parameters(axes(), st);
   const std::string layout = "output_order " + std::to_string(st.output_order) + " + input_order " +
                              std::to_string(st.input_order) + (st.coupling ? " x " + std::to_string(axes()) : "") +
+                             (st.output_coupling ? " + input_order x " + std::to_string(axes() - 1) + " outputs" : "") +
                              (st.offset ? " + offset" : "");
   std::optional<NominalPrior> nominal;  // computed once, for every `nominal` of the node
   auto one = [&](const YAML::Node& value, const std::string& what, int axis) -> std::optional<std::vector<double>> {

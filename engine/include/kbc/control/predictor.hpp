@@ -57,6 +57,9 @@ class Predictor {
   // The references the axes are expected to take this sample (Xd(k) plus each axis's last augment),
   // called before begin_sample(). A multi-axis predictor uses them for the axes not being searched.
   virtual void expect(PredictorState& /*state*/, const double* /*references*/) const {}
+  // The outputs the controller drives the axes to d samples on (Xd(k+d) per axis), called before
+  // begin_sample(). A predictor whose axes depend on the others' outputs takes them as their future.
+  virtual void expect_outputs(PredictorState& /*state*/, const double* /*targets*/) const {}
   // Whether this axis's predictions can be trusted yet; untrusted axes are passed through.
   virtual bool ready(const PredictorState& state, int axis) const = 0;
   // X̂(k+d | k) with this axis's reference at `reference` and the other axes at their nominal values.

@@ -52,6 +52,7 @@ class FaultyPredictor final : public Predictor {
   std::unique_ptr<PredictorState> make_state() const override { return inner_->make_state(); }
   void observe(PredictorState& s, const double* y, const double* r) const override { inner_->observe(s, y, r); }
   void expect(PredictorState& s, const double* r) const override { inner_->expect(s, r); }
+  void expect_outputs(PredictorState& s, const double* t) const override { inner_->expect_outputs(s, t); }
   void begin_sample(PredictorState& s, const double* nominal) const override { inner_->begin_sample(s, nominal); }
   bool ready(const PredictorState& s, int axis) const override { return inner_->ready(s, axis); }
   double predict(PredictorState& s, int axis, double reference) const noexcept override;

@@ -30,11 +30,11 @@
 // The constructor checks its options and throws std::invalid_argument naming each one out of range
 // (problems() lists them without throwing): 1 ≤ horizon ≤ 8, 1 ≤ output_order, input_order ≤ 6,
 // 1 ≤ delay ≤ min(4, horizon), at most max_rls_parameters model parameters (na + nb, plus nb per other
-// axis with `coupling`, plus 1 with `offset`), the RLS options (Rls::problems), warmup ≥ 0,
-// trust_ratio > 0, trust_window in (0, 1), 0 ≤ trust_samples ≤ max_trust_samples, trust_variance > 0, outlier_gate ≥ 0,
-// outlier_limit ≥ 0, a prior of one or `axes` entries of finite parameters, as many as the model has, and
-// prior_covariance > 0 and finite. One predictor may serve several controllers: what it learns lives in each
-// SelfTuningState.
+// axis with `coupling` and nb per other axis with `output_coupling`, plus 1 with `offset`), the RLS options
+// (Rls::problems), warmup ≥ 0, trust_ratio > 0, trust_window in (0, 1), 0 ≤ trust_samples ≤ max_trust_samples,
+// trust_variance > 0, outlier_gate ≥ 0, outlier_limit ≥ 0, a prior of one or `axes` entries of finite parameters, as
+// many as the model has, and prior_covariance > 0 and finite. One predictor may serve several controllers: what it
+// learns lives in each SelfTuningState.
 #pragma once
 
 #include <array>
@@ -79,6 +79,11 @@ struct SelfTuningOptions {
   // Multi-axis: each axis's model also takes the other axes' references (input_order terms each), so
   // a coupled subsystem (an arm under an inaccurate computed torque) is predicted better.
   bool coupling = false;
+  // Multi-axis: each axis's model also takes the other axes' measured output increments ΔX(k), ΔX(k−1), ...
+  // (input_order terms each; their increments with the incremental model): under an inaccurate computed
+  // torque one joint is pushed by the others' accelerations. Over the horizon the other axes' outputs are
+  // taken as the targets kbc drives them to (expect_outputs: Xd(k+1) .. Xd(k+d)), their readings before.
+  bool output_coupling = false;
   // A constant term in each axis's model: it absorbs a slowly varying disturbance (a wrong gravity
   // or friction model in the servo), which a forgetting factor below 1 lets it follow.
   bool offset = false;
@@ -97,19 +102,21 @@ struct SelfTuningOptions {
   bool stale_gate = true;
   // A prior model θ(0) (`prior`): empty, none; one entry, every axis's; or one entry per axis, an empty one
   // leaving that axis without. Each in the order of the regressor φ (regressor(): α, β, with coupling the
-  // other axes' β, with offset the constant). An axis with a prior starts its RLS at θ(0) with P(0) =
-  // prior_covariance I, its history taken as rest at its first reading, and is trusted from that sample (no
-  // warm-up). The trust rules and the outlier gate judge it as any model; until it has a record of the
-  // model's errors (as many updates as the model has parameters) the gate's scale is 5 % of the predicted
-  // output's size and two outliers in a row reset P. Under the window rule, the first time such a model
-  // loses trust P is reset to initial_covariance I: the prior was wrong, and θ is relearned from there.
+  // other axes' β, with output_coupling the other axes' output increments' weights, with offset the constant). An axis
+  // with a prior starts its RLS at θ(0) with P(0) = prior_covariance I, its history taken as rest at its first reading,
+  // and is trusted from that sample (no warm-up). The trust rules and the outlier gate judge it as any model; until it
+  // has a record of the model's errors (as many updates as the model has parameters) the gate's scale is 5 % of the
+  // predicted output's size and two outliers in a row reset P. Under the window rule, the first time such a model loses
+  // trust P is reset to initial_covariance I: the prior was wrong, and θ is relearned from there.
   std::vector<std::vector<double>> prior;
   double prior_covariance = 1.0;
 };
 
-// The number of model parameters per axis: na + nb (x axes with coupling) + 1 with offset.
+// The number of model parameters per axis: na + nb (x axes with coupling) + nb x (axes − 1) with
+// output_coupling + 1 with offset.
 inline int self_tuning_parameters(int axes, const SelfTuningOptions& o) {
-  return o.output_order + o.input_order * (o.coupling ? axes : 1) + (o.offset ? 1 : 0);
+  return o.output_order + o.input_order * (o.coupling ? axes : 1) +
+         (o.output_coupling ? o.input_order * (axes - 1) : 0) + (o.offset ? 1 : 0);
 }
 
 inline constexpr int max_history = 16;
@@ -148,9 +155,15 @@ class SelfTuningState final : public PredictorState {
     bool trusted = false;
     double variance = 0.0;  // φᵀPφ of the newest regressor, after its update
     long last_outlier = 0;  // `observed` at the last outlier (0: none)
+    // With output_coupling: the readings X(k), X(k−1), ... as measured (NaN where bad), and the targets
+    // the controller drives the axis to, Xd(k+d), Xd(k+d−1), ... (`targets_known` of them so far).
+    std::array<double, max_history> readings{};
+    std::array<double, max_history> targets{};
+    int targets_known = 0;
   };
   std::vector<Axis> axes;
   std::vector<double> expected;  // the references the axes are expected to take this sample
+  bool output_coupling = false;  // the readings and targets above are used (and saved)
   std::unique_ptr<PredictorState> clone() const override { return std::make_unique<SelfTuningState>(*this); }
   bool save(StateWriter& out) const override;
   bool load(StateReader& in) override;
@@ -167,6 +180,7 @@ class SelfTuningPredictor final : public Predictor {
   std::unique_ptr<PredictorState> make_state() const override;
   void observe(PredictorState& state, const double* outputs, const double* applied) const override;
   void expect(PredictorState& state, const double* references) const override;
+  void expect_outputs(PredictorState& state, const double* targets) const override;
   void begin_sample(PredictorState& state, const double* nominal) const override;
   bool ready(const PredictorState& state, int axis) const override;
   double predict(PredictorState& state, int axis, double reference) const noexcept override;
@@ -187,6 +201,8 @@ class SelfTuningPredictor final : public Predictor {
   bool has_prior(int axis) const;                                                // the axis starts from a prior
   RlsVector regressor(const SelfTuningState& state, int axis) const;
   double iterate_model(const SelfTuningState& state, int axis, double reference) const;
+  // With output_coupling: the other axis's output at k + t (t ≤ 0 read, t > 0 its target).
+  double coupled_output(const SelfTuningState::Axis& other, int t) const;
 
   int axes_;
   SelfTuningOptions options_;
