@@ -81,6 +81,17 @@ TEST_CASE("the control step allocates nothing after warm-up and decides as the h
   check_paper_counts(bench(scenario(name, predictor), 600));
 }
 
+TEST_CASE("the inaccurate arm with coupling: outputs, the prior and the offset allocates nothing after warm-up",
+          "[counts][coupling]") {
+  kbc::Diagnostics d;
+  auto s = kbc::sim::load_scenario(
+      source("scenarios/paper_robot_inaccurate_sine.yaml"),
+      {{"predictor.coupling", "outputs"}, {"predictor.offset", "true"}, {"predictor.prior", "nominal"}}, d);
+  INFO(d.format());
+  REQUIRE(s);
+  check_paper_counts(bench(*s, 600));
+}
+
 TEST_CASE("the issue's sine: amplitude 10, period 100, oracle: about 10 iterations and 17 firings per step",
           "[counts]") {
   kbc::Diagnostics d;

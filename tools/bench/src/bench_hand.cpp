@@ -166,6 +166,7 @@ void HandWrittenController::step(const SampleInput& input, double* references) n
   first_sample_ = false;
   for (int axis = 0; axis < n; ++axis) expected_[axis] = input.desired[axis] + axes_[axis].reported;
   predictor_->expect(*state_, expected_.data());
+  predictor_->expect_outputs(*state_, input.target);
   predictor_->begin_sample(*state_, input.desired);
   predictions_ = 0;
   for (int axis = 0; axis < n; ++axis) {

@@ -2,9 +2,9 @@
 // description; its PredictorState holds what it learns. Per sample the controller calls observe()
 // with the measured output, then begin_sample(), then predict() once per candidate the search tries.
 // To write one for a host: derive from Predictor and PredictorState. make_state() is called once, by
-// Controller::create; observe(), begin_sample(), ready() and predict() run inside Controller::step(), so
-// they must not allocate, lock or throw (allocate everything in make_state). A Predictor is shared by
-// const reference and may serve several controllers; everything it learns belongs in its state.
+// Controller::create; observe(), expect(), expect_outputs(), begin_sample(), ready() and predict() run inside
+// Controller::step(), so they must not allocate, lock or throw (allocate everything in make_state). A Predictor is
+// shared by const reference and may serve several controllers; everything it learns belongs in its state.
 #pragma once
 
 #include <limits>
