@@ -114,6 +114,18 @@ def test_predictor_takes_every_option_by_keyword():
         kbc.SelfTuningPredictor(1)  # keywords only
 
 
+def test_predictor_takes_the_coupling_by_keyword():
+    # coupling: the other axes' references (True, "references") or their output increments ("outputs").
+    assert kbc.SelfTuningPredictor(axes=2, coupling="references").options["coupling"] is True
+    assert kbc.SelfTuningPredictor(axes=2, coupling="outputs").options["coupling"] == "outputs"
+    assert kbc.SelfTuningPredictor(axes=2).options["coupling"] is False
+    for bad in ("output", 3, None):
+        with pytest.raises(ValueError, match="coupling"):
+            kbc.SelfTuningPredictor(axes=2, coupling=bad)
+    with pytest.raises(ValueError, match="output_order"):  # 2 + 2 + 2 x 2 other axes + 1 > 8 parameters
+        kbc.SelfTuningPredictor(axes=3, coupling="outputs", offset=True)
+
+
 def test_predictor_takes_a_prior_model_by_keyword(rules):
     # The loops' closed loops y(k+1) = (a - b kp) y(k) + b kp r(k), one model per axis: trusted from sample 0.
     prior = [[0.9 - 0.1 * 2.0, 0.1 * 2.0], [0.8 - 0.3 * 1.0, 0.3 * 1.0]]
