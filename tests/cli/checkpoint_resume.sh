@@ -1,7 +1,7 @@
 #!/bin/sh
 # checkpoint_resume.sh KBC SOURCE_DIR WORK_DIR: kbc run --resume from a checkpoint written mid-run gives the same
 # trace.csv and summary.json, bit for bit, as the run that was never stopped (the linear example with process
-# noise, and the arm); a checkpoint of another scenario, other --set or another rule base is refused with 65, a
+# noise, and the arm, also with coupling: outputs); a checkpoint of another scenario, other --set or another rule base is refused with 65, a
 # missing one with 66, a checkpoint that cannot be written with 73, and a plant that cannot be saved with 64.
 kbc=$1 source=$2 work=$3
 rm -rf "$work" && mkdir -p "$work" || exit 1
@@ -46,6 +46,8 @@ arm="$source/scenarios/paper_robot_inaccurate_sine.yaml"
 resume_case noise "$noise" 1500
 resume_case arm "$arm" 200
 resume_case arm_oracle "$arm" 200 --set predictor.type=oracle
+resume_case arm_coupled "$arm" 200 --set predictor.coupling=outputs --set predictor.offset=true \
+  --set predictor.prior=nominal  # the other joint's readings and targets are saved too
 
 # Refused: another rule base, another scenario, other --set, other --steps (65, at the header's line); a
 # missing file (66).
