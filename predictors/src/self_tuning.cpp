@@ -378,7 +378,8 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
     // A prior's first sample has a history taken as rest, not measured: nothing to learn from it.
     const bool learn = axis.history >= needed && (axis.observed >= needed || (has_prior(a) && axis.observed > 0));
     const RlsVector phi = learn ? regressor(s, a) : RlsVector();
-    if (learn && phi.allFinite()) {  // another axis's bad reading in φ (output_coupling): nothing to learn from
+    // With output_coupling, another axis's bad reading in φ: nothing to learn from this sample.
+    if (learn && (!options_.output_coupling || phi.allFinite())) {
       const double innovation = axis.rls.update(phi, y - base);
       const double naive = y - axis.outputs[0];
       const int slot = axis.recent_next;  // the window rule's record of this sample
