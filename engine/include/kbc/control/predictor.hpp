@@ -2,9 +2,9 @@
 // description; its PredictorState holds what it learns. Per sample the controller calls observe()
 // with the measured output, then begin_sample(), then predict() once per candidate the search tries.
 // To write one for a host: derive from Predictor and PredictorState. make_state() is called once, by
-// Controller::create; observe(), begin_sample(), ready() and predict() run inside Controller::step(), so
-// they must not allocate, lock or throw (allocate everything in make_state). A Predictor is shared by
-// const reference and may serve several controllers; everything it learns belongs in its state.
+// Controller::create; observe(), expect(), expect_outputs(), begin_sample(), ready() and predict() run inside
+// Controller::step(), so they must not allocate, lock or throw (allocate everything in make_state). A Predictor is
+// shared by const reference and may serve several controllers; everything it learns belongs in its state.
 #pragma once
 
 #include <limits>
@@ -57,6 +57,9 @@ class Predictor {
   // The references the axes are expected to take this sample (Xd(k) plus each axis's last augment),
   // called before begin_sample(). A multi-axis predictor uses them for the axes not being searched.
   virtual void expect(PredictorState& /*state*/, const double* /*references*/) const {}
+  // The outputs the controller drives the axes to d samples on (Xd(k+d) per axis), called before
+  // begin_sample(). A predictor whose axes depend on the others' outputs takes them as their future.
+  virtual void expect_outputs(PredictorState& /*state*/, const double* /*targets*/) const {}
   // Whether this axis's predictions can be trusted yet; untrusted axes are passed through.
   virtual bool ready(const PredictorState& state, int axis) const = 0;
   // X̂(k+d | k) with this axis's reference at `reference` and the other axes at their nominal values.
