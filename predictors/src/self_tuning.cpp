@@ -60,6 +60,13 @@ static void visit_state(Archive& a, SelfTuningState& s) {
     a.field(x.motion_ms);
     a.field(x.trusted);
     a.field(x.last_outlier);
+    a.field(x.bias);  // the bias gate's
+    a.field(x.bias_trial);
+    a.field(x.bias_candidate);
+    a.field(x.bias_scale);
+    a.field(x.bias_errors);
+    a.field(x.bias_outputs);
+    a.field(x.bias_windows);
   }
   a.field(s.expected);
   if constexpr (Archive::reading) a.expect(s.expected.size(), s.axes.size(), "the self-tuning predictor's axes");
@@ -176,6 +183,7 @@ std::string SelfTuningPredictor::configuration() const {
   add("outlier_gate", o.outlier_gate);
   add("outlier_limit", o.outlier_limit);
   add("stale_gate", o.stale_gate);
+  add("bias_gate", o.bias_gate);
   if (std::any_of(o.prior.begin(), o.prior.end(), [](const auto& theta) { return !theta.empty(); })) {
     add("prior_covariance", o.prior_covariance);  // a prior's only: without one, the text is as before
     for (std::size_t a = 0; a < o.prior.size(); ++a) {
@@ -221,6 +229,7 @@ std::unique_ptr<PredictorState> SelfTuningPredictor::make_state() const {
     state->axes.back().trusted = true;
   }
   state->expected.assign(static_cast<std::size_t>(axes_), 0.0);
+  if (options_.bias_gate) state->before_jump = state->axes;  // room for the bias trials' copies
   return state;
 }
 
@@ -263,7 +272,7 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
   }
   for (int a = 0; a < axes_; ++a) {
     auto& axis = s.axes[a];
-    double y = outputs[a];
+    double y = options_.bias_gate ? take_bias(s, a, outputs[a]) : outputs[a];  // less a confirmed offset
     const long needed = history_needed();
     // What the model predicts from φ: X(k), or ΔX(k) = X(k) − X(k−1) with the incremental model.
     const double base = incremental() ? axis.outputs[0] : 0.0;
@@ -299,6 +308,7 @@ void SelfTuningPredictor::observe(PredictorState& state, const double* outputs, 
         ++axis.stale_windows;
         y = std::nan("");
       } else if (std::fabs(error) > options_.outlier_gate * scale && determined) {
+        if (options_.bias_gate && axis.bias_trial == 0 && ready(s, a)) begin_bias_trial(s, a, error, scale);
         ++axis.outliers;
         // Under the window rule, outliers that come back soon after the last ones are the model's
         // failure, not the data's: relearn at once (a plant change shows at every step after it).

@@ -55,6 +55,7 @@ py::dict options_dict(const SelfTuningOptions& o) {
   d["trust_variance"] = o.trust_variance;
   d["prior"] = o.prior;
   d["prior_covariance"] = o.prior_covariance;
+  d["bias_gate"] = o.bias_gate;
   return d;
 }
 
@@ -200,7 +201,8 @@ void bind_control(py::module_& m) {
                        double initial_covariance, double covariance_limit, const std::string& iteration,
                        const std::string& model, int warmup, double trust_ratio, double trust_window, bool coupling,
                        bool offset, double outlier_gate, int outlier_limit, bool stale_gate, const std::string& trust,
-                       int trust_samples, double trust_variance, const py::object& prior, double prior_covariance) {
+                       int trust_samples, double trust_variance, const py::object& prior, double prior_covariance,
+                       bool bias_gate) {
              SelfTuningOptions o;
              o.horizon = horizon;
              o.output_order = output_order;
@@ -226,6 +228,7 @@ void bind_control(py::module_& m) {
              o.trust_variance = trust_variance;
              o.prior = prior_of(prior);
              o.prior_covariance = prior_covariance;
+             o.bias_gate = bias_gate;
              if (axes < 1) throw py::value_error("SelfTuningPredictor: axes must be at least 1");
              return std::make_shared<SelfTuningPredictor>(axes, o);  // std::invalid_argument: ValueError
            }),
@@ -236,7 +239,7 @@ void bind_control(py::module_& m) {
            py::arg("trust_window") = 0.95, py::arg("coupling") = false, py::arg("offset") = false,
            py::arg("outlier_gate") = 50.0, py::arg("outlier_limit") = 3, py::arg("stale_gate") = true,
            py::arg("trust") = "window", py::arg("trust_samples") = 0, py::arg("trust_variance") = 0.01,
-           py::arg("prior") = py::none(), py::arg("prior_covariance") = 1.0)
+           py::arg("prior") = py::none(), py::arg("prior_covariance") = 1.0, py::arg("bias_gate") = true)
       .def_property_readonly("options", [](const SelfTuningPredictor& p) { return options_dict(p.options()); });
 
   py::class_<OraclePredictor, Predictor, std::shared_ptr<OraclePredictor>>(

@@ -338,6 +338,8 @@ double Controller::direction(int axis) const {
 // (a bad measurement, an estimate the predictor cannot make) leaves its slots as they were.
 void Controller::write_monitor(int axis, long k) {
   const Slots::Monitor& m = slots_.monitor;
+  const double offset = predictor_->reading_offset(*predictor_state_, axis);  // what the predictor reads, too
+  reports_[axis].reading_offset = offset;
   if (m.tpl < 0) return;
   const FactId f = monitor_facts_[axis];
   auto put = [&](int slot, double v) {
@@ -346,7 +348,7 @@ void Controller::write_monitor(int axis, long k) {
   auto mean_square = [&](int slot, double v, double weight = monitor_weight) {
     if (slot >= 0 && std::isfinite(v)) engine_.set_slot(f, slot, weight * engine_.slot(f, slot) + (1 - weight) * v * v);
   };
-  const double x = observed_[axis], xd = desired_[axis];
+  const double x = observed_[axis] - (std::isfinite(offset) ? offset : 0.0), xd = desired_[axis];
   put(m.k, static_cast<double>(k));
   put(m.trusted, ready_[axis] ? 1.0 : 0.0);
   put(m.error, x - xd);

@@ -40,7 +40,7 @@ void visit_report(Archive& a, RunReport& report) {
   };
   for (AxisSeries& s : report.axes) {
     for (auto* v : {&s.desired, &s.reference, &s.output, &s.baseline_output, &s.augment, &s.predicted_error,
-                    &s.predicted_output, &s.measured, &s.gain, &s.servo_alone})
+                    &s.predicted_output, &s.measured, &s.gain, &s.servo_alone, &s.reading_offset})
       series(*v);
     series(s.iterations);
     series(s.passed_through);

@@ -159,7 +159,7 @@ std::string csv_field(const std::string& text) {
 void write_trace_csv(std::ostream& out, const RunReport& report) {
   out << "k,axis,desired,reference,output,baseline_output,iterations,augment,predicted_error,passed_through,firings,"
          "fault,"
-         "measured,gain,trusted,supervision,servo_alone\n";
+         "measured,gain,trusted,supervision,servo_alone,reading_offset\n";
   for (long k = 0; k <= report.steps; ++k) {
     for (const auto& s : report.axes) {
       const bool last = k == report.steps;
@@ -173,7 +173,7 @@ void write_trace_csv(std::ostream& out, const RunReport& report) {
           << (last ? "" : fixed(s.measured[k], "%.17g")) << ',' << (last ? "" : fixed(s.gain[k], "%.17g")) << ','
           << (last ? "" : std::to_string(static_cast<int>(s.trusted[k]))) << ','
           << (last ? "" : std::to_string(s.supervision[k])) << ',' << (last ? "" : fixed(s.servo_alone[k], "%.17g"))
-          << '\n';
+          << ',' << (last ? "" : fixed(s.reading_offset[k], "%.17g")) << '\n';
     }
   }
 }

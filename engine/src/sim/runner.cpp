@@ -110,6 +110,7 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
     s.passed_through.assign(steps + 1, 0);
     s.supervision.assign(steps + 1, 0);
     s.servo_alone.assign(steps + 1, std::nan(""));
+    s.reading_offset.assign(steps + 1, 0.0);
     s.trusted.assign(steps + 1, 0);
   }
   report.firings.assign(steps, 0);
@@ -197,6 +198,7 @@ std::optional<RunReport> run_scenario(const Scenario& scenario, const RunOptions
       s.passed_through[k] = ar.passed_through;
       s.supervision[k] = ar.supervision;
       s.servo_alone[k] = ar.servo_alone;
+      s.reading_offset[k] = ar.reading_offset;
       s.measured[k] = seen[a];
       s.trusted[k] = predictor->ready(controller->predictor_state(), a);
       s.gain[k] = ar.gain;  // what the controller computed for its monitor: no second evaluation

@@ -15,12 +15,30 @@ namespace kbc::sim::detail {
 void ScenarioLoader::predictor(const YAML::Node& node) {
   if (auto t = node.IsMap() ? Reader::get(node, "type") : std::nullopt; t && t->IsScalar())
     if (auto factory = find_predictor(t->Scalar())) return registered_predictor(node, t->Scalar(), *factory);
-  const bool keys_ok = in_.check_map(
-      node, "predictor", {"type"},
-      {"horizon",          "output_order",   "input_order", "delay",           "forgetting",   "initial_covariance",
-       "covariance_limit", "iteration",      "warmup",      "trust_ratio",     "trust_window", "outlier_gate",
-       "outlier_limit",    "stale_gate",     "coupling",    "offset",          "model",        "trust",
-       "trust_samples",    "trust_variance", "prior",       "prior_covariance"});
+  const bool keys_ok = in_.check_map(node, "predictor", {"type"},
+                                     {"horizon",
+                                      "output_order",
+                                      "input_order",
+                                      "delay",
+                                      "forgetting",
+                                      "initial_covariance",
+                                      "covariance_limit",
+                                      "iteration",
+                                      "warmup",
+                                      "trust_ratio",
+                                      "trust_window",
+                                      "outlier_gate",
+                                      "outlier_limit",
+                                      "stale_gate",
+                                      "coupling",
+                                      "offset",
+                                      "model",
+                                      "trust",
+                                      "trust_samples",
+                                      "trust_variance",
+                                      "prior",
+                                      "prior_covariance",
+                                      "bias_gate"});
   auto type = type_of(node, "predictor", predictor_types());  // a mistyped host type gets its did-you-mean too
   if (!type || !keys_ok) return;
   PredictorSpec& p = out_.predictor;
@@ -80,6 +98,7 @@ void ScenarioLoader::predictor(const YAML::Node& node) {
           *t, "predictor.trust must be 'window' (the model now against the servo) or 'naive' (against X(k+1) = X(k))");
   }
   if (auto g = Reader::get(node, "stale_gate")) st.stale_gate = in_.boolean(*g, "predictor.stale_gate").value_or(true);
+  if (auto g = Reader::get(node, "bias_gate")) st.bias_gate = in_.boolean(*g, "predictor.bias_gate").value_or(true);
   if (auto c = Reader::get(node, "coupling")) st.coupling = in_.boolean(*c, "predictor.coupling").value_or(false);
   if (auto o = Reader::get(node, "offset")) st.offset = in_.boolean(*o, "predictor.offset").value_or(false);
   if (st.output_order + st.input_order * (st.coupling ? axes() : 1) + (st.offset ? 1 : 0) > max_rls_parameters)

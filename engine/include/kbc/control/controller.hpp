@@ -65,7 +65,8 @@ struct AxisReport {
   // base says what other values mean), and whether they passed Xd through this sample.
   int supervision = 0;
   bool supervised = false;
-  double servo_alone = 0.0;  // the predictor's estimate of X(k) under the servo alone (NaN: unknown)
+  double servo_alone = 0.0;     // the predictor's estimate of X(k) under the servo alone (NaN: unknown)
+  double reading_offset = 0.0;  // the offset the predictor takes out of the reading (its bias gate's), 0: none
   double gain = std::numeric_limits<double>::quiet_NaN();  // dX̂/dXr this sample, when the monitor binds `gain`
 };
 

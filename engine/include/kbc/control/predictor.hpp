@@ -76,6 +76,9 @@ class Predictor {
   // search computes (a one-step inverse: the horizon equals the model's delay). Above 1 that inverse is
   // unstable: a search that meets its target every sample drives the reference off without bound.
   virtual double zero_radius(PredictorState& /*state*/, int /*axis*/) const noexcept { return nan_value(); }
+  // What the predictor takes out of this axis's reading as an offset of the sensor alone (0: nothing): its
+  // predictions are of the reading less it, and so the monitor's errors are too.
+  virtual double reading_offset(const PredictorState& /*state*/, int /*axis*/) const noexcept { return 0.0; }
 
  protected:
   static double nan_value() noexcept { return std::numeric_limits<double>::quiet_NaN(); }

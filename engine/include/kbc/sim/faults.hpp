@@ -60,6 +60,9 @@ class FaultyPredictor final : public Predictor {
   double sensitivity_beyond(PredictorState& s, int axis) const noexcept override {
     return inner_->sensitivity_beyond(s, axis);
   }
+  double reading_offset(const PredictorState& s, int axis) const noexcept override {
+    return inner_->reading_offset(s, axis);
+  }
 
  private:
   std::shared_ptr<const Predictor> inner_;

@@ -21,10 +21,11 @@ struct AxisSeries {
   Series<double> gain;      // the self-tuning model's dX̂(k+d)/dXr(k) at sample k (NaN for other predictors)
   Series<int> iterations;
   Series<char> passed_through;
-  Series<int> supervision;     // the supervision rules' state per sample (0: engaged)
-  Series<double> servo_alone;  // the predictor's estimate of X(k) under the servo alone
-  Series<char> trusted;        // the predictor's ready() after the step
-  Series<Fault> faults;        // per sample, when any fault occurred (else empty)
+  Series<int> supervision;        // the supervision rules' state per sample (0: engaged)
+  Series<double> servo_alone;     // the predictor's estimate of X(k) under the servo alone
+  Series<double> reading_offset;  // the offset the predictor took out of the reading (its bias gate's)
+  Series<char> trusted;           // the predictor's ready() after the step
+  Series<Fault> faults;           // per sample, when any fault occurred (else empty)
   double ms_baseline = 0, ms_kbc = 0;
   long warmup_samples = 0;         // samples before the predictor was first trusted on this axis
   double ms_kbc_after_warmup = 0;  // MS over the samples whose output the searched references decided

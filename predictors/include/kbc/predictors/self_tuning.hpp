@@ -95,6 +95,18 @@ struct SelfTuningOptions {
   // through); once the reading moves, the axis is trusted again only after `parameters` updates whose
   // errors beat the naive prediction again.
   bool stale_gate = true;
+  // Bias gate (with the outlier gate on): an outlier may be an offset that just began on the reading alone
+  // (a biased sensor kbc reads, the servo's own being fine). With the model from before the jump, such an
+  // offset b makes the a-priori errors constant whatever the motion (b(1 − Σα_i) once the history holds
+  // it), while a change of the loop gives errors that vary with the signals. So each outlier of a ready axis
+  // opens a trial over the next `bias_trial_samples` readings: the model from before the jump predicts each
+  // reading less the jump, while the axis goes on as without the gate (the outlier gate refuses, relearns).
+  // If the trial's errors stay within 5 of the model's RMS errors before the jump (in their RMS), the jump
+  // is an offset: it is taken out of every reading from then on and the axis put back as it was before the
+  // jump, with the trial's readings less the offset as its history (what it learned from the biased readings
+  // is dropped); the offset's end is a jump back, found the same way. Otherwise the trial changes nothing.
+  // On by default: on the held-out suite it changes only the bias cases (fault_bias x5.07 -> x41), none worse.
+  bool bias_gate = true;
   // A prior model θ(0) (`prior`): empty, none; one entry, every axis's; or one entry per axis, an empty one
   // leaving that axis without. Each in the order of the regressor φ (regressor(): α, β, with coupling the
   // other axes' β, with offset the constant). An axis with a prior starts its RLS at θ(0) with P(0) =
@@ -113,6 +125,7 @@ inline int self_tuning_parameters(int axes, const SelfTuningOptions& o) {
 }
 
 inline constexpr int max_history = 16;
+inline constexpr int bias_trial_samples = 8;  // the bias gate's trial (see bias_gate)
 
 class SelfTuningState final : public PredictorState {
  public:
@@ -148,9 +161,18 @@ class SelfTuningState final : public PredictorState {
     bool trusted = false;
     double variance = 0.0;  // φᵀPφ of the newest regressor, after its update
     long last_outlier = 0;  // `observed` at the last outlier (0: none)
+    // The bias gate's (see bias_gate): the offset taken out of every reading, and a trial of a new one.
+    double bias = 0.0;
+    int bias_trial = 0;                              // 1 + the readings judged in the trial so far (0: no trial)
+    double bias_candidate = 0.0;                     // the trial's offset: the one before plus the jump
+    double bias_scale = 0.0;                         // the outlier gate's scale at the jump
+    double bias_errors = 0.0;                        // the trial's sum of squared errors
+    std::array<double, max_history> bias_outputs{};  // the readings less the candidate, newest first
+    long bias_windows = 0;                           // how many offsets the trials confirmed
   };
   std::vector<Axis> axes;
-  std::vector<double> expected;  // the references the axes are expected to take this sample
+  std::vector<Axis> before_jump;  // per axis: the axis as it was before the jump a bias trial judges
+  std::vector<double> expected;   // the references the axes are expected to take this sample
   std::unique_ptr<PredictorState> clone() const override { return std::make_unique<SelfTuningState>(*this); }
   bool save(StateWriter& out) const override;
   bool load(StateReader& in) override;
@@ -176,9 +198,13 @@ class SelfTuningPredictor final : public Predictor {
   // With horizon = delay: the largest |zero| of β0 z^(nb−1) + β1 z^(nb−2) + ... (the identified input
   // polynomial, whose zeros are the poles of the d-step inverse); NaN for a longer horizon.
   double zero_radius(PredictorState& state, int axis) const noexcept override;
+  // The bias gate's offset taken out of this axis's readings (0: none).
+  double reading_offset(const PredictorState& state, int axis) const noexcept override;
 
  private:
   void track_augment_response(SelfTuningState::Axis& axis, double applied) const;
+  void begin_bias_trial(SelfTuningState& state, int axis, double jump, double scale) const;
+  double take_bias(SelfTuningState& state, int axis, double reading) const;  // the reading less the offset
   int parameters() const;
   int trust_samples() const;
   void judge(SelfTuningState::Axis& axis, double desired_step) const;  // the window rule's decision, in begin_sample
