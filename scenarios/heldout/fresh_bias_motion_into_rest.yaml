@@ -1,8 +1,7 @@
-# FAILS the held-out gate (x0.433; oracle x2.78). Diagnosis (trace.csv): the same as
-# fresh_bias_rest_into_motion: within 10 samples of the bias (k = 130, mid-move) the model relearns with it
-# (gain 0.95 -> 0.76), stays trusted and moves the true output about 1.5 off Xd for the whole fault (SE 24-29
-# per 10 samples against the servo's 2.7-5.8); when the bias ends (k = 220, at rest) the model is refuted and
-# never trusted again (the rest to the run's end gives the naive predictor nothing to lose), so the fault's cost stays.
+# Passes since the bias gate (predictor.bias_gate; x37.2, x0.433 before it). Without it (trace.csv): within
+# 10 samples of the bias (k = 130, mid-move) the model relearns with it (gain 0.95 -> 0.76) and moves the true
+# output about 1.5 off Xd for the whole fault; when the bias ends (k = 220, at rest) the model is refuted and
+# never trusted again. With it, the offset is taken out 8 samples after each jump (reading_offset in the trace).
 # Tests: a bias of -1.5 on kbc's reading that starts mid-move (k = 130) and ends during the rest after it (k = 220).
 name: heldout_fresh_bias_motion_into_rest
 steps: 400
@@ -21,5 +20,5 @@ faults:
   - {kind: sensor_bias, from: 130, to: 220, value: -1.5}
 predictor: {type: self_tuning, horizon: 1}
 controller:
-  rules: ../../../rules/paper.yaml
+  rules: ../../rules/paper.yaml
   parameters: {K: 0.6, eps: 0.01, a0: -30, b0: 30, N: 60}
