@@ -231,6 +231,10 @@ void explain_sample(std::ostream& out, const Controller& controller, const Expla
   const AxisReport& report = controller.report(request.axis);
   out << "sample k = " << request.step << ", axis " << axis_name << ": X(k) = " << num(output)
       << ", Xd(k) = " << num(desired) << ", Xd(k+d) = " << num(target) << "\n";
+  if (report.reading_offset != 0.0 && std::isfinite(report.reading_offset))
+    out << "reading offset: the predictor's bias gate takes " << num(report.reading_offset)
+        << " out of the reading: it predicts and judges X(k) - offset = " << num(output - report.reading_offset)
+        << "\n";
   if (request.why_not) {
     const auto rule = controller.engine().rules().find_rule(*request.why_not);
     print_why_not(out, controller, *rule, request.axis);

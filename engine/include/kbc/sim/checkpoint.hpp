@@ -39,7 +39,7 @@ struct RunSnapshot {
   RunReport& report;
 };
 
-inline constexpr int checkpoint_format_version = 3;
+inline constexpr int checkpoint_format_version = 4;
 
 // Which run a checkpoint belongs to.
 struct CheckpointKey {
