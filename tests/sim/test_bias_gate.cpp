@@ -3,9 +3,11 @@
 // jump; the offset is taken out, and the true output tracks Xd, not Xd less the offset.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <sstream>
 
 #include "alloc_counter.hpp"
 #include "kbc/predictors/self_tuning.hpp"
+#include "kbc/sim/explain.hpp"
 #include "kbc/sim/runner.hpp"
 
 namespace {
@@ -85,4 +87,18 @@ TEST_CASE("the bias gate's trials and the offset's removal allocate nothing in t
   const auto report = run(source("scenarios/paper_linear_sine.yaml"), bias(80, 140, 2.0, true), options);
   CHECK(std::fabs(report.axes[0].reading_offset[130] - 2.0) < 1e-3);  // a trial confirmed, another at the end
   CHECK(allocations == 0);
+}
+
+TEST_CASE("kbc explain names the offset the bias gate takes out of the reading", "[faults][bias_gate][explain]") {
+  std::ostringstream out;
+  kbc::sim::RunOptions options;
+  options.stop_after = 100;
+  options.after_step = [&](long k, kbc::Controller& c) {
+    if (k != 100) return;
+    kbc::sim::ExplainRequest request;
+    request.step = k;
+    kbc::sim::explain_sample(out, c, request, "y", 8.0, 8.0, c.last_output(0));
+  };
+  run(source("scenarios/paper_linear_sine.yaml"), bias(80, 140, 2.0, true), options);
+  CHECK_THAT(out.str(), Catch::Contains("reading offset: the predictor's bias gate takes 2"));
 }
