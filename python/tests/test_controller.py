@@ -112,6 +112,9 @@ def test_predictor_takes_every_option_by_keyword():
     assert p.options["model"] == "incremental" and p.options["forgetting"] == 0.99 and p.options["coupling"]
     with pytest.raises(TypeError):
         kbc.SelfTuningPredictor(1)  # keywords only
+    # The bias gate: on by default, as in a scenario (predictor.bias_gate).
+    assert kbc.SelfTuningPredictor().options["bias_gate"]
+    assert not kbc.SelfTuningPredictor(bias_gate=False).options["bias_gate"]
 
 
 def test_predictor_takes_a_prior_model_by_keyword(rules):
