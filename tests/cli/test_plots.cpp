@@ -85,6 +85,7 @@ kbc::sim::RunReport report_named(const std::string& scenario, const std::vector<
       s.trusted.push_back(1);
       s.supervision.push_back(0);
       s.servo_alone.push_back(v);
+      s.reading_offset.push_back(0);
     }
     s.ms_baseline = 1;
     s.ms_kbc = 0.5;
