@@ -60,6 +60,7 @@ static void visit_state(Archive& a, SelfTuningState& s) {
     a.field(x.motion_ms);
     a.field(x.trusted);
     a.field(x.last_outlier);
+    a.field(x.lost_trust);
   }
   a.field(s.expected);
   if constexpr (Archive::reading) a.expect(s.expected.size(), s.axes.size(), "the self-tuning predictor's axes");
@@ -81,6 +82,9 @@ namespace {
 constexpr double keep_share = 0.1;
 // Outliers within this many samples of the last ones: the model failed again (see observe).
 constexpr long outliers_again = 100;
+// After a loss of trust, the window rule trusts again where the gain's standard error is at most this share of
+// the gain (judged flat over 0.03 .. 1 on the held-out suite; see begin_sample).
+constexpr double determined_gain = 0.1;
 // The outlier gate judges an error only where φᵀPφ ≤ this share of p0 |φ|²: where the data have
 // already taken at least half of the initial uncertainty along φ (see observe).
 constexpr double determined_share = 0.5;
@@ -503,10 +507,65 @@ void SelfTuningPredictor::begin_sample(PredictorState& state, const double* nomi
     if (options_.trust == TrustRule::window && axis.recent_open) {
       const bool was_trusted = axis.trusted;
       judge(axis, desired_step);
+      if (was_trusted && !axis.trusted) axis.lost_trust = true;
+      // After a loss of trust, the window's errors beating the naive ones are enough where the data determine
+      // the gain the search uses (φᵀPφ ≤ trust_variance is leverage, ~parameters/samples, and rarely passes).
+      if (axis.lost_trust && !axis.trusted && !(axis.on_probation && axis.proving < parameters()) &&
+          window_better(axis) && relative_gain_variance(s, a) <= determined_gain * determined_gain)
+        axis.trusted = true;
       // A prior that loses trust before any reset was wrong: relearn as from a cold start.
       if (was_trusted && !axis.trusted && has_prior(a) && axis.rls.resets() == 0) axis.rls.reset_covariance();
     }
   }
+}
+
+// Whether the last trust_samples() a-priori errors sum to at most trust_ratio times the output's motion over
+// them, the output having moved (the window rule's test, as judge() makes it).
+bool SelfTuningPredictor::window_better(const SelfTuningState::Axis& axis) const {
+  const int n = trust_samples();
+  if (axis.recent_count < n) return false;
+  const int newest = (axis.recent_next + max_trust_samples - 1) % max_trust_samples;
+  double model = 0.0, motion = 0.0;
+  for (int back = 0; back < n; ++back) {
+    const int at = (newest + max_trust_samples - back) % max_trust_samples;
+    model += axis.recent_innovations[at] * axis.recent_innovations[at];
+    motion += axis.recent_motion[at];
+  }
+  const double precision = 1e-9 * (1 + std::fabs(axis.outputs[0]));
+  return std::isfinite(model) && motion > n * precision * precision && model <= options_.trust_ratio * motion;
+}
+
+// var(g)/g² of the gain g = dX̂(k+d)/dXr the search uses: σ² hᵀPh / g², h = ∂g/∂θ (central differences of
+// the iterated model), σ² the mean squared a-priori error over the window (floor: the precision, 1e-9 (1 + |X|)).
+// θ is perturbed in place and restored bit for bit. Infinite where g is 0 or not finite.
+double SelfTuningPredictor::relative_gain_variance(SelfTuningState& s, int a) const {
+  auto& axis = s.axes[a];
+  const RlsVector theta = axis.rls.theta();
+  const int p = parameters();
+  if (!(std::fabs(axis.gain) > 0) || !std::isfinite(axis.gain)) return std::numeric_limits<double>::infinity();
+  RlsVector h(p);
+  auto gain = [&] { return iterate_model(s, a, axis.nominal + 1.0) - iterate_model(s, a, axis.nominal); };
+  for (int i = 0; i < p; ++i) {
+    const double step = 1e-6 * (1 + std::fabs(theta[i]));
+    RlsVector t = theta;
+    t[i] = theta[i] + step;
+    axis.rls.set_theta(t);
+    const double up = gain();
+    t[i] = theta[i] - step;
+    axis.rls.set_theta(t);
+    const double down = gain();
+    h[i] = (up - down) / (2 * step);
+  }
+  axis.rls.set_theta(theta);
+  const int n = std::min(axis.recent_count, trust_samples());
+  double sum = 0.0;
+  for (int back = 0; back < n; ++back) {
+    const int at = (axis.recent_next + 2 * max_trust_samples - 1 - back) % max_trust_samples;
+    sum += axis.recent_innovations[at] * axis.recent_innovations[at];
+  }
+  const double precision = 1e-9 * (1 + std::fabs(axis.outputs[0]));
+  const double sigma2 = std::max(n > 0 ? sum / n : 0.0, precision * precision);
+  return sigma2 * h.dot(axis.rls.covariance() * h) / (axis.gain * axis.gain);
 }
 
 // The window rule (see self_tuning.hpp): the model's a-priori errors against the naive prediction's

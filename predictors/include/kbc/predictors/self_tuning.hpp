@@ -23,7 +23,11 @@
 //     `trust_window`): at rest, where both errors vanish, nothing is shown against the model, and the
 //     first samples after a dwell use it. Under this rule an outlier within 100 samples of the last one
 //     shows the model failing again (a plant change shows at every step after it), not the data: it is
-//     learned from at once, P reset to relearn.
+//     learned from at once, P reset to relearn. An axis that lost trust is trusted again also where the
+//     window's model sum beats the naive sum (as above) and the data determine the gain g the search uses:
+//     var(g)/g² = σ² hᵀPh / g² ≤ 0.1² (h = ∂g/∂θ, σ² the window's mean squared a-priori error, floored at
+//     the precision): φᵀPφ is leverage (~parameters/samples) and on the arm never reaches trust_variance, so
+//     the model kbc's first motion from a rest identified stood aside 40 samples, or for good.
 //   naive: the model's a-priori one-step error over an exponential window (`trust_window`) no larger
 //     than `trust_ratio` times that of the naive prediction X̂(k+1) = X(k) (which is exact at rest, so
 //     an axis stands aside on dwells; the rule before issue 23).
@@ -146,8 +150,9 @@ class SelfTuningState final : public PredictorState {
     bool recent_open = false;  // the newest record awaits its judgement (begin_sample knows Xd(k))
     double motion_ms = 0.0;
     bool trusted = false;
-    double variance = 0.0;  // φᵀPφ of the newest regressor, after its update
-    long last_outlier = 0;  // `observed` at the last outlier (0: none)
+    double variance = 0.0;    // φᵀPφ of the newest regressor, after its update
+    long last_outlier = 0;    // `observed` at the last outlier (0: none)
+    bool lost_trust = false;  // the window rule withdrew trust before
   };
   std::vector<Axis> axes;
   std::vector<double> expected;  // the references the axes are expected to take this sample
@@ -181,8 +186,10 @@ class SelfTuningPredictor final : public Predictor {
   void track_augment_response(SelfTuningState::Axis& axis, double applied) const;
   int parameters() const;
   int trust_samples() const;
-  void judge(SelfTuningState::Axis& axis, double desired_step) const;  // the window rule's decision, in begin_sample
-  int history_needed() const;                                          // samples of history a regressor reads
+  void judge(SelfTuningState::Axis& axis, double desired_step) const;     // the window rule's decision, in begin_sample
+  double relative_gain_variance(SelfTuningState& state, int axis) const;  // var(g)/g² of the axis's gain
+  bool window_better(const SelfTuningState::Axis& axis) const;            // the window's errors beat naive
+  int history_needed() const;                                             // samples of history a regressor reads
   bool incremental() const { return options_.model == ModelForm::incremental; }  // predicts increments
   bool has_prior(int axis) const;                                                // the axis starts from a prior
   RlsVector regressor(const SelfTuningState& state, int axis) const;
