@@ -22,7 +22,7 @@ namespace kbc::python {
 
 namespace {
 
-constexpr int state_format_version = 3;
+constexpr int state_format_version = 4;
 constexpr const char* state_magic = "kbc controller state ";
 
 std::string hex(std::uint64_t value) {

@@ -191,7 +191,7 @@ def test_a_state_saved_at_150_loads_into_a_fresh_controller_that_steps_on_exactl
     unloaded.plant, unloaded.k = original.plant.copy(), CUT
     track_own(unloaded, predictor_name)
     state = original.controller.save_state()
-    assert isinstance(state, bytes) and state.startswith(b"kbc controller state 3\n")
+    assert isinstance(state, bytes) and state.startswith(b"kbc controller state 4\n")
     fresh = make_loop(rules, plant_name, predictor_name)
     fresh.plant, fresh.k = original.plant.copy(), CUT  # the plant is the host's: not in the bytes
     track_own(fresh, predictor_name)
@@ -266,7 +266,7 @@ def test_state_bytes_that_do_not_fit_are_refused_and_the_controller_is_unchanged
     bad = [
         (loop.controller, b"", "not a kbc controller state"),
         (loop.controller, b"\x00garbage\xff" * 50, "not a kbc controller state"),
-        (loop.controller, state.replace(b"state 3\n", b"state 7\n", 1), "format version '7'"),
+        (loop.controller, state.replace(b"state 4\n", b"state 7\n", 1), "format version '7'"),
         (loop.controller, state[:-10], "truncated: .* bytes of payload"),
         (loop.controller, state[:60], "truncated|broken"),
         (loop.controller, state + b"x", "1 bytes after its payload"),

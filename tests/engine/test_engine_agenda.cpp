@@ -350,7 +350,7 @@ rules:
 
 // A rule's `set` values run as one program per run of slot writes (engine_plan.cpp's plan_programs): each value
 // sees the writes before it, a write of an equal value (-0 for 0, the same NaN) changes nothing, so refraction
-// holds, and a parameter write or an indexed slot between writes splits the run without changing what it computes.
+// holds, and a parameter write between writes splits the run without changing what it computes.
 TEST_CASE("set values see the writes before them and an equal value is no change, direct or through the agenda",
           "[engine][agenda]") {
   for (const bool direct : {true, false}) {

@@ -364,14 +364,9 @@ TEST_CASE("a template too wide for a decision tree is compiled as plain tests an
   CHECK(finished == 120);
 }
 
-TEST_CASE("a compiled action writes an equality-indexed slot through the index, and any other in place",
-          "[compiled][engine]") {
+TEST_CASE("a compiled action that writes a joined slot leaves the joins the interpreter's", "[compiled][engine]") {
   ThreeWays w(5);  // "rekey"
   auto& [interpreted, compiled, compiled_agenda] = w.all;
-  const std::string code = kbc::generate_compiled_rules(interpreted->engine.rules(), "rekey");
-  CHECK(code.find("f.set_slot(0, 0, 0, ") != std::string::npos);    // x.id: the join's index keeps it
-  CHECK(code.find("f.set_unindexed(0, 1, ") != std::string::npos);  // x.x: no index does
-  CHECK(kbc::Engine::indexed_slots(interpreted->engine.rules()) == std::vector<std::uint32_t>{1u, 1u});
   for (auto* b : w.all) {
     INFO((b == interpreted ? "interpreted" : b == compiled ? "compiled" : "compiled, agenda only"));
     b->engine.set_tracing(true);
@@ -379,9 +374,9 @@ TEST_CASE("a compiled action writes an equality-indexed slot through the index, 
     for (int id = 0; id <= 5; ++id) u.push_back(b->add("u", {{"id", id}, {"v", 10 + id}}));
     const kbc::FactId x = b->add("t", {{"id", 0}});
     b->engine.run();        // move fires three times (id 0 -> 3), then pair finds u 3
-    b->set(u[3], "v", 23);  // u 3 changed: its join finds x in t's index of id, under 3
+    b->set(u[3], "v", 23);  // u 3 changed: its join finds x, whose id is 3 now
     b->engine.run();
-    b->set(u[0], "v", 20);  // ... and no longer under 0
+    b->set(u[0], "v", 20);  // ... and u 0 no longer does
     b->engine.run();
     b->set(x, "x", 1);  // two more moves: id 5
     b->engine.run();
@@ -442,28 +437,6 @@ TEST_CASE("the engine runs compiled code only for a rule base with its fingerpri
     REQUIRE(swapped.size() == paper.size());
     engine_test::Bench edited(swapped, with_shipped);
     CHECK(edited.engine.compiled() == nullptr);
-  }
-  SECTION("the same fingerprint, compiled for slots indexed otherwise (another engine's matching): interpreted") {
-    engine_test::Bench shipped(paper, with_shipped);
-    REQUIRE(shipped.engine.compiled() != nullptr);
-    kbc::CompiledRuleBase other = *shipped.engine.compiled();
-    const std::vector<std::uint32_t> indexed = kbc::Engine::indexed_slots(shipped.engine.rules());
-    REQUIRE(std::equal(indexed.begin(), indexed.end(), other.indexed_slots));
-    for (const bool missing : {false, true}) {
-      std::vector<std::uint32_t> elsewhere = indexed;
-      const int node = shipped.tpl("node");
-      elsewhere[static_cast<std::size_t>(node)] |= 1u << *shipped.engine.rules().templates[node].slot("c");
-      other.indexed_slots = missing ? nullptr : elsewhere.data();
-      kbc::EngineOptions offered;
-      offered.compiled = {&other};
-      engine_test::Bench edited(paper, offered);
-      CHECK(edited.engine.compiled() == nullptr);
-    }
-    other.indexed_slots = indexed.data();
-    kbc::EngineOptions offered;
-    offered.compiled = {&other};
-    engine_test::Bench same(paper, offered);
-    CHECK(same.engine.compiled() == &other);
   }
   SECTION("no compiled rule bases offered") {
     engine_test::Bench plain(paper);

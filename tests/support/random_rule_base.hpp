@@ -226,8 +226,8 @@ rules:
   for (int i = 0; i < 60; ++i)
     wide << "  - name: w" << i << "\n    group: many\n    match: {x: t}\n    if: [" << pooled(i * 5 % 12) << ", "
          << pooled((i * 7 + 3) % 12) << ", " << pooled((i * 11 + 8) % 12) << "]\n    then: [set: {x.d: 1}]\n";
-  // A direct group whose compiled actions write a slot an equality join keeps in its index (x.id: through
-  // the index) beside one it does not (x.x: in place), and a join that finds its partner by that slot.
+  // A direct group whose compiled actions write a slot a later group's equality join reads (x.id) beside one it
+  // does not (x.x), and the join that finds its partner by that slot.
   const std::string rekey = R"yaml(kbc: 1
 name: rekey
 templates:

@@ -298,7 +298,6 @@ std::string generate_compiled_rules(const RuleBase& base, std::string_view symbo
       << comment(std::filesystem::path(base.source_file).filename().string()) << "). Do not edit: regenerate it.\n"
       << "// Fingerprint " << fingerprint << "; the engine uses this code only for a rule base with the same one.\n";
   preamble(out, symbol);
-  const std::vector<std::uint32_t> indexed = Engine::indexed_slots(base);
   std::vector<std::string> table;
   for (std::size_t i = 0; i < base.rules.size(); ++i) {
     const Rule& r = base.rules[i];
@@ -333,15 +332,11 @@ std::string generate_compiled_rules(const RuleBase& base, std::string_view symbo
         const std::string value = id + "_do" + std::to_string(a) + "(S, P, H)";
         if (action.kind != ActionKind::set_slot) date();
         switch (action.kind) {
-          case ActionKind::set_slot: {
-            const int t = r.patterns[action.pattern].template_index;
-            if (indexed[static_cast<std::size_t>(t)] >> action.slot & 1u)
-              out << "  f.set_slot(" << t << ", " << action.pattern << ", ";
-            else out << "  f.set_unindexed(" << action.pattern << ", ";
-            out << action.slot << ", " << value << ", W" << action.pattern << ");\n";
+          case ActionKind::set_slot:
+            out << "  f.set_slot(" << action.pattern << ", " << action.slot << ", " << value << ", W" << action.pattern
+                << ");\n";
             pending[action.pattern] = true;
             break;
-          }
           case ActionKind::set_parameter:
             out << "  f.set_parameter(" << action.parameter << ", " << value << ");\n";
             break;
@@ -370,10 +365,6 @@ std::string generate_compiled_rules(const RuleBase& base, std::string_view symbo
   for (const auto& t : templates) out << "    " << t << ",\n";
   if (templates.empty()) out << "    {0, nullptr},\n";
   out << "};\n\n";
-  out << "const std::uint32_t indexed_slots[] = {";
-  for (std::size_t t = 0; t < indexed.size(); ++t) out << (t ? ", " : "") << indexed[t] << "u";
-  if (indexed.empty()) out << "0u";
-  out << "};\n\n";
   out << "const kbc::CompiledRule rules[] = {\n";
   for (const auto& fire : table) out << "    {" << fire << "},\n";
   if (table.empty()) out << "    {nullptr},\n";
@@ -382,8 +373,7 @@ std::string generate_compiled_rules(const RuleBase& base, std::string_view symbo
   for (char c : base.name) name += (c < 0x20 || c == 0x7f || c == '"' || c == '\\') ? '_' : c;
   out << "extern const kbc::CompiledRuleBase " << symbol << ";\n"
       << "const kbc::CompiledRuleBase " << symbol << "{\"" << name << "\", " << fingerprint << ", " << base.rules.size()
-      << ", " << symbol << "_code::rules, " << base.templates.size() << ", " << symbol << "_code::templates, " << symbol
-      << "_code::indexed_slots};\n";
+      << ", " << symbol << "_code::rules, " << base.templates.size() << ", " << symbol << "_code::templates};\n";
   return out.str();
 }
 

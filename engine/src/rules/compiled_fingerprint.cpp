@@ -37,7 +37,7 @@ class Fingerprint {
   std::uint64_t hash_ = 0xcbf29ce484222325ull;
 };
 
-constexpr int generator_version = 8;  // bump when generate_compiled_rules() changes what it emits
+constexpr int generator_version = 9;  // bump when generate_compiled_rules() changes what it emits
 }  // namespace
 
 std::uint64_t rule_base_fingerprint(const RuleBase& base) {

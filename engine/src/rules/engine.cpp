@@ -13,12 +13,11 @@
 // - The constant bands among a pattern's own conditions (`slot < 3`, `slot == 0`, `2 < slot`)
 //   index the patterns of each template: a changed fact is tested only against the patterns whose
 //   band on their key slot contains the fact's value there.
-// - An equality join `p.slot == q.slot` finds its partners in a sorted index instead of a scan.
 // - The agenda keeps a heap per group and, per fact, the list of activations that contain it.
 //
 // This file holds construction, firing and run(); the rest is in engine_compiled.hpp/.cpp (conditions
-// and values compiled), engine_plan.hpp/.cpp (the Plan), engine_memory.cpp (facts, pass bits, gates,
-// indexes) and engine_match.cpp (matching).
+// and values compiled), engine_plan.hpp/.cpp (the Plan), engine_memory.cpp (facts, pass bits, gates)
+// and engine_match.cpp (matching).
 #include "kbc/rules/engine.hpp"
 
 #include <algorithm>
@@ -111,9 +110,6 @@ Engine::Engine(std::shared_ptr<const RuleBase> rules, EngineOptions options)
     marked_.assign(bits, 0);
     scratch_refs_.reserve(bits);
   }
-  equality_.resize(plan_->equality.size());
-  for (auto& index : equality_) index.reserve(per_template);
-  assert_order_.assign(memory_.capacity(), 0);
   changed_slots_.assign(memory_.capacity(), 0);
   facts_per_template_ = static_cast<int>(per_template);
   nothing_.resize(templates);
@@ -244,8 +240,7 @@ void Engine::interpret(int rule, const FactId* facts, int fact_count) {
     }
     if (step->kind == ActionKind::set_slot) {  // the common case, without touching the Action
       const double v = evaluate(**value++, context);
-      const FactId fact = facts[step->pattern];
-      written[step->pattern] |= write_value(fact, memory_.slots(fact)[step->slot], step->slot, step->indexed, v);
+      written[step->pattern] |= write_at(slots[step->pattern][step->slot], step->slot, v);
       continue;
     }
     date();

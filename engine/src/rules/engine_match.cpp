@@ -44,34 +44,18 @@ void Engine::add_activation(int rule) {
   agenda_.end_add();
 }
 
-// The live facts that pattern `position` of `rule` can bind, given the patterns already bound (in
-// binding_ and bound_slots_): those whose own conditions hold (its pass bit), found through an equality
-// join on a bound pattern when it has one (`fixed_position` is bound first), otherwise every fact of its
-// template, in index or template order. `visit(fact)` is called for each; distinctness is the caller's.
+// The live facts that pattern `position` of `rule` can bind: those of its template whose own conditions hold
+// (its pass bit), in template order. `visit(fact)` is called for each; distinctness is the caller's.
 template <class Visit>
-void Engine::for_each_candidate(int rule, int position, int fixed_position, Visit&& visit) {
+void Engine::for_each_candidate(int rule, int position, Visit&& visit) {
   const Plan::RulePlan& rp = plan_->rules[rule];
   const int t = rp.templates[position];
   const int bit = rp.bits[position];
   const int words = plan_->templates[t].words;
   const std::uint64_t* pass = pass_[t].data();
   const int first = template_first_[t];
-  auto passing = [&](FactId fact) {
-    if (bit >= 0 && !((pass[static_cast<std::size_t>(fact - first) * words + (bit >> 6)] >> (bit & 63)) & 1)) return;
-    visit(fact);
-  };
-  const int j = rp.join_for[position * (max_patterns_per_rule + 1) + fixed_position + 1];
-  if (j >= 0) {
-    const Plan::Join& join = rp.joins[position][j];
-    const double value = bound_slots_[join.other][join.other_slot];
-    if (std::isnan(value)) return;
-    const auto& entries = equality_[join.index];
-    auto it = std::lower_bound(entries.begin(), entries.end(), value,
-                               [](const IndexEntry& e, double v) { return e.value < v; });
-    for (; it != entries.end() && it->value == value; ++it) passing(it->fact);
-    return;
-  }
-  for (FactId fact : memory_.facts_of(t)) passing(fact);
+  for (FactId fact : memory_.facts_of(t))
+    if (bit < 0 || ((pass[static_cast<std::size_t>(fact - first) * words + (bit >> 6)] >> (bit & 63)) & 1)) visit(fact);
 }
 
 // Binds patterns from `position` on; `fixed_position` is already bound to `fixed_fact` (in
@@ -99,7 +83,7 @@ void Engine::extend(int rule, int position, int fixed_position, FactId fixed_fac
     if (joined()) go_on();
     return;
   }
-  for_each_candidate(rule, position, fixed_position, [&](FactId fact) {
+  for_each_candidate(rule, position, [&](FactId fact) {
     for (int q = 0; q < position; ++q)
       if (binding_[q] == fact) return;  // facts in a tuple are distinct
     if (fixed_position > position && fact == fixed_fact) return;
@@ -116,7 +100,7 @@ void Engine::extend_pair(int rule, int fixed_position, FactId fixed_fact) {
   const Plan::RulePlan& rp = plan_->rules[rule];
   const int other = 1 - fixed_position;
   const double* parameters = parameters_.data();
-  for_each_candidate(rule, other, fixed_position, [&](FactId fact) {
+  for_each_candidate(rule, other, [&](FactId fact) {
     if (fact == fixed_fact) return;  // facts in a tuple are distinct
     binding_[other] = fact;
     bound_slots_[other] = memory_.slots(fact);

@@ -1,4 +1,4 @@
-// Working memory as matching sees it: facts, parameters, pass bits (alpha memories), gates, equality indexes.
+// Working memory as matching sees it: facts, parameters, pass bits (alpha memories), gates.
 #include <algorithm>
 #include <cmath>
 
@@ -283,36 +283,6 @@ void Engine::update_gates(int parameter) {
   }
 }
 
-// Equality indexes: the live facts of a template sorted by one slot's value, then assertion order.
-void Engine::index_insert(int index, FactId fact) {
-  const double value = memory_.slots(fact)[plan_->equality[index].second];
-  if (std::isnan(value)) return;  // equal to nothing
-  auto& entries = equality_[index];
-  const IndexEntry entry{value, assert_order_[fact], fact};
-  auto at = std::lower_bound(entries.begin(), entries.end(), entry, [](const IndexEntry& a, const IndexEntry& b) {
-    return a.value < b.value || (!(b.value < a.value) && a.order < b.order);
-  });
-  entries.insert(at, entry);  // capacity reserved: at most every fact of the template
-}
-
-void Engine::index_erase(int index, FactId fact, double value) {
-  if (std::isnan(value)) return;
-  auto& entries = equality_[index];
-  const IndexEntry entry{value, assert_order_[fact], fact};
-  auto at = std::lower_bound(entries.begin(), entries.end(), entry, [](const IndexEntry& a, const IndexEntry& b) {
-    return a.value < b.value || (!(b.value < a.value) && a.order < b.order);
-  });
-  if (at != entries.end() && at->fact == fact) entries.erase(at);
-}
-
-void Engine::write_indexed_slot(FactId fact, int slot, double value) {
-  double& current = memory_.slots(fact)[slot];
-  const int index = plan_->templates[memory_.template_of(fact)].slot_index[slot];
-  index_erase(index, fact, current);
-  current = value;
-  index_insert(index, fact);
-}
-
 // --- Facts and parameters -------------------------------------------------------------------
 
 FactId Engine::assert_fact(int template_index) {
@@ -322,16 +292,12 @@ FactId Engine::assert_fact(int template_index) {
     capacity_exceeded_ = true;
     return no_fact;
   }
-  assert_order_[fact] = ++assertions_;
   changed_slots_[fact] = ~0u;  // every slot is new
   {
     const std::size_t refs = plan_->templates[template_index].refs.size();
     const std::size_t local = static_cast<std::size_t>(local_of(fact));
     for (std::size_t ref = 0; ref < refs; ++ref) nothing_[template_index][ref * facts_per_template_ + local] = 0;
   }
-  const Plan::TemplatePlan& tp = plan_->templates[template_index];
-  for (int index : tp.slot_index)
-    if (index >= 0) index_insert(index, fact);
   if (memory_.facts_of(template_index).size() == 1) live_change(template_index, +1);
   mark_changed(fact);
   return fact;
@@ -352,8 +318,6 @@ void Engine::retract(FactId fact) {
     }
   }
   if (!tp.small) passing_size_[t][local_of(fact)] = 0;
-  for (std::size_t s = 0; s < tp.slot_index.size(); ++s)
-    if (tp.slot_index[s] >= 0) index_erase(tp.slot_index[s], fact, memory_.slots(fact)[s]);
   memory_.retract(fact);
   if (memory_.facts_of(t).empty()) live_change(t, -1);
   is_changed_[fact] = 0;  // a stale entry in changed_ is skipped by settle()
@@ -362,16 +326,7 @@ void Engine::retract(FactId fact) {
 void Engine::set_slot(FactId fact, int slot, double value) {
   if (!memory_.alive(fact)) return;  // a retracted (or never asserted) fact: nothing to write or match
   if (direct_firing_ != no_fact && fact != direct_firing_) direct_disturbed_ = true;
-  const bool indexed = indexed_slots_[memory_.template_of(fact)] >> slot & 1u;
-  date_writes(fact,
-              write_value(fact, memory_.slots(fact)[slot], slot, indexed, value));  // a host's write: dated at once
-}
-
-std::uint32_t Engine::write_indexed(FactId fact, int slot, double value) {
-  if (!memory_.alive(fact)) return 0;  // retracted by a host function during the firing
-  if (same_value(memory_.slots(fact)[slot], value)) return 0;
-  write_indexed_slot(fact, slot, value);
-  return 1u << slot;
+  date_writes(fact, write_at(memory_.slots(fact)[slot], slot, value));  // a host's write: dated at once
 }
 
 void Engine::set_parameter(int index, double value) {

@@ -100,10 +100,10 @@ constexpr std::size_t max_range_entries = std::size_t{1} << 22;  // memory guard
 
 }  // namespace
 
-// Each run of set_slot actions of slots no index keeps, as one program (Step::program); the values of a run are
-// consecutive in rp.values, as each of its actions has one.
+// Each run of set_slot actions, as one program (Step::program); the values of a run are consecutive in rp.values,
+// as each of its actions has one.
 void Engine::Plan::plan_programs(const Rule& r, RulePlan& rp) {
-  const auto plain = [&](std::size_t i) { return rp.steps[i].kind == ActionKind::set_slot && !rp.steps[i].indexed; };
+  const auto plain = [&](std::size_t i) { return rp.steps[i].kind == ActionKind::set_slot; };
   std::size_t value = 0;
   for (std::size_t i = 0; i < rp.steps.size();) {
     if (!plain(i)) {
@@ -133,8 +133,6 @@ void Engine::Plan::plan_programs(const Rule& r, RulePlan& rp) {
 Engine::Plan::Plan(const RuleBase& base) {
   rules.resize(base.rules.size());
   templates.resize(base.templates.size());
-  for (std::size_t t = 0; t < base.templates.size(); ++t)
-    templates[t].slot_index.assign(base.templates[t].slots.size(), -1);
   alpha_by_parameter.resize(base.parameters.size());
   conditions_by_parameter.resize(base.parameters.size());
   gates_by_parameter.resize(base.parameters.size());
@@ -153,7 +151,6 @@ Engine::Plan::Plan(const RuleBase& base) {
     const bool forward = !r.is_goal_rule();
     rp.stage.resize(std::max(n, 1));
     rp.beta.resize(std::max(n, 1));
-    rp.joins.resize(std::max(n, 1));
     rp.ref.assign(n, -1);
     rp.patterns = n;
     rp.salience = r.salience;
@@ -217,17 +214,7 @@ Engine::Plan::Plan(const RuleBase& base) {
         }
         continue;
       }
-      const int stage = c.test.last_pattern();
-      rp.beta[stage].push_back(t);
-      const Term& x = t.lhs.a;
-      const Term& y = t.rhs.a;
-      if (t.kind == Test::compare && t.op == OpCode::equal && t.lhs.single() && t.rhs.single() &&
-          x.kind == Term::slot && y.kind == Term::slot && !x.abs && !x.negate && !y.abs && !y.negate &&
-          x.pattern != y.pattern) {
-        const int a = x.pattern, b = y.pattern;
-        rp.joins[a].push_back({b, y.index, equality_index(r.patterns[a].template_index, x.index)});
-        rp.joins[b].push_back({a, x.index, equality_index(r.patterns[b].template_index, y.index)});
-      }
+      rp.beta[c.test.last_pattern()].push_back(t);
     }
     for (auto& s : rp.stage) cheap_first(s);
     for (auto& s : rp.beta) cheap_first(s);
@@ -391,18 +378,7 @@ Engine::Plan::Plan(const RuleBase& base) {
       rp.templates.push_back(r.patterns[p].template_index);
       rp.bits.push_back(rp.ref[p] >= 0 ? templates[r.patterns[p].template_index].refs[rp.ref[p]].bit : -1);
     }
-    for (Step& step : rp.steps)  // the indexes are known now
-      if (step.kind == ActionKind::set_slot)
-        step.indexed = templates[r.patterns[step.pattern].template_index].slot_index[step.slot] >= 0;
     plan_programs(r, rp);
-    rp.join_for.assign(static_cast<std::size_t>(std::max(n, 1)) * (max_patterns_per_rule + 1), -1);
-    for (int p = 0; p < n; ++p)
-      for (int fixed = -1; fixed < n; ++fixed)
-        for (std::size_t j = 0; j < rp.joins[p].size(); ++j)
-          if (rp.joins[p][j].other < p || rp.joins[p][j].other == fixed) {
-            rp.join_for[p * (max_patterns_per_rule + 1) + fixed + 1] = static_cast<int>(j);
-            break;
-          }
   }
   for (std::size_t r = 0; r < base.rules.size(); ++r)  // each rule's patterns without own conditions
     for (std::size_t p = 0; p < base.rules[r].patterns.size(); ++p) {

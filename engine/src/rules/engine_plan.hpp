@@ -16,23 +16,16 @@ namespace kbc {
 struct Engine::Plan {
   struct Step {  // an action, compactly: what execute() needs for a set_slot
     ActionKind kind = ActionKind::halt;
-    bool indexed = false;  // set_slot of a slot an equality index keeps
     std::uint8_t pattern = 0;
     std::int32_t slot = 0;
-    // The first of a run of `length` set_slot actions of slots no index keeps: RulePlan::programs[program] runs
-    // them all (computes and stores each value in turn); -1: none.
+    // The first of a run of `length` set_slot actions: RulePlan::programs[program] runs them all (computes and
+    // stores each value in turn); -1: none.
     std::int32_t program = -1, length = 0;
   };
-  struct Join {
-    int other;
-    int other_slot;
-    int index;
-  };  // this pattern's slot == other's slot, by index
   struct RulePlan {
     std::vector<detail::Test> gate;                // conditions on parameters only
     std::vector<std::vector<detail::Test>> stage;  // every condition of each stage, cheapest first
     std::vector<std::vector<detail::Test>> beta;   // the stage's conditions that read an earlier pattern too
-    std::vector<std::vector<Join>> joins;          // per position: equality joins that can look it up
     std::vector<int> ref;                          // per position: its reference in the template's plan
     std::vector<int> gate_parameters;
     int patterns = 0, salience = 0, group = 0;
@@ -41,9 +34,6 @@ struct Engine::Plan {
     std::vector<Expression> programs;       // runs of set_slot actions as one program each (Step::program)
     std::vector<int> templates, bits;       // per position: its template and pass bit
     std::vector<std::uint32_t> reads;       // per position: the slots any of the rule's conditions read there
-    // [position * (max_patterns_per_rule + 1) + fixed position + 1]: the join that looks this
-    // position up when `fixed position` (-1: none) is bound first, or -1.
-    std::vector<int> join_for;
     std::vector<std::pair<int, int>> open;  // (template, reference) of its patterns without own conditions
   };
   struct Ref {
@@ -85,7 +75,6 @@ struct Engine::Plan {
     std::vector<int> unindexed;  // references with own conditions but no constant band to index them by
     std::vector<int> open;       // references without own conditions
     std::vector<Range> ranges;
-    std::vector<int> slot_index;  // per slot: its equality index, or -1
   };
   // A group whose rules can run without the agenda (engine_direct.cpp): each of its forward rules has
   // one pattern, and actions that only set slots of that fact or parameters, call the host or halt.
@@ -103,10 +92,9 @@ struct Engine::Plan {
   };
   std::vector<RulePlan> rules;
   std::vector<TemplatePlan> templates;
-  std::vector<DirectGroup> direct_groups;     // per group
-  std::vector<int> direct_position;           // per rule: its position in its group if that is direct, else -1
-  int direct_words = 0;                       // the most words of any direct group
-  std::vector<std::pair<int, int>> equality;  // index -> (template, slot)
+  std::vector<DirectGroup> direct_groups;  // per group
+  std::vector<int> direct_position;        // per rule: its position in its group if that is direct, else -1
+  int direct_words = 0;                    // the most words of any direct group
   std::vector<std::vector<std::pair<int, int>>> alpha_by_parameter;       // parameter -> (template, reference)
   std::vector<std::vector<std::pair<int, int>>> conditions_by_parameter;  // parameter -> (template, own condition)
   std::vector<std::vector<int>> gates_by_parameter;                       // parameter -> rules
@@ -117,14 +105,6 @@ struct Engine::Plan {
   explicit Plan(const RuleBase& base);
   void plan_direct_groups(const RuleBase& base);  // engine_plan_direct.cpp
   static void plan_programs(const Rule& r, RulePlan& rp);
-  int equality_index(int template_index, int slot) {
-    int& id = templates[template_index].slot_index[slot];
-    if (id < 0) {
-      id = static_cast<int>(equality.size());
-      equality.emplace_back(template_index, slot);
-    }
-    return id;
-  }
 };
 
 }  // namespace kbc

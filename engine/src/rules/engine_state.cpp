@@ -130,9 +130,6 @@ void Engine::visit_state(Archive& a) {
   a.field(generation_);
   a.field(scratch_bits_);
   a.field(scratch_refs_);
-  a.field(equality_);
-  a.field(assert_order_);
-  a.field(assertions_);
   a.field(direct_fact_);
   a.field(direct_masks_);
   a.field(direct_firing_);

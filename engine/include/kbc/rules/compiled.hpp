@@ -45,10 +45,6 @@ struct CompiledRuleBase {
   const CompiledRule* rules = nullptr;  // rule_count of them, in the rule base's order
   int template_count = 0;
   const CompiledTemplate* templates = nullptr;  // template_count of them, in the rule base's order
-  // template_count of them: Engine::indexed_slots() of the rule base, as the actions were compiled for it
-  // (a write to an indexed slot goes through the index, any other in place). An engine that indexes
-  // other slots (another version's matching) runs the rule base interpreted; null: never run.
-  const std::uint32_t* indexed_slots = nullptr;
 };
 
 // One expression compiled: what the generator makes of each condition and value, on the slots of the

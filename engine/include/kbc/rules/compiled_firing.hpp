@@ -17,23 +17,15 @@ class CompiledFiring {
         host(engine.host_.calls.data()),
         engine_(engine),
         facts_(facts),
-        at_(fact_slots),
-        indexed_(engine.indexed_slots_.data()) {}
+        at_(fact_slots) {}
 
   const double* const* slots;  // per pattern: the fact's slots, as they are now
   const double* parameters;
   const HostCall* host;
 
-  // `pattern.slot: value`, as Engine::interpret writes it: in place, a slot an equality index keeps
-  // through the index; `written` (the pattern's, in this run of writes) gains the slot when it changed.
-  // The generator writes it for the indexed slots; it tests the template's mask, so it is right for any.
-  void set_slot(int template_index, int pattern, int slot, double value, std::uint32_t& written) {
-    written |=
-        engine_.write_value(facts_[pattern], at_[pattern][slot], slot, indexed_[template_index] >> slot & 1u, value);
-  }
-  // The same for a slot no equality index keeps (CompiledRuleBase::indexed_slots says which those were
-  // when the code was generated; the engine runs it only when they are still): in place, nothing tested.
-  void set_unindexed(int pattern, int slot, double value, std::uint32_t& written) {
+  // `pattern.slot: value`, as Engine::interpret writes it: in place; `written` (the pattern's, in this run of
+  // writes) gains the slot when it changed.
+  void set_slot(int pattern, int slot, double value, std::uint32_t& written) {
     written |= Engine::write_at(at_[pattern][slot], slot, value);
   }
   // The end of a run of writes (before any other action, and after the last; the patterns in order),
@@ -54,8 +46,7 @@ class CompiledFiring {
  private:
   Engine& engine_;
   const FactId* facts_;
-  double* const* at_;             // `slots`, writable
-  const std::uint32_t* indexed_;  // per template: Engine::indexed_slots_
+  double* const* at_;  // `slots`, writable
 };
 
 }  // namespace kbc

@@ -120,10 +120,6 @@ class Engine {
   std::uint64_t rejected_parameter_writes() const { return rejected_parameter_writes_; }
   // The compiled form of the rule base the engine runs, or null: it interprets every rule.
   const CompiledRuleBase* compiled() const { return compiled_; }
-  // Per template of `rules`: bit s set when matching keeps slot s in an equality index (a join
-  // `p.s == q.s` looks its partners up there), so that a write to it goes through the index. What
-  // generate_compiled_rules() compiles writes by, and what an engine checks a compiled rule base against.
-  static std::vector<std::uint32_t> indexed_slots(const RuleBase& rules);
 
   // All that changes between two runs, as bytes (state_io.hpp), for a checkpoint: not the rule base, its plan,
   // the options but the firing cap, nor the bindings. load_state() reads it into an engine made from the same
@@ -135,8 +131,8 @@ class Engine {
  private:
   // The rule base compiled for matching (engine_plan.hpp): conditions as native comparisons where they
   // are `x op y` over slots, parameters and constants (with abs), each template's distinct
-  // one-pattern conditions, range indexes over their constant bands, equality joins. Immutable and
-  // shared by copies of the engine.
+  // one-pattern conditions, range indexes over their constant bands. Immutable and shared by copies of
+  // the engine.
   struct Plan;
   friend class CompiledFiring;
 
@@ -155,10 +151,6 @@ class Engine {
     current = value;
     return 1u << slot;
   }
-  std::uint32_t write_indexed(FactId fact, int slot, double value);  // the same for a slot an equality index keeps
-  std::uint32_t write_value(FactId fact, double& current, int slot, bool indexed, double value) {
-    return indexed ? write_indexed(fact, slot, value) : write_at(current, slot, value);
-  }
   // The end of a run of an action's slot writes to `fact` (`written`: the slots that changed): the
   // fact gets one new stamp and waits for matching. Engine::interpret and the compiled actions end a
   // run before any action that is not a slot write, and after the last; the facts in pattern order.
@@ -170,7 +162,6 @@ class Engine {
   }
   void write_parameter(int parameter, double value);  // an action's: rejected (and counted) outside its range
   void use_compiled(const RuleBase& base);            // picks options_.compiled's match (engine_compiled_rules.cpp)
-  static std::vector<std::uint32_t> indexed_slots_of(const Plan& plan);  // indexed_slots(), of a plan
   std::optional<std::size_t> function_to_bind(std::string_view name, bool callable, std::string* error) const;
   void settle();
   void update_alpha(FactId fact);
@@ -189,7 +180,7 @@ class Engine {
   void extend(int rule, int position, int fixed_position, FactId fixed_fact);
   void extend_pair(int rule, int fixed_position, FactId fixed_fact);
   template <class Visit>
-  void for_each_candidate(int rule, int position, int fixed_position, Visit&& visit);
+  void for_each_candidate(int rule, int position, Visit&& visit);
   bool stage_holds(const Rule& r, int position, const double* const* slots, const double* parameters) const;
   bool alpha_holds(int template_index, int ref, int local, const double* slots);
   void add_activation(int rule);
@@ -203,14 +194,10 @@ class Engine {
   void run_groups(RunResult& result);  // run()'s groups in order; the status set where one stops it early
   void execute(int rule, const FactId* facts, int fact_count);
   void interpret(int rule, const FactId* facts, int fact_count);  // execute() for a rule without compiled actions
-  void write_slot(FactId fact, int slot, double value) {          // keeps the equality indexes
+  void write_slot(FactId fact, int slot, double value) {          // an asserted fact's slot
     changed_slots_[fact] |= 1u << slot;
-    if (indexed_slots_[memory_.template_of(fact)] >> slot & 1u) write_indexed_slot(fact, slot, value);
-    else memory_.slots(fact)[slot] = value;
+    memory_.slots(fact)[slot] = value;
   }
-  void write_indexed_slot(FactId fact, int slot, double value);
-  void index_insert(int index, FactId fact);
-  void index_erase(int index, FactId fact, double value);
   int local_of(FactId fact) const { return fact - template_first_[memory_.template_of(fact)]; }
   // Direct groups (engine_direct.cpp): the group's activations as per-fact masks of its rules, the
   // facts in a heap by their best activation; the rest of the matching waits for direct_flush().
@@ -256,7 +243,6 @@ class Engine {
   const CompiledRuleBase* compiled_ = nullptr;
   const CompiledRule* compiled_rules_ = nullptr;  // compiled_->rules
   std::vector<CompiledAlpha> compiled_alpha_;     // per template: its pass bits computed by compiled code, or null
-  std::vector<std::uint32_t> indexed_slots_;      // per template: bit s set when an equality index keeps slot s
   std::vector<double> parameters_;
   std::vector<double> settled_parameters_;  // values at the last match
   std::vector<char> parameter_changed_;
@@ -326,21 +312,10 @@ class Engine {
   std::uint32_t generation_ = 0;
   std::vector<std::uint64_t> scratch_bits_;
   std::vector<int> scratch_refs_;
-  // Written whole into a checkpoint (state_io.hpp): no padding, which would carry whatever its memory held before.
-  struct IndexEntry {
-    double value;
-    std::uint64_t order;
-    FactId fact;
-    std::int32_t unused = 0;
-  };
-  static_assert(sizeof(IndexEntry) == 2 * sizeof(std::uint64_t) + 2 * sizeof(std::int32_t));
-  std::vector<std::vector<IndexEntry>> equality_;  // per equality index: live facts by (slot value, assertion order)
-  std::vector<std::uint64_t> assert_order_;        // per fact
-  std::uint64_t assertions_ = 0;
   // Direct groups: per fact whether the running group has activations of it, its best position
   // (-1: none), its place in the heap and the outcomes of its own conditions (ids below 64) until a
   // slot they read changes; and its masks (direct_mask()).
-  struct DirectFact {  // written whole like IndexEntry: no padding
+  struct DirectFact {  // written whole into a checkpoint (state_io.hpp): no padding, which would carry stale bytes
     std::uint64_t valid = 0, value = 0;
     std::int32_t best = -1, heap_at = -1;
     std::int32_t member = 0;  // 0 or 1

@@ -5,7 +5,7 @@
 // The file: a text header of five lines, then the payload's raw bytes (kbc/rules/state_io.hpp: doubles
 // exactly, for the same build on the same kind of machine). Lines starting with '#' before the header are
 // comments.
-//   kbc checkpoint 3                   the format's version
+//   kbc checkpoint 4                   the format's version
 //   rules 0123456789abcdef             the rule base's fingerprint (rule_base_fingerprint)
 //   scenario 0123456789abcdef          a hash of the scenario file's text, its --set overrides and --steps
 //   sample 150                         the sample the resumed run does next
@@ -39,7 +39,7 @@ struct RunSnapshot {
   RunReport& report;
 };
 
-inline constexpr int checkpoint_format_version = 3;
+inline constexpr int checkpoint_format_version = 4;
 
 // Which run a checkpoint belongs to.
 struct CheckpointKey {
