@@ -134,7 +134,7 @@ TEST_CASE("a direct group's changes reach a later group's join", "[engine][direc
 }
 
 // A join in a later group that only a parameter change makes true, when the fact it joins changed
-// earlier in the same settle (found by review: the join's "found nothing" memo ignored parameters).
+// earlier in the same settle.
 TEST_CASE("a join that a parameter change makes true is found though its fact changed too", "[engine][direct]") {
   const std::string two_firings = R"yaml(
 kbc: 1

@@ -111,9 +111,6 @@ Engine::Engine(std::shared_ptr<const RuleBase> rules, EngineOptions options)
     scratch_refs_.reserve(bits);
   }
   changed_slots_.assign(memory_.capacity(), 0);
-  facts_per_template_ = static_cast<int>(per_template);
-  nothing_.resize(templates);
-  for (std::size_t t = 0; t < templates; ++t) nothing_[t].assign(plan_->templates[t].refs.size() * per_template, 0);
   direct_words_ = plan_->direct_words;
   direct_fact_.assign(memory_.capacity(), {});
   direct_masks_.assign(static_cast<std::size_t>(memory_.capacity()) * 3 * direct_words_, 0);

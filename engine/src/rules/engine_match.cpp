@@ -20,12 +20,8 @@ bool Engine::stage_holds(const Rule& r, int position, const double* const* slots
 }
 
 void Engine::add_activation(int rule) {
-  ++instantiations_;
   const Plan::RulePlan& rp = plan_->rules[rule];
   const int n = rp.patterns;
-  if (n > 1)  // an instantiation with these facts exists: their joins must run again
-    for (int i = 0; i < n; ++i)
-      nothing_[rp.templates[i]][static_cast<std::size_t>(rp.ref[i]) * facts_per_template_ + local_of(binding_[i])] = 0;
   Activation* a = agenda_.begin_add();
   if (!a) {
     capacity_exceeded_ = true;
@@ -110,19 +106,11 @@ void Engine::extend_pair(int rule, int fixed_position, FactId fixed_fact) {
   });
 }
 
-bool Engine::reads_changed_parameter(int rule) const {
-  if (!any_parameter_changed_) return false;
-  for (int p : rules_->rules[rule].parameters_read)
-    if (parameter_changed_[p]) return true;
-  return false;
-}
-
 void Engine::match_fact(FactId fact) {
   agenda_.remove_with_fact(fact);
   const int t = memory_.template_of(fact);
   const Plan::TemplatePlan& tp = plan_->templates[t];
   const int local = local_of(fact);
-  const std::uint32_t changed = changed_slots_[fact];
   changed_slots_[fact] = 0;
   auto start = [&](int ref) {
     const Plan::Ref& rf = tp.refs[ref];
@@ -132,15 +120,9 @@ void Engine::match_fact(FactId fact) {
       add_activation(rf.rule);
       return;
     }
-    char& nothing = nothing_[t][static_cast<std::size_t>(ref) * facts_per_template_ + local];
-    // No instantiation then, none now: unless a slot it reads or a parameter its conditions read changed
-    // (match_rule_for_parameters() leaves the tuples with a changed fact to this).
-    if (nothing && (changed & rp.reads[rf.position]) == 0 && !reads_changed_parameter(rf.rule)) return;
     bound_slots_[rf.position] = memory_.slots(fact);
-    const std::uint64_t before = instantiations_;
     if (rp.patterns == 2) extend_pair(rf.rule, rf.position, fact);
     else extend(rf.rule, 0, rf.position, fact);
-    nothing = instantiations_ == before;
   };
   // A single-pattern rule matches when its bit is set and its gate open; a join when it is active.
   auto can = [&](int rule) { return plan_->rules[rule].patterns == 1 ? gate_[rule] != 0 : inactive_[rule] == 0; };

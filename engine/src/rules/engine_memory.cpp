@@ -293,11 +293,6 @@ FactId Engine::assert_fact(int template_index) {
     return no_fact;
   }
   changed_slots_[fact] = ~0u;  // every slot is new
-  {
-    const std::size_t refs = plan_->templates[template_index].refs.size();
-    const std::size_t local = static_cast<std::size_t>(local_of(fact));
-    for (std::size_t ref = 0; ref < refs; ++ref) nothing_[template_index][ref * facts_per_template_ + local] = 0;
-  }
   if (memory_.facts_of(template_index).size() == 1) live_change(template_index, +1);
   mark_changed(fact);
   return fact;

@@ -370,10 +370,6 @@ Engine::Plan::Plan(const RuleBase& base) {
     RulePlan& rp = rules[ri];
     const Rule& r = base.rules[ri];
     const int n = static_cast<int>(r.patterns.size());
-    rp.reads.assign(n, 0);
-    for (const Condition& c : r.conditions)
-      for (const Instruction& in : c.test.code)
-        if (in.op == OpCode::slot && in.count < n) rp.reads[in.count] |= 1u << in.index;
     for (int p = 0; p < n; ++p) {
       rp.templates.push_back(r.patterns[p].template_index);
       rp.bits.push_back(rp.ref[p] >= 0 ? templates[r.patterns[p].template_index].refs[rp.ref[p]].bit : -1);

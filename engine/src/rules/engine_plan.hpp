@@ -33,7 +33,6 @@ struct Engine::Plan {
     std::vector<Step> steps;                // per action
     std::vector<Expression> programs;       // runs of set_slot actions as one program each (Step::program)
     std::vector<int> templates, bits;       // per position: its template and pass bit
-    std::vector<std::uint32_t> reads;       // per position: the slots any of the rule's conditions read there
     std::vector<std::pair<int, int>> open;  // (template, reference) of its patterns without own conditions
   };
   struct Ref {

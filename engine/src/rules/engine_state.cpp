@@ -120,8 +120,6 @@ void Engine::visit_state(Archive& a) {
   a.field(alpha_valid_);
   a.field(alpha_true_);
   a.field(changed_slots_);
-  a.field(nothing_);
-  a.field(instantiations_);
   a.field(passing_);
   a.field(passing_size_);
   a.field(seen_generation_);

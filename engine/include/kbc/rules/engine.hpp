@@ -175,7 +175,6 @@ class Engine {
   void update_gates(int parameter);
   void close_direct_position(int rule, bool closed);
   void match_fact(FactId fact);
-  bool reads_changed_parameter(int rule) const;  // a parameter its conditions read changed since the last match
   void match_rule_for_parameters(int rule);
   void extend(int rule, int position, int fixed_position, FactId fixed_fact);
   void extend_pair(int rule, int fixed_position, FactId fixed_fact);
@@ -297,12 +296,6 @@ class Engine {
   // The outcome of each own condition on each fact, kept until a slot it reads changes.
   std::vector<std::vector<std::uint64_t>> alpha_valid_, alpha_true_;  // [template][local fact * words + word]
   std::vector<std::uint32_t> changed_slots_;  // per fact: slots written since it was last matched
-  // Joins: [template][reference * facts_per_template + local fact] set when a join from that fact
-  // found nothing and no instantiation with it has been added since; skipped while the fact's
-  // changes touch no slot the rule reads there.
-  std::vector<std::vector<char>> nothing_;
-  int facts_per_template_ = 0;
-  std::uint64_t instantiations_ = 0;  // add_activation calls, added or not
   // Templates with many patterns: per fact, the list of pass bits it has set (so that nothing scans
   // every pattern), and per-update scratch.
   std::vector<std::vector<int>> passing_;       // [template][local * bits + i]
