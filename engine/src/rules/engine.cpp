@@ -82,23 +82,16 @@ Engine::Engine(std::shared_ptr<const RuleBase> rules, EngineOptions options)
   pass_count_.resize(templates);
   open_refs_.resize(templates);
   open_position_.resize(templates);
-  alpha_valid_.resize(templates);
-  alpha_true_.resize(templates);
   for (std::size_t t = 0; t < templates; ++t) {
     const Plan::TemplatePlan& tp = plan_->templates[t];
     pass_[t].assign(per_template * tp.words, 0);
-    if (!tp.small) {
-      passing_[t].assign(per_template * tp.bit_ref.size(), 0);
-      passing_size_[t].assign(per_template, 0);
-    }
+    passing_[t].assign(per_template * tp.bit_ref.size(), 0);
+    passing_size_[t].assign(per_template, 0);
     frozen_[t].assign(tp.words, 0);
     pass_count_[t].assign(tp.refs.size(), 0);
     open_refs_[t].reserve(tp.open.size());
     open_position_[t].assign(tp.refs.size(), -1);
-    alpha_valid_[t].assign(tp.small ? per_template : 0, 0);
-    alpha_true_[t].assign(tp.small ? per_template : 0, 0);
   }
-  scratch_bits_.assign(plan_->max_words, 0);
   {
     std::size_t conditions = 0, bits = 0;
     for (const auto& tp : plan_->templates) {

@@ -24,8 +24,7 @@ void Engine::use_compiled(const RuleBase& base) {
   for (std::size_t t = 0; t < base.templates.size(); ++t) {
     const Plan::TemplatePlan& tp = plan_->templates[t];
     const CompiledTemplate& ct = compiled_->templates[t];
-    if (ct.alpha && tp.small && tp.words == 1 && ct.patterns == static_cast<int>(tp.bit_ref.size()))
-      compiled_alpha_[t] = ct.alpha;
+    if (ct.alpha && tp.words == 1 && ct.patterns == static_cast<int>(tp.bit_ref.size())) compiled_alpha_[t] = ct.alpha;
   }
 }
 

@@ -126,18 +126,10 @@ void Engine::match_fact(FactId fact) {
   };
   // A single-pattern rule matches when its bit is set and its gate open; a join when it is active.
   auto can = [&](int rule) { return plan_->rules[rule].patterns == 1 ? gate_[rule] != 0 : inactive_[rule] == 0; };
-  if (tp.small) {
-    for (std::uint64_t bits = tp.words ? pass_[t][local] : 0; bits; bits &= bits - 1) {
-      const int ref = tp.bit_ref[__builtin_ctzll(bits)];
-      if (can(tp.refs[ref].rule)) start(ref);
-    }
-  } else {
-    const int* list = passing_[t].data() + static_cast<std::size_t>(local) * tp.bit_ref.size();
-    const int size = passing_size_[t][local];
-    for (int i = 0; i < size; ++i) {
-      const int ref = tp.bit_ref[list[i]];
-      if (can(tp.refs[ref].rule)) start(ref);
-    }
+  const int* list = passing_[t].data() + static_cast<std::size_t>(local) * tp.bit_ref.size();
+  for (int i = 0; i < passing_size_[t][local]; ++i) {
+    const int ref = tp.bit_ref[list[i]];
+    if (can(tp.refs[ref].rule)) start(ref);
   }
   for (int ref : open_refs_[t]) start(ref);
 }

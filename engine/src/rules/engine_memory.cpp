@@ -57,60 +57,30 @@ void Engine::set_pass(int template_index, int local, int ref, bool pass) {
   const std::uint64_t mask = std::uint64_t{1} << (bit % 64);
   if (((word & mask) != 0) == pass) return;
   word ^= mask;
-  if (!tp.small) {
-    int* list = passing_[template_index].data() + static_cast<std::size_t>(local) * tp.bit_ref.size();
-    int& size = passing_size_[template_index][local];
-    if (pass) {
-      list[size++] = bit;
-    } else {
-      int i = 0;
-      while (list[i] != bit) ++i;
-      list[i] = list[--size];
-    }
+  int* list = passing_[template_index].data() + static_cast<std::size_t>(local) * tp.bit_ref.size();
+  int& size = passing_size_[template_index][local];
+  if (pass) {
+    list[size++] = bit;
+  } else {
+    int i = 0;
+    while (list[i] != bit) ++i;
+    list[i] = list[--size];
   }
   count_change(template_index, ref, pass ? +1 : -1);
 }
 
-// Whether a fact passes a pattern's own conditions; each condition's outcome is kept until a slot
-// (or parameter) it reads changes.
-bool Engine::alpha_holds(int template_index, int ref, int local, const double* slots) {
+// Whether a fact passes a pattern's own conditions, tested cheapest first.
+bool Engine::alpha_holds(int template_index, int ref, const double* slots) const {
   const Plan::TemplatePlan& tp = plan_->templates[template_index];
   const double* const all[max_patterns_per_rule] = {slots, slots, slots, slots};  // one pattern: any position is it
-  const double* parameters = parameters_.data();
-  const int* id = tp.ref_conds.data() + tp.ref_conds_begin[ref];
-  const int* end = tp.ref_conds.data() + tp.ref_conds_begin[ref + 1];
-  if (!tp.small) {  // many conditions: tested afresh, cheapest first
-    for (; id != end; ++id)
-      if (!check(tp.alpha[*id], all, parameters)) return false;
-    return true;
-  }
-  std::uint64_t& valid = alpha_valid_[template_index][local];
-  std::uint64_t& value = alpha_true_[template_index][local];
-  for (; id != end; ++id) {
-    const std::uint64_t m = std::uint64_t{1} << *id;
-    if (!(valid & m)) {
-      valid |= m;
-      if (check(tp.alpha[*id], all, parameters)) value |= m;
-      else value &= ~m;
-    }
-    if (!(value & m)) return false;
-  }
+  for (int i = tp.ref_conds_begin[ref]; i < tp.ref_conds_begin[ref + 1]; ++i)
+    if (!check(tp.alpha[tp.ref_conds[i]], all, parameters_.data())) return false;
   return true;
 }
 
-// A small template's fact passes `fresh` now, `old` before (row[0]): the joins' memories count the change.
-inline void Engine::finish_update_alpha(int template_index, std::uint64_t* row, std::uint64_t old,
-                                        std::uint64_t fresh) {
-  row[0] = fresh;
-  const Plan::TemplatePlan& tp = plan_->templates[template_index];
-  for (std::uint64_t diff = (old ^ fresh) & tp.joined_bits; diff; diff &= diff - 1) {
-    const int b = __builtin_ctzll(diff);
-    count_change(template_index, tp.bit_ref[b], (fresh >> b) & 1 ? +1 : -1);
-  }
-}
-
 // Recomputes which patterns a changed fact passes: only the candidates the range indexes give, and
-// of those only the ones whose own conditions read a slot that changed.
+// of those only the ones whose own conditions read a slot that changed; each condition is tested at
+// most once in this update.
 void Engine::update_alpha(FactId fact) {
   const int t = memory_.template_of(fact);
   const Plan::TemplatePlan& tp = plan_->templates[t];
@@ -121,66 +91,20 @@ void Engine::update_alpha(FactId fact) {
   const double* const all[max_patterns_per_rule] = {slots, slots, slots, slots};
   const double* parameters = parameters_.data();
   std::uint64_t* row = pass_[t].data() + static_cast<std::size_t>(local) * tp.words;
+  if (const CompiledAlpha passes = compiled_alpha_[t]) {
+    // Every pattern's own conditions at once, natively; a gated-off rule's bits wait until its gate opens.
+    const std::uint64_t frozen = frozen_[t][0], old = row[0];
+    const std::uint64_t fresh = passes(all, parameters, ~frozen) | (old & frozen);
+    for (std::uint64_t diff = old ^ fresh; diff; diff &= diff - 1) {
+      const int bit = __builtin_ctzll(diff);
+      set_pass(t, local, tp.bit_ref[bit], (fresh >> bit) & 1);
+    }
+    return;
+  }
   const int* rule_of = tp.ref_rule.data();
   const int* bit_of = tp.ref_bit.data();
   const std::uint32_t* reads = tp.ref_reads.data();
   const char* gate = gate_.data();
-
-  if (tp.small) {  // one word of bits: candidates, conditions and passes all in registers
-    std::uint64_t candidates = tp.unindexed_bits;
-    for (const Plan::Range& range : tp.ranges) {
-      const int cell = range.cell(slots[range.slot]);
-      if (cell >= 0) candidates |= range.cell_bits[cell];
-    }
-    const std::uint64_t frozen = frozen_[t][0];  // a gated-off rule's bits wait until its gate opens
-    const std::uint64_t old = row[0];
-    candidates &= ~frozen;
-    std::uint64_t& valid_word = alpha_valid_[t][local];
-    if (const CompiledAlpha passes = compiled_alpha_[t]) {
-      // Every candidate's own conditions at once, natively (conditions call no host function, so testing
-      // the ones whose slots did not change gives their bits as they are). This path keeps no outcomes:
-      // those kept are forgotten, and alpha_holds() tests afresh.
-      valid_word = 0;
-      finish_update_alpha(t, row, old, passes(all, parameters, candidates) | (old & frozen));
-      return;
-    }
-    std::uint64_t& value_word = alpha_true_[t][local];
-    std::uint64_t valid = valid_word, value = value_word, affected = 0;
-    const auto* nibbles = tp.nibble_readers_bits.data();  // the changed slots' readers, four slots at a time
-    for (std::size_t at = 0, shift = 0; at < tp.nibble_readers_bits.size(); at += 16, shift += 4) {
-      const auto& union_of = nibbles[at + (changed >> shift & 15u)];
-      valid &= ~union_of[0];
-      affected |= union_of[1];
-    }
-    std::uint64_t fresh = (old & candidates & ~affected) | (old & frozen);  // nothing they read changed
-    const std::uint64_t* need_of = tp.bit_need.data();
-    const Test* conditions = tp.alpha.data();
-    for (std::uint64_t todo = candidates & affected; todo; todo &= todo - 1) {
-      const int bit = __builtin_ctzll(todo);
-      const std::uint64_t need = need_of[bit];
-      if (need & valid & ~value) continue;  // a condition already known false
-      bool pass = true;
-      for (std::uint64_t missing = need & ~valid; missing; missing &= missing - 1) {
-        const int id = __builtin_ctzll(missing);  // cheapest first: ids are in order of cost
-        const std::uint64_t m = std::uint64_t{1} << id;
-        valid |= m;
-        if (check(conditions[id], all, parameters)) {
-          value |= m;
-        } else {
-          value &= ~m;
-          pass = false;
-          break;
-        }
-      }
-      if (pass) fresh |= std::uint64_t{1} << bit;
-    }
-    valid_word = valid;
-    value_word = value;
-    finish_update_alpha(t, row, old, fresh);
-    return;
-  }
-
-  // Many patterns: the candidates' conditions, each tested at most once in this update.
   if (++generation_ == 0) {
     std::fill(seen_generation_.begin(), seen_generation_.end(), 0);
     std::fill(marked_.begin(), marked_.end(), 0);
@@ -238,17 +162,11 @@ void Engine::update_alpha(FactId fact) {
 // Retests one pattern's own conditions on every live fact of its template.
 void Engine::refresh_alpha(int template_index, int ref) {
   for (FactId fact : memory_.facts_of(template_index))
-    set_pass(template_index, local_of(fact), ref,
-             alpha_holds(template_index, ref, local_of(fact), memory_.slots(fact)));
+    set_pass(template_index, local_of(fact), ref, alpha_holds(template_index, ref, memory_.slots(fact)));
 }
 
-// A parameter that own conditions read has changed: forget those conditions' outcomes on every
-// fact, and retest the patterns that have them.
+// A parameter that own conditions read has changed: retest the patterns that have them.
 void Engine::refresh_alpha_for_parameter(int parameter) {
-  for (const auto& [t, id] : plan_->conditions_by_parameter[parameter]) {
-    if (!plan_->templates[t].small) continue;  // nothing kept
-    for (std::uint64_t& valid : alpha_valid_[t]) valid &= ~(std::uint64_t{1} << id);
-  }
   for (const auto& [t, ref] : plan_->alpha_by_parameter[parameter])
     if (gate_[plan_->templates[t].refs[ref].rule]) refresh_alpha(t, ref);
 }
@@ -312,7 +230,7 @@ void Engine::retract(FactId fact) {
       count_change(t, tp.bit_ref[w * 64 + b], -1);
     }
   }
-  if (!tp.small) passing_size_[t][local_of(fact)] = 0;
+  passing_size_[t][local_of(fact)] = 0;
   memory_.retract(fact);
   if (memory_.facts_of(t).empty()) live_change(t, -1);
   is_changed_[fact] = 0;  // a stale entry in changed_ is skipped by settle()

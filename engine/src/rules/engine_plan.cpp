@@ -262,15 +262,8 @@ Engine::Plan::Plan(const RuleBase& base) {
       tp.ref_reads.push_back(ref.reads);
       tp.ref_conds.insert(tp.ref_conds.end(), ref.alpha.begin(), ref.alpha.end());
       tp.ref_conds_begin.push_back(static_cast<int>(tp.ref_conds.size()));
-      std::uint64_t need = 0;
-      for (int id : ref.alpha) need |= id < 64 ? std::uint64_t{1} << id : 0;
-      tp.ref_need.push_back(need);
     }
-    tp.small = tp.alpha.size() <= 64 && tp.bit_ref.size() <= 64;
-
     tp.words = static_cast<int>((tp.bit_ref.size() + 63) / 64);
-    max_words = std::max(max_words, tp.words);
-    max_refs = std::max(max_refs, tp.refs.size());
 
     // The key slot of a reference: of the slots its bands bound, the one whose bands (over all the
     // template's references) have the most distinct endpoints, i.e. the one that tells most apart.
@@ -337,31 +330,6 @@ Engine::Plan::Plan(const RuleBase& base) {
       for (std::size_t k = 0; k < list.size(); ++k)
         for (int c = spans[k].first; c <= spans[k].second; ++c) range.refs[fill[c]++] = list[k];
       tp.ranges.push_back(std::move(range));
-    }
-    if (tp.small) {
-      for (int ref : tp.unindexed) tp.unindexed_bits |= std::uint64_t{1} << tp.refs[ref].bit;
-      for (int bit = 0; bit < static_cast<int>(tp.bit_ref.size()); ++bit)
-        if (base.rules[tp.refs[tp.bit_ref[bit]].rule].patterns.size() > 1) tp.joined_bits |= std::uint64_t{1} << bit;
-      for (int ref : tp.bit_ref) tp.bit_need.push_back(tp.ref_need[ref]);
-      tp.slot_bits.assign(base.templates[ti].slots.size(), 0);
-      for (int bit = 0; bit < static_cast<int>(tp.bit_ref.size()); ++bit)
-        for (std::size_t slot = 0; slot < tp.slot_bits.size(); ++slot)
-          if (tp.refs[tp.bit_ref[bit]].reads & (1u << slot)) tp.slot_bits[slot] |= std::uint64_t{1} << bit;
-      const std::size_t slots = std::min<std::size_t>(tp.slot_bits.size(), 32);  // changed_slots_ has 32 bits
-      tp.nibble_readers_bits.assign((slots + 3) / 4 * 16, {0, 0});
-      for (std::size_t entry = 0; entry < tp.nibble_readers_bits.size(); ++entry)
-        for (std::size_t k = 0; k < 4; ++k) {
-          const std::size_t slot = entry / 16 * 4 + k;
-          if (!(entry % 16 >> k & 1) || slot >= slots) continue;
-          tp.nibble_readers_bits[entry][0] |= tp.slot_readers[slot];
-          tp.nibble_readers_bits[entry][1] |= tp.slot_bits[slot];
-        }
-      for (Range& range : tp.ranges) {
-        range.cell_bits.assign(range.offsets.size() - 1, 0);
-        for (std::size_t c = 0; c + 1 < range.offsets.size(); ++c)
-          for (int i = range.offsets[c]; i < range.offsets[c + 1]; ++i)
-            range.cell_bits[c] |= std::uint64_t{1} << tp.refs[range.refs[i]].bit;
-      }
     }
   }
   for (auto& list : conditions_by_parameter)

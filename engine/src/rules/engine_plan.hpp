@@ -46,7 +46,6 @@ struct Engine::Plan {
     std::vector<double> ends;  // distinct endpoints, sorted; cell 2i+1 is ends[i], cell 2i the gap before it
     std::vector<int> offsets;  // cell c holds refs[offsets[c] .. offsets[c+1])
     std::vector<int> refs;
-    std::vector<std::uint64_t> cell_bits;  // small templates: the pass bits of each cell's references
     int cell(double v) const {
       if (std::isnan(v)) return -1;
       const auto i = static_cast<int>(std::lower_bound(ends.begin(), ends.end(), v) - ends.begin());
@@ -60,19 +59,9 @@ struct Engine::Plan {
     std::vector<detail::Test> alpha;  // distinct own conditions of the template's patterns, cheapest first
     std::vector<int> ref_rule, ref_bit, ref_conds_begin, ref_conds;  // per reference (flat): rule, bit, own conditions
     std::vector<std::uint32_t> ref_reads;
-    std::vector<std::uint64_t> ref_need;      // per reference: its own conditions as a mask (small templates)
-    std::vector<std::uint64_t> slot_readers;  // per slot: the own conditions that read it (small templates)
-    bool small = false;                       // at most 64 own conditions and 64 references with some
-    // Small templates, by pass bit: the references not indexed, each bit's own conditions, and per
-    // slot the bits whose own conditions read it.
-    std::uint64_t unindexed_bits = 0;
-    std::uint64_t joined_bits = 0;  // the bits of rules with more than one pattern (their memories are counted)
-    std::vector<std::uint64_t> bit_need, slot_bits;
-    // The same unions for any set of changed slots, four slots at a time: [nibble * 16 + its value] holds
-    // the own conditions reading those slots and the bits whose conditions do (nibbles of the slot count).
-    std::vector<std::array<std::uint64_t, 2>> nibble_readers_bits;
-    std::vector<int> unindexed;  // references with own conditions but no constant band to index them by
-    std::vector<int> open;       // references without own conditions
+    std::vector<std::uint64_t> slot_readers;  // per slot: the own conditions (ids below 64) that read it
+    std::vector<int> unindexed;               // references with own conditions but no constant band to index them by
+    std::vector<int> open;                    // references without own conditions
     std::vector<Range> ranges;
   };
   // A group whose rules can run without the agenda (engine_direct.cpp): each of its forward rules has
@@ -98,8 +87,6 @@ struct Engine::Plan {
   std::vector<std::vector<std::pair<int, int>>> conditions_by_parameter;  // parameter -> (template, own condition)
   std::vector<std::vector<int>> gates_by_parameter;                       // parameter -> rules
   std::vector<std::vector<int>> rules_by_parameter;                       // parameter -> forward rules reading it
-  int max_words = 0;
-  std::size_t max_refs = 0;
 
   explicit Plan(const RuleBase& base);
   void plan_direct_groups(const RuleBase& base);  // engine_plan_direct.cpp

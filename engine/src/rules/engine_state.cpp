@@ -117,8 +117,6 @@ void Engine::visit_state(Archive& a) {
   a.field(pass_count_);
   a.field(open_refs_);
   a.field(open_position_);
-  a.field(alpha_valid_);
-  a.field(alpha_true_);
   a.field(changed_slots_);
   a.field(passing_);
   a.field(passing_size_);
@@ -126,7 +124,6 @@ void Engine::visit_state(Archive& a) {
   a.field(marked_);
   a.field(seen_value_);
   a.field(generation_);
-  a.field(scratch_bits_);
   a.field(scratch_refs_);
   a.field(direct_fact_);
   a.field(direct_masks_);

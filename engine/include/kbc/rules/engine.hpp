@@ -165,7 +165,6 @@ class Engine {
   std::optional<std::size_t> function_to_bind(std::string_view name, bool callable, std::string* error) const;
   void settle();
   void update_alpha(FactId fact);
-  void finish_update_alpha(int template_index, std::uint64_t* row, std::uint64_t old, std::uint64_t fresh);
   void refresh_alpha_for_parameter(int parameter);
   void refresh_alpha(int template_index, int ref);
   void set_pass(int template_index, int local, int ref, bool pass);
@@ -181,7 +180,7 @@ class Engine {
   template <class Visit>
   void for_each_candidate(int rule, int position, Visit&& visit);
   bool stage_holds(const Rule& r, int position, const double* const* slots, const double* parameters) const;
-  bool alpha_holds(int template_index, int ref, int local, const double* slots);
+  bool alpha_holds(int template_index, int ref, const double* slots) const;
   void add_activation(int rule);
   void fire(int rule, const FactId* facts, int fact_count) {  // inline: every firing passes here
     ++rule_firings_[rule];
@@ -293,9 +292,7 @@ class Engine {
   std::vector<std::vector<int>> pass_count_;        // [template][reference]
   std::vector<std::vector<int>> open_refs_;  // [template]: references of active rules without conditions of their own
   std::vector<std::vector<int>> open_position_;  // [template][reference]: index in open_refs_, or -1
-  // The outcome of each own condition on each fact, kept until a slot it reads changes.
-  std::vector<std::vector<std::uint64_t>> alpha_valid_, alpha_true_;  // [template][local fact * words + word]
-  std::vector<std::uint32_t> changed_slots_;  // per fact: slots written since it was last matched
+  std::vector<std::uint32_t> changed_slots_;     // per fact: slots written since it was last matched
   // Templates with many patterns: per fact, the list of pass bits it has set (so that nothing scans
   // every pattern), and per-update scratch.
   std::vector<std::vector<int>> passing_;       // [template][local * bits + i]
@@ -303,7 +300,6 @@ class Engine {
   std::vector<std::uint32_t> seen_generation_, marked_;
   std::vector<char> seen_value_;
   std::uint32_t generation_ = 0;
-  std::vector<std::uint64_t> scratch_bits_;
   std::vector<int> scratch_refs_;
   // Direct groups: per fact whether the running group has activations of it, its best position
   // (-1: none), its place in the heap and the outcomes of its own conditions (ids below 64) until a
