@@ -10,9 +10,6 @@
 //   fact, shared by every pattern of that template with the same condition, and the outcome is kept
 //   as one bit per (fact, pattern): a join tests the bit instead of the conditions, and a rule one of
 //   whose patterns no live fact passes (an empty alpha memory) is not matched at all.
-// - The constant bands among a pattern's own conditions (`slot < 3`, `slot == 0`, `2 < slot`)
-//   index the patterns of each template: a changed fact is tested only against the patterns whose
-//   band on their key slot contains the fact's value there.
 // - The agenda keeps a heap per group and, per fact, the list of activations that contain it.
 //
 // This file holds construction, firing and run(); the rest is in engine_compiled.hpp/.cpp (conditions

@@ -78,9 +78,8 @@ bool Engine::alpha_holds(int template_index, int ref, const double* slots) const
   return true;
 }
 
-// Recomputes which patterns a changed fact passes: only the candidates the range indexes give, and
-// of those only the ones whose own conditions read a slot that changed; each condition is tested at
-// most once in this update.
+// Recomputes which patterns a changed fact passes: only those whose own conditions read a slot that
+// changed; each condition is tested at most once in this update.
 void Engine::update_alpha(FactId fact) {
   const int t = memory_.template_of(fact);
   const Plan::TemplatePlan& tp = plan_->templates[t];
@@ -134,12 +133,7 @@ void Engine::update_alpha(FactId fact) {
       if (!condition(tp.ref_conds[i])) return;
     fresh.push_back(bit);
   };
-  for (int ref : tp.unindexed) consider(ref);
-  for (const Plan::Range& range : tp.ranges) {
-    const int cell = range.cell(slots[range.slot]);
-    if (cell < 0) continue;
-    for (int i = range.offsets[cell]; i < range.offsets[cell + 1]; ++i) consider(range.refs[i]);
-  }
+  for (int ref : tp.bit_ref) consider(ref);
   for (int i = 0; i < size; ++i)  // a gated-off rule keeps its bits
     if (!gate[rule_of[tp.bit_ref[list[i]]]]) fresh.push_back(list[i]);
   for (int bit : fresh) marked_[bit] = now;

@@ -1,17 +1,14 @@
-// Compiling a rule base into its Plan: gates, stages, own conditions, joins, pass bits, range indexes.
+// Compiling a rule base into its Plan: gates, stages, own conditions, pass bits.
 #include "rules/engine_plan.hpp"
 
 #include "rules/expression_fuse.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <map>
 
 namespace kbc {
 
 using detail::compile_test;
 using detail::same_test;
-using detail::Term;
 using detail::Test;
 
 namespace {
@@ -19,84 +16,6 @@ namespace {
 void cheap_first(std::vector<Test>& tests) {
   std::stable_sort(tests.begin(), tests.end(), [](const Test& a, const Test& b) { return a.cost() < b.cost(); });
 }
-
-// A band of one slot: lo < x (or <=), x < hi (or <=); a missing side is unbounded.
-struct Band {
-  bool has_lo = false, has_hi = false, lo_closed = false, hi_closed = false, empty = false;
-  double lo = 0, hi = 0;
-  void above(double v, bool closed) {
-    if (std::isnan(v)) {
-      empty = true;
-      return;
-    }
-    if (!has_lo || v > lo || (v == lo && !closed)) {
-      lo = v;
-      lo_closed = closed;
-      has_lo = true;
-    }
-  }
-  void below(double v, bool closed) {
-    if (std::isnan(v)) {
-      empty = true;
-      return;
-    }
-    if (!has_hi || v < hi || (v == hi && !closed)) {
-      hi = v;
-      hi_closed = closed;
-      has_hi = true;
-    }
-  }
-  bool never() const { return empty || (has_lo && has_hi && (lo > hi || (lo == hi && !(lo_closed && hi_closed)))); }
-};
-
-// The band a compare test puts on one slot of its pattern, if it is `slot op constant` (either way
-// round) with op one of < <= > >= ==, or abs(slot) < constant (or <=).
-bool band_of(const Test& t, int& slot, Band& band) {
-  if (t.kind != Test::compare || t.op == OpCode::not_equal || !t.lhs.single() || !t.rhs.single()) return false;
-  const Term* s = nullptr;
-  const Term* c = nullptr;
-  OpCode op = t.op;
-  if (t.lhs.a.kind == Term::slot && t.rhs.a.kind == Term::constant) {
-    s = &t.lhs.a;
-    c = &t.rhs.a;
-  } else if (t.rhs.a.kind == Term::slot && t.lhs.a.kind == Term::constant) {
-    s = &t.rhs.a;
-    c = &t.lhs.a;
-    switch (op) {  // c op x  ==  x op' c
-      case OpCode::less: op = OpCode::greater; break;
-      case OpCode::less_equal: op = OpCode::greater_equal; break;
-      case OpCode::greater: op = OpCode::less; break;
-      case OpCode::greater_equal: op = OpCode::less_equal; break;
-      default: break;
-    }
-  } else {
-    return false;
-  }
-  if (s->negate) return false;
-  const double v = c->value;
-  slot = s->index;
-  if (s->abs) {
-    if (op != OpCode::less && op != OpCode::less_equal) return false;
-    const bool closed = op == OpCode::less_equal;
-    band.above(-v, closed);
-    band.below(v, closed);
-    return true;
-  }
-  switch (op) {
-    case OpCode::less: band.below(v, false); break;
-    case OpCode::less_equal: band.below(v, true); break;
-    case OpCode::greater: band.above(v, false); break;
-    case OpCode::greater_equal: band.above(v, true); break;
-    case OpCode::equal:
-      band.above(v, true);
-      band.below(v, true);
-      break;
-    default: return false;
-  }
-  return true;
-}
-
-constexpr std::size_t max_range_entries = std::size_t{1} << 22;  // memory guard for pathological bands
 
 }  // namespace
 
@@ -142,8 +61,6 @@ Engine::Plan::Plan(const RuleBase& base) {
       for (int param : base.rules[r].parameters_read) rules_by_parameter[param].push_back(static_cast<int>(r));
 
   // Conditions, sorted into gates, stages, own conditions and joins.
-  std::vector<std::vector<Band>> bands(base.rules.size());
-  std::vector<std::vector<std::map<int, Band>>> ref_bands(base.rules.size());
   for (std::size_t ri = 0; ri < base.rules.size(); ++ri) {
     const Rule& r = base.rules[ri];
     RulePlan& rp = rules[ri];
@@ -173,7 +90,6 @@ Engine::Plan::Plan(const RuleBase& base) {
         rp.ref[p] = static_cast<int>(tp.refs.size());
         tp.refs.push_back({static_cast<int>(ri), p, -1, {}});
       }
-    ref_bands[ri].resize(n);
     for (const Condition& c : r.conditions) {
       const Test t = compile_test(c.test);
       const std::uint32_t used = c.test.patterns_used;
@@ -199,14 +115,6 @@ Engine::Plan::Plan(const RuleBase& base) {
         Ref& ref = tp.refs[rp.ref[p]];
         ref.reads |= reads;
         if (std::find(ref.alpha.begin(), ref.alpha.end(), id) == ref.alpha.end()) ref.alpha.push_back(id);
-        int slot = 0;
-        Band band;
-        if (band_of(t, slot, band)) {
-          Band& b = ref_bands[ri][p][slot];
-          if (band.has_lo) b.above(band.lo, band.lo_closed);
-          if (band.has_hi) b.below(band.hi, band.hi_closed);
-          b.empty = b.empty || band.empty;
-        }
         for (int q : c.test.parameters_used) {
           auto& list = alpha_by_parameter[q];
           const std::pair<int, int> key{r.patterns[p].template_index, rp.ref[p]};
@@ -224,7 +132,7 @@ Engine::Plan::Plan(const RuleBase& base) {
     for (int q : rp.gate_parameters) gates_by_parameter[q].push_back(static_cast<int>(ri));
   }
 
-  // Per template: pass bits, and the range indexes over the constant bands.
+  // Per template: its own conditions numbered, and pass bits.
   std::vector<std::vector<int>> renumbered(templates.size());
   for (std::size_t ti = 0; ti < templates.size(); ++ti) {
     TemplatePlan& tp = templates[ti];
@@ -264,73 +172,6 @@ Engine::Plan::Plan(const RuleBase& base) {
       tp.ref_conds_begin.push_back(static_cast<int>(tp.ref_conds.size()));
     }
     tp.words = static_cast<int>((tp.bit_ref.size() + 63) / 64);
-
-    // The key slot of a reference: of the slots its bands bound, the one whose bands (over all the
-    // template's references) have the most distinct endpoints, i.e. the one that tells most apart.
-    std::map<int, std::vector<double>> endpoints;
-    for (const Ref& ref : tp.refs)
-      for (const auto& [slot, band] : ref_bands[ref.rule][ref.position]) {
-        if (band.has_lo) endpoints[slot].push_back(band.lo);
-        if (band.has_hi) endpoints[slot].push_back(band.hi);
-      }
-    for (auto& [slot, ends] : endpoints) {
-      std::sort(ends.begin(), ends.end());
-      ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
-    }
-    std::map<int, std::vector<int>> keyed;  // slot -> references keyed on it
-    for (std::size_t i = 0; i < tp.refs.size(); ++i) {
-      const Ref& ref = tp.refs[i];
-      if (ref.bit < 0) continue;
-      const auto& mine = ref_bands[ref.rule][ref.position];
-      int key = -1;
-      bool never = false;
-      for (const auto& [slot, band] : mine) {
-        if (band.never()) never = true;
-        if (key < 0 || endpoints[slot].size() > endpoints[key].size()) key = slot;
-      }
-      if (never) continue;  // its own conditions cannot all hold: in no candidate list at all
-      if (key < 0) tp.unindexed.push_back(static_cast<int>(i));
-      else keyed[key].push_back(static_cast<int>(i));
-    }
-    for (auto& [slot, list] : keyed) {
-      Range range;
-      range.slot = slot;
-      for (int i : list) {
-        const Band& b = ref_bands[tp.refs[i].rule][tp.refs[i].position].at(slot);
-        if (b.has_lo) range.ends.push_back(b.lo);
-        if (b.has_hi) range.ends.push_back(b.hi);
-      }
-      std::sort(range.ends.begin(), range.ends.end());
-      range.ends.erase(std::unique(range.ends.begin(), range.ends.end()), range.ends.end());
-      const int m = static_cast<int>(range.ends.size());
-      const int cells = 2 * m + 1;
-      auto point = [&](double v) {
-        return static_cast<int>(std::lower_bound(range.ends.begin(), range.ends.end(), v) - range.ends.begin());
-      };
-      std::vector<std::pair<int, int>> spans;  // cells [first, last] per reference
-      std::size_t entries = 0;
-      for (int i : list) {
-        const Band& b = ref_bands[tp.refs[i].rule][tp.refs[i].position].at(slot);
-        const int first = !b.has_lo ? 0 : 2 * point(b.lo) + (b.lo_closed ? 1 : 2);
-        const int last = !b.has_hi ? cells - 1 : 2 * point(b.hi) + (b.hi_closed ? 1 : 0);
-        spans.emplace_back(first, last);
-        if (last >= first) entries += static_cast<std::size_t>(last - first + 1);
-      }
-      if (entries > max_range_entries) {  // too many overlapping bands: test them all instead
-        tp.unindexed.insert(tp.unindexed.end(), list.begin(), list.end());
-        continue;
-      }
-      std::vector<int> count(cells + 1, 0);
-      for (const auto& [first, last] : spans)
-        for (int c = first; c <= last; ++c) ++count[c + 1];
-      range.offsets.assign(cells + 1, 0);
-      for (int c = 0; c < cells; ++c) range.offsets[c + 1] = range.offsets[c] + count[c + 1];
-      range.refs.assign(range.offsets[cells], 0);
-      std::vector<int> fill(range.offsets.begin(), range.offsets.end() - 1);
-      for (std::size_t k = 0; k < list.size(); ++k)
-        for (int c = spans[k].first; c <= spans[k].second; ++c) range.refs[fill[c]++] = list[k];
-      tp.ranges.push_back(std::move(range));
-    }
   }
   for (auto& list : conditions_by_parameter)
     for (auto& [t, id] : list) id = renumbered[t][id];

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cmath>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -41,17 +40,6 @@ struct Engine::Plan {
     std::vector<int> alpha;   // its own conditions: indexes into TemplatePlan::alpha, cheapest first
     std::uint32_t reads = 0;  // slots its own conditions read
   };
-  struct Range {  // the references keyed on one slot, by the cell of the slot's value
-    int slot = 0;
-    std::vector<double> ends;  // distinct endpoints, sorted; cell 2i+1 is ends[i], cell 2i the gap before it
-    std::vector<int> offsets;  // cell c holds refs[offsets[c] .. offsets[c+1])
-    std::vector<int> refs;
-    int cell(double v) const {
-      if (std::isnan(v)) return -1;
-      const auto i = static_cast<int>(std::lower_bound(ends.begin(), ends.end(), v) - ends.begin());
-      return i < static_cast<int>(ends.size()) && ends[i] == v ? 2 * i + 1 : 2 * i;
-    }
-  };
   struct TemplatePlan {
     std::vector<Ref> refs;
     std::vector<int> bit_ref;         // bit -> reference
@@ -60,9 +48,7 @@ struct Engine::Plan {
     std::vector<int> ref_rule, ref_bit, ref_conds_begin, ref_conds;  // per reference (flat): rule, bit, own conditions
     std::vector<std::uint32_t> ref_reads;
     std::vector<std::uint64_t> slot_readers;  // per slot: the own conditions (ids below 64) that read it
-    std::vector<int> unindexed;               // references with own conditions but no constant band to index them by
     std::vector<int> open;                    // references without own conditions
-    std::vector<Range> ranges;
   };
   // A group whose rules can run without the agenda (engine_direct.cpp): each of its forward rules has
   // one pattern, and actions that only set slots of that fact or parameters, call the host or halt.

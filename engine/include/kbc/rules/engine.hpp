@@ -131,8 +131,7 @@ class Engine {
  private:
   // The rule base compiled for matching (engine_plan.hpp): conditions as native comparisons where they
   // are `x op y` over slots, parameters and constants (with abs), each template's distinct
-  // one-pattern conditions, range indexes over their constant bands. Immutable and shared by copies of
-  // the engine.
+  // one-pattern conditions. Immutable and shared by copies of the engine.
   struct Plan;
   friend class CompiledFiring;
 
