@@ -76,18 +76,12 @@ Engine::Engine(std::shared_ptr<const RuleBase> rules, EngineOptions options)
   passing_.resize(templates);
   passing_size_.resize(templates);
   frozen_.resize(templates);
-  pass_count_.resize(templates);
-  open_refs_.resize(templates);
-  open_position_.resize(templates);
   for (std::size_t t = 0; t < templates; ++t) {
     const Plan::TemplatePlan& tp = plan_->templates[t];
     pass_[t].assign(per_template * tp.words, 0);
     passing_[t].assign(per_template * tp.bit_ref.size(), 0);
     passing_size_[t].assign(per_template, 0);
     frozen_[t].assign(tp.words, 0);
-    pass_count_[t].assign(tp.refs.size(), 0);
-    open_refs_[t].reserve(tp.open.size());
-    open_position_[t].assign(tp.refs.size(), -1);
   }
   {
     std::size_t conditions = 0, bits = 0;
@@ -97,7 +91,6 @@ Engine::Engine(std::shared_ptr<const RuleBase> rules, EngineOptions options)
     }
     seen_generation_.assign(conditions, 0);
     seen_value_.assign(conditions, 0);
-    marked_.assign(bits, 0);
     scratch_refs_.reserve(bits);
   }
   changed_slots_.assign(memory_.capacity(), 0);
@@ -107,16 +100,13 @@ Engine::Engine(std::shared_ptr<const RuleBase> rules, EngineOptions options)
   direct_facts_.reserve(memory_.capacity());
   direct_heap_.reserve(memory_.capacity());
   gate_.assign(base.rules.size(), 1);
-  inactive_.assign(base.rules.size(), 0);
   direct_closed_of_.assign(base.groups.size(), 0);
   for (std::size_t r = 0; r < base.rules.size(); ++r) {
     bool gate = true;
     for (const Test& t : plan_->rules[r].gate) gate = gate && holds(t, nullptr, parameters_.data());
     gate_[r] = gate;
     close_direct_position(static_cast<int>(r), !gate);
-    if (base.rules[r].is_goal_rule()) continue;
-    inactive_[r] = static_cast<int>(base.rules[r].patterns.size()) + (gate ? 0 : 1);
-    if (gate) continue;
+    if (base.rules[r].is_goal_rule() || gate) continue;
     for (std::size_t p = 0; p < base.rules[r].patterns.size(); ++p) {
       const int t = base.rules[r].patterns[p].template_index;
       const int bit = plan_->templates[t].refs[plan_->rules[r].ref[p]].bit;

@@ -124,14 +124,13 @@ void Engine::match_fact(FactId fact) {
     if (rp.patterns == 2) extend_pair(rf.rule, rf.position, fact);
     else extend(rf.rule, 0, rf.position, fact);
   };
-  // A single-pattern rule matches when its bit is set and its gate open; a join when it is active.
-  auto can = [&](int rule) { return plan_->rules[rule].patterns == 1 ? gate_[rule] != 0 : inactive_[rule] == 0; };
+  // The patterns whose own conditions it passes (its pass bits), and those without own conditions: of
+  // rules whose gate is open (a gated-off rule's bits are stale).
   const int* list = passing_[t].data() + static_cast<std::size_t>(local) * tp.bit_ref.size();
-  for (int i = 0; i < passing_size_[t][local]; ++i) {
-    const int ref = tp.bit_ref[list[i]];
-    if (can(tp.refs[ref].rule)) start(ref);
-  }
-  for (int ref : open_refs_[t]) start(ref);
+  for (int i = 0; i < passing_size_[t][local]; ++i)
+    if (gate_[tp.refs[tp.bit_ref[list[i]]].rule]) start(tp.bit_ref[list[i]]);
+  for (int ref : tp.open)
+    if (gate_[tp.refs[ref].rule]) start(ref);
 }
 
 // A parameter a rule's conditions read has changed: add instantiations that hold now but did not

@@ -12,44 +12,6 @@ using detail::Test;
 
 // --- Matching state -------------------------------------------------------------------------
 
-// A rule gained (delta < 0) or lost (delta > 0) a reason not to match; when it becomes able to
-// match, its patterns without own conditions join their template's open list, and leave it when not.
-void Engine::activity_change(int rule, int delta) {
-  const int before = inactive_[rule];
-  inactive_[rule] += delta;
-  if ((before == 0) == (inactive_[rule] == 0)) return;
-  for (const auto& [t, ref] : plan_->rules[rule].open) {
-    auto& open = open_refs_[t];
-    auto& position = open_position_[t];
-    if (inactive_[rule] == 0) {
-      position[ref] = static_cast<int>(open.size());
-      open.push_back(ref);  // capacity reserved: at most every open reference
-    } else {
-      const int at = position[ref];
-      position[open.back()] = at;
-      open[at] = open.back();
-      open.pop_back();
-      position[ref] = -1;
-    }
-  }
-}
-
-void Engine::count_change(int template_index, int ref, int delta) {
-  const int rule = plan_->templates[template_index].refs[ref].rule;
-  if (plan_->rules[rule].patterns == 1) return;  // its pass bit says all: no memory to count
-  int& count = pass_count_[template_index][ref];
-  const int before = count;
-  count += delta;
-  if (before == 0 && count > 0) activity_change(rule, -1);
-  else if (before > 0 && count == 0) activity_change(rule, +1);
-}
-
-// The template's live fact count went from 0 to 1 (delta +1) or from 1 to 0 (delta -1).
-void Engine::live_change(int template_index, int delta) {
-  for (int ref : plan_->templates[template_index].open)
-    activity_change(plan_->templates[template_index].refs[ref].rule, -delta);
-}
-
 void Engine::set_pass(int template_index, int local, int ref, bool pass) {
   const Plan::TemplatePlan& tp = plan_->templates[template_index];
   const int bit = tp.refs[ref].bit;
@@ -66,7 +28,6 @@ void Engine::set_pass(int template_index, int local, int ref, bool pass) {
     while (list[i] != bit) ++i;
     list[i] = list[--size];
   }
-  count_change(template_index, ref, pass ? +1 : -1);
 }
 
 // Whether a fact passes a pattern's own conditions, tested cheapest first.
@@ -106,7 +67,6 @@ void Engine::update_alpha(FactId fact) {
   const char* gate = gate_.data();
   if (++generation_ == 0) {
     std::fill(seen_generation_.begin(), seen_generation_.end(), 0);
-    std::fill(marked_.begin(), marked_.end(), 0);
     generation_ = 1;
   }
   const std::uint32_t now = generation_;
@@ -122,33 +82,18 @@ void Engine::update_alpha(FactId fact) {
     }
     return seen_value_[id] != 0;
   };
-  auto consider = [&](int ref) {
-    if (!gate[rule_of[ref]]) return;  // a gated-off rule's bits wait until its gate opens
-    const int bit = bit_of[ref];
-    if ((reads[ref] & changed) == 0) {
-      if ((row[bit >> 6] >> (bit & 63)) & 1) fresh.push_back(bit);
-      return;
-    }
+  auto passes = [&](int ref) {
+    // Nothing it reads changed, or a gated-off rule's bit, which waits until its gate opens: as it was.
+    if (!gate[rule_of[ref]] || (reads[ref] & changed) == 0)
+      return ((row[bit_of[ref] >> 6] >> (bit_of[ref] & 63)) & 1) != 0;
     for (int i = tp.ref_conds_begin[ref]; i < tp.ref_conds_begin[ref + 1]; ++i)
-      if (!condition(tp.ref_conds[i])) return;
-    fresh.push_back(bit);
+      if (!condition(tp.ref_conds[i])) return false;
+    return true;
   };
-  for (int ref : tp.bit_ref) consider(ref);
-  for (int i = 0; i < size; ++i)  // a gated-off rule keeps its bits
-    if (!gate[rule_of[tp.bit_ref[list[i]]]]) fresh.push_back(list[i]);
-  for (int bit : fresh) marked_[bit] = now;
-  for (int i = 0; i < size; ++i) {
-    const int bit = list[i];
-    if (marked_[bit] == now) continue;
-    row[bit >> 6] &= ~(std::uint64_t{1} << (bit & 63));
-    count_change(t, tp.bit_ref[bit], -1);
-  }
-  for (int bit : fresh) {
-    const std::uint64_t m = std::uint64_t{1} << (bit & 63);
-    if (row[bit >> 6] & m) continue;
-    row[bit >> 6] |= m;
-    count_change(t, tp.bit_ref[bit], +1);
-  }
+  for (int ref : tp.bit_ref)
+    if (passes(ref)) fresh.push_back(bit_of[ref]);
+  for (int i = 0; i < size; ++i) row[list[i] >> 6] &= ~(std::uint64_t{1} << (list[i] & 63));
+  for (int bit : fresh) row[bit >> 6] |= std::uint64_t{1} << (bit & 63);
   std::copy(fresh.begin(), fresh.end(), list);
   size = static_cast<int>(fresh.size());
 }
@@ -191,7 +136,6 @@ void Engine::update_gates(int parameter) {
       frozen_[t][bit / 64] ^= std::uint64_t{1} << (bit % 64);
       if (gate) refresh_alpha(t, ref);  // its bits are stale
     }
-    activity_change(rule, gate ? -1 : +1);
   }
 }
 
@@ -205,7 +149,6 @@ FactId Engine::assert_fact(int template_index) {
     return no_fact;
   }
   changed_slots_[fact] = ~0u;  // every slot is new
-  if (memory_.facts_of(template_index).size() == 1) live_change(template_index, +1);
   mark_changed(fact);
   return fact;
 }
@@ -216,17 +159,9 @@ void Engine::retract(FactId fact) {
   agenda_.remove_with_fact(fact);
   const int t = memory_.template_of(fact);
   const Plan::TemplatePlan& tp = plan_->templates[t];
-  std::uint64_t* row = pass_[t].data() + static_cast<std::size_t>(local_of(fact)) * tp.words;
-  for (int w = 0; w < tp.words; ++w) {
-    while (row[w]) {
-      const int b = __builtin_ctzll(row[w]);
-      row[w] &= row[w] - 1;
-      count_change(t, tp.bit_ref[w * 64 + b], -1);
-    }
-  }
+  std::fill_n(pass_[t].data() + static_cast<std::size_t>(local_of(fact)) * tp.words, tp.words, std::uint64_t{0});
   passing_size_[t][local_of(fact)] = 0;
   memory_.retract(fact);
-  if (memory_.facts_of(t).empty()) live_change(t, -1);
   is_changed_[fact] = 0;  // a stale entry in changed_ is skipped by settle()
 }
 

@@ -185,12 +185,6 @@ Engine::Plan::Plan(const RuleBase& base) {
     }
     plan_programs(r, rp);
   }
-  for (std::size_t r = 0; r < base.rules.size(); ++r)  // each rule's patterns without own conditions
-    for (std::size_t p = 0; p < base.rules[r].patterns.size(); ++p) {
-      const int t = base.rules[r].patterns[p].template_index;
-      const int ref = rules[r].ref[p];
-      if (ref >= 0 && templates[t].refs[ref].bit < 0) rules[r].open.push_back({t, ref});
-    }
   plan_direct_groups(base);
 }
 

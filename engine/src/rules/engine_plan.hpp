@@ -32,7 +32,6 @@ struct Engine::Plan {
     std::vector<Step> steps;                // per action
     std::vector<Expression> programs;       // runs of set_slot actions as one program each (Step::program)
     std::vector<int> templates, bits;       // per position: its template and pass bit
-    std::vector<std::pair<int, int>> open;  // (template, reference) of its patterns without own conditions
   };
   struct Ref {
     int rule = 0, position = 0;

@@ -111,17 +111,12 @@ void Engine::visit_state(Archive& a) {
   a.field(halted_);
   a.field(binding_);
   a.field(gate_);
-  a.field(inactive_);
   a.field(pass_);
   a.field(frozen_);
-  a.field(pass_count_);
-  a.field(open_refs_);
-  a.field(open_position_);
   a.field(changed_slots_);
   a.field(passing_);
   a.field(passing_size_);
   a.field(seen_generation_);
-  a.field(marked_);
   a.field(seen_value_);
   a.field(generation_);
   a.field(scratch_refs_);

@@ -167,9 +167,6 @@ class Engine {
   void refresh_alpha_for_parameter(int parameter);
   void refresh_alpha(int template_index, int ref);
   void set_pass(int template_index, int local, int ref, bool pass);
-  void count_change(int template_index, int ref, int delta);
-  void activity_change(int rule, int delta);
-  void live_change(int template_index, int delta);
   void update_gates(int parameter);
   void close_direct_position(int rule, bool closed);
   void match_fact(FactId fact);
@@ -279,24 +276,17 @@ class Engine {
   std::array<FactId, max_patterns_per_rule> binding_{};
   std::array<const double*, max_patterns_per_rule> bound_slots_{};
 
-  // Matching state (see engine_memory.cpp, engine_match.cpp): per rule whether its parameter-only conditions hold and
-  // how many reasons it has not to match (a pattern no live fact passes, a false gate); per template and fact which
-  // patterns' one-pattern conditions it passes (a bit per pattern reference), how many facts pass each, and the rules
-  // with no one-pattern conditions that can match now.
+  // Matching state (see engine_memory.cpp, engine_match.cpp): per rule whether its parameter-only conditions hold;
+  // per template and fact which patterns' one-pattern conditions it passes (a bit per pattern reference).
   std::vector<char> gate_;
-  std::vector<int> inactive_;
   std::vector<int> template_first_;                 // first fact id of each template
   std::vector<std::vector<std::uint64_t>> pass_;    // [template][local fact * words + word]
   std::vector<std::vector<std::uint64_t>> frozen_;  // [template][word]: bits of gated-off rules, not kept up to date
-  std::vector<std::vector<int>> pass_count_;        // [template][reference]
-  std::vector<std::vector<int>> open_refs_;  // [template]: references of active rules without conditions of their own
-  std::vector<std::vector<int>> open_position_;  // [template][reference]: index in open_refs_, or -1
-  std::vector<std::uint32_t> changed_slots_;     // per fact: slots written since it was last matched
-  // Templates with many patterns: per fact, the list of pass bits it has set (so that nothing scans
-  // every pattern), and per-update scratch.
+  std::vector<std::uint32_t> changed_slots_;        // per fact: slots written since it was last matched
+  // Per fact, the list of pass bits it has set (so that nothing scans every pattern), and per-update scratch.
   std::vector<std::vector<int>> passing_;       // [template][local * bits + i]
   std::vector<std::vector<int>> passing_size_;  // [template][local]
-  std::vector<std::uint32_t> seen_generation_, marked_;
+  std::vector<std::uint32_t> seen_generation_;
   std::vector<char> seen_value_;
   std::uint32_t generation_ = 0;
   std::vector<int> scratch_refs_;
