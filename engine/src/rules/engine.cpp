@@ -8,8 +8,9 @@
 //   rule whose gate is false is not matched at all.
 // - Conditions that read one pattern only (its "own" conditions) are tested once per change of a
 //   fact, shared by every pattern of that template with the same condition, and the outcome is kept
-//   as one bit per (fact, pattern): a join tests the bit instead of the conditions, and a rule one of
-//   whose patterns no live fact passes (an empty alpha memory) is not matched at all.
+//   as one bit per (fact, pattern): a join tests the bit instead of the conditions.
+// - A rule's run of slot writes is one program; a group of one-pattern rules that only write their
+//   fact runs without the agenda (engine_direct.cpp).
 // - The agenda keeps a heap per group and, per fact, the list of activations that contain it.
 //
 // This file holds construction, firing and run(); the rest is in engine_compiled.hpp/.cpp (conditions
@@ -83,16 +84,9 @@ Engine::Engine(std::shared_ptr<const RuleBase> rules, EngineOptions options)
     passing_size_[t].assign(per_template, 0);
     frozen_[t].assign(tp.words, 0);
   }
-  {
-    std::size_t conditions = 0, bits = 0;
-    for (const auto& tp : plan_->templates) {
-      conditions = std::max(conditions, tp.alpha.size());
-      bits = std::max(bits, tp.bit_ref.size());
-    }
-    seen_generation_.assign(conditions, 0);
-    seen_value_.assign(conditions, 0);
-    scratch_refs_.reserve(bits);
-  }
+  std::size_t bits = 0;
+  for (const auto& tp : plan_->templates) bits = std::max(bits, tp.bit_ref.size());
+  scratch_refs_.reserve(bits);
   changed_slots_.assign(memory_.capacity(), 0);
   direct_words_ = plan_->direct_words;
   direct_fact_.assign(memory_.capacity(), {});

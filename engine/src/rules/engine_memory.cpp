@@ -40,7 +40,7 @@ bool Engine::alpha_holds(int template_index, int ref, const double* slots) const
 }
 
 // Recomputes which patterns a changed fact passes: only those whose own conditions read a slot that
-// changed; each condition is tested at most once in this update.
+// changed are tested again.
 void Engine::update_alpha(FactId fact) {
   const int t = memory_.template_of(fact);
   const Plan::TemplatePlan& tp = plan_->templates[t];
@@ -65,29 +65,17 @@ void Engine::update_alpha(FactId fact) {
   const int* bit_of = tp.ref_bit.data();
   const std::uint32_t* reads = tp.ref_reads.data();
   const char* gate = gate_.data();
-  if (++generation_ == 0) {
-    std::fill(seen_generation_.begin(), seen_generation_.end(), 0);
-    generation_ = 1;
-  }
-  const std::uint32_t now = generation_;
   const std::size_t bits = tp.bit_ref.size();
   int* list = passing_[t].data() + static_cast<std::size_t>(local) * bits;
   int& size = passing_size_[t][local];
   std::vector<int>& fresh = scratch_refs_;
   fresh.clear();
-  auto condition = [&](int id) {
-    if (seen_generation_[id] != now) {
-      seen_generation_[id] = now;
-      seen_value_[id] = check(tp.alpha[id], all, parameters);
-    }
-    return seen_value_[id] != 0;
-  };
   auto passes = [&](int ref) {
     // Nothing it reads changed, or a gated-off rule's bit, which waits until its gate opens: as it was.
     if (!gate[rule_of[ref]] || (reads[ref] & changed) == 0)
       return ((row[bit_of[ref] >> 6] >> (bit_of[ref] & 63)) & 1) != 0;
     for (int i = tp.ref_conds_begin[ref]; i < tp.ref_conds_begin[ref + 1]; ++i)
-      if (!condition(tp.ref_conds[i])) return false;
+      if (!check(tp.alpha[tp.ref_conds[i]], all, parameters)) return false;
     return true;
   };
   for (int ref : tp.bit_ref)

@@ -116,9 +116,6 @@ void Engine::visit_state(Archive& a) {
   a.field(changed_slots_);
   a.field(passing_);
   a.field(passing_size_);
-  a.field(seen_generation_);
-  a.field(seen_value_);
-  a.field(generation_);
   a.field(scratch_refs_);
   a.field(direct_fact_);
   a.field(direct_masks_);

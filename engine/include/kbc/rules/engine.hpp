@@ -286,9 +286,6 @@ class Engine {
   // Per fact, the list of pass bits it has set (so that nothing scans every pattern), and per-update scratch.
   std::vector<std::vector<int>> passing_;       // [template][local * bits + i]
   std::vector<std::vector<int>> passing_size_;  // [template][local]
-  std::vector<std::uint32_t> seen_generation_;
-  std::vector<char> seen_value_;
-  std::uint32_t generation_ = 0;
   std::vector<int> scratch_refs_;
   // Direct groups: per fact whether the running group has activations of it, its best position
   // (-1: none), its place in the heap and the outcomes of its own conditions (ids below 64) until a
