@@ -114,6 +114,18 @@ def test_predictor_takes_every_option_by_keyword():
         kbc.SelfTuningPredictor(1)  # keywords only
 
 
+def test_predictor_takes_the_coupling_by_keyword():
+    # coupling: the other axes' references (True, "references") or their output increments ("outputs").
+    assert kbc.SelfTuningPredictor(axes=2, coupling="references").options["coupling"] is True
+    assert kbc.SelfTuningPredictor(axes=2, coupling="outputs").options["coupling"] == "outputs"
+    assert kbc.SelfTuningPredictor(axes=2).options["coupling"] is False
+    for bad in ("output", 3, None):
+        with pytest.raises(ValueError, match="coupling"):
+            kbc.SelfTuningPredictor(axes=2, coupling=bad)
+    with pytest.raises(ValueError, match="output_order"):  # 2 + 2 + 2 x 2 other axes + 1 > 8 parameters
+        kbc.SelfTuningPredictor(axes=3, coupling="outputs", offset=True)
+
+
 def test_predictor_takes_a_prior_model_by_keyword(rules):
     # The loops' closed loops y(k+1) = (a - b kp) y(k) + b kp r(k), one model per axis: trusted from sample 0.
     prior = [[0.9 - 0.1 * 2.0, 0.1 * 2.0], [0.8 - 0.3 * 1.0, 0.3 * 1.0]]
@@ -122,11 +134,14 @@ def test_predictor_takes_a_prior_model_by_keyword(rules):
     assert p.options["prior"] == prior and p.options["prior_covariance"] == 0.5
     assert kbc.SelfTuningPredictor(prior=[0.5, 0.1, 0.2, 0.3]).options["prior"] == [[0.5, 0.1, 0.2, 0.3]]
     assert kbc.SelfTuningPredictor().options["prior"] == []
-    for bad in ([0.5, 0.1], [[0.5, 0.1, 0.2, 0.3]] * 3, [0.5, float("nan"), 0.2, 0.3], "nominal", [["a", "b"]]):
+    for bad in ([0.5, 0.1], [[0.5, 0.1, 0.2, 0.3]] * 3, [0.5, float("nan"), 0.2, 0.3], "nominal", [["a", "b"]], []):
         with pytest.raises(ValueError, match="prior"):
             kbc.SelfTuningPredictor(axes=2, prior=bad)
-    with pytest.raises(ValueError, match="prior_covariance"):
-        kbc.SelfTuningPredictor(prior=[0.5, 0.1, 0.2, 0.3], prior_covariance=0.0)
+    for covariance in (0.0, 1e300, float("inf")):  # the scenario's range, (0, 1e12]
+        with pytest.raises(ValueError, match="prior_covariance"):
+            kbc.SelfTuningPredictor(prior=[0.5, 0.1, 0.2, 0.3], prior_covariance=covariance)
+    with pytest.raises(ValueError, match="initial_covariance"):
+        kbc.SelfTuningPredictor(initial_covariance=1e300)
 
     def first_trusted(predictor):
         controller = kbc.Controller(rules, predictor, axes=AXES, parameters={"eps": 0.01},
