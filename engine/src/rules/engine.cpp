@@ -8,17 +8,14 @@
 //   rule whose gate is false is not matched at all.
 // - Conditions that read one pattern only (its "own" conditions) are tested once per change of a
 //   fact, shared by every pattern of that template with the same condition, and the outcome is kept
-//   as one bit per (fact, pattern): a join tests the bit instead of the conditions, and a rule one of
-//   whose patterns no live fact passes (an empty alpha memory) is not matched at all.
-// - The constant bands among a pattern's own conditions (`slot < 3`, `slot == 0`, `2 < slot`)
-//   index the patterns of each template: a changed fact is tested only against the patterns whose
-//   band on their key slot contains the fact's value there.
-// - An equality join `p.slot == q.slot` finds its partners in a sorted index instead of a scan.
+//   as one bit per (fact, pattern): a join tests the bit instead of the conditions.
+// - A rule's run of slot writes is one program; a group of one-pattern rules that only write their
+//   fact runs without the agenda (engine_direct.cpp).
 // - The agenda keeps a heap per group and, per fact, the list of activations that contain it.
 //
 // This file holds construction, firing and run(); the rest is in engine_compiled.hpp/.cpp (conditions
-// and values compiled), engine_plan.hpp/.cpp (the Plan), engine_memory.cpp (facts, pass bits, gates,
-// indexes) and engine_match.cpp (matching).
+// and values compiled), engine_plan.hpp/.cpp (the Plan), engine_memory.cpp (facts, pass bits, gates)
+// and engine_match.cpp (matching).
 #include "kbc/rules/engine.hpp"
 
 #include <algorithm>
@@ -80,60 +77,30 @@ Engine::Engine(std::shared_ptr<const RuleBase> rules, EngineOptions options)
   passing_.resize(templates);
   passing_size_.resize(templates);
   frozen_.resize(templates);
-  pass_count_.resize(templates);
-  open_refs_.resize(templates);
-  open_position_.resize(templates);
-  alpha_valid_.resize(templates);
-  alpha_true_.resize(templates);
   for (std::size_t t = 0; t < templates; ++t) {
     const Plan::TemplatePlan& tp = plan_->templates[t];
     pass_[t].assign(per_template * tp.words, 0);
-    if (!tp.small) {
-      passing_[t].assign(per_template * tp.bit_ref.size(), 0);
-      passing_size_[t].assign(per_template, 0);
-    }
+    passing_[t].assign(per_template * tp.bit_ref.size(), 0);
+    passing_size_[t].assign(per_template, 0);
     frozen_[t].assign(tp.words, 0);
-    pass_count_[t].assign(tp.refs.size(), 0);
-    open_refs_[t].reserve(tp.open.size());
-    open_position_[t].assign(tp.refs.size(), -1);
-    alpha_valid_[t].assign(tp.small ? per_template : 0, 0);
-    alpha_true_[t].assign(tp.small ? per_template : 0, 0);
   }
-  scratch_bits_.assign(plan_->max_words, 0);
-  {
-    std::size_t conditions = 0, bits = 0;
-    for (const auto& tp : plan_->templates) {
-      conditions = std::max(conditions, tp.alpha.size());
-      bits = std::max(bits, tp.bit_ref.size());
-    }
-    seen_generation_.assign(conditions, 0);
-    seen_value_.assign(conditions, 0);
-    marked_.assign(bits, 0);
-    scratch_refs_.reserve(bits);
-  }
-  equality_.resize(plan_->equality.size());
-  for (auto& index : equality_) index.reserve(per_template);
-  assert_order_.assign(memory_.capacity(), 0);
+  std::size_t bits = 0;
+  for (const auto& tp : plan_->templates) bits = std::max(bits, tp.bit_ref.size());
+  scratch_refs_.reserve(bits);
   changed_slots_.assign(memory_.capacity(), 0);
-  facts_per_template_ = static_cast<int>(per_template);
-  nothing_.resize(templates);
-  for (std::size_t t = 0; t < templates; ++t) nothing_[t].assign(plan_->templates[t].refs.size() * per_template, 0);
   direct_words_ = plan_->direct_words;
   direct_fact_.assign(memory_.capacity(), {});
   direct_masks_.assign(static_cast<std::size_t>(memory_.capacity()) * 3 * direct_words_, 0);
   direct_facts_.reserve(memory_.capacity());
   direct_heap_.reserve(memory_.capacity());
   gate_.assign(base.rules.size(), 1);
-  inactive_.assign(base.rules.size(), 0);
   direct_closed_of_.assign(base.groups.size(), 0);
   for (std::size_t r = 0; r < base.rules.size(); ++r) {
     bool gate = true;
     for (const Test& t : plan_->rules[r].gate) gate = gate && holds(t, nullptr, parameters_.data());
     gate_[r] = gate;
     close_direct_position(static_cast<int>(r), !gate);
-    if (base.rules[r].is_goal_rule()) continue;
-    inactive_[r] = static_cast<int>(base.rules[r].patterns.size()) + (gate ? 0 : 1);
-    if (gate) continue;
+    if (base.rules[r].is_goal_rule() || gate) continue;
     for (std::size_t p = 0; p < base.rules[r].patterns.size(); ++p) {
       const int t = base.rules[r].patterns[p].template_index;
       const int bit = plan_->templates[t].refs[plan_->rules[r].ref[p]].bit;
@@ -244,8 +211,7 @@ void Engine::interpret(int rule, const FactId* facts, int fact_count) {
     }
     if (step->kind == ActionKind::set_slot) {  // the common case, without touching the Action
       const double v = evaluate(**value++, context);
-      const FactId fact = facts[step->pattern];
-      written[step->pattern] |= write_value(fact, memory_.slots(fact)[step->slot], step->slot, step->indexed, v);
+      written[step->pattern] |= write_at(slots[step->pattern][step->slot], step->slot, v);
       continue;
     }
     date();

@@ -20,12 +20,8 @@ bool Engine::stage_holds(const Rule& r, int position, const double* const* slots
 }
 
 void Engine::add_activation(int rule) {
-  ++instantiations_;
   const Plan::RulePlan& rp = plan_->rules[rule];
   const int n = rp.patterns;
-  if (n > 1)  // an instantiation with these facts exists: their joins must run again
-    for (int i = 0; i < n; ++i)
-      nothing_[rp.templates[i]][static_cast<std::size_t>(rp.ref[i]) * facts_per_template_ + local_of(binding_[i])] = 0;
   Activation* a = agenda_.begin_add();
   if (!a) {
     capacity_exceeded_ = true;
@@ -44,34 +40,18 @@ void Engine::add_activation(int rule) {
   agenda_.end_add();
 }
 
-// The live facts that pattern `position` of `rule` can bind, given the patterns already bound (in
-// binding_ and bound_slots_): those whose own conditions hold (its pass bit), found through an equality
-// join on a bound pattern when it has one (`fixed_position` is bound first), otherwise every fact of its
-// template, in index or template order. `visit(fact)` is called for each; distinctness is the caller's.
+// The live facts that pattern `position` of `rule` can bind: those of its template whose own conditions hold
+// (its pass bit), in template order. `visit(fact)` is called for each; distinctness is the caller's.
 template <class Visit>
-void Engine::for_each_candidate(int rule, int position, int fixed_position, Visit&& visit) {
+void Engine::for_each_candidate(int rule, int position, Visit&& visit) {
   const Plan::RulePlan& rp = plan_->rules[rule];
   const int t = rp.templates[position];
   const int bit = rp.bits[position];
   const int words = plan_->templates[t].words;
   const std::uint64_t* pass = pass_[t].data();
   const int first = template_first_[t];
-  auto passing = [&](FactId fact) {
-    if (bit >= 0 && !((pass[static_cast<std::size_t>(fact - first) * words + (bit >> 6)] >> (bit & 63)) & 1)) return;
-    visit(fact);
-  };
-  const int j = rp.join_for[position * (max_patterns_per_rule + 1) + fixed_position + 1];
-  if (j >= 0) {
-    const Plan::Join& join = rp.joins[position][j];
-    const double value = bound_slots_[join.other][join.other_slot];
-    if (std::isnan(value)) return;
-    const auto& entries = equality_[join.index];
-    auto it = std::lower_bound(entries.begin(), entries.end(), value,
-                               [](const IndexEntry& e, double v) { return e.value < v; });
-    for (; it != entries.end() && it->value == value; ++it) passing(it->fact);
-    return;
-  }
-  for (FactId fact : memory_.facts_of(t)) passing(fact);
+  for (FactId fact : memory_.facts_of(t))
+    if (bit < 0 || ((pass[static_cast<std::size_t>(fact - first) * words + (bit >> 6)] >> (bit & 63)) & 1)) visit(fact);
 }
 
 // Binds patterns from `position` on; `fixed_position` is already bound to `fixed_fact` (in
@@ -99,7 +79,7 @@ void Engine::extend(int rule, int position, int fixed_position, FactId fixed_fac
     if (joined()) go_on();
     return;
   }
-  for_each_candidate(rule, position, fixed_position, [&](FactId fact) {
+  for_each_candidate(rule, position, [&](FactId fact) {
     for (int q = 0; q < position; ++q)
       if (binding_[q] == fact) return;  // facts in a tuple are distinct
     if (fixed_position > position && fact == fixed_fact) return;
@@ -116,7 +96,7 @@ void Engine::extend_pair(int rule, int fixed_position, FactId fixed_fact) {
   const Plan::RulePlan& rp = plan_->rules[rule];
   const int other = 1 - fixed_position;
   const double* parameters = parameters_.data();
-  for_each_candidate(rule, other, fixed_position, [&](FactId fact) {
+  for_each_candidate(rule, other, [&](FactId fact) {
     if (fact == fixed_fact) return;  // facts in a tuple are distinct
     binding_[other] = fact;
     bound_slots_[other] = memory_.slots(fact);
@@ -126,19 +106,11 @@ void Engine::extend_pair(int rule, int fixed_position, FactId fixed_fact) {
   });
 }
 
-bool Engine::reads_changed_parameter(int rule) const {
-  if (!any_parameter_changed_) return false;
-  for (int p : rules_->rules[rule].parameters_read)
-    if (parameter_changed_[p]) return true;
-  return false;
-}
-
 void Engine::match_fact(FactId fact) {
   agenda_.remove_with_fact(fact);
   const int t = memory_.template_of(fact);
   const Plan::TemplatePlan& tp = plan_->templates[t];
   const int local = local_of(fact);
-  const std::uint32_t changed = changed_slots_[fact];
   changed_slots_[fact] = 0;
   auto start = [&](int ref) {
     const Plan::Ref& rf = tp.refs[ref];
@@ -148,32 +120,17 @@ void Engine::match_fact(FactId fact) {
       add_activation(rf.rule);
       return;
     }
-    char& nothing = nothing_[t][static_cast<std::size_t>(ref) * facts_per_template_ + local];
-    // No instantiation then, none now: unless a slot it reads or a parameter its conditions read changed
-    // (match_rule_for_parameters() leaves the tuples with a changed fact to this).
-    if (nothing && (changed & rp.reads[rf.position]) == 0 && !reads_changed_parameter(rf.rule)) return;
     bound_slots_[rf.position] = memory_.slots(fact);
-    const std::uint64_t before = instantiations_;
     if (rp.patterns == 2) extend_pair(rf.rule, rf.position, fact);
     else extend(rf.rule, 0, rf.position, fact);
-    nothing = instantiations_ == before;
   };
-  // A single-pattern rule matches when its bit is set and its gate open; a join when it is active.
-  auto can = [&](int rule) { return plan_->rules[rule].patterns == 1 ? gate_[rule] != 0 : inactive_[rule] == 0; };
-  if (tp.small) {
-    for (std::uint64_t bits = tp.words ? pass_[t][local] : 0; bits; bits &= bits - 1) {
-      const int ref = tp.bit_ref[__builtin_ctzll(bits)];
-      if (can(tp.refs[ref].rule)) start(ref);
-    }
-  } else {
-    const int* list = passing_[t].data() + static_cast<std::size_t>(local) * tp.bit_ref.size();
-    const int size = passing_size_[t][local];
-    for (int i = 0; i < size; ++i) {
-      const int ref = tp.bit_ref[list[i]];
-      if (can(tp.refs[ref].rule)) start(ref);
-    }
-  }
-  for (int ref : open_refs_[t]) start(ref);
+  // The patterns whose own conditions it passes (its pass bits), and those without own conditions: of
+  // rules whose gate is open (a gated-off rule's bits are stale).
+  const int* list = passing_[t].data() + static_cast<std::size_t>(local) * tp.bit_ref.size();
+  for (int i = 0; i < passing_size_[t][local]; ++i)
+    if (gate_[tp.refs[tp.bit_ref[list[i]]].rule]) start(tp.bit_ref[list[i]]);
+  for (int ref : tp.open)
+    if (gate_[tp.refs[ref].rule]) start(ref);
 }
 
 // A parameter a rule's conditions read has changed: add instantiations that hold now but did not

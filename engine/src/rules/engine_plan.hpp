@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cmath>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -16,23 +15,16 @@ namespace kbc {
 struct Engine::Plan {
   struct Step {  // an action, compactly: what execute() needs for a set_slot
     ActionKind kind = ActionKind::halt;
-    bool indexed = false;  // set_slot of a slot an equality index keeps
     std::uint8_t pattern = 0;
     std::int32_t slot = 0;
-    // The first of a run of `length` set_slot actions of slots no index keeps: RulePlan::programs[program] runs
-    // them all (computes and stores each value in turn); -1: none.
+    // The first of a run of `length` set_slot actions: RulePlan::programs[program] runs them all (computes and
+    // stores each value in turn); -1: none.
     std::int32_t program = -1, length = 0;
   };
-  struct Join {
-    int other;
-    int other_slot;
-    int index;
-  };  // this pattern's slot == other's slot, by index
   struct RulePlan {
     std::vector<detail::Test> gate;                // conditions on parameters only
     std::vector<std::vector<detail::Test>> stage;  // every condition of each stage, cheapest first
     std::vector<std::vector<detail::Test>> beta;   // the stage's conditions that read an earlier pattern too
-    std::vector<std::vector<Join>> joins;          // per position: equality joins that can look it up
     std::vector<int> ref;                          // per position: its reference in the template's plan
     std::vector<int> gate_parameters;
     int patterns = 0, salience = 0, group = 0;
@@ -40,29 +32,12 @@ struct Engine::Plan {
     std::vector<Step> steps;                // per action
     std::vector<Expression> programs;       // runs of set_slot actions as one program each (Step::program)
     std::vector<int> templates, bits;       // per position: its template and pass bit
-    std::vector<std::uint32_t> reads;       // per position: the slots any of the rule's conditions read there
-    // [position * (max_patterns_per_rule + 1) + fixed position + 1]: the join that looks this
-    // position up when `fixed position` (-1: none) is bound first, or -1.
-    std::vector<int> join_for;
-    std::vector<std::pair<int, int>> open;  // (template, reference) of its patterns without own conditions
   };
   struct Ref {
     int rule = 0, position = 0;
     int bit = -1;             // -1: no own conditions, the pattern passes every live fact
     std::vector<int> alpha;   // its own conditions: indexes into TemplatePlan::alpha, cheapest first
     std::uint32_t reads = 0;  // slots its own conditions read
-  };
-  struct Range {  // the references keyed on one slot, by the cell of the slot's value
-    int slot = 0;
-    std::vector<double> ends;  // distinct endpoints, sorted; cell 2i+1 is ends[i], cell 2i the gap before it
-    std::vector<int> offsets;  // cell c holds refs[offsets[c] .. offsets[c+1])
-    std::vector<int> refs;
-    std::vector<std::uint64_t> cell_bits;  // small templates: the pass bits of each cell's references
-    int cell(double v) const {
-      if (std::isnan(v)) return -1;
-      const auto i = static_cast<int>(std::lower_bound(ends.begin(), ends.end(), v) - ends.begin());
-      return i < static_cast<int>(ends.size()) && ends[i] == v ? 2 * i + 1 : 2 * i;
-    }
   };
   struct TemplatePlan {
     std::vector<Ref> refs;
@@ -71,21 +46,8 @@ struct Engine::Plan {
     std::vector<detail::Test> alpha;  // distinct own conditions of the template's patterns, cheapest first
     std::vector<int> ref_rule, ref_bit, ref_conds_begin, ref_conds;  // per reference (flat): rule, bit, own conditions
     std::vector<std::uint32_t> ref_reads;
-    std::vector<std::uint64_t> ref_need;      // per reference: its own conditions as a mask (small templates)
-    std::vector<std::uint64_t> slot_readers;  // per slot: the own conditions that read it (small templates)
-    bool small = false;                       // at most 64 own conditions and 64 references with some
-    // Small templates, by pass bit: the references not indexed, each bit's own conditions, and per
-    // slot the bits whose own conditions read it.
-    std::uint64_t unindexed_bits = 0;
-    std::uint64_t joined_bits = 0;  // the bits of rules with more than one pattern (their memories are counted)
-    std::vector<std::uint64_t> bit_need, slot_bits;
-    // The same unions for any set of changed slots, four slots at a time: [nibble * 16 + its value] holds
-    // the own conditions reading those slots and the bits whose conditions do (nibbles of the slot count).
-    std::vector<std::array<std::uint64_t, 2>> nibble_readers_bits;
-    std::vector<int> unindexed;  // references with own conditions but no constant band to index them by
-    std::vector<int> open;       // references without own conditions
-    std::vector<Range> ranges;
-    std::vector<int> slot_index;  // per slot: its equality index, or -1
+    std::vector<std::uint64_t> slot_readers;  // per slot: the own conditions (ids below 64) that read it
+    std::vector<int> open;                    // references without own conditions
   };
   // A group whose rules can run without the agenda (engine_direct.cpp): each of its forward rules has
   // one pattern, and actions that only set slots of that fact or parameters, call the host or halt.
@@ -103,28 +65,17 @@ struct Engine::Plan {
   };
   std::vector<RulePlan> rules;
   std::vector<TemplatePlan> templates;
-  std::vector<DirectGroup> direct_groups;     // per group
-  std::vector<int> direct_position;           // per rule: its position in its group if that is direct, else -1
-  int direct_words = 0;                       // the most words of any direct group
-  std::vector<std::pair<int, int>> equality;  // index -> (template, slot)
+  std::vector<DirectGroup> direct_groups;  // per group
+  std::vector<int> direct_position;        // per rule: its position in its group if that is direct, else -1
+  int direct_words = 0;                    // the most words of any direct group
   std::vector<std::vector<std::pair<int, int>>> alpha_by_parameter;       // parameter -> (template, reference)
   std::vector<std::vector<std::pair<int, int>>> conditions_by_parameter;  // parameter -> (template, own condition)
   std::vector<std::vector<int>> gates_by_parameter;                       // parameter -> rules
   std::vector<std::vector<int>> rules_by_parameter;                       // parameter -> forward rules reading it
-  int max_words = 0;
-  std::size_t max_refs = 0;
 
   explicit Plan(const RuleBase& base);
   void plan_direct_groups(const RuleBase& base);  // engine_plan_direct.cpp
   static void plan_programs(const Rule& r, RulePlan& rp);
-  int equality_index(int template_index, int slot) {
-    int& id = templates[template_index].slot_index[slot];
-    if (id < 0) {
-      id = static_cast<int>(equality.size());
-      equality.emplace_back(template_index, slot);
-    }
-    return id;
-  }
 };
 
 }  // namespace kbc

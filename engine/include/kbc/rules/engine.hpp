@@ -120,10 +120,6 @@ class Engine {
   std::uint64_t rejected_parameter_writes() const { return rejected_parameter_writes_; }
   // The compiled form of the rule base the engine runs, or null: it interprets every rule.
   const CompiledRuleBase* compiled() const { return compiled_; }
-  // Per template of `rules`: bit s set when matching keeps slot s in an equality index (a join
-  // `p.s == q.s` looks its partners up there), so that a write to it goes through the index. What
-  // generate_compiled_rules() compiles writes by, and what an engine checks a compiled rule base against.
-  static std::vector<std::uint32_t> indexed_slots(const RuleBase& rules);
 
   // All that changes between two runs, as bytes (state_io.hpp), for a checkpoint: not the rule base, its plan,
   // the options but the firing cap, nor the bindings. load_state() reads it into an engine made from the same
@@ -135,8 +131,7 @@ class Engine {
  private:
   // The rule base compiled for matching (engine_plan.hpp): conditions as native comparisons where they
   // are `x op y` over slots, parameters and constants (with abs), each template's distinct
-  // one-pattern conditions, range indexes over their constant bands, equality joins. Immutable and
-  // shared by copies of the engine.
+  // one-pattern conditions. Immutable and shared by copies of the engine.
   struct Plan;
   friend class CompiledFiring;
 
@@ -155,10 +150,6 @@ class Engine {
     current = value;
     return 1u << slot;
   }
-  std::uint32_t write_indexed(FactId fact, int slot, double value);  // the same for a slot an equality index keeps
-  std::uint32_t write_value(FactId fact, double& current, int slot, bool indexed, double value) {
-    return indexed ? write_indexed(fact, slot, value) : write_at(current, slot, value);
-  }
   // The end of a run of an action's slot writes to `fact` (`written`: the slots that changed): the
   // fact gets one new stamp and waits for matching. Engine::interpret and the compiled actions end a
   // run before any action that is not a slot write, and after the last; the facts in pattern order.
@@ -170,28 +161,22 @@ class Engine {
   }
   void write_parameter(int parameter, double value);  // an action's: rejected (and counted) outside its range
   void use_compiled(const RuleBase& base);            // picks options_.compiled's match (engine_compiled_rules.cpp)
-  static std::vector<std::uint32_t> indexed_slots_of(const Plan& plan);  // indexed_slots(), of a plan
   std::optional<std::size_t> function_to_bind(std::string_view name, bool callable, std::string* error) const;
   void settle();
   void update_alpha(FactId fact);
-  void finish_update_alpha(int template_index, std::uint64_t* row, std::uint64_t old, std::uint64_t fresh);
   void refresh_alpha_for_parameter(int parameter);
   void refresh_alpha(int template_index, int ref);
   void set_pass(int template_index, int local, int ref, bool pass);
-  void count_change(int template_index, int ref, int delta);
-  void activity_change(int rule, int delta);
-  void live_change(int template_index, int delta);
   void update_gates(int parameter);
   void close_direct_position(int rule, bool closed);
   void match_fact(FactId fact);
-  bool reads_changed_parameter(int rule) const;  // a parameter its conditions read changed since the last match
   void match_rule_for_parameters(int rule);
   void extend(int rule, int position, int fixed_position, FactId fixed_fact);
   void extend_pair(int rule, int fixed_position, FactId fixed_fact);
   template <class Visit>
-  void for_each_candidate(int rule, int position, int fixed_position, Visit&& visit);
+  void for_each_candidate(int rule, int position, Visit&& visit);
   bool stage_holds(const Rule& r, int position, const double* const* slots, const double* parameters) const;
-  bool alpha_holds(int template_index, int ref, int local, const double* slots);
+  bool alpha_holds(int template_index, int ref, const double* slots) const;
   void add_activation(int rule);
   void fire(int rule, const FactId* facts, int fact_count) {  // inline: every firing passes here
     ++rule_firings_[rule];
@@ -203,14 +188,10 @@ class Engine {
   void run_groups(RunResult& result);  // run()'s groups in order; the status set where one stops it early
   void execute(int rule, const FactId* facts, int fact_count);
   void interpret(int rule, const FactId* facts, int fact_count);  // execute() for a rule without compiled actions
-  void write_slot(FactId fact, int slot, double value) {          // keeps the equality indexes
+  void write_slot(FactId fact, int slot, double value) {          // an asserted fact's slot
     changed_slots_[fact] |= 1u << slot;
-    if (indexed_slots_[memory_.template_of(fact)] >> slot & 1u) write_indexed_slot(fact, slot, value);
-    else memory_.slots(fact)[slot] = value;
+    memory_.slots(fact)[slot] = value;
   }
-  void write_indexed_slot(FactId fact, int slot, double value);
-  void index_insert(int index, FactId fact);
-  void index_erase(int index, FactId fact, double value);
   int local_of(FactId fact) const { return fact - template_first_[memory_.template_of(fact)]; }
   // Direct groups (engine_direct.cpp): the group's activations as per-fact masks of its rules, the
   // facts in a heap by their best activation; the rest of the matching waits for direct_flush().
@@ -256,7 +237,6 @@ class Engine {
   const CompiledRuleBase* compiled_ = nullptr;
   const CompiledRule* compiled_rules_ = nullptr;  // compiled_->rules
   std::vector<CompiledAlpha> compiled_alpha_;     // per template: its pass bits computed by compiled code, or null
-  std::vector<std::uint32_t> indexed_slots_;      // per template: bit s set when an equality index keeps slot s
   std::vector<double> parameters_;
   std::vector<double> settled_parameters_;  // values at the last match
   std::vector<char> parameter_changed_;
@@ -296,51 +276,21 @@ class Engine {
   std::array<FactId, max_patterns_per_rule> binding_{};
   std::array<const double*, max_patterns_per_rule> bound_slots_{};
 
-  // Matching state (see engine_memory.cpp, engine_match.cpp): per rule whether its parameter-only conditions hold and
-  // how many reasons it has not to match (a pattern no live fact passes, a false gate); per template and fact which
-  // patterns' one-pattern conditions it passes (a bit per pattern reference), how many facts pass each, and the rules
-  // with no one-pattern conditions that can match now.
+  // Matching state (see engine_memory.cpp, engine_match.cpp): per rule whether its parameter-only conditions hold;
+  // per template and fact which patterns' one-pattern conditions it passes (a bit per pattern reference).
   std::vector<char> gate_;
-  std::vector<int> inactive_;
   std::vector<int> template_first_;                 // first fact id of each template
   std::vector<std::vector<std::uint64_t>> pass_;    // [template][local fact * words + word]
   std::vector<std::vector<std::uint64_t>> frozen_;  // [template][word]: bits of gated-off rules, not kept up to date
-  std::vector<std::vector<int>> pass_count_;        // [template][reference]
-  std::vector<std::vector<int>> open_refs_;  // [template]: references of active rules without conditions of their own
-  std::vector<std::vector<int>> open_position_;  // [template][reference]: index in open_refs_, or -1
-  // The outcome of each own condition on each fact, kept until a slot it reads changes.
-  std::vector<std::vector<std::uint64_t>> alpha_valid_, alpha_true_;  // [template][local fact * words + word]
-  std::vector<std::uint32_t> changed_slots_;  // per fact: slots written since it was last matched
-  // Joins: [template][reference * facts_per_template + local fact] set when a join from that fact
-  // found nothing and no instantiation with it has been added since; skipped while the fact's
-  // changes touch no slot the rule reads there.
-  std::vector<std::vector<char>> nothing_;
-  int facts_per_template_ = 0;
-  std::uint64_t instantiations_ = 0;  // add_activation calls, added or not
-  // Templates with many patterns: per fact, the list of pass bits it has set (so that nothing scans
-  // every pattern), and per-update scratch.
+  std::vector<std::uint32_t> changed_slots_;        // per fact: slots written since it was last matched
+  // Per fact, the list of pass bits it has set (so that nothing scans every pattern), and per-update scratch.
   std::vector<std::vector<int>> passing_;       // [template][local * bits + i]
   std::vector<std::vector<int>> passing_size_;  // [template][local]
-  std::vector<std::uint32_t> seen_generation_, marked_;
-  std::vector<char> seen_value_;
-  std::uint32_t generation_ = 0;
-  std::vector<std::uint64_t> scratch_bits_;
   std::vector<int> scratch_refs_;
-  // Written whole into a checkpoint (state_io.hpp): no padding, which would carry whatever its memory held before.
-  struct IndexEntry {
-    double value;
-    std::uint64_t order;
-    FactId fact;
-    std::int32_t unused = 0;
-  };
-  static_assert(sizeof(IndexEntry) == 2 * sizeof(std::uint64_t) + 2 * sizeof(std::int32_t));
-  std::vector<std::vector<IndexEntry>> equality_;  // per equality index: live facts by (slot value, assertion order)
-  std::vector<std::uint64_t> assert_order_;        // per fact
-  std::uint64_t assertions_ = 0;
   // Direct groups: per fact whether the running group has activations of it, its best position
   // (-1: none), its place in the heap and the outcomes of its own conditions (ids below 64) until a
   // slot they read changes; and its masks (direct_mask()).
-  struct DirectFact {  // written whole like IndexEntry: no padding
+  struct DirectFact {  // written whole into a checkpoint (state_io.hpp): no padding, which would carry stale bytes
     std::uint64_t valid = 0, value = 0;
     std::int32_t best = -1, heap_at = -1;
     std::int32_t member = 0;  // 0 or 1
